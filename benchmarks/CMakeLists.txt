@@ -1,0 +1,14 @@
+# The closed-loop evaluation and benchmark runners, used by the stplan tool and by the tests.
+add_library(stplan_benchmarks
+    src/ClosedLoopRunner.cpp
+    src/EvalReport.cpp
+    src/CommandLine.cpp
+)
+add_library(stplan::benchmarks ALIAS stplan_benchmarks)
+target_include_directories(stplan_benchmarks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(stplan_benchmarks PUBLIC stplan::planners stplan::ompl_ext PRIVATE stplan_warnings)
+target_compile_definitions(stplan_benchmarks PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
+
+add_executable(stplan src/main.cpp)
+target_link_libraries(stplan PRIVATE stplan_benchmarks stplan_warnings)
+install(TARGETS stplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "stplan/benchmarks/EvalOptions.h"
+#include "stplan/benchmarks/TrialResult.h"
+#include "stplan/ompl_ext/Scenario.h"
+#include "stplan/planners/PlannerRegistry.h"
+
+namespace stplan::benchmarks
+{
+/** \brief The paper's closed loop at 10 Hz (DESIGN.md Section 7): observe the obstacles present now, predict them
+    at constant velocity (or take the true future, with the oracle option), plan from the robot's current state
+    under a wall-clock budget, execute one control period of the plan (holonomic, exact tracking; the robot holds
+    its position after a plan ends), and score the executed motion against the ground truth with the exact
+    continuous test.
+
+    A trial's start time is drawn from its seed alone, so every planner meets the same situations. The start time
+    is redrawn while an obstacle is within its safe distance of the start. */
+class ClosedLoopRunner
+{
+public:
+    /** \brief Throws stplan::InputError for options out of range. */
+    ClosedLoopRunner(const ext::Scenario &scenario, const planners::PlannerRegistry &registry, EvalOptions options);
+
+    /** \brief The seed of trial `trial` of a run seeded with `seed`. */
+    static std::uint64_t trialSeed(std::uint64_t seed, int trial);
+
+    /** \brief The start time of a trial with this trial seed. */
+    double drawStartTime(std::uint64_t trialSeed) const;
+
+    /** \brief Runs one trial of the named planner. Throws stplan::InputError for an unknown planner or parameter. */
+    TrialResult runTrial(const std::string &planner, int trial, std::uint64_t seed) const;
+
+    /** \brief Creates the named planner with the parameters set, and throws stplan::InputError if that fails: a
+        check to run before the first trial. */
+    void checkPlanner(const std::string &planner) const;
+
+private:
+    ompl::base::PlannerPtr makePlanner(const std::string &planner, const ompl::base::SpaceInformationPtr &si) const;
+
+    const ext::Scenario &scenario_;
+    const planners::PlannerRegistry &registry_;
+    EvalOptions options_;
+};
+}  // namespace stplan::benchmarks

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <map>
+#include <string>
+
+namespace stplan::benchmarks
+{
+/** \brief Settings of the closed-loop evaluation (DESIGN.md Section 7). Set from the command line with
+    `--set key=value` (the key is given after each field). */
+struct EvalOptions
+{
+    /** control_period: the robot executes this much of each plan before planning again, s. */
+    double controlPeriod{0.1};
+    /** max_time: a trial that has not reached the goal after this long is a timeout, s. */
+    double maxTime{30.0};
+    /** goal_tolerance: success is being within this distance of the goal position, m. */
+    double goalTolerance{0.3};
+    /** time_limit: wall-clock budget of one planning call (the termination condition), s. */
+    double timeLimit{0.1};
+    /** horizon: the time window after now that the state-time space samples from, s. */
+    double horizon{5.0};
+    /** oracle: give the planner the ground-truth future instead of the constant-velocity prediction. */
+    bool oracle{false};
+    /** planner.NAME: planner parameters, set by name through the planner's declareParam table. */
+    std::map<std::string, std::string> plannerParameters;
+};
+}  // namespace stplan::benchmarks

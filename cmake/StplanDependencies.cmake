@@ -1,0 +1,13 @@
+# All third-party dependencies, Debian 12 packages only (scripts/install_deps.sh).
+include(StplanOmplTarget)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+find_package(yaml-cpp REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+if(STPLAN_BUILD_TESTS)
+    find_package(GTest REQUIRED)
+endif()
+if(STPLAN_BUILD_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+endif()

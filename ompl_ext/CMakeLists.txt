@@ -1,0 +1,25 @@
+add_library(stplan_ompl_ext
+    # geometry of moving obstacles
+    src/RelativeMotion.cpp
+    src/ObstacleTrack.cpp
+    src/MovingObstacles.cpp
+    src/WorkspaceBoundary.cpp
+    src/World.cpp
+    src/ConstantVelocityPredictor.cpp
+    # OMPL interfaces
+    src/StateTimeValidityChecker.cpp
+    src/StateTimeMotionValidator.cpp
+    src/StateTimeGoalRegion.cpp
+    src/StateTimeSetup.cpp
+    # scenarios: the only place where files are read
+    src/SimulationGenerator.cpp
+    src/EthUcyReader.cpp
+    src/YamlScenarioReader.cpp
+    src/ScenarioCatalog.cpp
+)
+add_library(stplan::ompl_ext ALIAS stplan_ompl_ext)
+set_target_properties(stplan_ompl_ext PROPERTIES EXPORT_NAME ompl_ext OUTPUT_NAME stplan_ompl_ext)
+target_include_directories(stplan_ompl_ext PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(stplan_ompl_ext PUBLIC stplan::spaces ompl::ompl Eigen3::Eigen PRIVATE yaml-cpp stplan_warnings)

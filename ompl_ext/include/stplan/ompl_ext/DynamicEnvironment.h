@@ -1,0 +1,34 @@
+#pragma once
+
+#include <ompl/util/ClassForward.h>
+
+#include <utility>
+
+#include "stplan/ompl_ext/MovingObstacles.h"
+#include "stplan/ompl_ext/WorkspaceBoundary.h"
+
+namespace stplan::ext
+{
+OMPL_CLASS_FORWARD(DynamicEnvironment);
+
+/** \brief What a planner knows of the world during one planning call: the workspace boundary and the moving
+    obstacles it believes in (a constant-velocity prediction, or the ground truth for an oracle or for scoring).
+    The validity checker and the motion validator share one of these; a closed-loop runner replaces the obstacles
+    between planning calls with setObstacles(). */
+class DynamicEnvironment
+{
+public:
+    DynamicEnvironment(WorkspaceBoundary boundary, MovingObstacles obstacles)
+        : boundary_(std::move(boundary)), obstacles_(std::move(obstacles))
+    {
+    }
+
+    const WorkspaceBoundary &boundary() const { return boundary_; }
+    const MovingObstacles &obstacles() const { return obstacles_; }
+    void setObstacles(MovingObstacles obstacles) { obstacles_ = std::move(obstacles); }
+
+private:
+    WorkspaceBoundary boundary_;
+    MovingObstacles obstacles_;
+};
+}  // namespace stplan::ext

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "stplan/ompl_ext/ObstacleTrack.h"
+
+namespace stplan::ext
+{
+/** \brief A set of moving disc obstacles, each an ObstacleTrack. The same type holds the ground truth of a scenario
+    and the constant-velocity prediction a planner receives. */
+class MovingObstacles
+{
+public:
+    MovingObstacles() = default;
+    explicit MovingObstacles(std::vector<ObstacleTrack> tracks) : tracks_(std::move(tracks)) {}
+
+    void add(ObstacleTrack track) { tracks_.push_back(std::move(track)); }
+    const std::vector<ObstacleTrack> &tracks() const { return tracks_; }
+    std::vector<ObstacleTrack> &tracks() { return tracks_; }
+    std::size_t size() const { return tracks_.size(); }
+    bool empty() const { return tracks_.empty(); }
+
+    /** \brief Distance from p to the nearest obstacle centre present at time t, minus that obstacle's radius
+        (negative inside a disc); +inf when none is present. */
+    double clearance(const Eigen::Vector2d &p, double t) const;
+
+    /** \brief True when every obstacle present at t is at least its radius away from p. */
+    bool isClear(const Eigen::Vector2d &p, double t) const;
+
+    /** \brief Minimum over the straight robot motion from (p0, t0) to (p1, t1) of the distance to each obstacle
+        centre minus that obstacle's radius, exact for linear motion (closed form per linear piece); +inf when no
+        obstacle is present during [t0, t1]. Requires t1 >= t0. */
+    double minimumClearance(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
+
+    /** \brief The earliest time in [t0, t1] at which the straight robot motion from (p0, t0) to (p1, t1) is strictly
+        inside some obstacle's disc, or +inf if it never is. Exact for linear motion. */
+    double firstContactTime(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
+
+private:
+    std::vector<ObstacleTrack> tracks_;
+};
+}  // namespace stplan::ext

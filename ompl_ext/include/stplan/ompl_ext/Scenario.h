@@ -1,0 +1,28 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "stplan/ompl_ext/RobotLimits.h"
+#include "stplan/ompl_ext/World.h"
+
+namespace stplan::ext
+{
+/** \brief A navigation task among moving obstacles: the world (boundary and ground-truth tracks), the robot's start
+    and goal positions and limits, and the window of the obstacle process in which a trial may start. */
+struct Scenario
+{
+    /** Short name: "sim", a sequence name, or the file's stem. */
+    std::string name;
+    World world;
+    Eigen::Vector2d start{0.0, 0.0};
+    Eigen::Vector2d goal{0.0, 0.0};
+    RobotLimits limits;
+    /** Earliest trial start time, s. */
+    double trialTimeBegin{0.0};
+    /** Latest trial start time, s (a trial may run on past the last sample: obstacles are then absent). */
+    double trialTimeEnd{0.0};
+    /** One line for logs and results: where it came from and the choices made reading it. */
+    std::string description;
+};
+}  // namespace stplan::ext

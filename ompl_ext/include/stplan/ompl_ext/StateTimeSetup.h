@@ -1,0 +1,62 @@
+#pragma once
+
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "stplan/ompl_ext/DynamicEnvironment.h"
+#include "stplan/ompl_ext/RobotLimits.h"
+#include "stplan/ompl_ext/StateTimeGoalRegion.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+namespace stplan::ext
+{
+OMPL_CLASS_FORWARD(StateTimeSetup);
+
+/** \brief A SimpleSetup for state-time planning among moving obstacles: it builds the StateTimeSpace from the
+    workspace and the robot's limits, and installs the exact StateTimeValidityChecker and StateTimeMotionValidator
+    over one shared DynamicEnvironment. A closed-loop user calls setObstacles() and setQuery() every cycle.
+
+    \code
+    stplan::ext::StateTimeSetup setup(boundary, {1.8, 0.3});
+    setup.setObstacles(prediction);
+    setup.setQuery(start, velocity, t, goal);
+    setup.setPlanner(planner);
+    setup.solve(0.1);
+    \endcode */
+class StateTimeSetup : public ompl::geometric::SimpleSetup
+{
+public:
+    struct Options
+    {
+        /** A query is solved within this distance of the goal position, m. */
+        double goalTolerance{0.3};
+        /** Length of the time sampling window after the start, s (sampling planners draw times from it). */
+        double horizon{5.0};
+    };
+
+    StateTimeSetup(const WorkspaceBoundary &boundary, const RobotLimits &limits, const Options &options);
+    StateTimeSetup(const WorkspaceBoundary &boundary, const RobotLimits &limits)
+        : StateTimeSetup(boundary, limits, Options())
+    {
+    }
+
+    const spaces::StateTimeSpacePtr &getStateTimeSpace() const { return space_; }
+    const DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
+    const RobotLimits &getLimits() const { return limits_; }
+    const Options &getOptions() const { return options_; }
+
+    /** \brief Replaces the obstacles that validity is checked against. */
+    void setObstacles(MovingObstacles obstacles);
+
+    /** \brief Starts a new query from (p, v, t) to the goal position: moves the time window to [t, t + horizon],
+        sets the start state (its velocity clamped to +-vMax per axis) and a StateTimeGoalRegion, and clears
+        previous solutions. */
+    void setQuery(const Eigen::Vector2d &position, const Eigen::Vector2d &velocity, double time,
+                  const Eigen::Vector2d &goal);
+
+private:
+    spaces::StateTimeSpacePtr space_;
+    DynamicEnvironmentPtr environment_;
+    RobotLimits limits_;
+    Options options_;
+};
+}  // namespace stplan::ext

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include "stplan/ompl_ext/DynamicEnvironment.h"
+
+namespace stplan::ext
+{
+OMPL_CLASS_FORWARD(StateTimeValidityChecker);
+
+/** \brief Validity of a state-time state (stplan::spaces::StateTimeSpace): finite, velocity within +-vMax per axis,
+    position inside the workspace boundary, and clear of every obstacle present at the state's time
+    (|p - o_i(t)| >= C_i). The clearance is the smaller of the distance to the boundary and the distance to the
+    nearest obstacle disc, in m, and is exact. */
+class StateTimeValidityChecker : public ompl::base::StateValidityChecker
+{
+public:
+    StateTimeValidityChecker(const ompl::base::SpaceInformationPtr &si, DynamicEnvironmentPtr environment);
+
+    bool isValid(const ompl::base::State *state) const override;
+    bool isValid(const ompl::base::State *state, double &dist) const override;
+    double clearance(const ompl::base::State *state) const override;
+
+    const DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
+
+private:
+    DynamicEnvironmentPtr environment_;
+};
+}  // namespace stplan::ext

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "stplan/ompl_ext/Scenario.h"
+
+namespace stplan::ext
+{
+/** \brief Reads a hand-written scenario from a YAML file: a workspace boundary, the robot's start, goal and limits,
+    and obstacles that move at constant velocity.
+
+    \code{.yaml}
+    name: gap_wall            # optional, default: the file's stem
+    boundary: {shape: rectangle, lower: [0, 0], upper: [10, 10]}   # or {shape: circle, center: [5, 5], radius: 5}
+    start: [0, 5]             # m, inside the boundary
+    goal: [10, 5]             # m, inside the boundary
+    limits: {v_max: 1.8, safe_distance: 0.3}   # m/s per axis and m; both optional, these are the defaults
+    duration: 60              # s, how long obstacles exist; optional, default 60
+    trial_time: [0, 0]        # s, the window of trial start times; optional, default [0, 0]
+    obstacles:                # optional, may be empty
+      - {start: [5, 0], velocity: [0, 1], radius: 0.3, appear: 0, disappear: 60}
+    \endcode
+
+    Every obstacle moves in a straight line from `start` (m) at time `appear` (s) at `velocity` (m/s) until
+    `disappear` (s), and exists only in between; `radius` (m) is its centre-to-centre safe distance to the robot.
+    radius, appear and disappear are optional: their defaults are limits.safe_distance, 0 and duration. Obstacles
+    get the ids 1, 2, ... in file order.
+
+    Every error throws stplan::InputError("FILE:LINE: reason") with a 1-based line: YAML syntax errors, a missing
+    required key (boundary, start, goal; shape and its keys in boundary; start and velocity in an obstacle), an
+    unknown or repeated key, a value of the wrong type, a number that is not finite, a radius, duration or limit
+    that is not positive, an empty rectangle, trial_time or an obstacle's life that ends before it begins, a start
+    or goal outside the boundary, and a start or goal inside an obstacle at the first trial start time,
+    trial_time[0]. A file that cannot be read throws InputError("FILE: cannot open"). */
+class YamlScenarioReader
+{
+public:
+    /** \brief Values that replace the file's own (from `--set` on the command line). */
+    struct Options
+    {
+        /** Replaces limits.safe_distance (m), and with it the radius of the obstacles that do not give one. */
+        std::optional<double> safeDistance;
+        /** Replaces limits.v_max (m/s). */
+        std::optional<double> vMax;
+    };
+
+    /** \brief A reader that takes every value from the file. */
+    YamlScenarioReader() = default;
+    /** \brief A reader with overrides; throws stplan::InputError("--set safe_distance: ...") or
+        InputError("--set v_max: ...") unless they are positive finite numbers. */
+    explicit YamlScenarioReader(const Options &options);
+
+    /** \brief Reads and checks the file at path. */
+    Scenario read(const std::string &path) const;
+
+private:
+    Options options_;
+};
+}  // namespace stplan::ext

@@ -1,0 +1,80 @@
+#include "stplan/ompl_ext/MovingObstacles.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "stplan/ompl_ext/RelativeMotion.h"
+
+namespace stplan::ext
+{
+namespace
+{
+/** Calls visit(track, motion, robotPositionAtMotionBegin, robotVelocity) for every obstacle piece overlapping the
+    robot's straight motion from (p0, t0) to (p1, t1). */
+template <class Visitor>
+void forEachOverlap(const std::vector<ObstacleTrack> &tracks, const Eigen::Vector2d &p0, double t0,
+                    const Eigen::Vector2d &p1, double t1, Visitor &&visit)
+{
+    const double duration = t1 - t0;
+    const Eigen::Vector2d robotVelocity =
+        duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
+    for (const auto &track : tracks)
+        track.forEachMotion(
+            t0, t1,
+            [&](const LinearMotion &motion)
+            { visit(track, motion, Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0)), robotVelocity); });
+}
+}  // namespace
+
+double MovingObstacles::clearance(const Eigen::Vector2d &p, double t) const
+{
+    double best = std::numeric_limits<double>::infinity();
+    Eigen::Vector2d o;
+    for (const auto &track : tracks_)
+        if (track.positionAt(t, &o))
+            best = std::min(best, (p - o).norm() - track.radius());
+    return best;
+}
+
+bool MovingObstacles::isClear(const Eigen::Vector2d &p, double t) const
+{
+    Eigen::Vector2d o;
+    for (const auto &track : tracks_)
+        if (track.positionAt(t, &o) && (p - o).squaredNorm() < track.radius() * track.radius())
+            return false;
+    return true;
+}
+
+double MovingObstacles::minimumClearance(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
+                                         double t1) const
+{
+    double best = std::numeric_limits<double>::infinity();
+    forEachOverlap(tracks_, p0, t0, p1, t1,
+                   [&](const ObstacleTrack &track, const LinearMotion &motion, const Eigen::Vector2d &robot,
+                       const Eigen::Vector2d &robotVelocity)
+                   {
+                       const double d = relative_motion::minimumDistance(
+                           robot - motion.position, robotVelocity - motion.velocity, motion.timeEnd - motion.timeBegin);
+                       best = std::min(best, d - track.radius());
+                   });
+    return best;
+}
+
+double MovingObstacles::firstContactTime(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
+                                         double t1) const
+{
+    double first = std::numeric_limits<double>::infinity();
+    forEachOverlap(tracks_, p0, t0, p1, t1,
+                   [&](const ObstacleTrack &track, const LinearMotion &motion, const Eigen::Vector2d &robot,
+                       const Eigen::Vector2d &robotVelocity)
+                   {
+                       if (motion.timeBegin >= first)
+                           return;
+                       const double tau =
+                           relative_motion::firstTimeWithin(robot - motion.position, robotVelocity - motion.velocity,
+                                                            motion.timeEnd - motion.timeBegin, track.radius());
+                       first = std::min(first, motion.timeBegin + tau);
+                   });
+    return first;
+}
+}  // namespace stplan::ext

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <ompl/base/Planner.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace stplan::planners
+{
+/** \brief The one place where planner names map to allocators. Every planner stplan can run, its own and OMPL's,
+    is created here by name, so the command-line tool, the closed-loop runner and the OMPL benchmark runner all
+    accept the same names. A registry is a value, not a global: build it with withDefaults() and add your own
+    planner with add() (see the README, "Adding a planner"). */
+class PlannerRegistry
+{
+public:
+    using Allocator = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)>;
+
+    /** \brief A registry holding every planner built into stplan. */
+    static PlannerRegistry withDefaults();
+
+    /** \brief Registers a planner; throws stplan::Exception if the name is taken or empty. */
+    void add(const std::string &name, Allocator allocator, const std::string &description);
+
+    bool contains(const std::string &name) const;
+
+    /** \brief Allocates the named planner; throws stplan::InputError("--planner NAME: unknown planner ...") for a
+        name that is not registered. */
+    ompl::base::PlannerPtr create(const std::string &name, const ompl::base::SpaceInformationPtr &si) const;
+
+    /** \brief All names, in registration order. */
+    std::vector<std::string> names() const;
+
+    const std::string &description(const std::string &name) const;
+
+private:
+    struct Entry
+    {
+        Allocator allocator;
+        std::string description;
+    };
+    std::vector<std::string> order_;
+    std::map<std::string, Entry> entries_;
+};
+}  // namespace stplan::planners

@@ -1,0 +1,114 @@
+#include "stplan/planners/StraightLinePlanner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cmath>
+
+#include "stplan/ompl_ext/StateTimeGoalRegion.h"
+#include "stplan/spaces/Exception.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+namespace stplan::planners
+{
+using spaces::StateTimeSpace;
+
+StraightLinePlanner::StraightLinePlanner(const ompl::base::SpaceInformationPtr &si)
+    : ompl::base::Planner(si, "Straight")
+{
+    if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
+        throw Exception("Straight: the state space must be a stplan::spaces::StateTimeSpace");
+    specs_.approximateSolutions = false;
+    specs_.directed = true;
+    declareParam<double>("speed_fraction", this, &StraightLinePlanner::setSpeedFraction,
+                         &StraightLinePlanner::getSpeedFraction, "0.05:0.05:1.0");
+}
+
+StraightLinePlanner::~StraightLinePlanner()
+{
+    freeStates();
+}
+
+void StraightLinePlanner::freeStates()
+{
+    if (lastStart_)
+        si_->freeState(lastStart_);
+    if (lastEnd_)
+        si_->freeState(lastEnd_);
+    lastStart_ = lastEnd_ = nullptr;
+}
+
+void StraightLinePlanner::setSpeedFraction(double fraction)
+{
+    if (!(fraction > 0.0 && fraction <= 1.0))
+        throw Exception("Straight: speed_fraction must be in (0, 1]");
+    speedFraction_ = fraction;
+}
+
+void StraightLinePlanner::clear()
+{
+    Planner::clear();
+    freeStates();
+    lastExact_ = false;
+}
+
+ompl::base::PlannerStatus StraightLinePlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    const auto *goal = dynamic_cast<const ext::StateTimeGoalRegion *>(pdef_->getGoal().get());
+    if (!goal)
+    {
+        OMPL_ERROR("%s: the goal must be a StateTimeGoalRegion", getName().c_str());
+        return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    }
+    const ompl::base::State *start = pis_.nextStart();
+    if (!start)
+    {
+        OMPL_ERROR("%s: no valid start state", getName().c_str());
+        return ompl::base::PlannerStatus::INVALID_START;
+    }
+    if (ptc())
+        return ompl::base::PlannerStatus::TIMEOUT;
+
+    const auto *s = start->as<StateTimeSpace::StateType>();
+    const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax() * speedFraction_;
+    const Eigen::Vector2d delta = goal->getGoalPosition() - s->position();
+    const double duration = delta.cwiseAbs().maxCoeff() / vMax;
+
+    freeStates();
+    lastStart_ = si_->cloneState(start);
+    lastEnd_ = si_->allocState();
+    if (duration <= 0.0)
+    {
+        // Already at the goal position: the start itself is the solution.
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_, start);
+        si_->copyState(lastEnd_, start);
+        lastExact_ = true;
+        pdef_->addSolutionPath(path, false, 0.0, getName());
+        return ompl::base::PlannerStatus::EXACT_SOLUTION;
+    }
+    const Eigen::Vector2d velocity = delta / duration;
+    lastStart_->as<StateTimeSpace::StateType>()->setVelocity(velocity);
+    lastEnd_->as<StateTimeSpace::StateType>()->set(goal->getGoalPosition(), velocity, s->time() + duration);
+
+    lastExact_ = si_->checkMotion(lastStart_, lastEnd_);
+    if (!lastExact_)
+        return ompl::base::PlannerStatus::ABORT;
+    pdef_->addSolutionPath(std::make_shared<ompl::geometric::PathGeometric>(si_, lastStart_, lastEnd_), false, 0.0,
+                           getName());
+    return ompl::base::PlannerStatus::EXACT_SOLUTION;
+}
+
+void StraightLinePlanner::getPlannerData(ompl::base::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    if (!lastStart_ || !lastEnd_)
+        return;
+    data.addStartVertex(ompl::base::PlannerDataVertex(lastStart_));
+    if (lastExact_)
+        data.addGoalVertex(ompl::base::PlannerDataVertex(lastEnd_));
+    else
+        data.addVertex(ompl::base::PlannerDataVertex(lastEnd_));
+    data.addEdge(ompl::base::PlannerDataVertex(lastStart_), ompl::base::PlannerDataVertex(lastEnd_));
+}
+}  // namespace stplan::planners

@@ -1,0 +1,42 @@
+# stplan_add_test(NAME file.cpp [LIBS ...]): one GoogleTest executable, discovered by ctest.
+function(stplan_add_test name file)
+    cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+    add_executable(${name} ${file})
+    target_link_libraries(${name} PRIVATE GTest::gtest_main stplan_warnings ${ARG_LIBS})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE
+        STPLAN_TEST_RESOURCES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/resources"
+        STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# spaces
+stplan_add_test(StateTimeSpaceTest spaces/StateTimeSpaceTest.cpp LIBS stplan::spaces)
+
+# ompl_ext
+stplan_add_test(RelativeMotionTest ompl_ext/RelativeMotionTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(ObstacleTrackTest ompl_ext/ObstacleTrackTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(WorkspaceBoundaryTest ompl_ext/WorkspaceBoundaryTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(WorldTest ompl_ext/WorldTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(StateTimeMotionValidatorTest ompl_ext/StateTimeMotionValidatorTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(StateTimeValidityCheckerTest ompl_ext/StateTimeValidityCheckerTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(SimulationGeneratorTest ompl_ext/SimulationGeneratorTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(EthUcyReaderTest ompl_ext/EthUcyReaderTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(YamlScenarioReaderTest ompl_ext/YamlScenarioReaderTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(ScenarioCatalogTest ompl_ext/ScenarioCatalogTest.cpp LIBS stplan::ompl_ext)
+
+# planners
+stplan_add_test(StraightLinePlannerTest planners/StraightLinePlannerTest.cpp LIBS stplan::planners)
+
+# benchmarks (the closed-loop runner and the command line)
+stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS stplan::benchmarks)
+stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benchmarks)
+
+# A downstream CMake project configured and built against the installed tree.
+add_test(NAME CmakeExport
+         COMMAND ${CMAKE_COMMAND}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
+set_tests_properties(CmakeExport PROPERTIES TIMEOUT 900)

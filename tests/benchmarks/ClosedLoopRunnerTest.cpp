@@ -1,0 +1,173 @@
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "stplan/benchmarks/ClosedLoopRunner.h"
+#include "stplan/benchmarks/EvalReport.h"
+#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/ompl_ext/StateTimeValidityChecker.h"
+#include "stplan/spaces/Exception.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+using namespace stplan;
+using stplan::benchmarks::ClosedLoopRunner;
+using stplan::benchmarks::EvalOptions;
+using stplan::benchmarks::Outcome;
+
+namespace
+{
+ext::Scenario emptySquare()
+{
+    ext::Scenario scenario{
+        "empty",    ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles()),
+        {0.0, 0.0}, {0.0, 0.0},
+        {},         0.0,
+        0.0,        "empty square"};
+    scenario.start = {0.0, 5.0};
+    scenario.goal = {10.0, 5.0};
+    scenario.limits = {1.8, 0.3};
+    return scenario;
+}
+}  // namespace
+
+TEST(ClosedLoopRunner, EmptyWorldReachesTheGoalInTheShortestTime)
+{
+    const ext::Scenario scenario = emptySquare();
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    const ClosedLoopRunner runner(scenario, registry, EvalOptions());
+    const auto result = runner.runTrial("Straight", 0, 1);
+    EXPECT_TRUE(result.success);
+    EXPECT_EQ(result.outcome, Outcome::GOAL);
+    // Within 0.3 m of the goal after 9.7 m at 1.8 m/s.
+    EXPECT_NEAR(result.timeCost, 9.7 / 1.8, 1e-6);
+    EXPECT_NEAR(result.pathLength, 9.7, 1e-6);
+    EXPECT_TRUE(std::isinf(result.minClearance));
+    // One jump from rest to 1.8 m/s in the first cycle: (1.8 / 0.1)^2 once over the cycles.
+    const double cycles = static_cast<double>(result.planMs.size());
+    EXPECT_NEAR(result.meanSquaredAcceleration, 18.0 * 18.0 / cycles, 1e-6);
+}
+
+namespace
+{
+/** A pedestrian stands beside the robot's line, then steps onto it within one control period: at 10 Hz the
+    constant-velocity prediction cannot see it coming. */
+ext::Scenario suddenStep()
+{
+    ext::ObstacleTrack walker(7, 0.3);
+    walker.addSample(0.0, {5.0, 6.0});
+    walker.addSample(2.7, {5.0, 6.0});
+    walker.addSample(2.75, {5.0, 5.0});
+    walker.addSample(40.0, {5.0, 5.0});
+    ext::Scenario scenario = emptySquare();
+    scenario.world = ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles({walker}));
+    return scenario;
+}
+}  // namespace
+
+TEST(ClosedLoopRunner, AnUnpredictedStepIsScoredAsACollision)
+{
+    const ext::Scenario scenario = suddenStep();
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    const auto result = ClosedLoopRunner(scenario, registry, EvalOptions()).runTrial("Straight", 0, 1);
+    EXPECT_FALSE(result.success);
+    EXPECT_EQ(result.outcome, Outcome::COLLISION);
+    EXPECT_DOUBLE_EQ(result.timeCost, 30.0);
+    EXPECT_LE(result.minClearance, 1e-9);
+    // The robot was at x = 1.8 * 2.7 = 4.86 when the step began; contact came before x = 4.95.
+    EXPECT_GT(result.pathLength, 4.86);
+    EXPECT_LT(result.pathLength, 4.95);
+}
+
+namespace
+{
+/** A planner that only looks: it records where its environment puts obstacle 0 one second after the start, then
+    gives up (so the trial ends after one planning call). */
+class LookingPlanner : public ompl::base::Planner
+{
+public:
+    LookingPlanner(const ompl::base::SpaceInformationPtr &si, std::vector<Eigen::Vector2d> *seen)
+        : ompl::base::Planner(si, "Looking"), seen_(seen)
+    {
+    }
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &) override
+    {
+        const auto checker =
+            std::dynamic_pointer_cast<const ext::StateTimeValidityChecker>(si_->getStateValidityChecker());
+        const double t = pdef_->getStartState(0)->as<spaces::StateTimeSpace::StateType>()->time();
+        Eigen::Vector2d p(NAN, NAN);
+        checker->getEnvironment()->obstacles().tracks().at(0).positionAt(t + 1.0, &p);
+        seen_->push_back(p);
+        return ompl::base::PlannerStatus::ABORT;
+    }
+
+private:
+    std::vector<Eigen::Vector2d> *seen_;
+};
+}  // namespace
+
+TEST(ClosedLoopRunner, OracleGivesThePlannerTheTrueFuture)
+{
+    // The pedestrian walks right at 1 m/s, then turns up at 0.5 s.
+    ext::ObstacleTrack walker(7, 0.3);
+    walker.addSample(-1.0, {1.0, 8.0});
+    walker.addSample(0.5, {2.5, 8.0});
+    walker.addSample(5.0, {2.5, 9.5});
+    ext::Scenario scenario = emptySquare();
+    scenario.world = ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles({walker}));
+    std::vector<Eigen::Vector2d> seen;
+    auto registry = planners::PlannerRegistry::withDefaults();
+    registry.add(
+        "Looking",
+        [&](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<LookingPlanner>(si, &seen); },
+        "test spy");
+    EvalOptions options;
+    options.oracle = true;
+    const auto oracle = ClosedLoopRunner(scenario, registry, options).runTrial("Looking", 0, 1);
+    const auto predicted = ClosedLoopRunner(scenario, registry, EvalOptions()).runTrial("Looking", 0, 1);
+    EXPECT_EQ(oracle.outcome, Outcome::PLANNER_FAILURE);
+    ASSERT_EQ(seen.size(), 2u);
+    EXPECT_NEAR((seen[0] - Eigen::Vector2d(2.5, 8.0 + 0.5 * 1.5 / 4.5)).norm(), 0.0, 1e-9);  // the truth at 1 s
+    EXPECT_NEAR((seen[1] - Eigen::Vector2d(3.0, 8.0)).norm(), 0.0, 1e-9);  // constant velocity from 0 s
+    EXPECT_EQ(predicted.planMs.size(), 1u);
+}
+
+TEST(ClosedLoopRunner, SameSeedSameResults)
+{
+    const ext::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const ext::Scenario scenario = catalog.load("students003");
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    const ClosedLoopRunner runner(scenario, registry, EvalOptions());
+    for (int trial = 0; trial < 3; ++trial)
+    {
+        const auto a = runner.runTrial("Straight", trial, 5);
+        const auto b = runner.runTrial("Straight", trial, 5);
+        EXPECT_EQ(a.startTime, b.startTime);
+        EXPECT_EQ(a.outcome, b.outcome);
+        EXPECT_EQ(a.timeCost, b.timeCost);
+        EXPECT_EQ(a.pathLength, b.pathLength);
+        EXPECT_EQ(a.minClearance, b.minClearance);
+        // The start is clear of every pedestrian at the start time.
+        EXPECT_GE(scenario.world.groundTruth().clearance(scenario.start, a.startTime), 0.0);
+    }
+    EXPECT_NE(runner.drawStartTime(ClosedLoopRunner::trialSeed(5, 0)),
+              runner.drawStartTime(ClosedLoopRunner::trialSeed(5, 1)));
+}
+
+TEST(ClosedLoopRunner, RejectsBadOptionsAndParameters)
+{
+    const ext::Scenario scenario = emptySquare();
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    EvalOptions options;
+    options.controlPeriod = 0.0;
+    EXPECT_THROW(ClosedLoopRunner(scenario, registry, options), InputError);
+    options = EvalOptions();
+    options.plannerParameters["no_such_parameter"] = "1";
+    EXPECT_THROW(ClosedLoopRunner(scenario, registry, options).runTrial("Straight", 0, 1), InputError);
+}
+
+TEST(EvalReport, QuantileInterpolates)
+{
+    EXPECT_DOUBLE_EQ(benchmarks::EvalReport::quantile({1.0, 2.0, 3.0, 4.0, 5.0}, 0.5), 3.0);
+    EXPECT_DOUBLE_EQ(benchmarks::EvalReport::quantile({1.0, 2.0}, 0.95), 1.95);
+    EXPECT_DOUBLE_EQ(benchmarks::EvalReport::quantile({}, 0.95), 0.0);
+}

@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "stplan/ompl_ext/RelativeMotion.h"
+
+using namespace stplan::ext::relative_motion;
+
+TEST(RelativeMotion, MinimumDistanceOfHeadOnPassIsZero)
+{
+    EXPECT_NEAR(minimumDistance({-1.0, 0.0}, {1.0, 0.0}, 2.0), 0.0, 1e-15);
+    EXPECT_NEAR(closestApproachTime({-1.0, 0.0}, {1.0, 0.0}, 2.0), 1.0, 1e-15);
+}
+
+TEST(RelativeMotion, MinimumDistanceClampsToTheInterval)
+{
+    // Closest approach at tau = 1 lies beyond duration 0.5: the minimum is at the end.
+    EXPECT_NEAR(minimumDistance({-1.0, 0.5}, {1.0, 0.0}, 0.5), std::hypot(0.5, 0.5), 1e-15);
+    // Moving apart: the minimum is at the start.
+    EXPECT_NEAR(minimumDistance({1.0, 0.0}, {1.0, 0.0}, 3.0), 1.0, 1e-15);
+    // No relative motion.
+    EXPECT_NEAR(minimumDistance({0.3, 0.4}, {0.0, 0.0}, 3.0), 0.5, 1e-15);
+}
+
+TEST(RelativeMotion, FirstTimeWithinSolvesTheQuadratic)
+{
+    // |(-2 + tau, 0)| < 1 first at tau = 1.
+    EXPECT_NEAR(firstTimeWithin({-2.0, 0.0}, {1.0, 0.0}, 5.0, 1.0), 1.0, 1e-12);
+    // Starts inside.
+    EXPECT_EQ(firstTimeWithin({0.5, 0.0}, {1.0, 0.0}, 5.0, 1.0), 0.0);
+    // Grazing at exactly the radius is not a contact.
+    EXPECT_TRUE(std::isinf(firstTimeWithin({-2.0, 1.0}, {1.0, 0.0}, 5.0, 1.0)));
+    // The contact happens after the interval.
+    EXPECT_TRUE(std::isinf(firstTimeWithin({-2.0, 0.0}, {1.0, 0.0}, 0.9, 1.0)));
+}
+
+TEST(RelativeMotion, AgreesWithDenseSamplingOnRandomInputs)
+{
+    std::mt19937_64 engine(7);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int i = 0; i < 2000; ++i)
+    {
+        const Eigen::Vector2d offset(u(engine), u(engine));
+        const Eigen::Vector2d rate(u(engine), u(engine));
+        const double duration = 0.5 * (u(engine) + 3.0);
+        double sampled = std::numeric_limits<double>::infinity();
+        for (int k = 0; k <= 10000; ++k)
+            sampled = std::min(sampled, (offset + rate * (duration * k / 10000.0)).norm());
+        const double exact = minimumDistance(offset, rate, duration);
+        EXPECT_LE(exact, sampled + 1e-12);
+        EXPECT_GE(exact, sampled - 1e-5);
+        const double radius = 1.0;
+        const double first = firstTimeWithin(offset, rate, duration, radius);
+        if (sampled < radius - 1e-5)
+        {
+            ASSERT_TRUE(std::isfinite(first));
+        }
+        if (std::isfinite(first))
+        {
+            EXPECT_GE(first, 0.0);
+            EXPECT_LE(first, duration);
+            EXPECT_NEAR((offset + rate * first).norm(), std::min(radius, offset.norm()), 1e-9);
+        }
+    }
+}

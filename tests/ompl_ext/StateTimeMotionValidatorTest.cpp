@@ -1,0 +1,170 @@
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+
+#include <cmath>
+#include <random>
+
+#include "common/RandomObstacles.h"
+#include "stplan/ompl_ext/StateTimeMotionValidator.h"
+#include "stplan/ompl_ext/StateTimeSetup.h"
+
+using namespace stplan::ext;
+using stplan::spaces::StateTimeSpace;
+namespace ob = ompl::base;
+
+namespace
+{
+StateTimeSetupPtr makeSetup(const MovingObstacles &obstacles)
+{
+    auto setup =
+        std::make_shared<StateTimeSetup>(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), RobotLimits{1.8, 0.5});
+    setup->setObstacles(obstacles);
+    return setup;
+}
+
+/** True when some 1 ms sample of the straight motion is strictly inside an obstacle's disc. */
+bool sampledCollision(const MovingObstacles &obstacles, const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
+                      double t1)
+{
+    const int steps = static_cast<int>(std::ceil((t1 - t0) / 1e-3));
+    Eigen::Vector2d o;
+    for (int k = 0; k <= steps; ++k)
+    {
+        const double s = static_cast<double>(k) / steps;
+        const Eigen::Vector2d p = p0 + s * (p1 - p0);
+        const double t = t0 + s * (t1 - t0);
+        for (const auto &track : obstacles.tracks())
+            if (track.positionAt(t, &o) && (p - o).norm() < track.radius())
+                return true;
+    }
+    return false;
+}
+}  // namespace
+
+TEST(StateTimeMotionValidator, NeverAcceptsWhatDenseSamplingFindsInCollision)
+{
+    std::mt19937_64 engine(2024);
+    std::uniform_real_distribution<double> position(0.0, 10.0);
+    std::uniform_real_distribution<double> speed(-1.8, 1.8);
+    std::uniform_real_distribution<double> time(0.0, 5.0);
+    std::uniform_real_distribution<double> duration(0.02, 0.6);
+
+    int segments = 0;
+    int validCount = 0;
+    int invalidCount = 0;
+    int acceptedButSampledCollision = 0;
+    int rejectedButSampledFree = 0;
+    double worstRejectedClearance = 0.0;
+    while (segments < 100000)
+    {
+        // A fresh world every 1000 segments, so the test covers many obstacle layouts.
+        const MovingObstacles obstacles = stplan::test::randomObstacles(engine, 16, 0.7);
+        const auto holder = makeSetup(obstacles);
+        StateTimeSetup &setup = *holder;
+        const auto si = setup.getSpaceInformation();
+        const auto validator = si->getMotionValidator();
+        ob::ScopedState<StateTimeSpace> a(setup.getStateTimeSpace()), b(setup.getStateTimeSpace());
+        for (int k = 0; k < 1000;)
+        {
+            const Eigen::Vector2d p0(position(engine), position(engine));
+            const double t0 = time(engine);
+            const double dt = duration(engine);
+            const Eigen::Vector2d v(speed(engine), speed(engine));
+            const Eigen::Vector2d p1 = p0 + v * dt;
+            a->set(p0, v, t0);
+            b->set(p1, v, t0 + dt);
+            if (!si->isValid(a.get()) || !setup.getEnvironment()->boundary().contains(p1))
+                continue;  // the validator's contract starts from a valid state inside the workspace
+            ++k;
+            ++segments;
+            const bool exact = validator->checkMotion(a.get(), b.get());
+            const bool sampled = sampledCollision(obstacles, p0, t0, p1, t0 + dt);
+            exact ? ++validCount : ++invalidCount;
+            if (exact && sampled)
+                ++acceptedButSampledCollision;
+            if (!exact && !sampled)
+            {
+                ++rejectedButSampledFree;
+                const double clearance = obstacles.minimumClearance(p0, t0, p1, t0 + dt);
+                worstRejectedClearance = std::min(worstRejectedClearance, clearance);
+            }
+        }
+    }
+    EXPECT_EQ(acceptedButSampledCollision, 0);
+    // Rejections that 1 ms sampling misses are contacts shorter than one sample step (a graze, or a contact cut
+    // short by a track's jump): no deeper than what the relative motion covers in 1 ms, at most
+    // sqrt(2) * (1.8 + 1.5) m/s * 1 ms.
+    EXPECT_GT(worstRejectedClearance, -std::sqrt(2.0) * 3.3e-3);
+    EXPECT_LT(rejectedButSampledFree, segments / 100);
+    // Both outcomes are well represented.
+    EXPECT_GT(validCount, 20000);
+    EXPECT_GT(invalidCount, 5000);
+    RecordProperty("valid", validCount);
+    RecordProperty("invalid", invalidCount);
+    RecordProperty("rejected_but_sampled_free", rejectedButSampledFree);
+}
+
+TEST(StateTimeMotionValidator, RejectsBackwardTimeAndOverSpeed)
+{
+    const auto holder = makeSetup(MovingObstacles());
+    StateTimeSetup &setup = *holder;
+    const auto si = setup.getSpaceInformation();
+    ob::ScopedState<StateTimeSpace> a(setup.getStateTimeSpace()), b(setup.getStateTimeSpace());
+    a->set({1.0, 1.0}, {0.0, 0.0}, 1.0);
+    b->set({1.0, 1.0}, {0.0, 0.0}, 1.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));  // no time passes
+    b->set({1.0, 1.0}, {0.0, 0.0}, 0.5);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));  // backwards
+    b->set({2.8, 1.0}, {0.0, 0.0}, 2.0);
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));  // exactly vMax on x
+    b->set({2.81, 1.0}, {0.0, 0.0}, 2.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));  // over vMax on x
+    b->set({2.8, 2.8}, {0.0, 0.0}, 2.0);
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));  // vMax per axis, not in norm
+    b->set({1.0, -0.5}, {0.0, 0.0}, 3.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));  // leaves the workspace
+}
+
+TEST(StateTimeMotionValidator, LastValidIsTheFirstContact)
+{
+    // An obstacle at rest at (5, 5); the robot drives along y = 5 at 1 m/s from x = 1: contact at x = 4.5, t = 3.5.
+    ObstacleTrack still(1, 0.5);
+    still.addSample(0.0, {5.0, 5.0});
+    still.setTailVelocity({0.0, 0.0});
+    const auto holder = makeSetup(MovingObstacles({still}));
+    StateTimeSetup &setup = *holder;
+    const auto si = setup.getSpaceInformation();
+    ob::ScopedState<StateTimeSpace> a(setup.getStateTimeSpace()), b(setup.getStateTimeSpace()),
+        last(setup.getStateTimeSpace());
+    a->set({1.0, 5.0}, {1.0, 0.0}, 0.0);
+    b->set({9.0, 5.0}, {1.0, 0.0}, 8.0);
+    std::pair<ob::State *, double> lastValid(last.get(), 0.0);
+    EXPECT_FALSE(si->getMotionValidator()->checkMotion(a.get(), b.get(), lastValid));
+    EXPECT_NEAR(lastValid.second, 3.5 / 8.0, 1e-8);
+    EXPECT_NEAR(last->x(), 4.5, 1e-7);
+    EXPECT_NEAR(last->time(), 3.5, 1e-7);
+    EXPECT_TRUE(si->isValid(last.get()));
+    EXPECT_TRUE(si->checkMotion(a.get(), last.get()));
+    // A motion that stops short of the obstacle is valid through both overloads.
+    b->set({4.4, 5.0}, {1.0, 0.0}, 3.4);
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+    EXPECT_TRUE(si->getMotionValidator()->checkMotion(a.get(), b.get(), lastValid));
+}
+
+TEST(StateTimeMotionValidator, WaitingLetsACrossingObstaclePass)
+{
+    // An obstacle crosses y = 5 at x = 5 moving up at 1 m/s, there at t = 5.
+    ObstacleTrack crossing(1, 0.5);
+    crossing.addSample(0.0, {5.0, 0.0});
+    crossing.setTailVelocity({0.0, 1.0});
+    const auto holder = makeSetup(MovingObstacles({crossing}));
+    StateTimeSetup &setup = *holder;
+    const auto si = setup.getSpaceInformation();
+    ob::ScopedState<StateTimeSpace> a(setup.getStateTimeSpace()), b(setup.getStateTimeSpace());
+    a->set({4.0, 5.0}, {0.5, 0.0}, 4.0);
+    b->set({6.0, 5.0}, {0.5, 0.0}, 8.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));  // at 0.5 m/s the robot meets it
+    a->set({4.0, 5.0}, {0.0, 0.0}, 6.0);
+    b->set({6.0, 5.0}, {0.0, 0.0}, 7.5);
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));  // after it has passed
+}
