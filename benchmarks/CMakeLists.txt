@@ -3,6 +3,7 @@ add_library(stplan_benchmarks
     src/ClosedLoopRunner.cpp
     src/EvalReport.cpp
     src/CommandLine.cpp
+    src/ScenarioSnapshot.cpp
 )
 add_library(stplan::benchmarks ALIAS stplan_benchmarks)
 target_include_directories(stplan_benchmarks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -12,3 +13,8 @@ target_compile_definitions(stplan_benchmarks PRIVATE STPLAN_DATA_DIR="${STPLAN_D
 add_executable(stplan src/main.cpp)
 target_link_libraries(stplan PRIVATE stplan_benchmarks stplan_warnings)
 install(TARGETS stplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Google Benchmark micro-benchmarks (run them from a Release build).
+add_executable(stplan_frontend_benchmark src/FrontEndBenchmark.cpp)
+target_link_libraries(stplan_frontend_benchmark PRIVATE stplan_benchmarks benchmark::benchmark stplan_warnings)
+target_compile_definitions(stplan_frontend_benchmark PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")

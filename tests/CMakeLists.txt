@@ -27,6 +27,7 @@ stplan_add_test(ScenarioCatalogTest ompl_ext/ScenarioCatalogTest.cpp LIBS stplan
 
 # planners
 stplan_add_test(StraightLinePlannerTest planners/StraightLinePlannerTest.cpp LIBS stplan::planners)
+stplan_add_test(StateTimeAStarTest planners/StateTimeAStarTest.cpp LIBS stplan::planners)
 
 # benchmarks (the closed-loop runner and the command line)
 stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS stplan::benchmarks)

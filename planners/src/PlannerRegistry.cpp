@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "stplan/planners/StateTimeAStar.h"
 #include "stplan/planners/StraightLinePlanner.h"
 #include "stplan/spaces/Exception.h"
 
@@ -12,7 +13,10 @@ PlannerRegistry PlannerRegistry::withDefaults()
     PlannerRegistry registry;
     registry.add(
         "Straight", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<StraightLinePlanner>(si); },
-        "straight motion to the goal at full speed, cut at the first predicted contact");
+        "straight motion to the goal at full speed; fails when it is predicted to collide");
+    registry.add(
+        "ST-FE", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<StateTimeAStar>(si); },
+        "the paper's front end: state-time A* over timed Delaunay graphs");
     return registry;
 }
 

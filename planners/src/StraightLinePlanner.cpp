@@ -61,6 +61,8 @@ ompl::base::PlannerStatus StraightLinePlanner::solve(const ompl::base::PlannerTe
         OMPL_ERROR("%s: the goal must be a StateTimeGoalRegion", getName().c_str());
         return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
+    // Every call is a fresh search from the first valid start, so the input states are read again.
+    pis_.restart();
     const ompl::base::State *start = pis_.nextStart();
     if (!start)
     {

@@ -1,0 +1,312 @@
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include <cmath>
+#include <random>
+
+#include "common/RandomObstacles.h"
+#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
+#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/ompl_ext/YamlScenarioReader.h"
+#include "stplan/planners/PlannerRegistry.h"
+#include "stplan/planners/StateTimeAStar.h"
+#include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/spaces/Exception.h"
+
+using namespace stplan::ext;
+using stplan::planners::StateTimeAStar;
+using stplan::spaces::StateTimeSpace;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+const std::string RESOURCES = STPLAN_TEST_RESOURCES_DIR;
+
+std::shared_ptr<StateTimeSetup> makeSetup(const WorkspaceBoundary &boundary, const RobotLimits &limits,
+                                          const MovingObstacles &obstacles)
+{
+    auto setup = std::make_shared<StateTimeSetup>(boundary, limits);
+    setup->setObstacles(obstacles);
+    setup->setPlanner(std::make_shared<StateTimeAStar>(setup->getSpaceInformation()));
+    return setup;
+}
+
+std::shared_ptr<StateTimeSetup> squareSetup(const MovingObstacles &obstacles)
+{
+    return makeSetup(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), RobotLimits{1.8, 0.3}, obstacles);
+}
+
+/** Every segment of the path passes the exact validator; returns the number of segments. */
+::testing::AssertionResult everySegmentValid(const StateTimeSetup &setup, const og::PathGeometric &path)
+{
+    const auto si = setup.getSpaceInformation();
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
+            return ::testing::AssertionFailure() << "segment " << i << " of " << path.getStateCount() - 1;
+    return ::testing::AssertionSuccess();
+}
+
+const StateTimeSpace::StateType *stateAt(const og::PathGeometric &path, std::size_t i)
+{
+    return path.getState(i)->as<StateTimeSpace::StateType>();
+}
+
+/** The path's position at time t (piecewise linear). */
+Eigen::Vector2d positionAt(const og::PathGeometric &path, double t)
+{
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    {
+        const auto *a = stateAt(path, i);
+        const auto *b = stateAt(path, i + 1);
+        if (t <= b->time())
+            return a->position() + (t - a->time()) / (b->time() - a->time()) * (b->position() - a->position());
+    }
+    return stateAt(path, path.getStateCount() - 1)->position();
+}
+
+/** The first time the path reaches x (piecewise linear), or NaN. */
+double timeAtX(const og::PathGeometric &path, double x)
+{
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    {
+        const auto *a = stateAt(path, i);
+        const auto *b = stateAt(path, i + 1);
+        if ((a->x() - x) * (b->x() - x) <= 0.0 && a->x() != b->x())
+            return a->time() + (x - a->x()) / (b->x() - a->x()) * (b->time() - a->time());
+    }
+    return std::nan("");
+}
+}  // namespace
+
+TEST(StateTimeAStar, RandomQueriesGiveOnlyValidSegments)
+{
+    const ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const ConstantVelocityPredictor predictor;
+    std::mt19937_64 engine(99);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int queries = 0;
+    int exact = 0;
+    for (const std::string name : {"sim", "students001", "students003", "crowds_zara01", "biwi_eth"})
+    {
+        const Scenario scenario = catalog.load(name);
+        const auto setup = makeSetup(scenario.world.boundary(), scenario.limits, MovingObstacles());
+        const auto &boundary = scenario.world.boundary();
+        for (int q = 0; q < 220;)
+        {
+            const double t = scenario.trialTimeBegin + unit(engine) * (scenario.trialTimeEnd - scenario.trialTimeBegin);
+            // Half the queries between the scenario's start and goal, half between random points.
+            Eigen::Vector2d start = scenario.start;
+            Eigen::Vector2d goal = scenario.goal;
+            if (q % 2 == 1)
+            {
+                const Eigen::Vector2d lo = boundary.lowerCorner();
+                const Eigen::Vector2d hi = boundary.upperCorner();
+                start = lo + (hi - lo).cwiseProduct(Eigen::Vector2d(unit(engine), unit(engine)));
+                goal = lo + (hi - lo).cwiseProduct(Eigen::Vector2d(unit(engine), unit(engine)));
+                if (!boundary.contains(start) || !boundary.contains(goal))
+                    continue;
+            }
+            setup->setObstacles(predictor.predict(scenario.world.observe(t)));
+            setup->setQuery(start, {0.0, 0.0}, t, goal);
+            if (!setup->getSpaceInformation()->isValid(setup->getProblemDefinition()->getStartState(0)))
+                continue;
+            ++q;
+            ++queries;
+            const auto status = setup->solve(ob::timedPlannerTerminationCondition(1.0));
+            ASSERT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION ||
+                        status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+                << name << " query " << q << ": " << status.asString();
+            const og::PathGeometric &path = setup->getSolutionPath();
+            ASSERT_TRUE(everySegmentValid(*setup, path)) << name << " query " << q;
+            EXPECT_EQ(stateAt(path, 0)->position(), start);
+            EXPECT_DOUBLE_EQ(stateAt(path, 0)->time(), t);
+            if (status == ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                ++exact;
+                EXPECT_NEAR((stateAt(path, path.getStateCount() - 1)->position() - goal).norm(), 0.0, 1e-9);
+            }
+        }
+    }
+    EXPECT_GE(queries, 1000);
+    // Most queries are solved outright; the rest are partial paths towards the goal.
+    EXPECT_GT(exact, queries / 2);
+    RecordProperty("queries", queries);
+    RecordProperty("exact", exact);
+}
+
+TEST(StateTimeAStar, FindsTheMovingGapInAWall)
+{
+    const Scenario scenario = YamlScenarioReader().read(RESOURCES + "/moving_gap.yaml");
+    const auto setup = makeSetup(scenario.world.boundary(), scenario.limits, scenario.world.groundTruth());
+    setup->setQuery(scenario.start, {0.0, 0.0}, 0.0, scenario.goal);
+    // The straight line is blocked by the wall.
+    auto straight = std::make_shared<stplan::planners::StraightLinePlanner>(setup->getSpaceInformation());
+    straight->setProblemDefinition(setup->getProblemDefinition());
+    EXPECT_EQ(straight->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::ABORT);
+
+    for (const char *mode : {"navi_gate", "navi_distance", "time"})
+    {
+        setup->getPlanner()->params().setParam("cost_mode", mode);
+        setup->getProblemDefinition()->clearSolutionPaths();
+        ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION) << mode;
+        const og::PathGeometric &path = setup->getSolutionPath();
+        EXPECT_TRUE(everySegmentValid(*setup, path)) << mode;
+        // The wall is crossed inside the gap, whose centre is at y = 2.75 + t.
+        const double crossing = timeAtX(path, 5.0);
+        ASSERT_TRUE(std::isfinite(crossing)) << mode;
+        EXPECT_LT(std::abs(positionAt(path, crossing).y() - (2.75 + crossing)), 0.45) << mode;
+    }
+}
+
+TEST(StateTimeAStar, WaitsForAnObstacleThatBlocksTheCorridor)
+{
+    const Scenario scenario = YamlScenarioReader().read(RESOURCES + "/must_wait.yaml");
+    const auto setup = makeSetup(scenario.world.boundary(), scenario.limits, scenario.world.groundTruth());
+    setup->setQuery(scenario.start, {0.0, 0.0}, 0.0, scenario.goal);
+    ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const og::PathGeometric &path = setup->getSolutionPath();
+    EXPECT_TRUE(everySegmentValid(*setup, path));
+    // The disc closes the corridor at x = 3 until 4.5 s: the robot passes x = 3 only after that.
+    EXPECT_GT(timeAtX(path, 3.0), 4.0);
+    // So it arrives well after the 5.6 s of the straight line (PlaceNode prefers moving to resting, so the
+    // waiting may be done by pacing to and fro behind the disc).
+    EXPECT_GT(stateAt(path, path.getStateCount() - 1)->time(), 4.5 + 7.0 / 1.8);
+    EXPECT_NEAR((stateAt(path, path.getStateCount() - 1)->position() - scenario.goal).norm(), 0.0, 1e-9);
+}
+
+TEST(StateTimeAStar, HandlesFewAndDegenerateObstacles)
+{
+    const auto still = [](int id, double x, double y)
+    {
+        ObstacleTrack track(id, 0.3);
+        track.addSample(0.0, {x, y});
+        track.setTailVelocity({0.0, 0.0});
+        return track;
+    };
+    const std::vector<MovingObstacles> worlds = {
+        MovingObstacles(),                                          // none
+        MovingObstacles({still(0, 5.0, 5.0)}),                      // one, on the line
+        MovingObstacles({still(0, 5.0, 5.0), still(1, 7.0, 5.0)}),  // two
+        MovingObstacles({still(0, 2.0, 5.5), still(1, 4.0, 5.5), still(2, 6.0, 5.5), still(3, 8.0, 5.5)}),  // collinear
+        MovingObstacles({still(0, 5.0, 5.0), still(1, 5.0, 5.0)}),  // coincident
+        MovingObstacles({still(0, 1.0, 4.0), still(1, 1.0, 6.0)}),  // the start on their Delaunay edge
+    };
+    const std::vector<Eigen::Vector2d> starts = {{0.0, 5.0}, {0.0, 5.0}, {0.0, 5.0},
+                                                 {0.0, 5.0}, {0.0, 5.0}, {1.0, 5.0}};
+    for (std::size_t w = 0; w < worlds.size(); ++w)
+    {
+        const auto setup = squareSetup(worlds[w]);
+        setup->setQuery(starts[w], {0.0, 0.0}, 0.0, {10.0, 5.0});
+        ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION) << "world " << w;
+        EXPECT_TRUE(everySegmentValid(*setup, setup->getSolutionPath())) << "world " << w;
+    }
+}
+
+TEST(StateTimeAStar, GoalOccupiedGivesAValidPartialPath)
+{
+    ObstacleTrack squatter(0, 0.3);
+    squatter.addSample(0.0, {10.0, 5.0});
+    squatter.setTailVelocity({0.0, 0.0});
+    const auto setup = squareSetup(MovingObstacles({squatter}));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    const og::PathGeometric &path = setup->getSolutionPath();
+    EXPECT_TRUE(everySegmentValid(*setup, path));
+    // It gets as near as the safe distance allows.
+    EXPECT_LT((stateAt(path, path.getStateCount() - 1)->position() - Eigen::Vector2d(10.0, 5.0)).norm(), 1.5);
+}
+
+TEST(StateTimeAStar, GoalCrossedByAnObstacleIsReachedAfterIt)
+{
+    // An obstacle walks through the goal; the robot arrives once it has gone.
+    ObstacleTrack walker(0, 0.3);
+    walker.addSample(0.0, {9.0, 0.0});
+    walker.setTailVelocity({0.0, 1.0});
+    const auto setup = squareSetup(MovingObstacles({walker}));
+    setup->setQuery({6.0, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0});
+    ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(everySegmentValid(*setup, setup->getSolutionPath()));
+}
+
+TEST(StateTimeAStar, StartInCollisionIsInvalidStart)
+{
+    ObstacleTrack onTop(0, 0.3);
+    onTop.addSample(0.0, {0.1, 5.0});
+    onTop.setTailVelocity({0.0, 0.0});
+    const auto setup = squareSetup(MovingObstacles({onTop}));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    EXPECT_EQ(setup->solve(1.0), ob::PlannerStatus::INVALID_START);
+}
+
+TEST(StateTimeAStar, AFiredTerminationConditionStopsTheSearch)
+{
+    std::mt19937_64 engine(5);
+    const auto setup = squareSetup(stplan::test::randomObstacles(engine, 30, 0.3));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    if (!setup->getSpaceInformation()->isValid(setup->getProblemDefinition()->getStartState(0)))
+        GTEST_SKIP() << "start in collision for this seed";
+    setup->setup();
+    const auto status = setup->getPlanner()->solve(ob::PlannerTerminationCondition([] { return true; }));
+    // Nothing was expanded: the answer is the start alone, as a partial solution.
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(setup->getPlanner()->as<StateTimeAStar>()->getNodeCount(), 1u);
+}
+
+TEST(StateTimeAStar, ParametersPlannerDataAndClear)
+{
+    const auto setup = squareSetup(MovingObstacles());
+    auto planner = setup->getPlanner();
+    auto &params = planner->params();
+    for (const char *name :
+         {"time_step", "horizon", "headings", "durations", "max_duration", "cost_mode", "allow_wait"})
+        EXPECT_TRUE(params.hasParam(name)) << name;
+    EXPECT_TRUE(params.setParam("cost_mode", "time"));
+    EXPECT_EQ(planner->as<StateTimeAStar>()->getCostModeValue(), StateTimeAStar::CostMode::TIME);
+    EXPECT_TRUE(params.setParam("headings", "32"));
+    EXPECT_EQ(planner->as<StateTimeAStar>()->getHeadings(), 32);
+    EXPECT_THROW(params.setParam("cost_mode", "fastest"), stplan::Exception);
+    EXPECT_THROW(params.setParam("headings", "2"), stplan::Exception);
+
+    ObstacleTrack still(0, 0.3);
+    still.addSample(0.0, {5.0, 5.0});
+    still.setTailVelocity({0.0, 0.0});
+    setup->setObstacles(MovingObstacles({still}));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ob::PlannerData data(setup->getSpaceInformation());
+    setup->getPlannerData(data);
+    EXPECT_GE(data.numVertices(), 2u);
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_EQ(data.numGoalVertices(), 1u);
+    EXPECT_EQ(data.numEdges(), data.numVertices() - 1);  // a search tree
+    planner->clear();
+    EXPECT_EQ(planner->as<StateTimeAStar>()->getNodeCount(), 0u);
+}
+
+TEST(StateTimeAStar, RunsUnderOmplBenchmark)
+{
+    std::mt19937_64 engine(8);
+    auto setup = squareSetup(stplan::test::randomObstacles(engine, 20, 0.3));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    ompl::tools::Benchmark benchmark(*setup, "st-fe");
+    benchmark.addPlanner(std::make_shared<StateTimeAStar>(setup->getSpaceInformation()));
+    ompl::tools::Benchmark::Request request(1.0, 1000.0, 3, 0.05, false, false, false);
+    benchmark.benchmark(request);
+    const auto &experiment = benchmark.getRecordedExperimentData();
+    ASSERT_EQ(experiment.planners.size(), 1u);
+    EXPECT_EQ(experiment.planners[0].name, "geometric_ST-FE");
+    EXPECT_EQ(experiment.planners[0].runs.size(), 3u);
+    EXPECT_EQ(experiment.planners[0].runs[0].at("solved BOOLEAN"), "1");
+}
+
+TEST(StateTimeAStar, IsRegisteredAsStFe)
+{
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    const auto setup = squareSetup(MovingObstacles());
+    EXPECT_EQ(registry.create("ST-FE", setup->getSpaceInformation())->getName(), "ST-FE");
+}
