@@ -4,6 +4,8 @@ add_library(stplan_benchmarks
     src/EvalReport.cpp
     src/CommandLine.cpp
     src/ScenarioSnapshot.cpp
+    src/TrialBatch.cpp
+    src/BatchFiles.cpp
 )
 add_library(stplan::benchmarks ALIAS stplan_benchmarks)
 target_include_directories(stplan_benchmarks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

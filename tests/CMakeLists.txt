@@ -32,6 +32,7 @@ stplan_add_test(StateTimeAStarTest planners/StateTimeAStarTest.cpp LIBS stplan::
 # benchmarks (the closed-loop runner and the command line)
 stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benchmarks)
+stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 
 # A downstream CMake project configured and built against the installed tree.
 add_test(NAME CmakeExport

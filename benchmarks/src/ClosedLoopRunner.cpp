@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/RelativeMotion.h"
@@ -182,6 +183,7 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
     result.minClearance = std::numeric_limits<double>::infinity();
     result.executed.emplace_back(position.x(), position.y(), t);
     bool finished = false;
+    std::unique_ptr<ompl::geometric::PathGeometric> currentPlan;
 
     while (!finished)
     {
@@ -219,12 +221,20 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
         const bool hasPath = (status == ompl::base::PlannerStatus::EXACT_SOLUTION ||
                               status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) &&
                              pdef->hasSolution();
-        if (!hasPath)
+        // Deadline semantics: a plan that came later than the control period is not used; the robot goes on
+        // executing the plan it has (holding its position once that plan ends).
+        const bool late = options_.realtime && ms > 1e3 * options_.controlPeriod && currentPlan != nullptr;
+        if (late)
+            ++result.deadlineMisses;
+        else if (hasPath)
+            currentPlan = std::make_unique<ompl::geometric::PathGeometric>(
+                *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+        else
         {
             result.outcome = Outcome::PLANNER_FAILURE;
             break;
         }
-        const auto &path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        const auto &path = *currentPlan;
 
         // Execute one control period: the breakpoints are the path's waypoints inside it and its end.
         const double cycleEnd = std::min(t + options_.controlPeriod, deadline);

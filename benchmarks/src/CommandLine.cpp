@@ -13,8 +13,10 @@
 #include <set>
 #include <sstream>
 
+#include "stplan/benchmarks/BatchFiles.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalReport.h"
+#include "stplan/benchmarks/TrialBatch.h"
 #include "stplan/ompl_ext/ScenarioCatalog.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/spaces/Exception.h"
@@ -30,10 +32,14 @@ namespace
 const char *USAGE =
     "usage: stplan planners\n"
     "       stplan eval --scenario NAME --planner P1[,P2...] --trials N --seed S [--set key=value]... --out DIR\n"
+    "                   [--jobs N] [--shard i/n]\n"
+    "       stplan sweep --param NAME=V1,V2,... (then the eval options; NAME is a --set key or scenario)\n"
+    "       stplan merge --out DIR SHARD_DIR...\n"
     "\n"
     "NAME is sim, a sequence (students001, students003, crowds_zara01, crowds_zara02, crowds_zara03, biwi_eth,\n"
     "biwi_hotel), or a path to an ETH/UCY-layout dataset or a .yaml scenario. --set keys: control_period,\n"
-    "max_time, goal_tolerance, time_limit, horizon, oracle; planner.PARAM for a planner parameter; scenario keys\n"
+    "max_time, goal_tolerance, time_limit, horizon, oracle, realtime; planner.PARAM for a planner parameter; scenario "
+    "keys\n"
     "(sim: obstacles, speed_min, speed_max, safe_distance, v_max, size, duration; sequences: period,\n"
     "safe_distance, v_max).\n";
 
@@ -155,6 +161,8 @@ void applySets(const std::vector<std::string> &sets, EvalOptions &eval, ext::Sce
             eval.horizon = parseNumber(value, option);
         else if (key == "oracle")
             eval.oracle = parseBool(value, option);
+        else if (key == "realtime")
+            eval.realtime = parseBool(value, option);
         else
             scenario.overrides[key] = value;  // checked by the scenario that reads it
     }
@@ -167,62 +175,138 @@ int commandPlanners()
     return 0;
 }
 
-int commandEval(const std::vector<std::string> &args)
+/** The options eval and sweep share. */
+struct BatchArguments
 {
-    const ParsedOptions parsed =
-        parseOptions(args, 1, {"--scenario", "--planner", "--trials", "--seed", "--set", "--out"});
-    const std::string scenarioName = require(parsed, "--scenario");
-    const auto plannerNames = splitList(require(parsed, "--planner"), "--planner");
-    const int trials = static_cast<int>(parseInteger(require(parsed, "--trials"), "--trials", 1));
-    const auto seed = static_cast<std::uint64_t>(parseInteger(require(parsed, "--seed"), "--seed", 0));
-    const std::string out = require(parsed, "--out");
+    std::string scenario;
+    std::vector<std::string> planners;
+    int trials{0};
+    std::uint64_t seed{0};
+    std::string out;
+    std::vector<std::string> sets;
+    int jobs{1};
+    Shard shard;
+};
 
-    EvalOptions evalOptions;
+BatchArguments parseBatchArguments(const ParsedOptions &parsed)
+{
+    BatchArguments arguments;
+    arguments.scenario = require(parsed, "--scenario");
+    arguments.planners = splitList(require(parsed, "--planner"), "--planner");
+    arguments.trials = static_cast<int>(parseInteger(require(parsed, "--trials"), "--trials", 1));
+    arguments.seed = static_cast<std::uint64_t>(parseInteger(require(parsed, "--seed"), "--seed", 0));
+    arguments.out = require(parsed, "--out");
+    arguments.sets = parsed.sets;
+    const auto jobs = parsed.single.find("--jobs");
+    if (jobs != parsed.single.end())
+        arguments.jobs = static_cast<int>(parseInteger(jobs->second, "--jobs", 1));
+    const auto shard = parsed.single.find("--shard");
+    if (shard != parsed.single.end())
+    {
+        const auto slash = shard->second.find('/');
+        if (slash == std::string::npos)
+            throw InputError("--shard " + shard->second + ": expected i/n, with 0 <= i < n");
+        arguments.shard.index = static_cast<int>(parseInteger(shard->second.substr(0, slash), "--shard", 0));
+        arguments.shard.count = static_cast<int>(parseInteger(shard->second.substr(slash + 1), "--shard", 1));
+        if (arguments.shard.index >= arguments.shard.count)
+            throw InputError("--shard " + shard->second + ": expected i/n, with 0 <= i < n");
+    }
+    return arguments;
+}
+
+/** One setting: the scenario and closed-loop options that the --set pairs (plus the swept one) describe. */
+EvalSetting makeSetting(const BatchArguments &arguments, const std::vector<std::string> &sets, const std::string &value,
+                        const std::string &scenarioName)
+{
+    EvalOptions options;
     ext::ScenarioOptions scenarioOptions;
-    scenarioOptions.seed = seed;
-    applySets(parsed.sets, evalOptions, scenarioOptions);
+    scenarioOptions.seed = arguments.seed;
+    applySets(sets, options, scenarioOptions);
+    return EvalSetting{value, ext::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions), options};
+}
 
+/** Runs the batch (or its shard), writes the files and prints the table. */
+int runBatch(const BatchArguments &arguments, std::vector<EvalSetting> settings, const std::string &parameter,
+             const char *command)
+{
     const planners::PlannerRegistry registry = planners::PlannerRegistry::withDefaults();
-    for (const auto &name : plannerNames)
+    for (const auto &name : arguments.planners)
         if (!registry.contains(name))
             registry.create(name, nullptr);  // throws the one-line "unknown planner" error before any work
-
-    const ext::ScenarioCatalog catalog(dataDirectory());
-    const ext::Scenario scenario = catalog.load(scenarioName, scenarioOptions);
-    const ClosedLoopRunner runner(scenario, registry, evalOptions);
-    for (const auto &name : plannerNames)
-        runner.checkPlanner(name);
-
-    std::error_code error;
-    std::filesystem::create_directories(out, error);
-    if (error)
-        throw InputError("--out " + out + ": cannot create the directory (" + error.message() + ")");
-
-    std::cerr << "eval: " << scenario.description << '\n';
-    std::vector<TrialResult> results;
-    for (const auto &name : plannerNames)
-        for (int trial = 0; trial < trials; ++trial)
-        {
-            results.push_back(runner.runTrial(name, trial, seed));
-            std::cerr << "\reval: " << name << " on " << scenario.name << ": trial " << trial + 1 << "/" << trials
-                      << " (" << outcomeName(results.back().outcome) << ")      " << std::flush;
-        }
-    std::cerr << '\n';
-
-    const auto rows = EvalReport::summarise(results);
-    const auto write = [&](const std::string &file, auto &&writer)
-    {
-        const std::string path = (std::filesystem::path(out) / file).string();
-        std::ofstream stream(path);
-        if (!stream)
-            throw InputError("--out " + out + ": cannot write " + path);
-        writer(stream);
-    };
-    write("runs.csv", [&](std::ostream &s) { EvalReport::writeRuns(s, results); });
-    write("summary.csv", [&](std::ostream &s) { EvalReport::writeSummary(s, rows); });
-    write("trajectories.csv", [&](std::ostream &s) { EvalReport::writeTrajectories(s, results); });
+    const TrialBatch batch(std::move(settings), arguments.planners, arguments.trials, arguments.seed, registry);
+    batch.check();
+    for (const auto &setting : batch.settings())
+        std::cerr << command << ": " << (setting.value.empty() ? "" : parameter + "=" + setting.value + ": ")
+                  << setting.scenario.description << '\n';
+    const auto jobs = batch.jobs(arguments.shard);
+    const auto results = batch.run(jobs, arguments.jobs, &std::cerr);
+    const auto rows = BatchFiles::write(arguments.out, parameter, batch, jobs, results);
     EvalReport::printTable(std::cout, rows);
-    std::cerr << "eval: wrote " << out << "/runs.csv, summary.csv, trajectories.csv\n";
+    std::cerr << command << ": wrote " << arguments.out
+              << "/runs.csv, summary.csv, summary_full.csv, runs_detail.csv, trajectories.csv, scenes.csv\n";
+    return 0;
+}
+
+const std::set<std::string> BATCH_OPTIONS = {"--scenario", "--planner", "--trials", "--seed",
+                                             "--set",      "--out",     "--jobs",   "--shard"};
+
+int commandEval(const std::vector<std::string> &args)
+{
+    const BatchArguments arguments = parseBatchArguments(parseOptions(args, 1, BATCH_OPTIONS));
+    std::vector<EvalSetting> settings;
+    settings.push_back(makeSetting(arguments, arguments.sets, "", arguments.scenario));
+    return runBatch(arguments, std::move(settings), "", "eval");
+}
+
+int commandSweep(const std::vector<std::string> &args)
+{
+    std::set<std::string> allowed = BATCH_OPTIONS;
+    allowed.insert("--param");
+    const ParsedOptions parsed = parseOptions(args, 1, allowed);
+    const std::string param = require(parsed, "--param");
+    const auto equals = param.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == param.size())
+        throw InputError("--param " + param + ": expected NAME=V1,V2,...");
+    const std::string name = param.substr(0, equals);
+    const auto values = splitList(param.substr(equals + 1), "--param");
+    // "scenario" sweeps over scenarios; any other name is a --set key.
+    ParsedOptions withScenario = parsed;
+    if (name == "scenario")
+        withScenario.single.emplace("--scenario", values.front());
+    const BatchArguments arguments = parseBatchArguments(withScenario);
+    std::vector<EvalSetting> settings;
+    for (const auto &value : values)
+    {
+        std::vector<std::string> sets = arguments.sets;
+        if (name != "scenario")
+            sets.push_back(name + "=" + value);
+        settings.push_back(makeSetting(arguments, sets, value, name == "scenario" ? value : arguments.scenario));
+    }
+    return runBatch(arguments, std::move(settings), name, "sweep");
+}
+
+int commandMerge(const std::vector<std::string> &args)
+{
+    std::string out;
+    std::vector<std::string> shards;
+    for (std::size_t i = 1; i < args.size(); ++i)
+    {
+        if (args[i] == "--out")
+        {
+            if (i + 1 >= args.size())
+                throw InputError("--out: needs a value");
+            out = args[++i];
+        }
+        else if (args[i].rfind("--", 0) == 0)
+            throw InputError(args[i] + ": unknown option (stplan merge --out DIR SHARD_DIR...)");
+        else
+            shards.push_back(args[i]);
+    }
+    if (out.empty())
+        throw InputError("--out: missing (stplan merge --out DIR SHARD_DIR...)");
+    const auto rows = BatchFiles::merge(shards, out);
+    EvalReport::printTable(std::cout, rows);
+    std::cerr << "merge: wrote " << out << " from " << shards.size() << " shards\n";
     return 0;
 }
 }  // namespace
@@ -242,7 +326,11 @@ int runCommandLine(const std::vector<std::string> &arguments)
             return commandPlanners();
         if (command == "eval")
             return commandEval(arguments);
-        throw InputError(command + ": unknown command (planners, eval)");
+        if (command == "sweep")
+            return commandSweep(arguments);
+        if (command == "merge")
+            return commandMerge(arguments);
+        throw InputError(command + ": unknown command (planners, eval, sweep, merge)");
     }
     catch (const InputError &e)
     {

@@ -5,8 +5,12 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
+
+#include "stplan/spaces/Exception.h"
 
 namespace stplan::benchmarks
 {
@@ -42,11 +46,12 @@ double EvalReport::quantile(std::vector<double> values, double q)
 
 std::vector<SummaryRow> EvalReport::summarise(const std::vector<TrialResult> &trials)
 {
-    std::vector<std::pair<std::string, std::string>> order;
-    std::map<std::pair<std::string, std::string>, std::vector<const TrialResult *>> groups;
+    using Key = std::tuple<std::string, std::string, std::string>;
+    std::vector<Key> order;
+    std::map<Key, std::vector<const TrialResult *>> groups;
     for (const auto &trial : trials)
     {
-        const auto key = std::make_pair(trial.planner, trial.scenario);
+        const Key key{trial.sweepValue, trial.planner, trial.scenario};
         if (groups.find(key) == groups.end())
             order.push_back(key);
         groups[key].push_back(&trial);
@@ -56,68 +61,251 @@ std::vector<SummaryRow> EvalReport::summarise(const std::vector<TrialResult> &tr
     {
         const auto &group = groups[key];
         SummaryRow row;
-        row.planner = key.first;
-        row.scenario = key.second;
+        row.sweepValue = std::get<0>(key);
+        row.planner = std::get<1>(key);
+        row.scenario = std::get<2>(key);
         row.trials = static_cast<int>(group.size());
-        std::vector<double> planMs;
-        double successes = 0.0;
-        double timeCost = 0.0;
+        std::vector<double> planMs, frontMs, backMs, timeCosts;
+        int successes = 0;
+        int misses = 0;
+        double acceleration = 0.0;
         for (const auto *trial : group)
         {
-            successes += trial->success ? 1.0 : 0.0;
-            timeCost += trial->timeCost;
+            successes += trial->success ? 1 : 0;
+            timeCosts.push_back(trial->timeCost);
             planMs.insert(planMs.end(), trial->planMs.begin(), trial->planMs.end());
+            frontMs.insert(frontMs.end(), trial->frontMs.begin(), trial->frontMs.end());
+            backMs.insert(backMs.end(), trial->backMs.begin(), trial->backMs.end());
+            misses += trial->deadlineMisses;
+            if (trial->success)
+                acceleration += trial->meanSquaredAcceleration;
+            switch (trial->outcome)
+            {
+                case Outcome::GOAL:
+                    ++row.goals;
+                    break;
+                case Outcome::COLLISION:
+                    ++row.collisions;
+                    break;
+                case Outcome::TIMEOUT:
+                    ++row.timeouts;
+                    break;
+                case Outcome::PLANNER_FAILURE:
+                    ++row.plannerFailures;
+                    break;
+            }
         }
-        row.successRate = successes / row.trials;
-        row.meanTimeCost = timeCost / row.trials;
+        row.successRate = static_cast<double>(successes) / row.trials;
+        row.meanTimeCost = mean(timeCosts);
+        double variance = 0.0;
+        for (const double c : timeCosts)
+            variance += (c - row.meanTimeCost) * (c - row.meanTimeCost);
+        variance = timeCosts.size() > 1 ? variance / (timeCosts.size() - 1) : 0.0;
+        row.timeCostHalfWidth = 1.96 * std::sqrt(variance / timeCosts.size());
+        std::tie(row.successLow, row.successHigh) = wilsonInterval(successes, row.trials);
         row.meanPlanMs = mean(planMs);
         row.p95PlanMs = quantile(planMs, 0.95);
+        row.meanFrontMs = mean(frontMs);
+        row.meanBackMs = mean(backMs);
+        row.meanSquaredAcceleration = successes > 0 ? acceleration / successes : 0.0;
+        row.deadlineMissRate = planMs.empty() ? 0.0 : static_cast<double>(misses) / planMs.size();
         rows.push_back(row);
     }
     return rows;
 }
 
-void EvalReport::writeRuns(std::ostream &out, const std::vector<TrialResult> &trials)
+void EvalReport::writeRuns(std::ostream &out, const std::vector<TrialResult> &trials, const std::string &parameter)
 {
+    if (!parameter.empty())
+        out << parameter << ',';
     out << "planner,scenario,trial,seed,start_time,success,outcome,time_cost,path_length,min_clearance,"
            "mean_sq_accel,mean_plan_ms,p95_plan_ms,mean_front_ms,mean_back_ms\n";
     for (const auto &r : trials)
+    {
+        if (!parameter.empty())
+            out << r.sweepValue << ',';
         out << r.planner << ',' << r.scenario << ',' << r.trial << ',' << r.seed << ',' << number(r.startTime) << ','
             << (r.success ? 1 : 0) << ',' << outcomeName(r.outcome) << ',' << number(r.timeCost) << ','
             << number(r.pathLength) << ',' << number(r.minClearance) << ',' << number(r.meanSquaredAcceleration) << ','
             << number(mean(r.planMs), 4) << ',' << number(quantile(r.planMs, 0.95), 4) << ','
             << number(mean(r.frontMs), 4) << ',' << number(mean(r.backMs), 4) << '\n';
+    }
 }
 
-void EvalReport::writeSummary(std::ostream &out, const std::vector<SummaryRow> &rows)
+void EvalReport::writeSummary(std::ostream &out, const std::vector<SummaryRow> &rows, const std::string &parameter)
 {
+    if (!parameter.empty())
+        out << parameter << ',';
     out << "planner,scenario,trials,success_rate,mean_time_cost,mean_plan_ms,p95_plan_ms\n";
     for (const auto &row : rows)
-        out << row.planner << ',' << row.scenario << ',' << row.trials << ',' << number(row.successRate) << ','
-            << number(row.meanTimeCost) << ',' << number(row.meanPlanMs, 4) << ',' << number(row.p95PlanMs, 4) << '\n';
-}
-
-void EvalReport::writeTrajectories(std::ostream &out, const std::vector<TrialResult> &trials)
-{
-    out << "planner,scenario,trial,t,x,y\n";
-    for (const auto &r : trials)
-        for (const auto &w : r.executed)
-            out << r.planner << ',' << r.scenario << ',' << r.trial << ',' << number(w.z()) << ',' << number(w.x())
-                << ',' << number(w.y()) << '\n';
+        out << (parameter.empty() ? "" : row.sweepValue + ",") << row.planner << ',' << row.scenario << ','
+            << row.trials << ',' << number(row.successRate) << ',' << number(row.meanTimeCost) << ','
+            << number(row.meanPlanMs, 4) << ',' << number(row.p95PlanMs, 4) << '\n';
 }
 
 void EvalReport::printTable(std::ostream &out, const std::vector<SummaryRow> &rows)
 {
-    char line[256];
-    std::snprintf(line, sizeof(line), "%-22s %-16s %7s %9s %12s %11s %11s\n", "planner", "scenario", "trials",
-                  "success", "time_cost_s", "mean_plan_ms", "p95_plan_ms");
+    const bool swept = std::any_of(rows.begin(), rows.end(), [](const SummaryRow &r) { return !r.sweepValue.empty(); });
+    char line[320];
+    std::snprintf(line, sizeof(line), "%s%-22s %-16s %7s %9s %17s %12s %12s\n", swept ? "value      " : "", "planner",
+                  "scenario", "trials", "success", "95% interval", "time_cost_s", "mean_plan_ms");
     out << line;
     for (const auto &row : rows)
     {
-        std::snprintf(line, sizeof(line), "%-22s %-16s %7d %8.1f%% %12.2f %11.3f %11.3f\n", row.planner.c_str(),
-                      row.scenario.c_str(), row.trials, 100.0 * row.successRate, row.meanTimeCost, row.meanPlanMs,
-                      row.p95PlanMs);
+        char value[32] = "";
+        if (swept)
+            std::snprintf(value, sizeof(value), "%-10s ", row.sweepValue.c_str());
+        std::snprintf(line, sizeof(line), "%s%-22s %-16s %7d %8.1f%% %7.1f%% - %5.1f%% %12.2f %12.3f\n", value,
+                      row.planner.c_str(), row.scenario.c_str(), row.trials, 100.0 * row.successRate,
+                      100.0 * row.successLow, 100.0 * row.successHigh, row.meanTimeCost, row.meanPlanMs);
         out << line;
     }
+}
+}  // namespace stplan::benchmarks
+
+namespace stplan::benchmarks
+{
+namespace
+{
+std::string joinNumbers(const std::vector<double> &values)
+{
+    std::string text;
+    for (const double v : values)
+        text += (text.empty() ? "" : " ") + number(v, 4);
+    return text;
+}
+
+std::vector<std::string> splitCsvLine(const std::string &line)
+{
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ','))
+        fields.push_back(field);
+    if (!line.empty() && line.back() == ',')
+        fields.emplace_back();
+    return fields;
+}
+
+const char *DETAIL_HEADER =
+    "setting_index,planner_index,sweep_value,planner,scenario,trial,seed,start_time,success,outcome,time_cost,"
+    "path_length,min_clearance,mean_sq_accel,deadline_misses,plan_ms,front_ms,back_ms";
+}  // namespace
+
+std::pair<double, double> EvalReport::wilsonInterval(int successes, int n)
+{
+    if (n <= 0)
+        return {0.0, 1.0};
+    const double z = 1.96;
+    const double p = static_cast<double>(successes) / n;
+    const double denominator = 1.0 + z * z / n;
+    const double centre = (p + z * z / (2.0 * n)) / denominator;
+    const double half = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / denominator;
+    return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+void EvalReport::writeSummaryFull(std::ostream &out, const std::vector<SummaryRow> &rows, const std::string &parameter)
+{
+    out << (parameter.empty() ? "" : parameter + ",")
+        << "planner,scenario,trials,success_rate,success_low,success_high,mean_time_cost,time_cost_half_width,"
+           "mean_plan_ms,p95_plan_ms,mean_front_ms,mean_back_ms,mean_sq_accel_success,deadline_miss_rate,goals,"
+           "collisions,timeouts,planner_failures\n";
+    for (const auto &row : rows)
+        out << (parameter.empty() ? "" : row.sweepValue + ",") << row.planner << ',' << row.scenario << ','
+            << row.trials << ',' << number(row.successRate) << ',' << number(row.successLow) << ','
+            << number(row.successHigh) << ',' << number(row.meanTimeCost) << ',' << number(row.timeCostHalfWidth) << ','
+            << number(row.meanPlanMs, 4) << ',' << number(row.p95PlanMs, 4) << ',' << number(row.meanFrontMs, 4) << ','
+            << number(row.meanBackMs, 4) << ',' << number(row.meanSquaredAcceleration) << ','
+            << number(row.deadlineMissRate) << ',' << row.goals << ',' << row.collisions << ',' << row.timeouts << ','
+            << row.plannerFailures << '\n';
+}
+
+void EvalReport::writeRunsDetail(std::ostream &out, const std::vector<TrialResult> &trials,
+                                 const std::vector<std::pair<std::size_t, std::size_t>> &positions)
+{
+    out << DETAIL_HEADER << '\n';
+    for (std::size_t i = 0; i < trials.size(); ++i)
+    {
+        const auto &r = trials[i];
+        out << positions.at(i).first << ',' << positions.at(i).second << ',' << r.sweepValue << ',' << r.planner << ','
+            << r.scenario << ',' << r.trial << ',' << r.seed << ',' << number(r.startTime, 9) << ','
+            << (r.success ? 1 : 0) << ',' << outcomeName(r.outcome) << ',' << number(r.timeCost, 9) << ','
+            << number(r.pathLength, 9) << ',' << number(r.minClearance, 9) << ','
+            << number(r.meanSquaredAcceleration, 9) << ',' << r.deadlineMisses << ',' << joinNumbers(r.planMs) << ','
+            << joinNumbers(r.frontMs) << ',' << joinNumbers(r.backMs) << '\n';
+    }
+}
+
+std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std::string &name,
+                                                    std::vector<std::pair<std::size_t, std::size_t>> *positions)
+{
+    std::string line;
+    if (!std::getline(in, line) || line != DETAIL_HEADER)
+        throw InputError(name + ":1: not a runs_detail.csv (unexpected header)");
+    std::vector<TrialResult> trials;
+    int lineNumber = 1;
+    while (std::getline(in, line))
+    {
+        ++lineNumber;
+        if (line.empty())
+            continue;
+        const auto fields = splitCsvLine(line);
+        const std::string where = name + ":" + std::to_string(lineNumber) + ": ";
+        if (fields.size() != 18)
+            throw InputError(where + "expected 18 fields, found " + std::to_string(fields.size()));
+        try
+        {
+            TrialResult r;
+            const std::size_t setting = std::stoul(fields[0]);
+            const std::size_t planner = std::stoul(fields[1]);
+            r.sweepValue = fields[2];
+            r.planner = fields[3];
+            r.scenario = fields[4];
+            r.trial = std::stoi(fields[5]);
+            r.seed = std::stoull(fields[6]);
+            r.startTime = std::stod(fields[7]);
+            r.success = fields[8] == "1";
+            const std::string outcome = fields[9];
+            if (outcome == "goal")
+                r.outcome = Outcome::GOAL;
+            else if (outcome == "collision")
+                r.outcome = Outcome::COLLISION;
+            else if (outcome == "timeout")
+                r.outcome = Outcome::TIMEOUT;
+            else if (outcome == "planner_failure")
+                r.outcome = Outcome::PLANNER_FAILURE;
+            else
+                throw InputError(where + "unknown outcome " + outcome);
+            r.timeCost = std::stod(fields[10]);
+            r.pathLength = std::stod(fields[11]);
+            r.minClearance = std::stod(fields[12]);
+            r.meanSquaredAcceleration = std::stod(fields[13]);
+            r.deadlineMisses = std::stoi(fields[14]);
+            const auto readList = [](const std::string &text)
+            {
+                std::vector<double> values;
+                std::stringstream stream(text);
+                std::string item;
+                while (stream >> item)
+                    values.push_back(std::stod(item));
+                return values;
+            };
+            r.planMs = readList(fields[15]);
+            r.frontMs = readList(fields[16]);
+            r.backMs = readList(fields[17]);
+            if (positions)
+                positions->emplace_back(setting, planner);
+            trials.push_back(std::move(r));
+        }
+        catch (const InputError &)
+        {
+            throw;
+        }
+        catch (const std::exception &)
+        {
+            throw InputError(where + "a field is not a number");
+        }
+    }
+    return trials;
 }
 }  // namespace stplan::benchmarks

@@ -21,6 +21,9 @@ struct EvalOptions
     double horizon{5.0};
     /** oracle: give the planner the ground-truth future instead of the constant-velocity prediction. */
     bool oracle{false};
+    /** realtime: a planning call that takes longer than the control period is discarded and the robot keeps
+        executing its previous plan (counted as a deadline miss). Off: every plan is used however long it took. */
+    bool realtime{false};
     /** planner.NAME: planner parameters, set by name through the planner's declareParam table. */
     std::map<std::string, std::string> plannerParameters;
 };

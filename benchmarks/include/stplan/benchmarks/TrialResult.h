@@ -40,6 +40,10 @@ struct TrialResult
     double minClearance{0.0};
     /** Mean over control cycles of |a|^2, with a the change of the cycle's mean velocity per period, m^2/s^4. */
     double meanSquaredAcceleration{0.0};
+    /** Planning calls whose plan was discarded for missing the control period (realtime option). */
+    int deadlineMisses{0};
+    /** The value of the swept parameter, empty outside a sweep. */
+    std::string sweepValue;
     /** Wall-clock time of each planning call, ms. */
     std::vector<double> planMs;
     /** Front-end and back-end share of each planning call, ms (the back end is 0 without an optimizer). */

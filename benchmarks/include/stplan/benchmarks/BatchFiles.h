@@ -1,0 +1,34 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "stplan/benchmarks/EvalReport.h"
+#include "stplan/benchmarks/TrialBatch.h"
+
+namespace stplan::benchmarks
+{
+/** \brief The files an eval or a sweep writes into its output folder, and their merge across shards.
+
+    - runs.csv, summary.csv: the command-line contract (DESIGN.md Section 8), led by the swept parameter's column in
+      a sweep;
+    - summary_full.csv: the summary with Wilson 95 % intervals, outcome counts, front/back-end times, deadline
+      misses;
+    - runs_detail.csv: every trial with each planning call's times and its position in the batch (what merge reads);
+    - trajectories.csv: the executed robot paths; scenes.csv: the true obstacle positions during trial 0 of every
+      setting, every 0.2 s (for the trajectory figures);
+    - batch.info: the swept parameter's name. */
+class BatchFiles
+{
+public:
+    /** \brief Writes all files for these results of these jobs; returns the summary rows. Throws InputError if the
+        folder cannot be written. */
+    static std::vector<SummaryRow> write(const std::string &directory, const std::string &parameter,
+                                         const TrialBatch &batch, const std::vector<TrialJob> &jobs,
+                                         const std::vector<TrialResult> &results);
+
+    /** \brief Merges the folders written by the shards of one batch into `directory`: the files are exactly those
+        the unsharded run writes (up to the wall-clock timing columns, which are measured). Returns the summary. */
+    static std::vector<SummaryRow> merge(const std::vector<std::string> &shards, const std::string &directory);
+};
+}  // namespace stplan::benchmarks
