@@ -60,13 +60,16 @@ void writeSorted(std::ostream &out, std::vector<KeyedLine> lines)
 
 const char *TRAJECTORY_HEADER = "sweep_value,planner,scenario,trial,t,x,y";
 const char *SCENE_HEADER = "sweep_value,scenario,trial,id,t,x,y";
+/** Trials per setting whose true obstacles scenes.csv records. */
+constexpr int SCENE_TRIALS = 3;
 
 std::string trajectoryKey(const std::string &value, const std::string &planner, const std::string &scenario, int trial)
 {
     return value + "," + planner + "," + scenario + "," + std::to_string(trial);
 }
 
-void writeOutputs(const std::string &directory, const std::string &parameter, const std::vector<TrialResult> &results,
+void writeOutputs(const std::string &directory, const std::string &parameter, const std::string &information,
+                  const std::vector<TrialResult> &results,
                   const std::vector<std::pair<std::size_t, std::size_t>> &positions,
                   const std::vector<SummaryRow> &rows)
 {
@@ -79,7 +82,17 @@ void writeOutputs(const std::string &directory, const std::string &parameter, co
     auto detail = openForWriting(directory, "runs_detail.csv");
     EvalReport::writeRunsDetail(detail, results, positions);
     auto info = openForWriting(directory, "batch.info");
-    info << "parameter=" << parameter << '\n';
+    info << "parameter=" << parameter << '\n' << information;
+}
+
+/** batch.info's lines after the first: the closed-loop settings that label a batch's results. */
+std::string describe(const EvalOptions &options)
+{
+    std::ostringstream out;
+    out << "oracle=" << (options.oracle ? "true" : "false") << '\n'
+        << "realtime=" << (options.realtime ? "true" : "false") << '\n'
+        << "time_limit=" << options.timeLimit << '\n';
+    return out.str();
 }
 }  // namespace
 
@@ -91,7 +104,7 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
     for (const auto &job : jobs)
         positions.emplace_back(job.setting, job.planner);
     const auto rows = EvalReport::summarise(results);
-    writeOutputs(directory, parameter, results, positions, rows);
+    writeOutputs(directory, parameter, describe(batch.settings().front().options), results, positions, rows);
 
     auto trajectories = openForWriting(directory, "trajectories.csv");
     trajectories << TRAJECTORY_HEADER << '\n';
@@ -100,16 +113,14 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
             trajectories << r.sweepValue << ',' << r.planner << ',' << r.scenario << ',' << r.trial << ','
                          << format(w.z()) << ',' << format(w.x()) << ',' << format(w.y()) << '\n';
 
-    // The true obstacles of trial 0 of every setting, once per setting.
+    // The true obstacles of the first SCENE_TRIALS trials of every setting, written by the job of the setting's
+    // first planner (so by exactly one shard).
     auto scenes = openForWriting(directory, "scenes.csv");
     scenes << SCENE_HEADER << '\n';
-    std::vector<bool> written(batch.settings().size(), false);
     for (std::size_t i = 0; i < jobs.size(); ++i)
     {
-        // One shard only writes each scene: the one with the setting's first planner's trial 0.
-        if (jobs[i].trial != 0 || jobs[i].planner != 0 || written[jobs[i].setting])
+        if (jobs[i].trial >= SCENE_TRIALS || jobs[i].planner != 0)
             continue;
-        written[jobs[i].setting] = true;
         const EvalSetting &setting = batch.settings()[jobs[i].setting];
         const auto &boundary = setting.scenario.world.boundary();
         const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0);
@@ -124,8 +135,8 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
                 if ((p.array() < (boundary.lowerCorner() - margin).array()).any() ||
                     (p.array() > (boundary.upperCorner() + margin).array()).any())
                     continue;
-                scenes << setting.value << ',' << setting.scenario.name << ",0," << track.id() << ',' << format(t)
-                       << ',' << format(p.x()) << ',' << format(p.y()) << '\n';
+                scenes << setting.value << ',' << setting.scenario.name << ',' << jobs[i].trial << ',' << track.id()
+                       << ',' << format(t) << ',' << format(p.x()) << ',' << format(p.y()) << '\n';
             }
     }
     return rows;
@@ -136,6 +147,7 @@ std::vector<SummaryRow> BatchFiles::merge(const std::vector<std::string> &shards
     if (shards.empty())
         throw InputError("merge: needs at least one shard folder");
     std::string parameter;
+    std::string information;
     {
         auto info = openForReading(shards.front(), "batch.info");
         std::string line;
@@ -143,6 +155,8 @@ std::vector<SummaryRow> BatchFiles::merge(const std::vector<std::string> &shards
         if (line.rfind("parameter=", 0) != 0)
             throw InputError(shards.front() + "/batch.info:1: expected parameter=NAME");
         parameter = line.substr(10);
+        while (std::getline(info, line))
+            information += line + '\n';
     }
     // Trials in canonical order: by setting, planner, trial.
     std::vector<std::tuple<std::size_t, std::size_t, int, TrialResult>> all;
@@ -171,12 +185,12 @@ std::vector<SummaryRow> BatchFiles::merge(const std::vector<std::string> &shards
                          std::tie(std::get<0>(all[i - 1]), std::get<1>(all[i - 1]), std::get<2>(all[i - 1])))
             throw InputError("merge: trial " + std::to_string(r.trial) + " of " + r.planner + " appears in two shards");
         trajectoryRank[trajectoryKey(r.sweepValue, r.planner, r.scenario, r.trial)] = i;
-        sceneRank.emplace(r.sweepValue + "," + r.scenario, std::get<0>(all[i]));
+        sceneRank.emplace(r.sweepValue + "," + r.scenario + "," + std::to_string(r.trial), i);
         positions.emplace_back(std::get<0>(all[i]), std::get<1>(all[i]));
         results.push_back(std::move(r));
     }
     const auto rows = EvalReport::summarise(results);
-    writeOutputs(directory, parameter, results, positions, rows);
+    writeOutputs(directory, parameter, information, results, positions, rows);
 
     // Trajectories and scenes, re-ordered as the single run writes them.
     std::vector<KeyedLine> trajectoryLines;
@@ -202,7 +216,7 @@ std::vector<SummaryRow> BatchFiles::merge(const std::vector<std::string> &shards
                     throw InputError(shard + (scenes ? "/scenes.csv" : "/trajectories.csv") + ": malformed line");
                 if (scenes)
                 {
-                    const auto it = sceneRank.find(fields[0] + "," + fields[1]);
+                    const auto it = sceneRank.find(fields[0] + "," + fields[1] + "," + fields[2]);
                     sceneLines.push_back({it == sceneRank.end() ? 0 : it->second, order++, line});
                 }
                 else

@@ -15,9 +15,9 @@ namespace stplan::benchmarks
     - summary_full.csv: the summary with Wilson 95 % intervals, outcome counts, front/back-end times, deadline
       misses;
     - runs_detail.csv: every trial with each planning call's times and its position in the batch (what merge reads);
-    - trajectories.csv: the executed robot paths; scenes.csv: the true obstacle positions during trial 0 of every
+    - trajectories.csv: the executed robot paths; scenes.csv: the true obstacle positions during trials 0-2 of every
       setting, every 0.2 s (for the trajectory figures);
-    - batch.info: the swept parameter's name. */
+    - batch.info: the swept parameter's name, and the oracle, realtime and time_limit settings. */
 class BatchFiles
 {
 public:

@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Markdown tables of the results behind every figure, from the folders `stplan sweep` writes.
+
+Usage: /usr/bin/python3 scripts/results_tables.py RESULT_DIR [RESULT_DIR ...] > tables.md
+Folders that swept the same parameter are combined into one table (planners as columns); planners run with the
+oracle are named NAME-oracle.
+"""
+import os
+import sys
+from collections import OrderedDict
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_results import LABELS, SHORT, batch_info, load  # noqa: E402
+
+
+def cell(r):
+    rate = 100 * float(r["success_rate"])
+    low = 100 * float(r["success_low"])
+    high = 100 * float(r["success_high"])
+    return f"{rate:.0f}% [{low:.0f}, {high:.0f}]; {float(r['mean_time_cost']):.2f} s"
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit("usage: results_tables.py RESULT_DIR [RESULT_DIR ...]")
+    by_parameter = OrderedDict()
+    budgets = {}
+    for directory in sys.argv[1:]:
+        parameter, rows = load(directory)
+        by_parameter.setdefault(parameter, []).extend(rows)
+        info = batch_info(directory)
+        for r in rows:
+            budgets[r["planner"]] = info.get("time_limit", "?")
+    for parameter, rows in by_parameter.items():
+        planners = list(OrderedDict((r["planner"], True) for r in rows))
+        key = "scenario" if parameter == "scenario" else parameter
+        values = list(OrderedDict((r[key] if key in r else r["scenario"], True) for r in rows))
+        print(f"### {LABELS.get(parameter, parameter or 'evaluation')}\n")
+        print("Each cell: success rate [Wilson 95 % interval]; mean time cost (a failure counts 30 s). "
+              "Trials per cell: " + ", ".join(f"{p} {next(r['trials'] for r in rows if r['planner'] == p)}"
+                                              for p in planners) + ".\n")
+        print("| " + (LABELS.get(parameter, parameter) or "scenario") + " | " + " | ".join(planners) + " |")
+        print("|---" * (len(planners) + 1) + "|")
+        for v in values:
+            cells = []
+            for p in planners:
+                match = [r for r in rows if r["planner"] == p and (r.get(key, r["scenario"]) == v)]
+                cells.append(cell(match[0]) if match else "")
+            print(f"| {SHORT.get(v, v)} | " + " | ".join(cells) + " |")
+        print()
+        print("Planning time per call, mean / p95 (ms), and fraction of calls over the 0.1 s period:\n")
+        print("| planner | mean | p95 | front end | back end | deadline misses |")
+        print("|---|---|---|---|---|---|")
+        for p in planners:
+            mine = [r for r in rows if r["planner"] == p]
+            n = sum(int(r["trials"]) for r in mine)
+            mean = sum(float(r["mean_plan_ms"]) * int(r["trials"]) for r in mine) / n
+            p95 = max(float(r["p95_plan_ms"]) for r in mine)
+            front = sum(float(r["mean_front_ms"]) * int(r["trials"]) for r in mine) / n
+            back = sum(float(r["mean_back_ms"]) * int(r["trials"]) for r in mine) / n
+            miss = sum(float(r["deadline_miss_rate"]) * int(r["trials"]) for r in mine) / n
+            print(f"| {p} | {mean:.3f} | {p95:.3f} (max over points) | {front:.3f} | {back:.3f} | {100 * miss:.2f}% |")
+        print()
+
+
+if __name__ == "__main__":
+    main()
