@@ -36,12 +36,13 @@ set(STPLAN_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
 add_subdirectory(spaces)
 add_subdirectory(ompl_ext)
+add_subdirectory(optimization)
 add_subdirectory(planners)
 
 # Umbrella target for downstream users: find_package(stplan) + stplan::stplan.
 add_library(stplan_all INTERFACE)
 add_library(stplan::stplan ALIAS stplan_all)
-target_link_libraries(stplan_all INTERFACE stplan::spaces stplan::ompl_ext stplan::planners)
+target_link_libraries(stplan_all INTERFACE stplan::spaces stplan::ompl_ext stplan::optimization stplan::planners)
 set_target_properties(stplan_all PROPERTIES EXPORT_NAME stplan)
 
 if(STPLAN_BUILD_BENCHMARKS)
@@ -55,13 +56,13 @@ if(STPLAN_BUILD_TESTS)
 endif()
 
 # ---- install and export ----
-install(TARGETS stplan_all stplan_spaces stplan_ompl_ext stplan_planners
+install(TARGETS stplan_all stplan_spaces stplan_ompl_ext stplan_optimization stplan_planners
         EXPORT stplanTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(folder spaces ompl_ext planners)
+foreach(folder spaces ompl_ext optimization planners)
     install(DIRECTORY ${folder}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(DIRECTORY data/eth_ucy DESTINATION ${CMAKE_INSTALL_DATADIR}/stplan)

@@ -6,6 +6,7 @@ add_library(stplan_benchmarks
     src/ScenarioSnapshot.cpp
     src/TrialBatch.cpp
     src/BatchFiles.cpp
+    src/BenchmarkRunner.cpp
 )
 add_library(stplan::benchmarks ALIAS stplan_benchmarks)
 target_include_directories(stplan_benchmarks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -20,3 +21,6 @@ install(TARGETS stplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(stplan_frontend_benchmark src/FrontEndBenchmark.cpp)
 target_link_libraries(stplan_frontend_benchmark PRIVATE stplan_benchmarks benchmark::benchmark stplan_warnings)
 target_compile_definitions(stplan_frontend_benchmark PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
+add_executable(stplan_backend_benchmark src/BackEndBenchmark.cpp)
+target_link_libraries(stplan_backend_benchmark PRIVATE stplan_benchmarks benchmark::benchmark stplan_warnings)
+target_compile_definitions(stplan_backend_benchmark PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")

@@ -4,6 +4,9 @@ add_library(stplan_ompl_ext
     src/ObstacleTrack.cpp
     src/MovingObstacles.cpp
     src/WorkspaceBoundary.cpp
+    src/SegmentDistance.cpp
+    src/StaticPolygon.cpp
+    src/StaticObstacles.cpp
     src/World.cpp
     src/ConstantVelocityPredictor.cpp
     # OMPL interfaces
@@ -11,6 +14,7 @@ add_library(stplan_ompl_ext
     src/StateTimeMotionValidator.cpp
     src/StateTimeGoalRegion.cpp
     src/StateTimeSetup.cpp
+    src/ArrivalTimeObjective.cpp
     # scenarios: the only place where files are read
     src/SimulationGenerator.cpp
     src/EthUcyReader.cpp

@@ -8,5 +8,5 @@ bash scripts/install_deps.sh
 BUILD_DIR=${STPLAN_BUILD_DIR:-build}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j2 --target stplan
-"$BUILD_DIR/benchmarks/stplan" eval --scenario sim --planner Straight --trials 20 --seed 1 --out results/main "$@"
+"$BUILD_DIR/benchmarks/stplan" eval --scenario sim --planner ST,ST-FE,WG,VO,DC --trials 20 --seed 1 --jobs 2 --out results/main "$@"
 /usr/bin/python3 scripts/plot_eval.py results/main

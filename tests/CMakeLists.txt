@@ -24,15 +24,33 @@ stplan_add_test(SimulationGeneratorTest ompl_ext/SimulationGeneratorTest.cpp LIB
 stplan_add_test(EthUcyReaderTest ompl_ext/EthUcyReaderTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(YamlScenarioReaderTest ompl_ext/YamlScenarioReaderTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(ScenarioCatalogTest ompl_ext/ScenarioCatalogTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(StaticObstaclesTest ompl_ext/StaticObstaclesTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(ArrivalTimeObjectiveTest ompl_ext/ArrivalTimeObjectiveTest.cpp LIBS stplan::ompl_ext)
 
 # planners
 stplan_add_test(StraightLinePlannerTest planners/StraightLinePlannerTest.cpp LIBS stplan::planners)
 stplan_add_test(StateTimeAStarTest planners/StateTimeAStarTest.cpp LIBS stplan::planners)
+stplan_add_test(OptimizingPlannerTest planners/OptimizingPlannerTest.cpp LIBS stplan::planners)
+stplan_add_test(WaitAndGoTest planners/WaitAndGoTest.cpp LIBS stplan::planners)
+stplan_add_test(VelocityObstacleTest planners/VelocityObstacleTest.cpp LIBS stplan::planners)
+stplan_add_test(DynamicChannelTest planners/DynamicChannelTest.cpp LIBS stplan::planners)
+stplan_add_test(OmplPlannersTest planners/OmplPlannersTest.cpp LIBS stplan::planners)
+# every registered planner, one ctest test each (at least 50 queries, every returned segment checked)
+stplan_add_test(AllPlannersTest planners/AllPlannersTest.cpp LIBS stplan::planners)
+
+# optimization (the back end; the residual tests reach the private headers in optimization/src/)
+stplan_add_test(FactorJacobianTest optimization/FactorJacobianTest.cpp LIBS stplan::optimization Ceres::ceres)
+target_include_directories(FactorJacobianTest PRIVATE ${PROJECT_SOURCE_DIR}/optimization/src)
+stplan_add_test(GpPriorTest optimization/GpPriorTest.cpp LIBS stplan::optimization)
+stplan_add_test(TimedEsdfTest optimization/TimedEsdfTest.cpp LIBS stplan::optimization)
+stplan_add_test(SupportTrajectoryTest optimization/SupportTrajectoryTest.cpp LIBS stplan::optimization)
+stplan_add_test(TrajectoryOptimizerTest optimization/TrajectoryOptimizerTest.cpp LIBS stplan::planners)
 
 # benchmarks (the closed-loop runner and the command line)
 stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
+stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
 
 # A downstream CMake project configured and built against the installed tree.
 add_test(NAME CmakeExport

@@ -12,6 +12,7 @@
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/RelativeMotion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -95,6 +96,8 @@ ClosedLoopRunner::ClosedLoopRunner(const ext::Scenario &scenario, const planners
     requirePositive(options_.horizon, "horizon");
     if (!std::isfinite(options_.goalTolerance) || options_.goalTolerance < 0.0)
         throw InputError("--set goal_tolerance: must be a non-negative number");
+    if (!std::isfinite(options_.safetyMargin) || options_.safetyMargin < 0.0)
+        throw InputError("--set safety_margin: must be a non-negative number");
 }
 
 std::uint64_t ClosedLoopRunner::trialSeed(std::uint64_t seed, int trial)
@@ -166,6 +169,10 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
     ext::StateTimeSetup setup(scenario_.world.boundary(), scenario_.limits, setupOptions);
     ompl::base::PlannerPtr planner = makePlanner(plannerName, setup.getSpaceInformation());
     setup.setPlanner(planner);
+    // Static polygons are part of the map: the planner knows them as they are, and they are scored below.
+    setup.getEnvironment()->setStaticObstacles(scenario_.world.staticObstacles());
+    const auto &staticObstacles = scenario_.world.staticObstacles();
+    const auto *optimizing = dynamic_cast<const planners::OptimizingPlanner *>(planner.get());
 
     const auto &truth = scenario_.world.groundTruth();
     const auto &boundary = scenario_.world.boundary();
@@ -200,10 +207,21 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
         }
 
         // Observe and predict.
-        if (options_.oracle)
-            setup.setObstacles(scenario_.world.groundTruthWindow(t, deadline + options_.horizon));
-        else
-            setup.setObstacles(predictor.predict(scenario_.world.observe(t, options_.controlPeriod)));
+        ext::MovingObstacles believed = options_.oracle
+                                            ? scenario_.world.groundTruthWindow(t, deadline + options_.horizon)
+                                            : predictor.predict(scenario_.world.observe(t, options_.controlPeriod));
+        if (options_.safetyMargin > 0.0)
+            for (auto &track : believed.tracks())
+            {
+                // The margin never puts the robot inside a disc it is outside of now: near obstacles get less.
+                Eigen::Vector2d now;
+                const double slack =
+                    track.positionAt(t, &now) ? (position - now).norm() - track.radius() - 1e-6 : options_.safetyMargin;
+                const double margin = std::clamp(slack, 0.0, options_.safetyMargin);
+                if (margin > 0.0)
+                    track.setRadius(track.radius() + margin);
+            }
+        setup.setObstacles(std::move(believed));
         setup.setQuery(position, velocity, t, goal);
 
         // Plan.
@@ -214,8 +232,9 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
             planner->solve(ompl::base::timedPlannerTerminationCondition(options_.timeLimit));
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
         result.planMs.push_back(ms);
-        result.frontMs.push_back(ms);
-        result.backMs.push_back(0.0);
+        // An X+TESDF planner reports its own split; any other planner is all front end.
+        result.frontMs.push_back(optimizing != nullptr ? optimizing->getLastFrontEndMs() : ms);
+        result.backMs.push_back(optimizing != nullptr ? optimizing->getLastBackEndMs() : 0.0);
 
         const auto pdef = setup.getProblemDefinition();
         const bool hasPath = (status == ompl::base::PlannerStatus::EXACT_SOLUTION ||
@@ -257,7 +276,8 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
             // First instants at which the goal is reached, an obstacle is touched, the workspace is left.
             const double goalTau =
                 ext::relative_motion::firstTimeWithin(position - goal, v, dt, options_.goalTolerance);
-            const double contact = truth.firstContactTime(position, t, target.position, target.time);
+            const double contact = std::min(truth.firstContactTime(position, t, target.position, target.time),
+                                            t + dt * staticObstacles.firstContactFraction(position, target.position));
             const double outside = boundary.contains(target.position)
                                        ? std::numeric_limits<double>::infinity()
                                        : t + dt * boundary.insideFraction(position, target.position);
@@ -277,9 +297,11 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
                 finished = true;
             }
             const Eigen::Vector2d endPosition = position + v * (end - t);
-            result.minClearance = std::min(result.minClearance, truth.minimumClearance(position, t, endPosition, end));
+            result.minClearance = std::min({result.minClearance, truth.minimumClearance(position, t, endPosition, end),
+                                            staticObstacles.minimumClearance(position, endPosition)});
             if (result.outcome == Outcome::COLLISION)
-                result.minClearance = std::min(result.minClearance, truth.clearance(endPosition, end));
+                result.minClearance = std::min(
+                    {result.minClearance, truth.clearance(endPosition, end), staticObstacles.clearance(endPosition)});
             result.pathLength += (endPosition - position).norm();
             position = endPosition;
             velocity = v;

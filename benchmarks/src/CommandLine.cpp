@@ -3,17 +3,20 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "stplan/benchmarks/BatchFiles.h"
+#include "stplan/benchmarks/BenchmarkRunner.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalReport.h"
 #include "stplan/benchmarks/TrialBatch.h"
@@ -30,15 +33,18 @@ namespace stplan::benchmarks
 namespace
 {
 const char *USAGE =
-    "usage: stplan planners\n"
+    "usage: stplan planners [--describe]\n"
     "       stplan eval --scenario NAME --planner P1[,P2...] --trials N --seed S [--set key=value]... --out DIR\n"
     "                   [--jobs N] [--shard i/n]\n"
     "       stplan sweep --param NAME=V1,V2,... (then the eval options; NAME is a --set key or scenario)\n"
     "       stplan merge --out DIR SHARD_DIR...\n"
+    "       stplan bench --scenario NAME --planner P1[,P2...] [--runs N] [--time-limit SECONDS] [--seed S]\n"
+    "                    [--at T1[,T2...]] [--set key=value]... --out FILE.log\n"
     "\n"
     "NAME is sim, a sequence (students001, students003, crowds_zara01, crowds_zara02, crowds_zara03, biwi_eth,\n"
     "biwi_hotel), or a path to an ETH/UCY-layout dataset or a .yaml scenario. --set keys: control_period,\n"
-    "max_time, goal_tolerance, time_limit, horizon, oracle, realtime; planner.PARAM for a planner parameter; scenario "
+    "max_time, goal_tolerance, time_limit, horizon, oracle, realtime, safety_margin; planner.PARAM for a planner "
+    "parameter; scenario "
     "keys\n"
     "(sim: obstacles, speed_min, speed_max, safe_distance, v_max, size, duration; sequences: period,\n"
     "safe_distance, v_max).\n";
@@ -163,15 +169,24 @@ void applySets(const std::vector<std::string> &sets, EvalOptions &eval, ext::Sce
             eval.oracle = parseBool(value, option);
         else if (key == "realtime")
             eval.realtime = parseBool(value, option);
+        else if (key == "safety_margin")
+            eval.safetyMargin = parseNumber(value, option);
         else
             scenario.overrides[key] = value;  // checked by the scenario that reads it
     }
 }
 
-int commandPlanners()
+int commandPlanners(const std::vector<std::string> &args)
 {
-    for (const auto &name : planners::PlannerRegistry::withDefaults().names())
-        std::cout << name << '\n';
+    const bool describe = args.size() == 2 && args[1] == "--describe";
+    if (args.size() > 1 && !describe)
+        throw InputError(args[1] + ": unknown option (stplan planners [--describe])");
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    for (const auto &name : registry.names())
+        if (describe)
+            std::cout << name << '\t' << registry.description(name) << '\n';
+        else
+            std::cout << name << '\n';
     return 0;
 }
 
@@ -309,6 +324,95 @@ int commandMerge(const std::vector<std::string> &args)
     std::cerr << "merge: wrote " << out << " from " << shards.size() << " shards\n";
     return 0;
 }
+
+bool hasSet(const std::vector<std::string> &sets, const std::string &key)
+{
+    for (const auto &set : sets)
+        if (set.rfind(key + "=", 0) == 0)
+            return true;
+    return false;
+}
+
+/** stplan bench: one-shot queries on scenario snapshots through OMPL's Benchmark (BenchmarkRunner). */
+int commandBench(const std::vector<std::string> &args)
+{
+    const ParsedOptions parsed = parseOptions(
+        args, 1, {"--scenario", "--planner", "--runs", "--time-limit", "--seed", "--at", "--set", "--out"});
+    const std::string scenarioName = require(parsed, "--scenario");
+    const auto plannerNames = splitList(require(parsed, "--planner"), "--planner");
+    const std::string out = require(parsed, "--out");
+    const auto option = [&parsed](const std::string &name) -> const std::string *
+    {
+        const auto it = parsed.single.find(name);
+        return it == parsed.single.end() ? nullptr : &it->second;
+    };
+
+    BenchmarkOptions options;
+    if (const auto *seed = option("--seed"))
+        options.seed = static_cast<std::uint64_t>(parseInteger(*seed, "--seed", 0));
+    // OMPL's planners draw from RNGs seeded from this (0 is not a seed OMPL accepts).
+    if (options.seed > 0)
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed));
+    EvalOptions eval;
+    ext::ScenarioOptions scenarioOptions;
+    scenarioOptions.seed = options.seed;
+    applySets(parsed.sets, eval, scenarioOptions);
+    options.goalTolerance = eval.goalTolerance;
+    options.observationPeriod = eval.controlPeriod;
+    options.oracle = eval.oracle;
+    options.plannerParameters = eval.plannerParameters;
+    if (const auto *limit = option("--time-limit"))
+        options.timeLimit = parseNumber(*limit, "--time-limit");
+    else if (hasSet(parsed.sets, "time_limit"))
+        options.timeLimit = eval.timeLimit;
+    if (!(options.timeLimit > 0.0))
+        throw InputError("--time-limit: must be a positive number of seconds");
+    if (const auto *at = option("--at"))
+        for (const auto &time : splitList(*at, "--at"))
+            options.snapshotTimes.push_back(parseNumber(time, "--at"));
+
+    const planners::PlannerRegistry registry = planners::PlannerRegistry::withDefaults();
+    for (const auto &name : plannerNames)
+        if (!registry.contains(name))
+            registry.create(name, nullptr);  // throws the one-line "unknown planner" error before any work
+    const ext::Scenario scenario = ext::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions);
+    // A one-shot query must be able to reach the goal inside the time window: twice the straight-line time.
+    options.horizon =
+        hasSet(parsed.sets, "horizon")
+            ? eval.horizon
+            : std::max(5.0, 2.0 * (scenario.goal - scenario.start).cwiseAbs().maxCoeff() / scenario.limits.vMax);
+    if (const auto *runs = option("--runs"))
+        options.runs = static_cast<int>(parseInteger(*runs, "--runs", 1));
+    else
+    {
+        // Within a minute: OMPL checks the time limit every 0.1 s, and a run costs a little more than its limit.
+        const double perRun = std::ceil(options.timeLimit / 0.1 - 1e-9) * 0.1 + 0.05;
+        const double budget = 45.0 / (static_cast<double>(plannerNames.size()) * perRun);
+        options.runs = static_cast<int>(std::clamp(std::floor(budget), 1.0, 20.0));
+    }
+
+    const BenchmarkRunner runner(scenario, registry, options);
+    std::ofstream log(out);
+    if (!log)
+        throw InputError("--out " + out + ": cannot write the file");
+    std::cerr << "bench: " << scenario.description << "\nbench: " << options.runs << " runs per planner over "
+              << runner.snapshotTimes().size() << " snapshots, " << options.timeLimit << " s per run\n";
+    const auto rows = runner.run(plannerNames, log);
+    log.close();
+    if (!log)
+        throw InputError("--out " + out + ": cannot write the file");
+
+    std::cout << std::left << std::setw(28) << "planner" << std::right << std::setw(6) << "runs" << std::setw(9)
+              << "solved" << std::setw(9) << "approx" << std::setw(12) << "mean_time_s" << std::setw(15)
+              << "mean_arrival_s" << '\n';
+    for (const auto &row : rows)
+        std::cout << std::left << std::setw(28) << row.planner << std::right << std::setw(6) << row.runs << std::setw(9)
+                  << row.solved << std::setw(9) << row.approximate << std::setw(12) << std::fixed
+                  << std::setprecision(3) << row.meanTime << std::setw(15) << row.meanArrivalTime << '\n';
+    std::cerr << "bench: wrote " << out << " (ompl_benchmark_statistics " << out << " -d FILE.db makes the Planner "
+              << "Arena database)\n";
+    return 0;
+}
 }  // namespace
 
 int runCommandLine(const std::vector<std::string> &arguments)
@@ -323,14 +427,16 @@ int runCommandLine(const std::vector<std::string> &arguments)
         }
         const std::string &command = arguments[0];
         if (command == "planners")
-            return commandPlanners();
+            return commandPlanners(arguments);
         if (command == "eval")
             return commandEval(arguments);
         if (command == "sweep")
             return commandSweep(arguments);
         if (command == "merge")
             return commandMerge(arguments);
-        throw InputError(command + ": unknown command (planners, eval, sweep, merge)");
+        if (command == "bench")
+            return commandBench(arguments);
+        throw InputError(command + ": unknown command (planners, eval, sweep, merge, bench)");
     }
     catch (const InputError &e)
     {

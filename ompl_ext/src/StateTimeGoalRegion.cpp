@@ -45,6 +45,13 @@ void StateTimeGoalRegion::sampleGoal(ompl::base::State *state) const
 
 unsigned int StateTimeGoalRegion::maxSampleCount() const
 {
-    return std::numeric_limits<unsigned int>::max();
+    return maxSampleCount_;
+}
+
+void StateTimeGoalRegion::setMaxSampleCount(unsigned int count)
+{
+    if (count < 1)
+        throw Exception("StateTimeGoalRegion: the goal sample count must be at least 1");
+    maxSampleCount_ = count;
 }
 }  // namespace stplan::ext

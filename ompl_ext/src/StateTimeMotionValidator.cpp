@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -45,9 +46,15 @@ bool StateTimeMotionValidator::checkMotion(const ompl::base::State *s1, const om
 {
     const auto *a = s1->as<StateTimeSpace::StateType>();
     const auto *b = s2->as<StateTimeSpace::StateType>();
+    // With our own checker, the end states need only their obstacle-free part checked: the exact segment tests
+    // below cover the end points. Any other checker is asked as it is.
+    const auto *checker = dynamic_cast<const StateTimeValidityChecker *>(si_->getStateValidityChecker().get());
+    const auto endValid = [&](const ompl::base::State *s)
+    { return checker != nullptr ? checker->isAdmissible(s) : si_->isValid(s); };
     const bool valid =
-        isAdmissible(s1, s2) && si_->isValid(s1) && si_->isValid(s2) &&
-        environment_->obstacles().minimumClearance(a->position(), a->time(), b->position(), b->time()) >= 0.0;
+        isAdmissible(s1, s2) && endValid(s1) && endValid(s2) &&
+        environment_->obstacles().minimumClearance(a->position(), a->time(), b->position(), b->time()) >= 0.0 &&
+        environment_->staticObstacles().minimumClearance(a->position(), b->position()) >= 0.0;
     if (valid)
         ++valid_;
     else
@@ -71,6 +78,8 @@ bool StateTimeMotionValidator::checkMotion(const ompl::base::State *s1, const om
         const double contact = environment_->obstacles().firstContactTime(a->position(), t1, b->position(), b->time());
         if (std::isfinite(contact))
             fraction = std::min(fraction, (contact - t1) / dt);
+        fraction =
+            std::min(fraction, environment_->staticObstacles().firstContactFraction(a->position(), b->position()));
         if (fraction >= 1.0)
         {
             // The path is clear; the end state must still be valid by itself (its velocity annotation).
@@ -98,6 +107,7 @@ double StateTimeMotionValidator::minimumClearance(const ompl::base::State *s1, c
 {
     const auto *a = s1->as<StateTimeSpace::StateType>();
     const auto *b = s2->as<StateTimeSpace::StateType>();
-    return environment_->obstacles().minimumClearance(a->position(), a->time(), b->position(), b->time());
+    return std::min(environment_->obstacles().minimumClearance(a->position(), a->time(), b->position(), b->time()),
+                    environment_->staticObstacles().minimumClearance(a->position(), b->position()));
 }
 }  // namespace stplan::ext

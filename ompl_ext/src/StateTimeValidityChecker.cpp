@@ -23,7 +23,7 @@ StateTimeValidityChecker::StateTimeValidityChecker(const ompl::base::SpaceInform
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 }
 
-bool StateTimeValidityChecker::isValid(const ompl::base::State *state) const
+bool StateTimeValidityChecker::isAdmissible(const ompl::base::State *state) const
 {
     const auto *s = state->as<StateTimeSpace::StateType>();
     const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
@@ -33,9 +33,16 @@ bool StateTimeValidityChecker::isValid(const ompl::base::State *state) const
         return false;
     if (v.cwiseAbs().maxCoeff() > vMax * (1.0 + 1e-9))
         return false;
-    if (!environment_->boundary().contains(p))
+    return environment_->boundary().contains(p);
+}
+
+bool StateTimeValidityChecker::isValid(const ompl::base::State *state) const
+{
+    if (!isAdmissible(state))
         return false;
-    return environment_->obstacles().isClear(p, s->time());
+    const auto *s = state->as<StateTimeSpace::StateType>();
+    const Eigen::Vector2d p = s->position();
+    return environment_->obstacles().isClear(p, s->time()) && environment_->staticObstacles().isClear(p);
 }
 
 bool StateTimeValidityChecker::isValid(const ompl::base::State *state, double &dist) const
@@ -48,6 +55,7 @@ double StateTimeValidityChecker::clearance(const ompl::base::State *state) const
 {
     const auto *s = state->as<StateTimeSpace::StateType>();
     const Eigen::Vector2d p = s->position();
-    return std::min(environment_->boundary().signedDistance(p), environment_->obstacles().clearance(p, s->time()));
+    return std::min({environment_->boundary().signedDistance(p), environment_->obstacles().clearance(p, s->time()),
+                     environment_->staticObstacles().clearance(p)});
 }
 }  // namespace stplan::ext

@@ -170,9 +170,9 @@ public:
         if (!root.IsMap())
             fail(lineOf(root), "expected a mapping with at least boundary, start and goal");
         const int rootLine = lineOf(root);
-        const auto top =
-            mapping(root, rootLine, "scenario",
-                    {"name", "boundary", "start", "goal", "limits", "duration", "trial_time", "obstacles"});
+        const auto top = mapping(
+            root, rootLine, "scenario",
+            {"name", "boundary", "start", "goal", "limits", "duration", "trial_time", "obstacles", "static_obstacles"});
 
         std::string name = std::filesystem::path(path_).stem().string();
         if (const Field *f = find(top, "name"))
@@ -295,6 +295,59 @@ public:
             }
         }
 
+        // static obstacles: simple polygons with an optional margin
+        StaticObstacles staticObstacles;
+        if (const Field *f = find(top, "static_obstacles"))
+        {
+            if (!f->value.IsNull())
+            {
+                if (!f->value.IsSequence())
+                    fail(lineOf(*f), "static_obstacles must be a list");
+                for (std::size_t i = 0; i < f->value.size(); ++i)
+                {
+                    const YAML::Node item = f->value[i];
+                    const std::string what = "static obstacle " + std::to_string(i + 1);
+                    const int line = lineOf(item);
+                    const auto fields = mapping(item, line, what, {"polygon", "margin"});
+                    const Field &polygonField = require(fields, "polygon", line, what);
+                    if (!polygonField.value.IsSequence() || polygonField.value.size() < 3)
+                        fail(lineOf(polygonField), what + " polygon must be a list of at least three [x, y] pairs");
+                    std::vector<Eigen::Vector2d> vertices;
+                    for (std::size_t k = 0; k < polygonField.value.size(); ++k)
+                        vertices.push_back(pair(Field{polygonField.key, polygonField.value[k]},
+                                                what + " vertex " + std::to_string(k + 1)));
+                    double margin = 0.0;
+                    if (const Field *g = find(fields, "margin"))
+                    {
+                        margin = numberOf(*g, what + " margin");
+                        if (margin < 0.0)
+                            fail(lineOf(*g), what + " margin must not be negative, got " + formatNumber(margin));
+                    }
+                    try
+                    {
+                        staticObstacles.add(StaticPolygon(std::move(vertices), margin));
+                    }
+                    catch (const Exception &e)
+                    {
+                        // "StaticPolygon: the polygon intersects itself" -> "static obstacle 2: ..."
+                        std::string reason = e.what();
+                        const std::string prefix = "StaticPolygon: ";
+                        if (reason.rfind(prefix, 0) == 0)
+                            reason = reason.substr(prefix.size());
+                        fail(lineOf(polygonField), what + ": " + reason);
+                    }
+                }
+            }
+        }
+        for (std::size_t i = 0; i < staticObstacles.size(); ++i)
+        {
+            const std::string obstacle = "static obstacle " + std::to_string(i + 1);
+            if (staticObstacles.polygons()[i].clearance(start) < 0.0)
+                fail(lineOf(startField), "start " + point(start) + " is inside " + obstacle);
+            if (staticObstacles.polygons()[i].clearance(goal) < 0.0)
+                fail(lineOf(goalField), "goal " + point(goal) + " is inside " + obstacle);
+        }
+
         // start and goal must be free at the first trial start time
         const double t0 = trial[0];
         for (std::size_t i = 0; i < specs.size(); ++i)
@@ -325,9 +378,12 @@ public:
         }
 
         std::string description = "YAML scenario " + path_ + ", " + std::to_string(specs.size()) + " obstacles";
-        return Scenario{
-            std::move(name),       World(*boundary, std::move(obstacles)), start, goal, limits, trial[0], trial[1],
-            std::move(description)};
+        if (!staticObstacles.empty())
+            description += ", " + std::to_string(staticObstacles.size()) + " static polygons";
+        World world(*boundary, std::move(obstacles));
+        world.setStaticObstacles(std::move(staticObstacles));
+        return Scenario{std::move(name), std::move(world), start,    goal,
+                        limits,          trial[0],         trial[1], std::move(description)};
     }
 
 private:

@@ -2,8 +2,13 @@
 
 #include <memory>
 
+#include "stplan/planners/DynamicChannelPlanner.h"
+#include "stplan/planners/OmplPlanners.h"
+#include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/planners/StateTimeAStar.h"
 #include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/planners/VelocityObstaclePlanner.h"
+#include "stplan/planners/WaitAndGoPlanner.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::planners
@@ -17,7 +22,47 @@ PlannerRegistry PlannerRegistry::withDefaults()
     registry.add(
         "ST-FE", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<StateTimeAStar>(si); },
         "the paper's front end: state-time A* over timed Delaunay graphs");
+    registry.add(
+        "WG", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<WaitAndGoPlanner>(si); },
+        "wait-and-go: straight for the goal, stop while the straight motion is predicted to collide");
+    registry.add(
+        "VO", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<VelocityObstaclePlanner>(si); },
+        "velocity obstacles (Fiorini and Shiller 1998): closest admissible velocity outside every time-horizon VO");
+    registry.add(
+        "DC", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<DynamicChannelPlanner>(si); },
+        "dynamic channels (Cao, Trautman and Iba 2019): Delaunay channel with timed gates, then VO following");
+    OmplPlanners::addTo(registry);
+    // Keep this last: every planner above gets its X+TESDF variant, and ST = ST-FE+TESDF.
+    registry.addOptimizedVariants();
     return registry;
+}
+
+void PlannerRegistry::addOptimizedVariants()
+{
+    const std::vector<std::string> bases = order_;
+    for (const std::string &name : bases)
+    {
+        const std::string variant = name + "+TESDF";
+        if (variants_.count(name) != 0 || contains(variant))
+            continue;
+        const Allocator inner = entries_.at(name).allocator;
+        add(
+            variant,
+            [inner, variant](const ompl::base::SpaceInformationPtr &si)
+            { return std::make_shared<OptimizingPlanner>(si, inner(si), variant); },
+            entries_.at(name).description + "; then the Timed-ESDF back end");
+        variants_.insert(variant);
+    }
+    if (contains("ST-FE") && !contains("ST"))
+    {
+        const Allocator inner = entries_.at("ST-FE").allocator;
+        add(
+            "ST",
+            [inner](const ompl::base::SpaceInformationPtr &si)
+            { return std::make_shared<OptimizingPlanner>(si, inner(si), "ST"); },
+            "the paper's planner: ST-FE, then the Timed-ESDF back end (same as ST-FE+TESDF)");
+        variants_.insert("ST");
+    }
 }
 
 void PlannerRegistry::add(const std::string &name, Allocator allocator, const std::string &description)

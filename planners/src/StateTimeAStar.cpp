@@ -368,7 +368,7 @@ ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTermina
                 continue;
             int target = -1;
             for (int i = 0; i < targetCount && target < 0; ++i)
-                if (!targets[i].filled && graph.containsAt(slice.vertices(targets[i].face), endTime, end))
+                if (!targets[i].filled && graph.containsAt(slice.vertices(targets[i].face), endSlice, end))
                     target = i;
             if (target < 0)
                 continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace stplan::planners::detail
 {
@@ -81,7 +82,7 @@ int TriangleSlice::locate(const Eigen::Vector2d &p, int hint) const
 
 TimedTriangleGraph::TimedTriangleGraph(const ext::MovingObstacles &prediction, const ext::WorkspaceBoundary &boundary,
                                        double t0, double dt, int sliceCount)
-    : prediction_(prediction), t0_(t0), dt_(dt), slices_(std::max(1, sliceCount))
+    : prediction_(prediction), t0_(t0), dt_(dt), slices_(std::max(1, sliceCount)), positions_(slices_.size())
 {
     if (boundary.shape() == ext::WorkspaceBoundary::Shape::CIRCLE)
     {
@@ -119,17 +120,16 @@ const TriangleSlice &TimedTriangleGraph::slice(int k)
     auto &slot = slices_[k];
     if (!slot)
     {
-        const double t = sliceTime(k);
+        const std::vector<Eigen::Vector2d> &all = positionsAt(k);
         std::vector<Eigen::Vector2d> positions;
         std::vector<int> indices;
-        positions.reserve(prediction_.size());
-        indices.reserve(prediction_.size());
-        const auto &tracks = prediction_.tracks();
+        positions.reserve(all.size());
+        indices.reserve(all.size());
         const std::size_t hullSize = boundaryVertices_.size();
-        for (std::size_t i = 0; i < tracks.size(); ++i)
+        for (std::size_t i = 0; i < all.size(); ++i)
         {
-            Eigen::Vector2d p;
-            if (!tracks[i].positionAt(t, &p))
+            const Eigen::Vector2d &p = all[i];
+            if (!p.allFinite())
                 continue;
             if ((p.array() <= hullLower_.array()).any() || (p.array() >= hullUpper_.array()).any())
                 continue;
@@ -147,27 +147,37 @@ const TriangleSlice &TimedTriangleGraph::slice(int k)
     return *slot;
 }
 
-bool TimedTriangleGraph::labelPosition(int label, double t, Eigen::Vector2d *p) const
+const std::vector<Eigen::Vector2d> &TimedTriangleGraph::positionsAt(int k)
 {
-    if (label < 0)
+    auto &positions = positions_[static_cast<std::size_t>(k)];
+    if (positions.empty() && !prediction_.empty())
     {
-        *p = boundaryVertices_[static_cast<std::size_t>(-1 - label)];
-        return true;
+        const double t = sliceTime(k);
+        positions.resize(prediction_.size());
+        for (std::size_t i = 0; i < prediction_.size(); ++i)
+            if (!prediction_.tracks()[i].positionAt(t, &positions[i]))
+                positions[i] = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
     }
-    return prediction_.tracks()[static_cast<std::size_t>(label)].positionAt(t, p);
+    return positions;
 }
 
-bool TimedTriangleGraph::containsAt(const TriangleSlice::Triple &labels, double t, const Eigen::Vector2d &p) const
+bool TimedTriangleGraph::containsAt(const TriangleSlice::Triple &labels, int k, const Eigen::Vector2d &p)
 {
-    Eigen::Vector2d a, b, c;
-    if (!labelPosition(labels[0], t, &a) || !labelPosition(labels[1], t, &b) || !labelPosition(labels[2], t, &c))
-        return false;
-    const double area = cross(a, b, c);
+    const std::vector<Eigen::Vector2d> &positions = positionsAt(k);
+    std::array<Eigen::Vector2d, 3> corner;
+    for (int i = 0; i < 3; ++i)
+    {
+        corner[i] = labels[i] < 0 ? boundaryVertices_[static_cast<std::size_t>(-1 - labels[i])]
+                                  : positions[static_cast<std::size_t>(labels[i])];
+        if (!corner[i].allFinite())
+            return false;  // the obstacle is absent then
+    }
+    const double area = cross(corner[0], corner[1], corner[2]);
     if (area == 0.0)
         return false;  // the moved triangle has collapsed
     const double sign = area > 0.0 ? 1.0 : -1.0;
     const double tolerance = -1e-9 * std::abs(area);
-    return sign * cross(a, b, p) >= tolerance && sign * cross(b, c, p) >= tolerance &&
-           sign * cross(c, a, p) >= tolerance;
+    return sign * cross(corner[0], corner[1], p) >= tolerance && sign * cross(corner[1], corner[2], p) >= tolerance &&
+           sign * cross(corner[2], corner[0], p) >= tolerance;
 }
 }  // namespace stplan::planners::detail

@@ -63,13 +63,9 @@ public:
     /** \brief Slice k, built on first use. */
     const TriangleSlice &slice(int k);
 
-    /** \brief Where a vertex label is at time t: the obstacle's predicted position, or the fixed boundary vertex.
-        false when the obstacle is absent at t. */
-    bool labelPosition(int label, double t, Eigen::Vector2d *p) const;
-
-    /** \brief True when p lies in the triangle spanned by the three labels' positions at time t (its border
-        included): the face "moved" to another time. */
-    bool containsAt(const TriangleSlice::Triple &labels, double t, const Eigen::Vector2d &p) const;
+    /** \brief True when p lies in the triangle spanned by the three labels' positions at slice k's time (its border
+        included): the face "moved" to another time. Uses the cached positions of slice k. */
+    bool containsAt(const TriangleSlice::Triple &labels, int k, const Eigen::Vector2d &p);
 
     /** \brief The fixed boundary vertices: the rectangle's corners, or a polygon circumscribing the circle. */
     const std::vector<Eigen::Vector2d> &boundaryVertices() const { return boundaryVertices_; }
@@ -82,5 +78,9 @@ private:
     Eigen::Vector2d hullLower_;
     Eigen::Vector2d hullUpper_;
     std::vector<std::unique_ptr<TriangleSlice>> slices_;
+    /** Every obstacle's predicted position at each slice's time (NaN when absent), computed on first use. */
+    std::vector<std::vector<Eigen::Vector2d>> positions_;
+
+    const std::vector<Eigen::Vector2d> &positionsAt(int k);
 };
 }  // namespace stplan::planners::detail

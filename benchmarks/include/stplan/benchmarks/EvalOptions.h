@@ -24,6 +24,10 @@ struct EvalOptions
     /** realtime: a planning call that takes longer than the control period is discarded and the robot keeps
         executing its previous plan (counted as a deadline miss). Off: every plan is used however long it took. */
     bool realtime{false};
+    /** safety_margin: added to every obstacle's safe distance in what the planner is told (not in the scoring), m.
+        A margin absorbs prediction error at the price of narrower gaps; an obstacle nearer than C_s + margin now gets
+        only the margin that keeps the robot outside its disc. 0 plans with C_s itself, as the paper. */
+    double safetyMargin{0.0};
     /** planner.NAME: planner parameters, set by name through the planner's declareParam table. */
     std::map<std::string, std::string> plannerParameters;
 };

@@ -35,8 +35,8 @@ struct TrialResult
     double timeCost{0.0};
     /** Length of the executed path, m. */
     double pathLength{0.0};
-    /** Smallest distance to a true obstacle centre minus its safe distance over the executed path, m (negative in
-        a collision; +inf when no obstacle was ever present). */
+    /** Smallest distance to a true obstacle centre minus its safe distance (or to a static polygon minus its
+        margin) over the executed path, m (negative in a collision; +inf when no obstacle was ever present). */
     double minClearance{0.0};
     /** Mean over control cycles of |a|^2, with a the change of the cycle's mean velocity per period, m^2/s^4. */
     double meanSquaredAcceleration{0.0};

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "stplan/ompl_ext/MovingObstacles.h"
+#include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/ompl_ext/WorkspaceBoundary.h"
 
 namespace stplan::ext
@@ -27,8 +28,14 @@ public:
     const MovingObstacles &obstacles() const { return obstacles_; }
     void setObstacles(MovingObstacles obstacles) { obstacles_ = std::move(obstacles); }
 
+    /** \brief The static polygons (walls, furniture), checked next to the moving discs; empty by default. They
+        belong to the map, not to a prediction, so setObstacles() leaves them alone. */
+    const StaticObstacles &staticObstacles() const { return staticObstacles_; }
+    void setStaticObstacles(StaticObstacles staticObstacles) { staticObstacles_ = std::move(staticObstacles); }
+
 private:
     WorkspaceBoundary boundary_;
     MovingObstacles obstacles_;
+    StaticObstacles staticObstacles_;
 };
 }  // namespace stplan::ext

@@ -21,7 +21,12 @@ public:
 
     double distanceGoal(const ompl::base::State *state) const override;
     void sampleGoal(ompl::base::State *state) const override;
+    /** \brief How many goal states a planner may draw (getMaxSampleCount()). Finite on purpose: BIT* and FMT* add
+        goal samples while PlannerInputStates::haveMoreGoalStates(), which never ends for an unbounded count. */
     unsigned int maxSampleCount() const override;
+    /** \brief Sets the number of goal samples a planner may draw; at least 1 (default 50). */
+    void setMaxSampleCount(unsigned int count);
+    unsigned int getMaxSampleCount() const { return maxSampleCount_; }
 
     const Eigen::Vector2d &getGoalPosition() const { return goal_; }
     /** \brief Earliest time, s, from which samples are drawn (the start time plus the shortest travel time). */
@@ -31,6 +36,7 @@ public:
 private:
     Eigen::Vector2d goal_;
     double earliestTime_;
+    unsigned int maxSampleCount_{50};
     mutable ompl::RNG rng_;
 };
 }  // namespace stplan::ext

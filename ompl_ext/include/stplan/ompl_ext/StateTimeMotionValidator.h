@@ -15,7 +15,9 @@ OMPL_CLASS_FORWARD(StateTimeMotionValidator);
     A motion is valid iff time moves forward (t2 > t1), the motion's velocity (p2 - p1) / (t2 - t1) respects vMax
     per axis, both end states are valid (so the whole segment stays in the convex workspace), and for every piece of
     linear obstacle motion overlapping [t1, t2] the closed-form minimum of |(p_r - o_i) + (v - v_i) tau| is at least
-    the obstacle's radius. Nothing is sampled: this is the guard every reported path must pass (DESIGN.md Section 3).
+    the obstacle's radius, and the segment keeps clear of every static polygon (exact segment-polygon distance,
+    StaticPolygon::minimumClearance). Nothing is sampled: this is the guard every reported path must pass
+    (DESIGN.md Section 3).
 
     The overload with lastValid gives the exact first time of contact (or of leaving the workspace); the reported
     state is backed off by 1e-9 of the motion so that it is itself valid.
@@ -31,8 +33,8 @@ public:
     bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                      std::pair<ompl::base::State *, double> &lastValid) const override;
 
-    /** \brief The exact minimum clearance (m) to the obstacles along s1 -> s2, ignoring the time and speed rules;
-        +inf when no obstacle is present. */
+    /** \brief The exact minimum clearance (m) to the obstacles (moving discs and static polygons) along s1 -> s2,
+        ignoring the time and speed rules; +inf when no obstacle is present. */
     double minimumClearance(const ompl::base::State *s1, const ompl::base::State *s2) const;
 
     const DynamicEnvironmentPtr &getEnvironment() const { return environment_; }

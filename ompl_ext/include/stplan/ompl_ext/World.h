@@ -2,6 +2,7 @@
 
 #include "stplan/ompl_ext/MovingObstacles.h"
 #include "stplan/ompl_ext/Observation.h"
+#include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/ompl_ext/WorkspaceBoundary.h"
 
 namespace stplan::ext
@@ -16,6 +17,11 @@ public:
 
     const WorkspaceBoundary &boundary() const { return boundary_; }
     const MovingObstacles &groundTruth() const { return tracks_; }
+
+    /** \brief The static polygons of the map (empty unless a scenario file gives some). They are known to the
+        planner as they are: there is nothing to predict. */
+    const StaticObstacles &staticObstacles() const { return staticObstacles_; }
+    void setStaticObstacles(StaticObstacles staticObstacles) { staticObstacles_ = std::move(staticObstacles); }
 
     /** \brief The obstacles present at time t, with velocities estimated from their positions at t and at
         t - observationPeriod (zero when an obstacle was absent then). observationPeriod in s, positive. */
@@ -32,6 +38,7 @@ public:
 private:
     WorkspaceBoundary boundary_;
     MovingObstacles tracks_;
+    StaticObstacles staticObstacles_;
     double timeBegin_{0.0};
     double timeEnd_{0.0};
 };

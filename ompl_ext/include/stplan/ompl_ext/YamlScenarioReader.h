@@ -20,12 +20,16 @@ namespace stplan::ext
     trial_time: [0, 0]        # s, the window of trial start times; optional, default [0, 0]
     obstacles:                # optional, may be empty
       - {start: [5, 0], velocity: [0, 1], radius: 0.3, appear: 0, disappear: 60}
+    static_obstacles:         # optional, may be empty: simple polygons that never move
+      - {polygon: [[4, 4], [6, 4], [6, 4.5], [4, 4.5]], margin: 0.1}
     \endcode
 
     Every obstacle moves in a straight line from `start` (m) at time `appear` (s) at `velocity` (m/s) until
     `disappear` (s), and exists only in between; `radius` (m) is its centre-to-centre safe distance to the robot.
     radius, appear and disappear are optional: their defaults are limits.safe_distance, 0 and duration. Obstacles
-    get the ids 1, 2, ... in file order.
+    get the ids 1, 2, ... in file order. A static obstacle is a simple polygon (at least three [x, y] vertices in m,
+    either orientation, no self-intersection, positive area) that the robot must keep `margin` (m, optional,
+    default 0) away from; a start or goal closer than that is an error.
 
     Every error throws stplan::InputError("FILE:LINE: reason") with a 1-based line: YAML syntax errors, a missing
     required key (boundary, start, goal; shape and its keys in boundary; start and velocity in an obstacle), an

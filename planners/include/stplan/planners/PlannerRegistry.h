@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,12 @@ public:
 
     const std::string &description(const std::string &name) const;
 
+    /** \brief Registers `X+TESDF` (X, then the Timed-ESDF back end: OptimizingPlanner) for every planner X that has
+        none yet, and `ST` (= `ST-FE+TESDF`, the paper's planner) once `ST-FE` is registered. withDefaults() calls it
+        last; call it again after adding planners of your own to give them variants too. Variants get no variants
+        of their own. */
+    void addOptimizedVariants();
+
 private:
     struct Entry
     {
@@ -43,5 +50,7 @@ private:
     };
     std::vector<std::string> order_;
     std::map<std::string, Entry> entries_;
+    /** Names registered by addOptimizedVariants(). */
+    std::set<std::string> variants_;
 };
 }  // namespace stplan::planners

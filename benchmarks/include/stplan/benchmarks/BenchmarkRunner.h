@@ -1,0 +1,94 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "stplan/ompl_ext/Scenario.h"
+#include "stplan/planners/PlannerRegistry.h"
+
+namespace stplan::benchmarks
+{
+/** \brief Settings of `stplan bench` (DESIGN.md Section 8). */
+struct BenchmarkOptions
+{
+    /** Runs per planner; run j of every planner is the query on snapshot j modulo the number of snapshots. */
+    int runs{10};
+    /** Wall-clock limit of one planning query, s. OMPL's Benchmark checks it every 0.1 s, so shorter limits end
+        at the next multiple of 0.1 s for planners that use their whole budget. */
+    double timeLimit{0.5};
+    /** Memory limit of one planning query, MB (OMPL's Benchmark). */
+    double memoryLimit{4096.0};
+    /** Seeds the snapshot times (the same draw as `stplan eval`'s trial start times). */
+    std::uint64_t seed{1};
+    /** The snapshot times, s. Empty: `runs` times drawn from the seed, as the start times of eval trials 0..runs-1. */
+    std::vector<double> snapshotTimes;
+    /** A query is solved within this distance of the goal position, m. */
+    double goalTolerance{0.3};
+    /** The state-time space's time window after the snapshot time, s (sampling planners draw times from it). */
+    double horizon{10.0};
+    /** The obstacle velocities of the prediction are estimated over this period, s. */
+    double observationPeriod{0.1};
+    /** Give the planners the ground-truth future instead of the constant-velocity prediction. */
+    bool oracle{false};
+    /** Planner parameters by name (the declareParam table), applied to every planner that has them. */
+    std::map<std::string, std::string> plannerParameters;
+};
+
+/** \brief One planner's line of the summary printed after a benchmark. */
+struct BenchmarkSummaryRow
+{
+    std::string planner;
+    int runs{0};
+    /** Runs with an exact solution. */
+    int solved{0};
+    /** Runs with only an approximate solution. */
+    int approximate{0};
+    /** Mean wall-clock time per run, s. */
+    double meanTime{0.0};
+    /** Mean arrival time after the snapshot time over the solved runs, s (0 when none). */
+    double meanArrivalTime{0.0};
+};
+
+/** \brief One-shot planning queries on snapshots of a scenario through ompl::tools::Benchmark, written as an OMPL
+    benchmark log that `ompl_benchmark_statistics FILE.log -d FILE.db` turns into a Planner Arena database.
+
+    A snapshot is the situation a closed-loop trial starts in: the robot at the scenario's start at rest at the
+    snapshot time, the obstacles as observed then and predicted at constant velocity (or their true future with the
+    oracle option), the goal position as goal. Every registered planner can be benchmarked by name.
+
+    Besides OMPL's own run properties, every run gets (through the post-run event):
+    - `snapshot INTEGER`, `snapshot_time REAL`: which query it was;
+    - `front_end_time REAL`, `back_end_time REAL` (s): taken from the planner's PlannerData properties of the same
+      names when it reports them (a front end followed by an optimizer), otherwise the run's whole time and 0;
+    - `min_clearance REAL` (m): the exact minimum over the returned path of the distance to a predicted obstacle
+      centre minus its safe distance; `true_min_clearance REAL`: the same against the ground truth;
+    - `arrival_time REAL` (s): arrival at the goal after the snapshot time, for exact solutions.
+    Empty values (no path, no obstacle) become NULL in the database.
+
+    The log's first line carries the real OMPL version ("OMPL version 1.5.2"), which Debian's build leaves empty. */
+class BenchmarkRunner
+{
+public:
+    /** \brief Throws stplan::InputError for options out of range. */
+    BenchmarkRunner(const ext::Scenario &scenario, const planners::PlannerRegistry &registry, BenchmarkOptions options);
+
+    /** \brief The snapshot times the runs cycle through, s. */
+    const std::vector<double> &snapshotTimes() const { return snapshotTimes_; }
+
+    /** \brief Benchmarks the named planners and writes the log. Throws stplan::InputError for an unknown planner
+        or parameter (before any run). */
+    std::vector<BenchmarkSummaryRow> run(const std::vector<std::string> &plannerNames, std::ostream &log) const;
+
+    /** \brief "OMPL version X.Y.Z" from OMPL's version macros. */
+    static std::string omplVersionLine();
+
+private:
+    const ext::Scenario &scenario_;
+    const planners::PlannerRegistry &registry_;
+    BenchmarkOptions options_;
+    std::vector<double> snapshotTimes_;
+};
+}  // namespace stplan::benchmarks

@@ -1,0 +1,150 @@
+// Google Benchmark: one back-end solve (the Timed-ESDF MAP optimizer, TrajectoryOptimizer::optimize, including its
+// re-validation) on ST-FE paths of snapshots of the densest sequences, students001 and students003 (about 50
+// pedestrians), and of the simulation. The snapshots are the front-end benchmark's: the robot at rest at the start at
+// the first trial start times of seed 1. The front end runs once per snapshot outside the timed region; each
+// iteration then optimizes one snapshot's path, cycling through them. The counter median_ms is the median over all
+// solves of the wall-clock time of one solve; the argument selects the sparse linear solver (0 Eigen, 1 SuiteSparse,
+// 2 CXSparse). The paper reports 15 ms on average for its back end on these two sequences. Build in Release.
+#include <benchmark/benchmark.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stplan/benchmarks/ScenarioSnapshot.h"
+#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/optimization/TrajectoryOptimizer.h"
+#include "stplan/planners/PlannerRegistry.h"
+
+#ifndef STPLAN_DATA_DIR
+#define STPLAN_DATA_DIR "data"
+#endif
+
+namespace
+{
+using namespace stplan;
+using optimization::TrajectoryOptimizer;
+
+/** A snapshot with the front end's path for it. */
+struct Input
+{
+    benchmarks::ScenarioSnapshot snapshot;
+    std::shared_ptr<ompl::geometric::PathGeometric> path;
+    bool exact{false};
+};
+
+void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName, TrajectoryOptimizer::Options options)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    options.linearSolver = static_cast<TrajectoryOptimizer::LinearSolver>(state.range(0));
+    const ext::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const ext::Scenario scenario = catalog.load(scenarioName);
+    ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    const std::string frontEnd = registry.contains("ST-FE") ? "ST-FE" : "Straight";
+    std::vector<Input> inputs;
+    for (auto &snapshot : benchmarks::drawSnapshots(scenario, 50, 1))
+    {
+        setup.setObstacles(snapshot.obstacles);
+        setup.setQuery(snapshot.start, {0.0, 0.0}, snapshot.time, snapshot.goal);
+        const auto planner = registry.create(frontEnd, setup.getSpaceInformation());
+        planner->setProblemDefinition(setup.getProblemDefinition());
+        const auto status = planner->solve(ompl::base::timedPlannerTerminationCondition(1.0));
+        if (status != ompl::base::PlannerStatus::EXACT_SOLUTION &&
+            status != ompl::base::PlannerStatus::APPROXIMATE_SOLUTION)
+            continue;
+        const auto *path = setup.getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        inputs.push_back({snapshot, std::make_shared<ompl::geometric::PathGeometric>(*path),
+                          status == ompl::base::PlannerStatus::EXACT_SOLUTION});
+    }
+    if (inputs.empty())
+    {
+        state.SkipWithError("the front end found no path on any snapshot");
+        return;
+    }
+    const TrajectoryOptimizer optimizer(options);
+    std::vector<double> ms;
+    std::size_t i = 0;
+    std::size_t fallbacks = 0;
+    std::size_t states = 0;
+    double iterations = 0.0;
+    ompl::geometric::PathGeometric output(setup.getSpaceInformation());
+    for (auto _ : state)
+    {
+        const Input &input = inputs[i++ % inputs.size()];
+        state.PauseTiming();
+        setup.setObstacles(input.snapshot.obstacles);  // what the re-validation checks against
+        setup.setQuery(input.snapshot.start, {0.0, 0.0}, input.snapshot.time, input.snapshot.goal);
+        TrajectoryOptimizer::Query query;
+        query.path = input.path.get();
+        query.endCondition = input.exact ? TrajectoryOptimizer::EndCondition::HOLD_EXACTLY
+                                         : TrajectoryOptimizer::EndCondition::HOLD_SOFTLY;
+        query.goal = setup.getProblemDefinition()->getGoal().get();
+        state.ResumeTiming();
+        const auto begin = std::chrono::steady_clock::now();
+        const auto summary =
+            optimizer.optimize(query, *setup.getEnvironment(), ompl::base::plannerNonTerminatingCondition(), &output);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count());
+        benchmark::DoNotOptimize(summary.finalCost);
+        fallbacks += summary.fellBack ? 1 : 0;
+        states += summary.supportStates;
+        iterations += summary.iterations;
+    }
+    std::sort(ms.begin(), ms.end());
+    const double n = static_cast<double>(ms.size());
+    state.counters["median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
+    state.counters["p95_ms"] = ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, ms.size() * 95 / 100)];
+    state.counters["fallback_fraction"] = ms.empty() ? 0.0 : static_cast<double>(fallbacks) / n;
+    state.counters["states"] = ms.empty() ? 0.0 : static_cast<double>(states) / n;
+    state.counters["iterations"] = ms.empty() ? 0.0 : iterations / n;
+}
+
+TrajectoryOptimizer::Options gridField()
+{
+    TrajectoryOptimizer::Options options;
+    options.field = TrajectoryOptimizer::Field::GRID;
+    return options;
+}
+
+/** The three sparse solvers. */
+void solvers(benchmark::internal::Benchmark *benchmark)
+{
+    benchmark->ArgName("solver")->Arg(0)->Arg(1)->Arg(2);
+}
+}  // namespace
+
+BENCHMARK_CAPTURE(optimizeSnapshots, students001, std::string("students001"), TrajectoryOptimizer::Options())
+    ->Apply(solvers)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200);
+BENCHMARK_CAPTURE(optimizeSnapshots, students003, std::string("students003"), TrajectoryOptimizer::Options())
+    ->Apply(solvers)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200);
+BENCHMARK_CAPTURE(optimizeSnapshots, sim, std::string("sim"), TrajectoryOptimizer::Options())
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200);
+BENCHMARK_CAPTURE(optimizeSnapshots, students003_grid, std::string("students003"), gridField())
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
+
+int main(int argc, char **argv)
+{
+    benchmark::Initialize(&argc, argv);
+#ifdef NDEBUG
+    benchmark::AddCustomContext("stplan_build_type", "Release (NDEBUG)");
+#else
+    benchmark::AddCustomContext("stplan_build_type", "not Release: timings are not representative");
+#endif
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

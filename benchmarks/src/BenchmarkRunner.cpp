@@ -1,0 +1,264 @@
+#include "stplan/benchmarks/BenchmarkRunner.h"
+
+#include <ompl/config.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/String.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "stplan/benchmarks/ClosedLoopRunner.h"
+#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
+#include "stplan/ompl_ext/StateTimeMotionValidator.h"
+#include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/planners/OptimizingPlanner.h"
+#include "stplan/spaces/Exception.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+namespace stplan::benchmarks
+{
+namespace
+{
+using spaces::StateTimeSpace;
+
+/** A number for the log, or the empty string (NULL in the database) when it is not finite. */
+std::string real(double value)
+{
+    return std::isfinite(value) ? ompl::toString(value) : std::string();
+}
+
+std::string oneToken(std::string text)
+{
+    std::replace_if(
+        text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }, '_');
+    return text.empty() ? "stplan" : text;
+}
+
+void requirePositive(double value, const char *option)
+{
+    if (!std::isfinite(value) || value <= 0.0)
+        throw InputError(std::string(option) + ": must be a positive number");
+}
+
+/** The named planner with the parameters that it declares set (the others are for other planners). */
+ompl::base::PlannerPtr makePlanner(const planners::PlannerRegistry &registry, const std::string &plannerName,
+                                   const ompl::base::SpaceInformationPtr &si,
+                                   const std::map<std::string, std::string> &parameters, bool requireAll)
+{
+    ompl::base::PlannerPtr planner = registry.create(plannerName, si);
+    for (const auto &[name, value] : parameters)
+    {
+        const std::string option = "--set planner." + name + "=" + value;
+        if (!planner->params().hasParam(name))
+        {
+            if (requireAll)
+                throw InputError(option + ": " + plannerName + " has no such parameter");
+            continue;
+        }
+        try
+        {
+            if (!planner->params().setParam(name, value))
+                throw InputError(option + ": not a valid value");
+        }
+        catch (const InputError &)
+        {
+            throw;
+        }
+        catch (const std::exception &e)
+        {
+            throw InputError(option + ": " + e.what());
+        }
+    }
+    return planner;
+}
+}  // namespace
+
+std::string BenchmarkRunner::omplVersionLine()
+{
+    return "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+           std::to_string(OMPL_PATCH_VERSION);
+}
+
+BenchmarkRunner::BenchmarkRunner(const ext::Scenario &scenario, const planners::PlannerRegistry &registry,
+                                 BenchmarkOptions options)
+    : scenario_(scenario), registry_(registry), options_(std::move(options))
+{
+    if (options_.runs < 1)
+        throw InputError("--runs: must be at least 1");
+    requirePositive(options_.timeLimit, "--time-limit");
+    requirePositive(options_.memoryLimit, "memory limit");
+    requirePositive(options_.horizon, "--set horizon");
+    requirePositive(options_.observationPeriod, "--set control_period");
+    if (!std::isfinite(options_.goalTolerance) || options_.goalTolerance < 0.0)
+        throw InputError("--set goal_tolerance: must be a non-negative number");
+    snapshotTimes_ = options_.snapshotTimes;
+    if (snapshotTimes_.empty())
+    {
+        // The start times of eval trials 0..runs-1 with the same seed: the bench queries are the situations the
+        // closed loop starts from.
+        const planners::PlannerRegistry none;
+        const ClosedLoopRunner trials(scenario_, none, EvalOptions());
+        for (int k = 0; k < options_.runs; ++k)
+            snapshotTimes_.push_back(trials.drawStartTime(ClosedLoopRunner::trialSeed(options_.seed, k)));
+    }
+    for (const double t : snapshotTimes_)
+        if (!std::isfinite(t) || scenario_.world.groundTruth().clearance(scenario_.start, t) < 0.0)
+            throw InputError("--at " + ompl::toString(t) + ": not a time at which the start of scenario " +
+                             scenario_.name + " is clear");
+}
+
+std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::string> &plannerNames,
+                                                      std::ostream &log) const
+{
+    ext::StateTimeSetup::Options setupOptions;
+    setupOptions.goalTolerance = options_.goalTolerance;
+    setupOptions.horizon = options_.horizon;
+    ext::StateTimeSetup setup(scenario_.world.boundary(), scenario_.limits, setupOptions);
+    const auto si = setup.getSpaceInformation();
+    // Static polygons are part of the map: the planners know them as they are.
+    setup.getEnvironment()->setStaticObstacles(scenario_.world.staticObstacles());
+
+    // Parameters may belong to some of the planners only, but each must belong to one of them.
+    for (const auto &[name, value] : options_.plannerParameters)
+    {
+        bool known = false;
+        for (const auto &plannerName : plannerNames)
+            known = known || registry_.create(plannerName, si)->params().hasParam(name);
+        if (!known)
+            throw InputError("--set planner." + name + "=" + value + ": none of the planners has such a parameter");
+    }
+    std::vector<ompl::base::PlannerPtr> planners;
+    for (const auto &plannerName : plannerNames)
+        planners.push_back(makePlanner(registry_, plannerName, si, options_.plannerParameters, false));
+
+    const ext::ConstantVelocityPredictor predictor;
+    const auto applySnapshot = [&](std::size_t k)
+    {
+        const double t = snapshotTimes_[k % snapshotTimes_.size()];
+        if (options_.oracle)
+            setup.setObstacles(scenario_.world.groundTruthWindow(t, t + options_.horizon + 1.0));
+        else
+            setup.setObstacles(predictor.predict(scenario_.world.observe(t, options_.observationPeriod)));
+        setup.setQuery(scenario_.start, Eigen::Vector2d::Zero(), t, scenario_.goal);
+    };
+    applySnapshot(0);
+    setup.setPlanner(planners.front());
+
+    ompl::tools::Benchmark benchmark(setup, oneToken(scenario_.name));
+    benchmark.addExperimentParameter("scenario", "TEXT", oneToken(scenario_.name));
+    benchmark.addExperimentParameter("snapshots", "INTEGER", std::to_string(snapshotTimes_.size()));
+    benchmark.addExperimentParameter("scenario_seed", "INTEGER", std::to_string(options_.seed));
+    benchmark.addExperimentParameter("horizon", "REAL", ompl::toString(options_.horizon));
+    benchmark.addExperimentParameter("goal_tolerance", "REAL", ompl::toString(options_.goalTolerance));
+    benchmark.addExperimentParameter("v_max", "REAL", ompl::toString(scenario_.limits.vMax));
+    benchmark.addExperimentParameter("safe_distance", "REAL", ompl::toString(scenario_.limits.safeDistance));
+    benchmark.addExperimentParameter("oracle", "BOOLEAN", options_.oracle ? "1" : "0");
+    for (const auto &planner : planners)
+        benchmark.addPlanner(planner);
+
+    std::size_t runIndex = 0;
+    std::string activePlanner;
+    benchmark.setPlannerSwitchEvent(
+        [&](const ompl::base::PlannerPtr &planner)
+        {
+            runIndex = 0;
+            activePlanner = planner->getName();
+        });
+    benchmark.setPreRunEvent(
+        [&](const ompl::base::PlannerPtr &planner)
+        {
+            applySnapshot(runIndex);
+            planner->setProblemDefinition(setup.getProblemDefinition());
+            std::cerr << "\rbench: " << activePlanner << " run " << runIndex + 1 << "/" << options_.runs
+                      << "            " << std::flush;
+        });
+    const auto validator = std::dynamic_pointer_cast<ext::StateTimeMotionValidator>(si->getMotionValidator());
+    benchmark.setPostRunEvent(
+        [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+        {
+            planners::OptimizingPlanner::addRunProperties(planner, run);
+            const std::size_t k = runIndex % snapshotTimes_.size();
+            const double t = snapshotTimes_[k];
+            run["snapshot INTEGER"] = std::to_string(k);
+            run["snapshot_time REAL"] = ompl::toString(t);
+            if (run.count("front_end_time REAL") == 0)
+            {
+                run["front_end_time REAL"] = run["time REAL"];
+                run["back_end_time REAL"] = "0";
+            }
+            double clearance = std::numeric_limits<double>::infinity();
+            double trueClearance = std::numeric_limits<double>::infinity();
+            double arrival = std::numeric_limits<double>::quiet_NaN();
+            if (setup.haveSolutionPath())
+            {
+                const auto &path = setup.getSolutionPath();
+                const auto &truth = scenario_.world.groundTruth();
+                for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+                {
+                    const auto *a = path.getState(i)->as<StateTimeSpace::StateType>();
+                    const auto *b = path.getState(i + 1)->as<StateTimeSpace::StateType>();
+                    if (validator)
+                        clearance = std::min(clearance, validator->minimumClearance(a, b));
+                    trueClearance = std::min(
+                        {trueClearance, truth.minimumClearance(a->position(), a->time(), b->position(), b->time()),
+                         scenario_.world.staticObstacles().minimumClearance(a->position(), b->position())});
+                }
+                if (setup.haveExactSolutionPath())
+                    arrival = path.getState(path.getStateCount() - 1)->as<StateTimeSpace::StateType>()->time() - t;
+            }
+            run["min_clearance REAL"] = real(clearance);
+            run["true_min_clearance REAL"] = real(trueClearance);
+            run["arrival_time REAL"] = real(arrival);
+            ++runIndex;
+        });
+
+    ompl::tools::Benchmark::Request request(options_.timeLimit, options_.memoryLimit,
+                                            static_cast<unsigned int>(options_.runs));
+    request.displayProgress = false;
+    request.saveConsoleOutput = false;
+    request.simplify = false;
+    benchmark.benchmark(request);
+    std::cerr << '\n';
+
+    // Debian's OMPL writes "OMPL version " with an empty version: put the real one in the first line.
+    std::ostringstream buffer;
+    if (!benchmark.saveResultsToStream(buffer))
+        throw Exception("bench: OMPL's Benchmark recorded no data");
+    const std::string text = buffer.str();
+    const std::size_t endOfLine = text.find('\n');
+    log << omplVersionLine() << text.substr(endOfLine == std::string::npos ? text.size() : endOfLine);
+
+    std::vector<BenchmarkSummaryRow> rows;
+    for (const auto &experiment : benchmark.getRecordedExperimentData().planners)
+    {
+        BenchmarkSummaryRow row;
+        row.planner = experiment.name;
+        for (const auto &r : experiment.runs)
+        {
+            ++row.runs;
+            const auto value = [&r](const std::string &key)
+            {
+                const auto it = r.find(key);
+                return it == r.end() ? std::string() : it->second;
+            };
+            const bool solved = value("solved BOOLEAN") == "1";
+            row.solved += solved ? 1 : 0;
+            row.approximate += !solved && value("approximate solution BOOLEAN") == "1" ? 1 : 0;
+            row.meanTime += std::stod(value("time REAL").empty() ? "0" : value("time REAL"));
+            if (solved && !value("arrival_time REAL").empty())
+                row.meanArrivalTime += std::stod(value("arrival_time REAL"));
+        }
+        if (row.runs > 0)
+            row.meanTime /= row.runs;
+        if (row.solved > 0)
+            row.meanArrivalTime /= row.solved;
+        rows.push_back(row);
+    }
+    return rows;
+}
+}  // namespace stplan::benchmarks

@@ -1,0 +1,31 @@
+add_library(stplan_optimization
+    # Timed-ESDF: the analytic field over discs and polygons, and the grid-backed one
+    src/AnalyticTimedEsdf.cpp
+    src/GridTimedEsdf.cpp
+    # GP prior and support states
+    src/GpPrior.cpp
+    src/SupportTrajectory.cpp
+    src/PathMetrics.cpp
+    # Ceres residuals, one per file (private headers in src/factors/)
+    src/factors/GpPriorFactor.cpp
+    src/factors/PointObstacleFactor.cpp
+    src/factors/SweptObstacleFactor.cpp
+    src/factors/VelocityLimitFactor.cpp
+    src/factors/SegmentSpeedFactor.cpp
+    src/factors/BoundaryFactor.cpp
+    src/factors/EndPointFactor.cpp
+    # the MAP problem
+    src/TrajectoryOptimizer.cpp
+)
+add_library(stplan::optimization ALIAS stplan_optimization)
+set_target_properties(stplan_optimization PROPERTIES EXPORT_NAME optimization OUTPUT_NAME stplan_optimization)
+target_include_directories(stplan_optimization
+    PUBLIC
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE
+        ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Ceres stays private: no public header includes it (the residuals live in src/factors/).
+target_link_libraries(stplan_optimization
+    PUBLIC stplan::ompl_ext stplan::spaces ompl::ompl Eigen3::Eigen
+    PRIVATE Ceres::ceres stplan_warnings)

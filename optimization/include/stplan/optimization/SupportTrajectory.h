@@ -1,0 +1,58 @@
+#pragma once
+
+#include <ompl/geometric/PathGeometric.h>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+namespace stplan::optimization
+{
+/** \brief The support states xi_i = (p_i, v_i) at times t_i of the back end (DESIGN.md Section 5): the variables
+    of the MAP problem, resampled from any state-time path and turned back into one.
+
+    Times: t_i = t_0 + i dt for i < F, and t_F = the input's end time, where F is chosen so that the last interval
+    lies in [dt/2, 3 dt/2) (so only the last interval may differ from dt, and the support ends exactly where the
+    input does). Then slackSteps more states follow at spacing dt, held at the input's end point: room for the
+    optimizer to arrive a little later than the front end, which a trajectory that must first accelerate from the
+    robot's current velocity needs when the front end drives at full speed.
+
+    Positions interpolate the input linearly (its straight segments, held after its end); each velocity is that of
+    the straight motion to the next support state (the last state repeats the one before), so that the GP prior's
+    position error is zero on the initial guess and its velocity error is the input's change of velocity. */
+class SupportTrajectory
+{
+public:
+    SupportTrajectory() = default;
+
+    /** \brief Resamples a state-time path (stplan::spaces::StateTimeSpace states, times increasing) at the nominal
+        spacing timeStep (s, positive), plus slackSteps >= 0 held states. A path of one state gives one state. */
+    static SupportTrajectory fromPath(const ompl::geometric::PathGeometric &path, double timeStep, int slackSteps);
+
+    /** \brief The position a state-time path prescribes at time t (linear between states, held beyond its ends). */
+    static Eigen::Vector2d positionAt(const ompl::geometric::PathGeometric &path, double t);
+
+    std::size_t size() const { return times_.size(); }
+    /** \brief Support times, s. */
+    const std::vector<double> &times() const { return times_; }
+    /** \brief Support positions, m. */
+    std::vector<Eigen::Vector2d> &positions() { return positions_; }
+    const std::vector<Eigen::Vector2d> &positions() const { return positions_; }
+    /** \brief Support velocities, m/s. */
+    std::vector<Eigen::Vector2d> &velocities() { return velocities_; }
+    const std::vector<Eigen::Vector2d> &velocities() const { return velocities_; }
+    /** \brief Index of the state at the input's end time (size() - 1 - slack steps). */
+    std::size_t inputEndIndex() const { return inputEndIndex_; }
+
+    /** \brief The path of the support states: one waypoint per state at time t_i and position p_i, annotated (as a
+        state-time path is) with the velocity of the straight motion that leaves it; the last waypoint repeats the
+        velocity of the motion that reaches it. */
+    ompl::geometric::PathGeometric toPath(const ompl::base::SpaceInformationPtr &si) const;
+
+private:
+    std::vector<double> times_;
+    std::vector<Eigen::Vector2d> positions_;
+    std::vector<Eigen::Vector2d> velocities_;
+    std::size_t inputEndIndex_{0};
+};
+}  // namespace stplan::optimization

@@ -1,0 +1,88 @@
+#include "stplan/optimization/SupportTrajectory.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stplan/spaces/Exception.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+namespace stplan::optimization
+{
+using spaces::StateTimeSpace;
+
+Eigen::Vector2d SupportTrajectory::positionAt(const ompl::geometric::PathGeometric &path, double t)
+{
+    const std::size_t n = path.getStateCount();
+    const auto *first = path.getState(0)->as<StateTimeSpace::StateType>();
+    if (t <= first->time())
+        return first->position();
+    for (std::size_t i = 0; i + 1 < n; ++i)
+    {
+        const auto *a = path.getState(i)->as<StateTimeSpace::StateType>();
+        const auto *b = path.getState(i + 1)->as<StateTimeSpace::StateType>();
+        if (t <= b->time())
+        {
+            const double dt = b->time() - a->time();
+            const double s = dt > 0.0 ? (t - a->time()) / dt : 1.0;
+            return a->position() + s * (b->position() - a->position());
+        }
+    }
+    return path.getState(n - 1)->as<StateTimeSpace::StateType>()->position();
+}
+
+SupportTrajectory SupportTrajectory::fromPath(const ompl::geometric::PathGeometric &path, double timeStep,
+                                              int slackSteps)
+{
+    if (!(timeStep > 0.0) || slackSteps < 0)
+        throw Exception("SupportTrajectory: the time step must be positive and the slack steps >= 0");
+    SupportTrajectory support;
+    const std::size_t n = path.getStateCount();
+    if (n == 0)
+        return support;
+    const double t0 = path.getState(0)->as<StateTimeSpace::StateType>()->time();
+    const double t1 = path.getState(n - 1)->as<StateTimeSpace::StateType>()->time();
+    const double duration = t1 - t0;
+    support.times_.push_back(t0);
+    if (duration > 0.0)
+    {
+        // F intervals: F - 1 of length dt and a last one in [dt/2, 3 dt/2).
+        const long intervals = std::max(1L, std::lround(duration / timeStep));
+        for (long i = 1; i < intervals; ++i)
+            support.times_.push_back(t0 + static_cast<double>(i) * timeStep);
+        support.times_.push_back(t1);
+    }
+    support.inputEndIndex_ = support.times_.size() - 1;
+    if (duration > 0.0)
+        for (int j = 1; j <= slackSteps; ++j)
+            support.times_.push_back(t1 + j * timeStep);
+    for (double t : support.times_)
+        support.positions_.push_back(positionAt(path, t));
+    const std::size_t m = support.times_.size();
+    support.velocities_.assign(m, Eigen::Vector2d::Zero());
+    for (std::size_t i = 0; i + 1 < m; ++i)
+        support.velocities_[i] =
+            (support.positions_[i + 1] - support.positions_[i]) / (support.times_[i + 1] - support.times_[i]);
+    if (m > 1)
+        support.velocities_[m - 1] = support.velocities_[m - 2];
+    return support;
+}
+
+ompl::geometric::PathGeometric SupportTrajectory::toPath(const ompl::base::SpaceInformationPtr &si) const
+{
+    ompl::geometric::PathGeometric path(si);
+    const std::size_t m = times_.size();
+    ompl::base::State *state = si->allocState();
+    for (std::size_t i = 0; i < m; ++i)
+    {
+        Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+        if (i + 1 < m)
+            velocity = (positions_[i + 1] - positions_[i]) / (times_[i + 1] - times_[i]);
+        else if (m > 1)
+            velocity = (positions_[i] - positions_[i - 1]) / (times_[i] - times_[i - 1]);
+        state->as<StateTimeSpace::StateType>()->set(positions_[i], velocity, times_[i]);
+        path.append(state);
+    }
+    si->freeState(state);
+    return path;
+}
+}  // namespace stplan::optimization

@@ -1,0 +1,119 @@
+#pragma once
+
+#include <ompl/base/Planner.h>
+
+#include <cstddef>
+#include <map>
+#include <string>
+
+#include "stplan/ompl_ext/DynamicEnvironment.h"
+#include "stplan/optimization/TrajectoryOptimizer.h"
+
+namespace stplan::planners
+{
+OMPL_CLASS_FORWARD(OptimizingPlanner);
+
+/** \brief The `X+TESDF` decorator: any state-time planner X followed by the Timed-ESDF back end
+    (stplan::optimization::TrajectoryOptimizer), as one ompl::base::Planner. `ST` is `ST-FE+TESDF`.
+
+    solve(ptc) runs the inner planner under ptc, then optimizes its solution path under the same ptc and replaces
+    the problem definition's solution with the result: optimized if it passes the exact motion validator at least
+    as far as the input did, the inner planner's own path otherwise (a fallback, counted). An exact solution keeps
+    its end point fixed (it satisfies the goal), a partial one is held to its end softly; the returned status is the
+    inner planner's. The first support state is the problem's start state, with its velocity (the robot's current
+    one), so the back end smooths the change from the robot's motion to the plan.
+
+    Parameters: the inner planner's, forwarded under their own names, plus the back end's under the prefix
+    `tesdf_` (tesdf_qc, tesdf_epsilon, tesdf_sigma, tesdf_time_step, tesdf_iterations, tesdf_end_slack,
+    tesdf_slack_acceleration, tesdf_swept, tesdf_field), so that `--set planner.NAME=value` reaches both.
+
+    Requires a stplan::ext::StateTimeValidityChecker (the back end reads the predicted obstacles, the static
+    polygons and the boundary from its environment), like the front end does.
+
+    @par External documentation
+    H. Zhu, et al., Online State-Time Trajectory Planning Using Timed-ESDF in Highly Dynamic Environments, Section V. */
+class OptimizingPlanner : public ompl::base::Planner
+{
+public:
+    /** \brief Wraps inner (which must use the same SpaceInformation); name is the registered name, e.g. "RRT+TESDF".
+        Throws stplan::Exception for a null inner planner or invalid options. */
+    OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner, const std::string &name,
+                      const optimization::TrajectoryOptimizer::Options &options);
+    OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner, const std::string &name);
+    ~OptimizingPlanner() override = default;
+
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+    void setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef) override;
+    void getPlannerData(ompl::base::PlannerData &data) const override;
+    void clear() override;
+    void clearQuery() override;
+    void setup() override;
+
+    /** \brief The wrapped planner. */
+    const ompl::base::PlannerPtr &getInnerPlanner() const { return inner_; }
+
+    /** \brief All back-end settings at once; throws stplan::Exception if they are not valid. */
+    void setOptimizerOptions(const optimization::TrajectoryOptimizer::Options &options);
+    const optimization::TrajectoryOptimizer::Options &getOptimizerOptions() const { return optimizer_.options(); }
+
+    /** \brief Qc = qc I of the GP prior, m^2/s^3, positive (tesdf_qc). */
+    void setQc(double qc);
+    double getQc() const { return getOptimizerOptions().qc; }
+    /** \brief Safety margin eps beyond the safe distance, m, >= 0 (tesdf_epsilon). */
+    void setEpsilon(double epsilon);
+    double getEpsilon() const { return getOptimizerOptions().epsilon; }
+    /** \brief sigma of the obstacle likelihood, m, positive (tesdf_sigma). */
+    void setSigma(double sigma);
+    double getSigma() const { return getOptimizerOptions().sigmaObstacle; }
+    /** \brief Spacing d_t of the support states, s, in [0.01, 1] (tesdf_time_step). */
+    void setTimeStep(double timeStep);
+    double getTimeStep() const { return getOptimizerOptions().timeStep; }
+    /** \brief Levenberg-Marquardt iterations at most, >= 1 (tesdf_iterations). */
+    void setIterations(int iterations);
+    int getIterations() const { return getOptimizerOptions().maxIterations; }
+    /** \brief The most time the back end may add after the inner path's end, s, >= 0 (tesdf_end_slack). */
+    void setEndSlack(double slack);
+    double getEndSlack() const { return getOptimizerOptions().endTimeSlack; }
+    /** \brief The acceleration the end slack assumes for changing velocity, m/s^2, positive
+        (tesdf_slack_acceleration); smaller values give more slack. */
+    void setSlackAcceleration(double acceleration);
+    double getSlackAcceleration() const { return getOptimizerOptions().slackAcceleration; }
+    /** \brief "segment" (the paper's extended velocity obstacle) or "synchronized" (tesdf_swept). */
+    void setSweptQuery(const std::string &query);
+    std::string getSweptQuery() const;
+    /** \brief "analytic" (exact, default) or "grid" (per-slice distance transforms) (tesdf_field). */
+    void setField(const std::string &field);
+    std::string getField() const;
+
+    /** \brief Wall-clock time of the last solve's inner planner and back end, ms (0 before the first solve). */
+    double getLastFrontEndMs() const { return lastFrontEndMs_; }
+    double getLastBackEndMs() const { return lastBackEndMs_; }
+    /** \brief The back end's summary of the last solve (SKIPPED when the inner planner found no path). */
+    const optimization::TrajectoryOptimizer::Summary &getLastSummary() const { return lastSummary_; }
+    /** \brief How many solves ran the back end, and how many of those returned the inner path (fallbacks), since
+        construction (clear() does not reset them: they describe a whole closed-loop trial). */
+    std::size_t getOptimizedCount() const { return optimizedCount_; }
+    std::size_t getFallbackCount() const { return fallbackCount_; }
+
+    /** \brief An ompl::tools::Benchmark post-run event: for an OptimizingPlanner, adds the last solve's front-end
+        and back-end times and the back end's figures to the run's properties ("front_end_time REAL",
+        "back_end_time REAL", "back_end_cost REAL", "back_end_initial_cost REAL", "back_end_iterations INTEGER",
+        "back_end_fallback BOOLEAN", "back_end_input_valid BOOLEAN", "back_end_mean_sq_accel REAL",
+        "back_end_input_mean_sq_accel REAL"; times in s as OMPL's own "time REAL"); leaves other planners' runs
+        alone. Attach with benchmark.setPostRunEvent(&OptimizingPlanner::addRunProperties). */
+    static void addRunProperties(const ompl::base::PlannerPtr &planner, std::map<std::string, std::string> &properties);
+
+private:
+    ompl::base::PlannerPtr inner_;
+    optimization::TrajectoryOptimizer optimizer_;
+    ext::DynamicEnvironmentPtr environment_;
+    double lastFrontEndMs_{0.0};
+    double lastBackEndMs_{0.0};
+    optimization::TrajectoryOptimizer::Summary lastSummary_;
+    std::size_t optimizedCount_{0};
+    std::size_t fallbackCount_{0};
+
+    template <class Setter>
+    void updateOptions(Setter &&setter);
+};
+}  // namespace stplan::planners

@@ -1,0 +1,242 @@
+#include "stplan/planners/OptimizingPlanner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <chrono>
+#include <memory>
+#include <sstream>
+
+#include "stplan/ompl_ext/StateTimeValidityChecker.h"
+#include "stplan/spaces/Exception.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+namespace stplan::planners
+{
+using optimization::TrajectoryOptimizer;
+using spaces::StateTimeSpace;
+
+namespace
+{
+std::string number(double value)
+{
+    std::ostringstream out;
+    out.precision(17);
+    out << value;
+    return out.str();
+}
+}  // namespace
+
+OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner,
+                                     const std::string &name, const TrajectoryOptimizer::Options &options)
+    : ompl::base::Planner(si, name), inner_(std::move(inner)), optimizer_(options)
+{
+    if (!inner_)
+        throw Exception(name + ": no inner planner");
+    if (inner_->getSpaceInformation() != si)
+        throw Exception(name + ": the inner planner must use the same SpaceInformation");
+    if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
+        throw Exception(name + ": the state space must be a stplan::spaces::StateTimeSpace");
+    specs_ = inner_->getSpecs();
+    // The inner planner's parameters under their own names, then the back end's.
+    params().include(inner_->params());
+    declareParam<double>("tesdf_qc", this, &OptimizingPlanner::setQc, &OptimizingPlanner::getQc, "0.001:0.001:100.");
+    declareParam<double>("tesdf_epsilon", this, &OptimizingPlanner::setEpsilon, &OptimizingPlanner::getEpsilon,
+                         "0.:0.01:2.");
+    declareParam<double>("tesdf_sigma", this, &OptimizingPlanner::setSigma, &OptimizingPlanner::getSigma,
+                         "0.001:0.001:1.");
+    declareParam<double>("tesdf_time_step", this, &OptimizingPlanner::setTimeStep, &OptimizingPlanner::getTimeStep,
+                         "0.01:0.01:1.");
+    declareParam<int>("tesdf_iterations", this, &OptimizingPlanner::setIterations, &OptimizingPlanner::getIterations,
+                      "1:1:200");
+    declareParam<double>("tesdf_end_slack", this, &OptimizingPlanner::setEndSlack, &OptimizingPlanner::getEndSlack,
+                         "0.:0.1:5.");
+    declareParam<double>("tesdf_slack_acceleration", this, &OptimizingPlanner::setSlackAcceleration,
+                         &OptimizingPlanner::getSlackAcceleration, "0.1:0.1:20.");
+    declareParam<std::string>("tesdf_swept", this, &OptimizingPlanner::setSweptQuery, &OptimizingPlanner::getSweptQuery,
+                              "segment,synchronized");
+    declareParam<std::string>("tesdf_field", this, &OptimizingPlanner::setField, &OptimizingPlanner::getField,
+                              "analytic,grid");
+}
+
+OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner,
+                                     const std::string &name)
+    : OptimizingPlanner(si, std::move(inner), name, TrajectoryOptimizer::Options())
+{
+}
+
+template <class Setter>
+void OptimizingPlanner::updateOptions(Setter &&setter)
+{
+    TrajectoryOptimizer::Options options = optimizer_.options();
+    setter(options);
+    std::string error;
+    if (!options.isValid(&error))
+        throw Exception(getName() + ": " + error);
+    optimizer_ = TrajectoryOptimizer(options);
+}
+
+void OptimizingPlanner::setOptimizerOptions(const TrajectoryOptimizer::Options &options)
+{
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o = options; });
+}
+
+void OptimizingPlanner::setQc(double qc)
+{
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.qc = qc; });
+}
+
+void OptimizingPlanner::setEpsilon(double epsilon)
+{
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.epsilon = epsilon; });
+}
+
+void OptimizingPlanner::setSigma(double sigma)
+{
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.sigmaObstacle = sigma; });
+}
+
+void OptimizingPlanner::setTimeStep(double timeStep)
+{
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.timeStep = timeStep; });
+}
+
+void OptimizingPlanner::setIterations(int iterations)
+{
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.maxIterations = iterations; });
+}
+
+void OptimizingPlanner::setEndSlack(double slack)
+{
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.endTimeSlack = slack; });
+}
+
+void OptimizingPlanner::setSlackAcceleration(double acceleration)
+{
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.slackAcceleration = acceleration; });
+}
+
+void OptimizingPlanner::setSweptQuery(const std::string &query)
+{
+    if (query != "segment" && query != "synchronized")
+        throw Exception(getName() + ": tesdf_swept must be segment or synchronized, got '" + query + "'");
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.sweptSegment = query == "segment"; });
+}
+
+std::string OptimizingPlanner::getSweptQuery() const
+{
+    return getOptimizerOptions().sweptSegment ? "segment" : "synchronized";
+}
+
+void OptimizingPlanner::setField(const std::string &field)
+{
+    if (field != "analytic" && field != "grid")
+        throw Exception(getName() + ": tesdf_field must be analytic or grid, got '" + field + "'");
+    updateOptions(
+        [&](TrajectoryOptimizer::Options &o)
+        { o.field = field == "grid" ? TrajectoryOptimizer::Field::GRID : TrajectoryOptimizer::Field::ANALYTIC; });
+}
+
+std::string OptimizingPlanner::getField() const
+{
+    return getOptimizerOptions().field == TrajectoryOptimizer::Field::GRID ? "grid" : "analytic";
+}
+
+void OptimizingPlanner::setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef)
+{
+    ompl::base::Planner::setProblemDefinition(pdef);
+    inner_->setProblemDefinition(pdef);
+}
+
+void OptimizingPlanner::setup()
+{
+    ompl::base::Planner::setup();
+    const auto *checker = dynamic_cast<const ext::StateTimeValidityChecker *>(si_->getStateValidityChecker().get());
+    if (checker == nullptr)
+        throw Exception(getName() + ": the validity checker must be a stplan::ext::StateTimeValidityChecker");
+    environment_ = checker->getEnvironment();
+    if (!inner_->isSetup())
+        inner_->setup();
+}
+
+void OptimizingPlanner::clear()
+{
+    ompl::base::Planner::clear();
+    inner_->clear();
+    lastFrontEndMs_ = 0.0;
+    lastBackEndMs_ = 0.0;
+    lastSummary_ = TrajectoryOptimizer::Summary();
+}
+
+void OptimizingPlanner::clearQuery()
+{
+    ompl::base::Planner::clearQuery();
+    inner_->clearQuery();
+}
+
+void OptimizingPlanner::getPlannerData(ompl::base::PlannerData &data) const
+{
+    inner_->getPlannerData(data);
+}
+
+ompl::base::PlannerStatus OptimizingPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    using Clock = std::chrono::steady_clock;
+    checkValidity();
+    if (inner_->getProblemDefinition() != pdef_)
+        inner_->setProblemDefinition(pdef_);
+    lastSummary_ = TrajectoryOptimizer::Summary();
+    lastBackEndMs_ = 0.0;
+
+    const auto frontBegin = Clock::now();
+    const ompl::base::PlannerStatus status = inner_->solve(ptc);
+    lastFrontEndMs_ = std::chrono::duration<double, std::milli>(Clock::now() - frontBegin).count();
+    const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    if ((!exact && status != ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) || !pdef_->hasSolution())
+        return status;
+    const auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef_->getSolutionPath());
+    if (!path || path->getStateCount() == 0 || pdef_->getStartStateCount() == 0)
+        return status;
+
+    const auto backBegin = Clock::now();
+    const Eigen::Vector2d startVelocity = pdef_->getStartState(0)->as<StateTimeSpace::StateType>()->velocity();
+    auto optimized = std::make_shared<ompl::geometric::PathGeometric>(si_);
+    TrajectoryOptimizer::Query query;
+    query.path = path.get();
+    query.startVelocity = startVelocity;
+    query.endCondition =
+        exact ? TrajectoryOptimizer::EndCondition::HOLD_EXACTLY : TrajectoryOptimizer::EndCondition::HOLD_SOFTLY;
+    query.goal = pdef_->getGoal().get();
+    lastSummary_ = optimizer_.optimize(query, *environment_, ptc, optimized.get());
+    ++optimizedCount_;
+    if (lastSummary_.fellBack)
+        ++fallbackCount_;
+    double difference = 0.0;
+    const bool satisfied =
+        pdef_->getGoal()->isSatisfied(optimized->getState(optimized->getStateCount() - 1), &difference);
+    pdef_->clearSolutionPaths();
+    pdef_->addSolutionPath(optimized, !satisfied, satisfied ? 0.0 : difference, getName());
+    lastBackEndMs_ = std::chrono::duration<double, std::milli>(Clock::now() - backBegin).count();
+    // A partial input whose optimized path reaches the goal (it is validated) is an exact solution now; an exact one
+    // keeps its end point fixed, so it stays exact.
+    return satisfied ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+}
+
+void OptimizingPlanner::addRunProperties(const ompl::base::PlannerPtr &planner,
+                                         std::map<std::string, std::string> &properties)
+{
+    const auto *optimizing = dynamic_cast<const OptimizingPlanner *>(planner.get());
+    if (optimizing == nullptr)
+        return;
+    const TrajectoryOptimizer::Summary &summary = optimizing->getLastSummary();
+    properties["front_end_time REAL"] = number(optimizing->getLastFrontEndMs() / 1000.0);
+    properties["back_end_time REAL"] = number(optimizing->getLastBackEndMs() / 1000.0);
+    properties["back_end_cost REAL"] = number(summary.finalCost);
+    properties["back_end_initial_cost REAL"] = number(summary.initialCost);
+    properties["back_end_iterations INTEGER"] = std::to_string(summary.iterations);
+    properties["back_end_fallback BOOLEAN"] = summary.fellBack ? "1" : "0";
+    properties["back_end_input_valid BOOLEAN"] = summary.inputValid ? "1" : "0";
+    properties["back_end_mean_sq_accel REAL"] = number(summary.outputMeanSquaredAcceleration);
+    properties["back_end_input_mean_sq_accel REAL"] = number(summary.inputMeanSquaredAcceleration);
+}
+}  // namespace stplan::planners

@@ -1,0 +1,169 @@
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "stplan/benchmarks/BenchmarkRunner.h"
+#include "stplan/benchmarks/CommandLine.h"
+#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/planners/PlannerRegistry.h"
+#include "stplan/spaces/Exception.h"
+
+using stplan::benchmarks::BenchmarkOptions;
+using stplan::benchmarks::BenchmarkRunner;
+
+namespace
+{
+const char *STATISTICS = "/usr/bin/ompl_benchmark_statistics";
+
+std::filesystem::path scratch(const std::string &name)
+{
+    const auto path = std::filesystem::temp_directory_path() / ("stplan_bench_test_" + name);
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+    return path;
+}
+
+std::string readFile(const std::filesystem::path &path)
+{
+    std::ifstream in(path);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+
+/** Runs a shell command and returns its standard output. */
+std::string shell(const std::string &command)
+{
+    std::string output;
+    if (FILE *pipe = popen(command.c_str(), "r"))
+    {
+        char buffer[4096];
+        std::size_t n;
+        while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0)
+            output.append(buffer, n);
+        pclose(pipe);
+    }
+    return output;
+}
+
+/** A one-line sqlite query through python3's sqlite3 module (or the sqlite3 tool): rows as "a|b|c" lines. */
+std::string query(const std::filesystem::path &db, const std::string &sql)
+{
+    if (std::system("command -v sqlite3 > /dev/null 2>&1") == 0)
+        return shell("sqlite3 '" + db.string() + "' \"" + sql + "\"");
+    return shell(
+        "/usr/bin/python3 -c \"import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); "
+        "[print('|'.join(map(str, r))) for r in c.execute(sys.argv[2])]\" '" +
+        db.string() + "' \"" + sql + "\"");
+}
+
+const stplan::ext::Scenario &sim()
+{
+    static const stplan::ext::Scenario scenario = stplan::ext::ScenarioCatalog(STPLAN_DATA_DIR).load("sim");
+    return scenario;
+}
+}  // namespace
+
+TEST(BenchmarkRunner, DrawsTheSnapshotsOfTheEvalTrials)
+{
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    BenchmarkOptions options;
+    options.runs = 4;
+    options.seed = 9;
+    const BenchmarkRunner a(sim(), registry, options);
+    const BenchmarkRunner b(sim(), registry, options);
+    ASSERT_EQ(a.snapshotTimes().size(), 4u);
+    EXPECT_EQ(a.snapshotTimes(), b.snapshotTimes());
+    options.snapshotTimes = {12.5};
+    EXPECT_EQ(BenchmarkRunner(sim(), registry, options).snapshotTimes(), std::vector<double>{12.5});
+    options.runs = 0;
+    EXPECT_THROW(BenchmarkRunner(sim(), registry, options), stplan::InputError);
+}
+
+TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerArenaDatabase)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    BenchmarkOptions options;
+    options.runs = 3;
+    options.timeLimit = 0.1;
+    options.horizon = 8.0;
+    options.plannerParameters["range"] = "2.0";  // RRTConnect's; WG has none, which is fine
+    const BenchmarkRunner runner(sim(), registry, options);
+    const auto dir = scratch("log");
+    const auto log = dir / "sim.log";
+    std::vector<stplan::benchmarks::BenchmarkSummaryRow> rows;
+    {
+        std::ofstream out(log);
+        testing::internal::CaptureStderr();
+        rows = runner.run({"WG", "RRTConnect"}, out);
+        testing::internal::GetCapturedStderr();
+    }
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].planner, "geometric_WG");
+    EXPECT_EQ(rows[0].runs, 3);
+    EXPECT_EQ(rows[1].planner, "geometric_RRTConnect");
+
+    const std::string text = readFile(log);
+    EXPECT_EQ(text.rfind("OMPL version 1.5.2\n", 0), 0u) << text.substr(0, 40);
+    for (const char *property : {"front_end_time REAL", "back_end_time REAL", "min_clearance REAL", "arrival_time REAL",
+                                 "snapshot INTEGER", "snapshot_time REAL"})
+        EXPECT_NE(text.find(std::string("\n") + property + "\n"), std::string::npos) << property;
+    EXPECT_NE(text.find("range = 2"), std::string::npos);  // the declared settings, as set
+
+    if (!std::filesystem::exists(STATISTICS))
+        GTEST_SKIP() << STATISTICS << " is not installed (Debian package ompl-demos): the log was not converted";
+    const auto db = dir / "sim.db";
+    const std::string output = shell(std::string(STATISTICS) + " '" + log.string() + "' -d '" + db.string() + "' 2>&1");
+    ASSERT_TRUE(std::filesystem::exists(db)) << output;
+    EXPECT_EQ(query(db, "SELECT version, runcount FROM experiments"), "OMPL 1.5.2|3\n");
+    EXPECT_EQ(query(db, "SELECT name FROM plannerConfigs ORDER BY id"), "geometric_WG\ngeometric_RRTConnect\n");
+    EXPECT_NE(query(db, "SELECT settings FROM plannerConfigs WHERE name = 'geometric_RRTConnect'").find("range"),
+              std::string::npos);
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs"), "6\n");
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE front_end_time IS NULL OR back_end_time IS NULL"), "0\n");
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE correct_solution = 0"), "0\n");
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE solved = 1 AND arrival_time IS NULL"), "0\n");
+    // Planner Arena reads these tables; progress rows exist only for planners reporting progress properties.
+    EXPECT_EQ(query(db,
+                    "SELECT count(*) FROM sqlite_master WHERE name IN "
+                    "('experiments', 'plannerConfigs', 'runs', 'progress', 'enums')"),
+              "5\n");
+}
+
+TEST(BenchmarkRunner, CommandLineRejectsAnUnknownPlannerWithExitCode2)
+{
+    const auto dir = scratch("cli");
+    testing::internal::CaptureStderr();
+    const int code = stplan::benchmarks::runCommandLine(
+        {"bench", "--scenario", "sim", "--planner", "NoSuchPlanner", "--out", (dir / "x.log").string()});
+    const std::string errors = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(code, 2);
+    EXPECT_NE(errors.find("--planner NoSuchPlanner"), std::string::npos) << errors;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.log"));
+}
+
+TEST(BenchmarkRunner, CommandLineWritesTheLog)
+{
+    const auto dir = scratch("cli_log");
+    const auto log = dir / "stu3.log";
+    testing::internal::CaptureStderr();
+    testing::internal::CaptureStdout();
+    const int code =
+        stplan::benchmarks::runCommandLine({"bench", "--scenario", "students003", "--planner", "VO,WG", "--runs", "2",
+                                            "--time-limit", "0.1", "--seed", "4", "--out", log.string()});
+    const std::string errors = testing::internal::GetCapturedStderr();
+    const std::string table = testing::internal::GetCapturedStdout();
+    ASSERT_EQ(code, 0) << errors;
+    EXPECT_NE(table.find("geometric_VO"), std::string::npos) << table;
+    const std::string text = readFile(log);
+    EXPECT_EQ(text.rfind("OMPL version 1.5.2\nExperiment students003\n", 0), 0u) << text.substr(0, 60);
+    EXPECT_NE(text.find("2 runs per planner"), std::string::npos);
+}

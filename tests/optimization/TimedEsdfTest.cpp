@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "common/RandomObstacles.h"
+#include "stplan/optimization/AnalyticTimedEsdf.h"
+#include "stplan/optimization/GridTimedEsdf.h"
+
+using namespace stplan::optimization;
+namespace ext = stplan::ext;
+
+namespace
+{
+ext::StaticObstacles onePillar()
+{
+    ext::StaticObstacles pillars;
+    pillars.add(ext::StaticPolygon({{4.0, 4.0}, {5.0, 4.0}, {5.0, 5.0}, {4.0, 5.0}}, 0.1));
+    return pillars;
+}
+}  // namespace
+
+TEST(AnalyticTimedEsdf, DistanceIsTheClearanceOfTheObstacles)
+{
+    std::mt19937_64 engine(1);
+    std::uniform_real_distribution<double> position(0.0, 10.0);
+    std::uniform_real_distribution<double> time(0.0, 6.0);
+    const ext::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
+    const ext::StaticObstacles pillars = onePillar();
+    AnalyticTimedEsdf field(obstacles, pillars);
+    field.setSlices({0.0, 0.1, 0.2}, {0.1, 0.1, 0.0});
+    for (int trial = 0; trial < 1000; ++trial)
+    {
+        const Eigen::Vector2d p(position(engine), position(engine));
+        const double t = trial % 3 == 0 ? 0.1 * (trial % 9 / 3) : time(engine);  // cached slices and other times
+        const double expected = std::min(obstacles.clearance(p, t), pillars.clearance(p));
+        Eigen::Vector2d gradient;
+        EXPECT_NEAR(field.distance(p, t, &gradient), expected, 1e-12) << trial;
+        EXPECT_NEAR(gradient.norm(), 1.0, 1e-9);
+    }
+}
+
+TEST(AnalyticTimedEsdf, SynchronizedSweptDistanceIsTheMotionValidatorsClearance)
+{
+    std::mt19937_64 engine(2);
+    std::uniform_real_distribution<double> position(0.0, 10.0);
+    std::uniform_real_distribution<double> velocity(-1.8, 1.8);
+    std::uniform_real_distribution<double> time(0.0, 5.0);
+    const ext::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
+    AnalyticTimedEsdf::Options synchronized;
+    synchronized.sweptQuery = AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED;
+    const AnalyticTimedEsdf exact(obstacles, ext::StaticObstacles(), synchronized);
+    const AnalyticTimedEsdf segment(obstacles, ext::StaticObstacles());
+    for (int trial = 0; trial < 1000; ++trial)
+    {
+        const Eigen::Vector2d p(position(engine), position(engine));
+        const Eigen::Vector2d v(velocity(engine), velocity(engine));
+        const double t = time(engine);
+        const double d = 0.1 + 0.4 * (trial % 5) / 4.0;
+        const double reference = obstacles.minimumClearance(p, t, p + v * d, t + d);
+        const double value = exact.sweptDistance(p, v, t, d, nullptr, nullptr);
+        EXPECT_NEAR(value, reference, 1e-9) << trial;
+        // The paper's segment-against-segment distance is never larger: it is the conservative one.
+        EXPECT_LE(segment.sweptDistance(p, v, t, d, nullptr, nullptr), value + 1e-12) << trial;
+    }
+}
+
+TEST(AnalyticTimedEsdf, SweptDistanceToAPolygonIsTheSegmentDistance)
+{
+    const AnalyticTimedEsdf field(ext::MovingObstacles(), onePillar());
+    Eigen::Vector2d gp;
+    Eigen::Vector2d gv;
+    // Passing under the pillar at y = 3.5, 0.5 below it: 0.4 clear beyond its margin.
+    EXPECT_NEAR(field.sweptDistance({3.0, 3.5}, {10.0, 0.0}, 0.0, 0.3, &gp, &gv), 0.4, 1e-12);
+    EXPECT_NEAR(gp.y(), -1.0, 1e-12);
+    // Through the pillar: negative, with a gradient that pushes out.
+    EXPECT_LT(field.sweptDistance({3.0, 4.5}, {10.0, 0.0}, 0.0, 0.3, &gp, &gv), -0.1);
+    EXPECT_GT(gp.norm(), 0.5);
+    // No obstacle at all: +inf, and a hinge on it is inactive.
+    const AnalyticTimedEsdf empty{ext::MovingObstacles(), ext::StaticObstacles()};
+    EXPECT_TRUE(std::isinf(empty.distance({1.0, 1.0}, 0.0, &gp)));
+    EXPECT_EQ(gp.norm(), 0.0);
+}
+
+TEST(GridTimedEsdf, AgreesWithTheAnalyticFieldWithinTheResolution)
+{
+    std::mt19937_64 engine(3);
+    std::uniform_real_distribution<double> position(0.5, 9.5);
+    const ext::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
+    const ext::StaticObstacles pillars = onePillar();
+    const std::vector<double> times{0.0, 0.5, 1.0};
+    GridTimedEsdf::Options options;
+    options.resolution = 0.05;
+    const GridTimedEsdf grid({0.0, 0.0}, {10.0, 10.0}, obstacles, pillars, times, options);
+    const AnalyticTimedEsdf exact(obstacles, pillars);
+    EXPECT_EQ(grid.columns(), 200);
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+        const Eigen::Vector2d p(position(engine), position(engine));
+        const double t = times[trial % 3];
+        const double reference = exact.distance(p, t, nullptr);
+        if (reference > 3.0)
+            continue;  // far from everything the transform is exact too, but the check is about the obstacles
+        // Outside, both are the distance to the nearest obstacle; inside overlapping discs the transform measures
+        // the depth into their union, which the per-disc minimum does not, so only the sign is compared there.
+        if (reference >= 0.0)
+        {
+            EXPECT_NEAR(grid.distance(p, t, nullptr), reference, 1.5 * options.resolution) << trial;
+        }
+        else
+        {
+            EXPECT_LT(grid.distance(p, t, nullptr), 1.5 * options.resolution) << trial;
+        }
+    }
+}
+
+TEST(GridTimedEsdf, InterpolatesLinearlyBetweenSlices)
+{
+    ext::ObstacleTrack walker(1, 0.5);
+    walker.addSample(0.0, {2.0, 5.0});
+    walker.setTailVelocity({1.0, 0.0});
+    const GridTimedEsdf grid({0.0, 0.0}, {10.0, 10.0}, ext::MovingObstacles({walker}), ext::StaticObstacles(),
+                             {0.0, 1.0}, GridTimedEsdf::Options());
+    const Eigen::Vector2d p(6.0, 5.0);
+    const double d0 = grid.distance(p, 0.0, nullptr);
+    const double d1 = grid.distance(p, 1.0, nullptr);
+    EXPECT_NEAR(d0, 3.5, 0.1);
+    EXPECT_NEAR(d1, 2.5, 0.1);
+    EXPECT_NEAR(grid.distance(p, 0.25, nullptr), 0.75 * d0 + 0.25 * d1, 1e-12);
+    EXPECT_EQ(grid.distance(p, -3.0, nullptr), d0);  // held before the first slice
+    EXPECT_EQ(grid.distance(p, 7.0, nullptr), d1);   // and after the last
+}

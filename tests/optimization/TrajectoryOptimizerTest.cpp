@@ -1,0 +1,237 @@
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
+#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/ompl_ext/YamlScenarioReader.h"
+#include "stplan/optimization/PathMetrics.h"
+#include "stplan/optimization/SupportTrajectory.h"
+#include "stplan/optimization/TrajectoryOptimizer.h"
+#include "stplan/planners/OptimizingPlanner.h"
+#include "stplan/planners/PlannerRegistry.h"
+#include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+using stplan::optimization::TrajectoryOptimizer;
+using stplan::spaces::StateTimeSpace;
+namespace ext = stplan::ext;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+/** The front end whose paths the back end is tested on: ST-FE once it is registered, the straight-line planner
+    before (the test is written against the registry, so it switches by itself). */
+std::string inputPlanner(const stplan::planners::PlannerRegistry &registry)
+{
+    return registry.contains("ST-FE") ? "ST-FE" : "Straight";
+}
+
+double median(std::vector<double> values)
+{
+    if (values.empty())
+        return 0.0;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/** The figures of one batch of optimizations. */
+struct Tally
+{
+    int inputs{0};
+    int validInputs{0};
+    int validOutputs{0};
+    int optimizedValid{0};
+    int fallbacks{0};
+    int exactInputs{0};
+    double inputAcceleration{0.0};
+    double outputAcceleration{0.0};
+    std::vector<double> reductions;
+    std::vector<double> solveMs;
+};
+}  // namespace
+
+TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnapshots)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(7);
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    const std::string plannerName = inputPlanner(registry);
+    const ext::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const TrajectoryOptimizer optimizer;
+    const ext::ConstantVelocityPredictor predictor;
+    const std::vector<std::pair<std::string, int>> scenarios = {
+        {"sim", 300}, {"students001", 250}, {"students003", 250}, {"crowds_zara01", 100}, {"biwi_hotel", 100}};
+    std::mt19937_64 engine(2024);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Tally total;
+    for (const auto &[name, count] : scenarios)
+    {
+        const ext::Scenario scenario = catalog.load(name);
+        ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
+        const auto &si = setup.getSpaceInformation();
+        const double vMax = scenario.limits.vMax;
+        Tally tally;
+        int attempts = 0;
+        while (tally.inputs < count && attempts < 50 * count)
+        {
+            ++attempts;
+            const double t = scenario.trialTimeBegin + unit(engine) * (scenario.trialTimeEnd - scenario.trialTimeBegin);
+            setup.setObstacles(predictor.predict(scenario.world.observe(t)));
+            // Half of the queries start where the trials start, half anywhere in the workspace.
+            Eigen::Vector2d start = scenario.start;
+            if (unit(engine) < 0.5)
+            {
+                const Eigen::Vector2d low = scenario.world.boundary().lowerCorner();
+                const Eigen::Vector2d high = scenario.world.boundary().upperCorner();
+                start = low + Eigen::Vector2d(unit(engine), unit(engine)).cwiseProduct(high - low);
+            }
+            const Eigen::Vector2d velocity = vMax * Eigen::Vector2d(unit(engine) - 0.5, unit(engine) - 0.5);
+            setup.setQuery(start, velocity, t, scenario.goal);
+            if (!si->isValid(setup.getProblemDefinition()->getStartState(0)))
+                continue;
+            const ob::PlannerPtr planner = registry.create(plannerName, si);
+            planner->setProblemDefinition(setup.getProblemDefinition());
+            const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(1.0));
+            const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+            if (!(exact || status == ob::PlannerStatus::APPROXIMATE_SOLUTION) ||
+                !setup.getProblemDefinition()->hasSolution())
+                continue;
+            const auto &input = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+            if (input.getStateCount() < 2)
+                continue;
+            og::PathGeometric output(si);
+            TrajectoryOptimizer::Query query;
+            query.path = &input;
+            query.startVelocity = velocity;
+            query.endCondition = exact ? TrajectoryOptimizer::EndCondition::HOLD_EXACTLY
+                                       : TrajectoryOptimizer::EndCondition::HOLD_SOFTLY;
+            query.goal = setup.getProblemDefinition()->getGoal().get();
+            const auto summary =
+                optimizer.optimize(query, *setup.getEnvironment(), ob::plannerNonTerminatingCondition(), &output);
+            ++tally.inputs;
+            tally.exactInputs += exact ? 1 : 0;
+            const bool inputValid = std::isinf(stplan::optimization::firstInvalidTime(input));
+            const bool outputValid = std::isinf(stplan::optimization::firstInvalidTime(output));
+            EXPECT_EQ(inputValid, summary.inputValid);
+            tally.validInputs += inputValid ? 1 : 0;
+            tally.validOutputs += outputValid ? 1 : 0;
+            tally.optimizedValid += summary.optimizedValid ? 1 : 0;
+            tally.fallbacks += summary.fellBack ? 1 : 0;
+            // Never worse: valid wherever the input was valid.
+            if (inputValid)
+            {
+                EXPECT_TRUE(outputValid) << name << " at t = " << t << ": " << summary.briefReport();
+            }
+            // Both measured the same way, over the input's duration, from the robot's current velocity.
+            const double inputEnd = input.getState(input.getStateCount() - 1)->as<StateTimeSpace::StateType>()->time();
+            const double a0 = stplan::optimization::meanSquaredAcceleration(input, velocity, 0.1);
+            const double a1 = stplan::optimization::meanSquaredAcceleration(output, velocity, 0.1, inputEnd);
+            EXPECT_NEAR(a0, summary.inputMeanSquaredAcceleration, 1e-9 * (1.0 + a0));
+            EXPECT_NEAR(a1, summary.outputMeanSquaredAcceleration, 1e-9 * (1.0 + a1));
+            tally.inputAcceleration += a0;
+            tally.outputAcceleration += a1;
+            if (a0 > 0.0)
+                tally.reductions.push_back(1.0 - a1 / a0);
+            tally.solveMs.push_back(summary.totalMs);
+        }
+        EXPECT_EQ(tally.inputs, count) << name << ": too few queries gave a path";
+        std::printf(
+            "[ %s ] %s inputs %d (exact %d): valid in %d / out %d (optimized valid %d), fallbacks %d, mean sq. "
+            "accel. %.3f -> %.3f m^2/s^4, median reduction %.1f %%, median back end %.2f ms\n",
+            name.c_str(), plannerName.c_str(), tally.inputs, tally.exactInputs, tally.validInputs, tally.validOutputs,
+            tally.optimizedValid, tally.fallbacks, tally.inputAcceleration / tally.inputs,
+            tally.outputAcceleration / tally.inputs, 100.0 * median(tally.reductions), median(tally.solveMs));
+        total.inputs += tally.inputs;
+        total.exactInputs += tally.exactInputs;
+        total.validInputs += tally.validInputs;
+        total.validOutputs += tally.validOutputs;
+        total.optimizedValid += tally.optimizedValid;
+        total.fallbacks += tally.fallbacks;
+        total.inputAcceleration += tally.inputAcceleration;
+        total.outputAcceleration += tally.outputAcceleration;
+        total.reductions.insert(total.reductions.end(), tally.reductions.begin(), tally.reductions.end());
+        total.solveMs.insert(total.solveMs.end(), tally.solveMs.begin(), tally.solveMs.end());
+    }
+    ASSERT_GE(total.inputs, 1000);
+    EXPECT_GE(total.validOutputs, total.validInputs);
+    EXPECT_LT(total.outputAcceleration, total.inputAcceleration);
+    const double medianReduction = median(total.reductions);
+    const double fallbackFraction = static_cast<double>(total.fallbacks) / total.inputs;
+    EXPECT_GT(medianReduction, 0.0);
+    RecordProperty("input_planner", plannerName);
+    RecordProperty("inputs", total.inputs);
+    RecordProperty("valid_inputs", total.validInputs);
+    RecordProperty("valid_outputs", total.validOutputs);
+    RecordProperty("invalid_outputs", total.inputs - total.validOutputs);
+    RecordProperty("fallbacks", total.fallbacks);
+    RecordProperty("fallback_fraction", std::to_string(fallbackFraction));
+    RecordProperty("median_accel_reduction", std::to_string(medianReduction));
+    RecordProperty("mean_sq_accel_input", std::to_string(total.inputAcceleration / total.inputs));
+    RecordProperty("mean_sq_accel_output", std::to_string(total.outputAcceleration / total.inputs));
+    RecordProperty("median_back_end_ms", std::to_string(median(total.solveMs)));
+    std::printf(
+        "[ all ] %s inputs %d: valid in %d / out %d (invalid outputs %d), fallbacks %d (%.1f %%), mean sq. accel. "
+        "%.3f -> %.3f m^2/s^4, median reduction %.1f %%, median back end %.2f ms\n",
+        plannerName.c_str(), total.inputs, total.validInputs, total.validOutputs, total.inputs - total.validOutputs,
+        total.fallbacks, 100.0 * fallbackFraction, total.inputAcceleration / total.inputs,
+        total.outputAcceleration / total.inputs, 100.0 * medianReduction, median(total.solveMs));
+}
+
+TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)
+{
+    // The straight motion passes 0.1 m below a wall (tests/resources/static_polygon.yaml): valid, but closer than the
+    // back end's margin eps. Straight+TESDF must bend it out to eps, and keep it exactly valid.
+    const ext::Scenario scenario = ext::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/static_polygon.yaml");
+    ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
+    setup.getEnvironment()->setStaticObstacles(scenario.world.staticObstacles());
+    const auto &si = setup.getSpaceInformation();
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    const ext::StaticObstacles &walls = scenario.world.staticObstacles();
+    const double eps = TrajectoryOptimizer::Options().epsilon;
+    for (const double speed : {0.0, 1.0})
+    {
+        setup.setQuery(scenario.start, {speed, 0.0}, 0.0, scenario.goal);
+        // The input: straight and valid, 0.1 m from the wall.
+        const ob::PlannerPtr straight = registry.create("Straight", si);
+        straight->setProblemDefinition(setup.getProblemDefinition());
+        ASSERT_EQ(straight->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        const og::PathGeometric input = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+        EXPECT_NEAR(walls.minimumClearance(stplan::optimization::SupportTrajectory::positionAt(input, 0.0),
+                                           stplan::optimization::SupportTrajectory::positionAt(input, 100.0)),
+                    0.1, 1e-12);
+
+        setup.setQuery(scenario.start, {speed, 0.0}, 0.0, scenario.goal);
+        const ob::PlannerPtr planner = registry.create("Straight+TESDF", si);
+        planner->setProblemDefinition(setup.getProblemDefinition());
+        ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        const og::PathGeometric &output = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+        const auto &summary = dynamic_cast<const stplan::planners::OptimizingPlanner &>(*planner).getLastSummary();
+        EXPECT_FALSE(summary.fellBack) << summary.briefReport();
+        EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(output)));
+        double clearance = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i + 1 < output.getStateCount(); ++i)
+            clearance = std::min(
+                clearance, walls.minimumClearance(output.getState(i)->as<StateTimeSpace::StateType>()->position(),
+                                                  output.getState(i + 1)->as<StateTimeSpace::StateType>()->position()));
+        // The hinge is soft (sigma = 2 cm against the prior and the speed limits): eps is kept to within 1 cm.
+        EXPECT_GT(clearance, eps - 0.01) << summary.briefReport();
+        RecordProperty("static_clearance_m", std::to_string(clearance));
+        std::printf("[ static polygon ] start speed %.1f m/s: clearance %.4f m (eps %.2f m), %s\n", speed, clearance,
+                    eps, summary.briefReport().c_str());
+    }
+}

@@ -1,0 +1,197 @@
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/optimization/PathMetrics.h"
+#include "stplan/planners/OptimizingPlanner.h"
+#include "stplan/planners/PlannerRegistry.h"
+#include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/spaces/Exception.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+using stplan::planners::OptimizingPlanner;
+using stplan::planners::PlannerRegistry;
+namespace ext = stplan::ext;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+bool endsWith(const std::string &text, const std::string &suffix)
+{
+    return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::shared_ptr<ext::StateTimeSetup> crossingSetup()
+{
+    auto setup = std::make_shared<ext::StateTimeSetup>(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
+                                                       ext::RobotLimits{1.8, 0.3});
+    // An obstacle that crosses the straight line well behind the robot: the straight motion is valid.
+    ext::ObstacleTrack walker(1, 0.3);
+    walker.addSample(0.0, {2.0, 9.0});
+    walker.setTailVelocity({0.0, -1.0});
+    setup->setObstacles(ext::MovingObstacles({walker}));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    return setup;
+}
+}  // namespace
+
+TEST(PlannerRegistry, EveryPlannerHasATesdfVariantAndStIsStFeTesdf)
+{
+    const PlannerRegistry registry = PlannerRegistry::withDefaults();
+    const std::vector<std::string> names = registry.names();
+    for (const std::string &name : names)
+    {
+        if (endsWith(name, "+TESDF") || name == "ST")
+        {
+            EXPECT_FALSE(registry.contains(name + "+TESDF")) << "a variant of a variant: " << name;
+            continue;
+        }
+        EXPECT_TRUE(registry.contains(name + "+TESDF")) << name;
+    }
+    EXPECT_EQ(registry.contains("ST"), registry.contains("ST-FE"));
+}
+
+TEST(PlannerRegistry, AddOptimizedVariantsCoversPlannersAddedLaterAndIsIdempotent)
+{
+    PlannerRegistry registry;
+    registry.add(
+        "Mine",
+        [](const ob::SpaceInformationPtr &si) { return std::make_shared<stplan::planners::StraightLinePlanner>(si); },
+        "a user's planner");
+    registry.addOptimizedVariants();
+    EXPECT_TRUE(registry.contains("Mine+TESDF"));
+    EXPECT_FALSE(registry.contains("ST"));  // no ST-FE, no ST
+    const std::size_t count = registry.names().size();
+    registry.addOptimizedVariants();
+    EXPECT_EQ(registry.names().size(), count);
+    registry.add(
+        "ST-FE",
+        [](const ob::SpaceInformationPtr &si) { return std::make_shared<stplan::planners::StraightLinePlanner>(si); },
+        "a stand-in");
+    registry.addOptimizedVariants();
+    EXPECT_TRUE(registry.contains("ST-FE+TESDF"));
+    EXPECT_TRUE(registry.contains("ST"));
+    const auto setup = crossingSetup();
+    EXPECT_EQ(registry.create("ST", setup->getSpaceInformation())->getName(), "ST");
+}
+
+TEST(OptimizingPlanner, ForwardsTheInnerParametersAndDeclaresItsOwn)
+{
+    const auto setup = crossingSetup();
+    const PlannerRegistry registry = PlannerRegistry::withDefaults();
+    for (const std::string inner : {"Straight", "RRTConnect"})
+    {
+        if (!registry.contains(inner))
+            continue;
+        const ob::PlannerPtr plain = registry.create(inner, setup->getSpaceInformation());
+        const ob::PlannerPtr optimized = registry.create(inner + "+TESDF", setup->getSpaceInformation());
+        std::vector<std::string> innerNames;
+        plain->params().getParamNames(innerNames);
+        for (const std::string &name : innerNames)
+            EXPECT_TRUE(optimized->params().hasParam(name)) << inner << ": " << name;
+        for (const char *name : {"tesdf_qc", "tesdf_epsilon", "tesdf_sigma", "tesdf_time_step", "tesdf_iterations",
+                                 "tesdf_end_slack", "tesdf_slack_acceleration", "tesdf_swept", "tesdf_field"})
+            EXPECT_TRUE(optimized->params().hasParam(name)) << name;
+        EXPECT_TRUE(optimized->params().setParam("tesdf_epsilon", "0.35"));
+        EXPECT_EQ(dynamic_cast<OptimizingPlanner &>(*optimized).getEpsilon(), 0.35);
+        EXPECT_THROW(dynamic_cast<OptimizingPlanner &>(*optimized).setQc(-1.0), stplan::Exception);
+        EXPECT_THROW(dynamic_cast<OptimizingPlanner &>(*optimized).setField("voxels"), stplan::Exception);
+        EXPECT_EQ(dynamic_cast<OptimizingPlanner &>(*optimized).getEpsilon(),
+                  0.35);  // a rejected value changes nothing
+    }
+}
+
+TEST(OptimizingPlanner, SolveRunsTheInnerPlannerThenTheBackEndAndReportsBoth)
+{
+    const auto setup = crossingSetup();
+    const auto &si = setup->getSpaceInformation();
+    auto planner = std::make_shared<OptimizingPlanner>(si, std::make_shared<stplan::planners::StraightLinePlanner>(si),
+                                                       "Straight+TESDF");
+    setup->setPlanner(planner);
+    ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const og::PathGeometric &path = setup->getSolutionPath();
+    EXPECT_GT(path.getStateCount(), 2u);  // one waypoint per support state, not the inner planner's two
+    EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(path)));
+    EXPECT_TRUE(path.check());
+    const auto &summary = planner->getLastSummary();
+    EXPECT_TRUE(summary.inputValid);
+    EXPECT_FALSE(summary.fellBack) << summary.briefReport();
+    EXPECT_LT(summary.outputMeanSquaredAcceleration, summary.inputMeanSquaredAcceleration);
+    EXPECT_GT(planner->getLastFrontEndMs(), 0.0);
+    EXPECT_GT(planner->getLastBackEndMs(), 0.0);
+    EXPECT_EQ(planner->getOptimizedCount(), 1u);
+    EXPECT_EQ(planner->getFallbackCount(), 0u);
+    // The solution is the decorator's, and it starts where and when the start state is (its velocity annotation is
+    // that of the motion leaving it).
+    EXPECT_EQ(setup->getProblemDefinition()->getSolutionCount(), 1u);
+    const auto *first = path.getState(0)->as<stplan::spaces::StateTimeSpace::StateType>();
+    const auto *start =
+        setup->getProblemDefinition()->getStartState(0)->as<stplan::spaces::StateTimeSpace::StateType>();
+    EXPECT_EQ(first->position(), start->position());
+    EXPECT_EQ(first->time(), start->time());
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    EXPECT_EQ(data.numVertices(), 2u);  // the inner planner's data
+}
+
+TEST(OptimizingPlanner, ReturnsTheInnerStatusWhenItFindsNothing)
+{
+    const auto setup = crossingSetup();
+    ext::ObstacleTrack wall(2, 0.3);
+    wall.addSample(0.0, {5.0, 5.0});
+    wall.setTailVelocity({0.0, 0.0});
+    setup->setObstacles(ext::MovingObstacles({wall}));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    const auto &si = setup->getSpaceInformation();
+    auto planner = std::make_shared<OptimizingPlanner>(si, std::make_shared<stplan::planners::StraightLinePlanner>(si),
+                                                       "Straight+TESDF");
+    setup->setPlanner(planner);
+    EXPECT_EQ(setup->solve(1.0), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(planner->getLastBackEndMs(), 0.0);
+    EXPECT_EQ(planner->getOptimizedCount(), 0u);
+}
+
+TEST(OptimizingPlanner, AddsBackEndPropertiesToOmplBenchmarkRuns)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto setup = crossingSetup();
+    const auto &si = setup->getSpaceInformation();
+    ompl::tools::Benchmark benchmark(*setup, "back end");
+    benchmark.addPlanner(std::make_shared<OptimizingPlanner>(
+        si, std::make_shared<stplan::planners::StraightLinePlanner>(si), "Straight+TESDF"));
+    benchmark.addPlanner(std::make_shared<stplan::planners::StraightLinePlanner>(si));
+    benchmark.setPostRunEvent(&OptimizingPlanner::addRunProperties);
+    ompl::tools::Benchmark::Request request(1.0, 1000.0, 2);
+    request.displayProgress = false;
+    request.saveConsoleOutput = false;
+    benchmark.benchmark(request);
+    const auto &experiment = benchmark.getRecordedExperimentData();
+    ASSERT_EQ(experiment.planners.size(), 2u);
+    const auto &optimized = experiment.planners[0];
+    ASSERT_EQ(optimized.runs.size(), 2u);
+    for (const auto &run : optimized.runs)
+    {
+        for (const char *key : {"front_end_time REAL", "back_end_time REAL", "back_end_cost REAL",
+                                "back_end_iterations INTEGER", "back_end_fallback BOOLEAN"})
+            EXPECT_EQ(run.count(key), 1u) << key;
+        for (const auto &[key, value] : run)
+        {
+            const bool typed = endsWith(key, " REAL") || endsWith(key, " INTEGER") || endsWith(key, " BOOLEAN") ||
+                               endsWith(key, " ENUM") || endsWith(key, " VARCHAR(128)");
+            EXPECT_TRUE(typed) << key;
+        }
+        EXPECT_GT(std::stod(run.at("back_end_time REAL")), 0.0);
+        EXPECT_EQ(run.at("back_end_fallback BOOLEAN"), "0");
+    }
+    // Other planners' runs are left alone.
+    EXPECT_EQ(experiment.planners[1].runs.at(0).count("back_end_time REAL"), 0u);
+}
