@@ -66,7 +66,7 @@ run sequences_oracle sweep --param "scenario=$SEQUENCES" --planner ST --trials "
     "${COMMON[@]}"
 
 dirs=()
-for d in "$OUT"/*/; do dirs+=("${d%/}"); done
+for d in "$OUT"/*/; do [ -f "$d/summary_full.csv" ] && dirs+=("${d%/}"); done
 /usr/bin/python3 scripts/plot_results.py --out "$FIGURES" "${dirs[@]}"
 /usr/bin/python3 scripts/results_tables.py "${dirs[@]}" > "$OUT/tables.md"
 echo "reproduce.sh: done in $(( $(date +%s) - started )) s; tables in $OUT/tables.md, figures in $FIGURES" >&2

@@ -60,3 +60,14 @@ add_test(NAME CmakeExport
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
 set_tests_properties(CmakeExport PROPERTIES TIMEOUT 900)
+
+# The reproduction pipeline end to end in its reduced form (a few trials): sweeps, merge-free CSVs, figures, tables.
+add_test(NAME ReproductionQuick
+         COMMAND ${CMAKE_COMMAND} -E env STPLAN=$<TARGET_FILE:stplan>
+                 bash ${PROJECT_SOURCE_DIR}/scripts/reproduce.sh --quick --jobs 2
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick)
+set_tests_properties(ReproductionQuick PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE FIXTURES_SETUP reproduction)
+add_test(NAME ReproductionQuickFigures
+         COMMAND ${CMAKE_COMMAND} -E env bash -c
+                 "for f in sweep_obstacles sweep_safe_distance sweep_v_max sequences trajectory_students003 trajectory_biwi_hotel; do test -s ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/figures/$f.png || { echo missing $f.png; exit 1; }; done; grep -q '| stu003 |' ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/tables.md")
+set_tests_properties(ReproductionQuickFigures PROPERTIES FIXTURES_REQUIRED reproduction)

@@ -112,17 +112,12 @@ BenchmarkRunner::BenchmarkRunner(const ext::Scenario &scenario, const planners::
                              scenario_.name + " is clear");
 }
 
-std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::string> &plannerNames,
-                                                      std::ostream &log) const
+void BenchmarkRunner::check(const std::vector<std::string> &plannerNames) const
 {
-    ext::StateTimeSetup::Options setupOptions;
-    setupOptions.goalTolerance = options_.goalTolerance;
-    setupOptions.horizon = options_.horizon;
-    ext::StateTimeSetup setup(scenario_.world.boundary(), scenario_.limits, setupOptions);
+    if (plannerNames.empty())
+        throw InputError("--planner: needs at least one name");
+    const ext::StateTimeSetup setup(scenario_.world.boundary(), scenario_.limits);
     const auto si = setup.getSpaceInformation();
-    // Static polygons are part of the map: the planners know them as they are.
-    setup.getEnvironment()->setStaticObstacles(scenario_.world.staticObstacles());
-
     // Parameters may belong to some of the planners only, but each must belong to one of them.
     for (const auto &[name, value] : options_.plannerParameters)
     {
@@ -132,6 +127,22 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
         if (!known)
             throw InputError("--set planner." + name + "=" + value + ": none of the planners has such a parameter");
     }
+    for (const auto &plannerName : plannerNames)
+        makePlanner(registry_, plannerName, si, options_.plannerParameters, false);
+}
+
+std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::string> &plannerNames,
+                                                      std::ostream &log) const
+{
+    check(plannerNames);
+    ext::StateTimeSetup::Options setupOptions;
+    setupOptions.goalTolerance = options_.goalTolerance;
+    setupOptions.horizon = options_.horizon;
+    ext::StateTimeSetup setup(scenario_.world.boundary(), scenario_.limits, setupOptions);
+    const auto si = setup.getSpaceInformation();
+    // Static polygons are part of the map: the planners know them as they are.
+    setup.getEnvironment()->setStaticObstacles(scenario_.world.staticObstacles());
+
     std::vector<ompl::base::PlannerPtr> planners;
     for (const auto &plannerName : plannerNames)
         planners.push_back(makePlanner(registry_, plannerName, si, options_.plannerParameters, false));

@@ -347,6 +347,9 @@ int commandBench(const std::vector<std::string> &args)
         return it == parsed.single.end() ? nullptr : &it->second;
     };
 
+    for (const char *key : {"max_time", "realtime", "safety_margin"})
+        if (hasSet(parsed.sets, key))
+            throw InputError(std::string("--set ") + key + ": a closed-loop setting, not used by stplan bench");
     BenchmarkOptions options;
     if (const auto *seed = option("--seed"))
         options.seed = static_cast<std::uint64_t>(parseInteger(*seed, "--seed", 0));
@@ -392,6 +395,7 @@ int commandBench(const std::vector<std::string> &args)
     }
 
     const BenchmarkRunner runner(scenario, registry, options);
+    runner.check(plannerNames);
     std::ofstream log(out);
     if (!log)
         throw InputError("--out " + out + ": cannot write the file");

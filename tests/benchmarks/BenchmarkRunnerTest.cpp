@@ -150,6 +150,18 @@ TEST(BenchmarkRunner, CommandLineRejectsAnUnknownPlannerWithExitCode2)
     EXPECT_FALSE(std::filesystem::exists(dir / "x.log"));
 }
 
+TEST(BenchmarkRunner, CommandLineRejectsAParameterNoPlannerHasBeforeWritingAnything)
+{
+    const auto dir = scratch("cli_param");
+    testing::internal::CaptureStderr();
+    const int code = stplan::benchmarks::runCommandLine({"bench", "--scenario", "sim", "--planner", "VO,WG", "--set",
+                                                         "planner.range=1", "--out", (dir / "x.log").string()});
+    const std::string errors = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(code, 2);
+    EXPECT_NE(errors.find("planner.range=1: none of the planners"), std::string::npos) << errors;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.log"));
+}
+
 TEST(BenchmarkRunner, CommandLineWritesTheLog)
 {
     const auto dir = scratch("cli_log");

@@ -214,3 +214,47 @@ TEST(ValidatedPlanner, FallsBackToTheBestValidBranchOfTheExploration)
     EXPECT_NEAR(path->getState(1)->as<StateTimeSpace::StateType>()->x(), 2.5, 1e-12);
     EXPECT_TRUE(si->checkMotion(path->getState(0), path->getState(1)));
 }
+
+// Regression (issue 5): with the goal region's unbounded sample count BIT* never left its setup, and with an exact
+// heuristic it pruned its own solution and crashed, then never returned from its informed sampler.
+TEST(OmplPlanners, Issue5BITstarReturnsAfterFindingTheDirectPath)
+{
+    auto setup = makeSetup();
+    const auto planner = PlannerRegistry::withDefaults().create("BITstar", setup->getSpaceInformation());
+    planner->setProblemDefinition(setup->getProblemDefinition());
+    EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(0.3)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->getName(), "BITstar");  // not renamed to kBITstar
+    const auto *path = setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+    for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+        EXPECT_TRUE(setup->getSpaceInformation()->checkMotion(path->getState(i), path->getState(i + 1)));
+}
+
+// Regression (issue 5): OMPL 1.5.2's FMT dereferenced a missing (or stale, after clear()) goal state when no valid
+// goal state could be sampled.
+TEST(OmplPlanners, Issue5FMTSurvivesAGoalItCannotSample)
+{
+    ObstacleTrack parked(1, 0.3);
+    parked.addSample(0.0, {4.0, 5.0});
+    parked.setTailVelocity({0.0, 0.0});
+    auto setup = makeSetup();
+    const auto planner = PlannerRegistry::withDefaults().create("FMT", setup->getSpaceInformation());
+    // First a goal it can sample (FMT keeps that goal state), then, after clear() as in the closed loop, one it
+    // cannot (an obstacle parked on it): the kept state was freed by clear().
+    for (const bool blocked : {false, true})
+    {
+        if (blocked)
+            setup->setObstacles(MovingObstacles({parked}));
+        planner->clear();
+        setup->getProblemDefinition()->clearSolutionPaths();
+        planner->setProblemDefinition(setup->getProblemDefinition());
+        const auto status = planner->solve(ob::timedPlannerTerminationCondition(0.2));
+        EXPECT_TRUE(!blocked || status != ob::PlannerStatus::EXACT_SOLUTION);
+        const auto pdef = setup->getProblemDefinition();
+        if (pdef->hasSolution())
+        {
+            const auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
+            for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+                EXPECT_TRUE(setup->getSpaceInformation()->checkMotion(path->getState(i), path->getState(i + 1)));
+        }
+    }
+}

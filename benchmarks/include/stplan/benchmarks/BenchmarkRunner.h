@@ -78,6 +78,10 @@ public:
     /** \brief The snapshot times the runs cycle through, s. */
     const std::vector<double> &snapshotTimes() const { return snapshotTimes_; }
 
+    /** \brief Throws stplan::InputError for an unknown planner, a parameter none of them declares, or a value a
+        planner rejects: the checks run() makes before any run, for a caller that wants them before opening files. */
+    void check(const std::vector<std::string> &plannerNames) const;
+
     /** \brief Benchmarks the named planners and writes the log. Throws stplan::InputError for an unknown planner
         or parameter (before any run). */
     std::vector<BenchmarkSummaryRow> run(const std::vector<std::string> &plannerNames, std::ostream &log) const;
