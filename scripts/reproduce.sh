@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the paper's Section VI: the three simulation sweeps and the seven ETH/UCY sequences, for ST, ST-FE,
-# WG, VO, DC (100 trials a point), RRTConnect and RRTstar (30 trials a point at a 0.05 s planning budget a cycle),
+# WG, VO, DC (100 trials a point), RRTConnect and RRTstar (30 trials a point at a 0.02 s planning budget a cycle,
+# SAMPLING_BUDGET overrides),
 # and ST with the ground-truth future (oracle), all with the realtime deadline rule; then the figures and tables.
 #
 #   bash scripts/reproduce.sh [--quick] [--jobs N] [--out DIR] [--figures DIR]
@@ -31,7 +32,7 @@ STPLAN=${STPLAN:-build/benchmarks/stplan}
 DETERMINISTIC=${DETERMINISTIC:-ST,ST-FE,WG,VO,DC}
 SAMPLING=${SAMPLING:-RRTConnect,RRTstar}
 SEED=1
-SAMPLING_BUDGET=0.05
+SAMPLING_BUDGET=${SAMPLING_BUDGET:-0.02}
 if [ "$QUICK" = 1 ]; then
     TRIALS=4; SAMPLING_TRIALS=2
     SWEEPS=("obstacles=20,50" "safe_distance=0.2,0.4" "v_max=1.0,2.2")
