@@ -12,6 +12,7 @@
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/RelativeMotion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/optimization/SupportTrajectory.h"
 #include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
@@ -48,26 +49,6 @@ struct Waypoint
     double time;
 };
 
-/** The position a piecewise-linear state-time path prescribes at time t (held at its ends). */
-Eigen::Vector2d positionOnPath(const ompl::geometric::PathGeometric &path, double t)
-{
-    const std::size_t n = path.getStateCount();
-    const auto *first = path.getState(0)->as<StateTimeSpace::StateType>();
-    if (t <= first->time())
-        return first->position();
-    for (std::size_t i = 0; i + 1 < n; ++i)
-    {
-        const auto *a = path.getState(i)->as<StateTimeSpace::StateType>();
-        const auto *b = path.getState(i + 1)->as<StateTimeSpace::StateType>();
-        if (t <= b->time())
-        {
-            const double dt = b->time() - a->time();
-            const double s = dt > 0.0 ? (t - a->time()) / dt : 1.0;
-            return a->position() + s * (b->position() - a->position());
-        }
-    }
-    return path.getState(n - 1)->as<StateTimeSpace::StateType>()->position();
-}
 }  // namespace
 
 const char *outcomeName(Outcome outcome)
@@ -262,9 +243,9 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
         {
             const double ti = path.getState(i)->as<StateTimeSpace::StateType>()->time();
             if (ti > t + 1e-12 && ti < cycleEnd - 1e-12)
-                targets.push_back({positionOnPath(path, ti), ti});
+                targets.push_back({optimization::SupportTrajectory::positionAt(path, ti), ti});
         }
-        targets.push_back({positionOnPath(path, cycleEnd), cycleEnd});
+        targets.push_back({optimization::SupportTrajectory::positionAt(path, cycleEnd), cycleEnd});
 
         const Eigen::Vector2d cycleStart = position;
         const double cycleBegin = t;
