@@ -2,6 +2,7 @@
 
 #include <ompl/base/PlannerData.h>
 
+#include "PolicyQuery.h"
 #include "PolicyRollout.h"
 #include "VelocitySelection.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
@@ -59,24 +60,12 @@ void VelocityObstaclePlanner::clear()
 ompl::base::PlannerStatus VelocityObstaclePlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
-    const auto *goal = dynamic_cast<const ext::StateTimeGoalRegion *>(pdef_->getGoal().get());
-    if (!goal)
-    {
-        OMPL_ERROR("%s: the goal must be a StateTimeGoalRegion", getName().c_str());
-        return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-    }
-    const auto checker = std::dynamic_pointer_cast<ext::StateTimeValidityChecker>(si_->getStateValidityChecker());
-    if (!checker)
-    {
-        OMPL_ERROR("%s: the validity checker must be a StateTimeValidityChecker", getName().c_str());
-        return ompl::base::PlannerStatus::CRASH;
-    }
-    const ompl::base::State *start = pis_.nextStart();
-    if (!start)
-    {
-        OMPL_ERROR("%s: no valid start state", getName().c_str());
-        return ompl::base::PlannerStatus::INVALID_START;
-    }
+    const detail::PolicyQuery query = detail::readPolicyQuery(getName(), pdef_, si_, pis_);
+    if (query.status != ompl::base::PlannerStatus::UNKNOWN)
+        return query.status;
+    const auto *goal = query.goal;
+    const auto &checker = query.checker;
+    const ompl::base::State *start = query.start;
 
     const auto &environment = *checker->getEnvironment();
     detail::VelocitySelection::Options options;
