@@ -122,10 +122,11 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
         if (jobs[i].trial >= SCENE_TRIALS || jobs[i].planner != 0)
             continue;
         const EvalSetting &setting = batch.settings()[jobs[i].setting];
-        const auto &boundary = setting.scenario.world.boundary();
+        const ext::World world = setting.scenario.worldForTrial(results[i].seed);
+        const auto &boundary = world.boundary();
         const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0);
         const double t0 = results[i].startTime;
-        for (const auto &track : setting.scenario.world.groundTruth().tracks())
+        for (const auto &track : world.groundTruth().tracks())
             for (int k = 0; k * 0.2 <= setting.options.maxTime + 1e-9; ++k)
             {
                 Eigen::Vector2d p;

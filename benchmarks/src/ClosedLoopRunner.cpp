@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/RelativeMotion.h"
@@ -89,10 +90,15 @@ std::uint64_t ClosedLoopRunner::trialSeed(std::uint64_t seed, int trial)
 
 double ClosedLoopRunner::drawStartTime(std::uint64_t trialSeed) const
 {
+    return drawStartTime(trialSeed, scenario_.world);
+}
+
+double ClosedLoopRunner::drawStartTime(std::uint64_t trialSeed, const ext::World &world) const
+{
     std::uint64_t state = trialSeed;
     const double begin = scenario_.trialTimeBegin;
     const double end = std::max(begin, scenario_.trialTimeEnd);
-    const auto &truth = scenario_.world.groundTruth();
+    const auto &truth = world.groundTruth();
     for (int attempt = 0; attempt < 10000; ++attempt)
     {
         const double t = begin + uniform01(state) * (end - begin);
@@ -142,21 +148,25 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
     result.scenario = scenario_.name;
     result.trial = trial;
     result.seed = trialSeed(seed, trial);
-    result.startTime = drawStartTime(result.seed);
+    std::optional<ext::World> drawnWorld;
+    if (scenario_.trialWorld)
+        drawnWorld = scenario_.trialWorld(result.seed);
+    const ext::World &world = drawnWorld ? *drawnWorld : scenario_.world;
+    result.startTime = drawStartTime(result.seed, world);
 
     ext::StateTimeSetup::Options setupOptions;
     setupOptions.goalTolerance = options_.goalTolerance;
     setupOptions.horizon = options_.horizon;
-    ext::StateTimeSetup setup(scenario_.world.boundary(), scenario_.limits, setupOptions);
+    ext::StateTimeSetup setup(world.boundary(), scenario_.limits, setupOptions);
     ompl::base::PlannerPtr planner = makePlanner(plannerName, setup.getSpaceInformation());
     setup.setPlanner(planner);
     // Static polygons are part of the map: the planner knows them as they are, and they are scored below.
-    setup.getEnvironment()->setStaticObstacles(scenario_.world.staticObstacles());
-    const auto &staticObstacles = scenario_.world.staticObstacles();
+    setup.getEnvironment()->setStaticObstacles(world.staticObstacles());
+    const auto &staticObstacles = world.staticObstacles();
     const auto *optimizing = dynamic_cast<const planners::OptimizingPlanner *>(planner.get());
 
-    const auto &truth = scenario_.world.groundTruth();
-    const auto &boundary = scenario_.world.boundary();
+    const auto &truth = world.groundTruth();
+    const auto &boundary = world.boundary();
     const ext::ConstantVelocityPredictor predictor;
     const Eigen::Vector2d goal = scenario_.goal;
     const double t0 = result.startTime;
@@ -188,9 +198,8 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
         }
 
         // Observe and predict.
-        ext::MovingObstacles believed = options_.oracle
-                                            ? scenario_.world.groundTruthWindow(t, deadline + options_.horizon)
-                                            : predictor.predict(scenario_.world.observe(t, options_.controlPeriod));
+        ext::MovingObstacles believed = options_.oracle ? world.groundTruthWindow(t, deadline + options_.horizon)
+                                                        : predictor.predict(world.observe(t, options_.controlPeriod));
         if (options_.safetyMargin > 0.0)
             for (auto &track : believed.tracks())
             {

@@ -1,5 +1,6 @@
 #include "stplan/ompl_ext/ObstacleTrack.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -56,5 +57,15 @@ bool ObstacleTrack::positionAt(double t, Eigen::Vector2d *position) const
         *position = positions_[i] + s * (positions_[i + 1] - positions_[i]);
     }
     return true;
+}
+
+bool ObstacleTrack::jumpsWithin(double timeBegin, double timeEnd) const
+{
+    // Samples i, i + 1 with times_[i] == times_[i + 1] in (timeBegin, timeEnd].
+    auto i = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), timeBegin) - times_.begin());
+    for (; i + 1 < times_.size() && times_[i] <= timeEnd; ++i)
+        if (times_[i + 1] == times_[i] && positions_[i + 1] != positions_[i])
+            return true;
+    return false;
 }
 }  // namespace stplan::ext

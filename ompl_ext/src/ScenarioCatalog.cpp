@@ -64,7 +64,8 @@ constexpr double DATASET_TRIAL_MARGIN = 30.0;
 /** The rate the sequences are resampled at, Hz. */
 constexpr double DATASET_SAMPLE_RATE = 10.0;
 
-const char *const SIM_KEYS[] = {"obstacles", "speed_min", "speed_max", "safe_distance", "v_max", "size", "duration"};
+const char *const SIM_KEYS[] = {"obstacles", "speed_min", "speed_max", "safe_distance",
+                                "v_max",     "size",      "duration",  "world_per_trial"};
 const char *const DATASET_KEYS[] = {"period", "safe_distance", "v_max"};
 const char *const YAML_KEYS[] = {"safe_distance", "v_max"};
 
@@ -153,7 +154,8 @@ Scenario datasetScenario(std::string name, const EthUcyReader &reader,
                     RobotLimits{vMax, reader.options().radius},
                     begin,
                     end,
-                    std::move(description)};
+                    std::move(description),
+                    {}};
 }
 
 double checkedVMax(const std::map<std::string, double> &values, double fallback)
@@ -194,6 +196,15 @@ Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOpti
         o.vMax = valueOr(values, "v_max", o.vMax);
         o.size = valueOr(values, "size", o.size);
         o.duration = valueOr(values, "duration", o.duration);
+        if (const auto it = values.find("world_per_trial"); it != values.end())
+        {
+            if (it->second != 0.0 && it->second != 1.0)
+                throw InputError(
+                    "--set world_per_trial: must be 1 (an obstacle process per trial) or 0 (one for all "
+                    "trials), got '" +
+                    options.overrides.at("world_per_trial") + "'");
+            o.worldPerTrial = it->second == 1.0;
+        }
         o.seed = options.seed;
         return SimulationGenerator(o).generate();
     }

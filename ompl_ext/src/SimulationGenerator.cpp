@@ -173,16 +173,30 @@ Scenario SimulationGenerator::generate() const
 
     const WorkspaceBoundary boundary =
         WorkspaceBoundary::rectangle(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(size, size));
-    std::string description = "simulation " + number(size) + "x" + number(size) + " m, " + std::to_string(o.obstacles) +
-                              " obstacles at " + number(o.speedMin) + "-" + number(o.speedMax) + " m/s, seed " +
-                              std::to_string(o.seed);
-    return Scenario{"sim",
-                    World(boundary, std::move(obstacles)),
-                    Eigen::Vector2d(0.0, 0.5 * size),
-                    Eigen::Vector2d(size, 0.5 * size),
-                    RobotLimits{o.vMax, o.safeDistance},
-                    0.0,
-                    o.duration - TRIAL_MARGIN,
-                    std::move(description)};
+    std::string description =
+        "simulation " + number(size) + "x" + number(size) + " m, " + std::to_string(o.obstacles) + " obstacles at " +
+        number(o.speedMin) + "-" + number(o.speedMax) + " m/s, seed " + std::to_string(o.seed) +
+        (o.worldPerTrial ? ", an obstacle process per trial" : ", one obstacle process for all trials");
+    Scenario scenario{"sim",
+                      World(boundary, std::move(obstacles)),
+                      Eigen::Vector2d(0.0, 0.5 * size),
+                      Eigen::Vector2d(size, 0.5 * size),
+                      RobotLimits{o.vMax, o.safeDistance},
+                      0.0,
+                      o.duration - TRIAL_MARGIN,
+                      std::move(description),
+                      {}};
+    if (o.worldPerTrial)
+    {
+        Options shared = o;
+        shared.worldPerTrial = false;
+        scenario.trialWorld = [shared](std::uint64_t trialSeed)
+        {
+            Options trial = shared;
+            trial.seed = trialSeed;
+            return SimulationGenerator(trial).generate().world;
+        };
+    }
+    return scenario;
 }
 }  // namespace stplan::ext

@@ -38,7 +38,10 @@ Observation World::observe(double t, double observationPeriod) const
         o.id = track.id();
         o.radius = track.radius();
         o.position = now;
-        if (observationPeriod > 0.0 && track.positionAt(t - observationPeriod, &before))
+        // A track that jumped within the period (an obstacle re-entering elsewhere) looks to the robot like one
+        // that has just appeared: the difference across the jump is no velocity.
+        if (observationPeriod > 0.0 && !track.jumpsWithin(t - observationPeriod, t) &&
+            track.positionAt(t - observationPeriod, &before))
             o.velocity = (now - before) / observationPeriod;
         observation.obstacles.push_back(o);
     }

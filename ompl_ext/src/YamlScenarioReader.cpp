@@ -382,8 +382,8 @@ public:
             description += ", " + std::to_string(staticObstacles.size()) + " static polygons";
         World world(*boundary, std::move(obstacles));
         world.setStaticObstacles(std::move(staticObstacles));
-        return Scenario{std::move(name), std::move(world), start,    goal,
-                        limits,          trial[0],         trial[1], std::move(description)};
+        return Scenario{std::move(name), std::move(world),       start, goal, limits, trial[0],
+                        trial[1],        std::move(description), {}};
     }
 
 private:

@@ -22,7 +22,8 @@ ext::Scenario emptySquare()
         "empty",    ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles()),
         {0.0, 0.0}, {0.0, 0.0},
         {},         0.0,
-        0.0,        "empty square"};
+        0.0,        "empty square",
+        {}};
     scenario.start = {0.0, 5.0};
     scenario.goal = {10.0, 5.0};
     scenario.limits = {1.8, 0.3};
@@ -129,6 +130,26 @@ TEST(ClosedLoopRunner, OracleGivesThePlannerTheTrueFuture)
     EXPECT_NEAR((seen[0] - Eigen::Vector2d(2.5, 8.0 + 0.5 * 1.5 / 4.5)).norm(), 0.0, 1e-9);  // the truth at 1 s
     EXPECT_NEAR((seen[1] - Eigen::Vector2d(3.0, 8.0)).norm(), 0.0, 1e-9);  // constant velocity from 0 s
     EXPECT_EQ(predicted.planMs.size(), 1u);
+}
+
+TEST(ClosedLoopRunner, ATrialPlaysInTheWorldItsScenarioDrawsForIt)
+{
+    // The shared world is empty; the world drawn for every trial has the sudden step onto the robot's line.
+    ext::Scenario scenario = emptySquare();
+    const ext::World stepped = suddenStep().world;
+    std::vector<std::uint64_t> seeds;
+    scenario.trialWorld = [&](std::uint64_t trialSeed)
+    {
+        seeds.push_back(trialSeed);
+        return stepped;
+    };
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    const auto result = ClosedLoopRunner(scenario, registry, EvalOptions()).runTrial("Straight", 4, 9);
+    EXPECT_EQ(result.outcome, Outcome::COLLISION);
+    ASSERT_EQ(seeds.size(), 1u);
+    EXPECT_EQ(seeds[0], ClosedLoopRunner::trialSeed(9, 4));
+    scenario.trialWorld = nullptr;
+    EXPECT_EQ(ClosedLoopRunner(scenario, registry, EvalOptions()).runTrial("Straight", 4, 9).outcome, Outcome::GOAL);
 }
 
 TEST(ClosedLoopRunner, SameSeedSameResults)

@@ -109,3 +109,19 @@ TEST(ObstacleTrack, RejectsBadSamples)
     EXPECT_THROW(ObstacleTrack(2, 0.0), stplan::Exception);
     EXPECT_THROW(ObstacleTrack(2, -1.0), stplan::Exception);
 }
+
+TEST(ObstacleTrack, JumpsWithinFindsJumpsInAHalfOpenWindow)
+{
+    ObstacleTrack track(1, 0.3);
+    track.addSample(0.0, {0.0, 0.0});
+    track.addSample(1.0, {1.0, 0.0});
+    track.addSample(1.0, {9.0, 0.0});  // re-enters elsewhere at 1 s
+    track.addSample(2.0, {8.0, 0.0});
+    track.addSample(2.0, {8.0, 0.0});  // a repeated sample, not a jump
+    track.addSample(3.0, {7.0, 0.0});
+    EXPECT_TRUE(track.jumpsWithin(0.9, 1.0));
+    EXPECT_TRUE(track.jumpsWithin(0.5, 1.5));
+    EXPECT_FALSE(track.jumpsWithin(1.0, 1.1));  // the window is (begin, end]
+    EXPECT_FALSE(track.jumpsWithin(0.0, 0.99));
+    EXPECT_FALSE(track.jumpsWithin(1.5, 3.0));
+}

@@ -78,7 +78,7 @@ TEST(ScenarioCatalog, SimulationWithSeedAndOverrides)
     const Scenario a = catalog.load("sim");
     EXPECT_EQ(a.name, "sim");
     EXPECT_EQ(a.world.groundTruth().size(), 40u);
-    EXPECT_EQ(a.description, "simulation 10x10 m, 40 obstacles at 1.2-1.8 m/s, seed 1");
+    EXPECT_EQ(a.description, "simulation 10x10 m, 40 obstacles at 1.2-1.8 m/s, seed 1, an obstacle process per trial");
 
     const Scenario b = catalog.load("sim", withOverrides({{"obstacles", "12"},
                                                           {"speed_min", "0.5"},
@@ -88,7 +88,7 @@ TEST(ScenarioCatalog, SimulationWithSeedAndOverrides)
                                                           {"size", "12"},
                                                           {"duration", "120"}},
                                                          9));
-    EXPECT_EQ(b.description, "simulation 12x12 m, 12 obstacles at 0.5-0.75 m/s, seed 9");
+    EXPECT_EQ(b.description, "simulation 12x12 m, 12 obstacles at 0.5-0.75 m/s, seed 9, an obstacle process per trial");
     EXPECT_EQ(b.world.groundTruth().size(), 12u);
     EXPECT_DOUBLE_EQ(b.limits.safeDistance, 0.2);
     EXPECT_DOUBLE_EQ(b.limits.vMax, 2.6);
@@ -120,6 +120,17 @@ TEST(ScenarioCatalog, SimulationRejectsBadOverrides)
     EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"speed_min", "2"}})), "--set speed_max:"));
     EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"duration", "30"}})), "--set duration:"));
     EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"safe_distance", "0"}})), "--set safe_distance:"));
+    EXPECT_TRUE(
+        startsWith(errorOf("sim", withOverrides({{"world_per_trial", "2"}})), "--set world_per_trial: must be 1"));
+}
+
+TEST(ScenarioCatalog, SimulationWorldPerTrialSwitch)
+{
+    const ScenarioCatalog catalog(DATA);
+    EXPECT_TRUE(catalog.load("sim").trialWorld);
+    EXPECT_TRUE(catalog.load("sim", withOverrides({{"world_per_trial", "1"}})).trialWorld);
+    EXPECT_FALSE(catalog.load("sim", withOverrides({{"world_per_trial", "0"}})).trialWorld);
+    EXPECT_FALSE(catalog.load("students003").trialWorld);
 }
 
 TEST(ScenarioCatalog, EverySequenceLoadsWithItsCircle)

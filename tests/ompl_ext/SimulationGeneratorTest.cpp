@@ -52,7 +52,7 @@ TEST(SimulationGenerator, DefaultsAreThePapers)
 {
     const Scenario s = generate();
     EXPECT_EQ(s.name, "sim");
-    EXPECT_EQ(s.description, "simulation 10x10 m, 40 obstacles at 1.2-1.8 m/s, seed 1");
+    EXPECT_EQ(s.description, "simulation 10x10 m, 40 obstacles at 1.2-1.8 m/s, seed 1, an obstacle process per trial");
     EXPECT_EQ(s.world.groundTruth().size(), 40u);
     EXPECT_EQ(s.world.boundary().shape(), WorkspaceBoundary::Shape::RECTANGLE);
     EXPECT_DOUBLE_EQ(s.world.boundary().lowerCorner().x(), 0.0);
@@ -113,7 +113,7 @@ TEST(SimulationGenerator, ReproducibleForASeedAndDifferentForAnother)
         differing +=
             a.world.groundTruth().tracks()[i].positions()[0] != c.world.groundTruth().tracks()[i].positions()[0];
     EXPECT_EQ(differing, 40);
-    EXPECT_EQ(c.description, "simulation 10x10 m, 40 obstacles at 1.2-1.8 m/s, seed 8");
+    EXPECT_EQ(c.description, "simulation 10x10 m, 40 obstacles at 1.2-1.8 m/s, seed 8, an obstacle process per trial");
 }
 
 TEST(SimulationGenerator, ObstacleCounts)
@@ -258,7 +258,7 @@ TEST(SimulationGenerator, ParametersReachTheScenario)
     options.speedMax = 1.0;
     options.seed = 42;
     const Scenario s = generate(options);
-    EXPECT_EQ(s.description, "simulation 20x20 m, 5 obstacles at 1-1 m/s, seed 42");
+    EXPECT_EQ(s.description, "simulation 20x20 m, 5 obstacles at 1-1 m/s, seed 42, an obstacle process per trial");
     EXPECT_EQ(s.start, Eigen::Vector2d(0.0, 10.0));
     EXPECT_EQ(s.goal, Eigen::Vector2d(20.0, 10.0));
     EXPECT_DOUBLE_EQ(s.limits.vMax, 2.2);
@@ -339,4 +339,32 @@ TEST(SimulationGenerator, RejectsBadOptionsNamingTheKey)
     {
         EXPECT_EQ(std::string(e.what()).rfind("--set speed_max:", 0), 0u) << e.what();
     }
+}
+
+TEST(SimulationGenerator, EveryTrialDrawsItsOwnProcessUnlessShared)
+{
+    SimulationGenerator::Options options;
+    options.seed = 3;
+    const Scenario perTrial = generate(options);
+    ASSERT_TRUE(perTrial.trialWorld);
+    // The world of trial seed s is the simulation generated with seed s.
+    SimulationGenerator::Options seeded = options;
+    seeded.seed = 77;
+    const auto expected = generate(seeded).world.groundTruth().tracks();
+    const auto drawn = perTrial.worldForTrial(77).groundTruth().tracks();
+    ASSERT_EQ(drawn.size(), expected.size());
+    for (std::size_t i = 0; i < drawn.size(); ++i)
+    {
+        EXPECT_EQ(drawn[i].times(), expected[i].times());
+        EXPECT_EQ(drawn[i].positions(), expected[i].positions());
+    }
+    EXPECT_NE(perTrial.worldForTrial(78).groundTruth().tracks()[0].positions()[0], drawn[0].positions()[0]);
+
+    options.worldPerTrial = false;
+    const Scenario shared = generate(options);
+    EXPECT_FALSE(shared.trialWorld);
+    EXPECT_EQ(shared.worldForTrial(77).groundTruth().tracks()[0].positions(),
+              perTrial.world.groundTruth().tracks()[0].positions());
+    EXPECT_EQ(shared.description,
+              "simulation 10x10 m, 40 obstacles at 1.2-1.8 m/s, seed 3, one obstacle process for all trials");
 }

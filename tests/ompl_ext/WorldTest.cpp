@@ -71,3 +71,21 @@ TEST(World, GroundTruthWindowMatchesTheTracks)
             }
         }
 }
+
+TEST(World, AnObstacleThatJumpedWithinThePeriodHasNoVelocityYet)
+{
+    // Leaves the square at x = 10 at 1 s and re-enters at x = 0: the difference across the jump (-99 m/s) is not
+    // a velocity; the robot sees an obstacle that has just appeared.
+    ObstacleTrack runner(1, 0.3);
+    runner.addSample(0.0, {9.0, 5.0});
+    runner.addSample(1.0, {10.0, 5.0});
+    runner.addSample(1.0, {0.0, 5.0});
+    runner.addSample(3.0, {2.0, 5.0});
+    MovingObstacles tracks;
+    tracks.add(runner);
+    const World world(WorkspaceBoundary::rectangle({0, 0}, {10, 10}), tracks);
+    EXPECT_NEAR(world.observe(0.95, 0.1).obstacles.at(0).velocity.x(), 1.0, 1e-9);
+    EXPECT_EQ(world.observe(1.0, 0.1).obstacles.at(0).velocity, Eigen::Vector2d::Zero());
+    EXPECT_EQ(world.observe(1.05, 0.1).obstacles.at(0).velocity, Eigen::Vector2d::Zero());
+    EXPECT_NEAR(world.observe(1.1, 0.1).obstacles.at(0).velocity.x(), 1.0, 1e-9);
+}

@@ -21,7 +21,9 @@ struct BenchmarkOptions
     double timeLimit{0.5};
     /** Memory limit of one planning query, MB (OMPL's Benchmark). */
     double memoryLimit{4096.0};
-    /** Seeds the snapshot times (the same draw as `stplan eval`'s trial start times). */
+    /** Seeds the snapshot times (the same draw as `stplan eval`'s trial start times). Snapshots are taken in the
+        scenario's shared world: for the simulation, the obstacle process of this seed, not the per-trial processes
+        that `stplan eval` draws by default. */
     std::uint64_t seed{1};
     /** The snapshot times, s. Empty: `runs` times drawn from the seed, as the start times of eval trials 0..runs-1. */
     std::vector<double> snapshotTimes;

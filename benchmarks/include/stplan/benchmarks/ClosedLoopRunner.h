@@ -27,8 +27,13 @@ public:
     /** \brief The seed of trial `trial` of a run seeded with `seed`. */
     static std::uint64_t trialSeed(std::uint64_t seed, int trial);
 
-    /** \brief The start time of a trial with this trial seed. */
+    /** \brief The start time of a trial with this trial seed in the scenario's shared `world` (the world of every
+        trial unless the scenario draws a world per trial; `stplan bench` takes its snapshots here). */
     double drawStartTime(std::uint64_t trialSeed) const;
+
+    /** \brief The start time of a trial with this trial seed in `world`: uniform in the scenario's trial window,
+        redrawn while an obstacle of `world` is within its safe distance of the start. */
+    double drawStartTime(std::uint64_t trialSeed, const ext::World &world) const;
 
     /** \brief Runs one trial of the named planner. Throws stplan::InputError for an unknown planner or parameter. */
     TrialResult runTrial(const std::string &planner, int trial, std::uint64_t seed) const;

@@ -55,6 +55,10 @@ public:
     /** \brief The position at time t (after a jump at t, the new position); false when absent at t. */
     bool positionAt(double t, Eigen::Vector2d *position) const;
 
+    /** \brief True when the track jumps (two samples with the same time and different positions) at a time in
+        (timeBegin, timeEnd]. */
+    bool jumpsWithin(double timeBegin, double timeEnd) const;
+
     /** \brief Calls visit(const LinearMotion &) for every linear piece of the track that overlaps [timeBegin,
         timeEnd], clipped to it, in time order. Jumps produce no piece of their own; a single sample without a tail
         produces an instant. */

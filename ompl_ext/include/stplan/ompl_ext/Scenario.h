@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <functional>
 #include <string>
 
 #include "stplan/ompl_ext/RobotLimits.h"
@@ -24,5 +26,12 @@ struct Scenario
     double trialTimeEnd{0.0};
     /** One line for logs and results: where it came from and the choices made reading it. */
     std::string description;
+    /** When set, every trial plays in a world of its own, drawn from the trial's seed, so that trials are
+        independent draws (the simulation's default); when empty, every trial shares `world` (a recorded sequence,
+        or the simulation with `--set world_per_trial=0`). */
+    std::function<World(std::uint64_t trialSeed)> trialWorld;
+
+    /** \brief The world of the trial with this seed: trialWorld(trialSeed) when set, `world` otherwise. */
+    World worldForTrial(std::uint64_t trialSeed) const { return trialWorld ? trialWorld(trialSeed) : world; }
 };
 }  // namespace stplan::ext

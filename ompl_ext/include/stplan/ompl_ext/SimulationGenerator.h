@@ -49,6 +49,12 @@ public:
         double vMax{1.8};
         /** Seed of the obstacle process (`--seed`). */
         std::uint64_t seed{1};
+        /** When true (the default), generate() sets Scenario::trialWorld: every trial of an evaluation draws an
+            obstacle process of its own from its trial seed, so the trials are independent. When false, all
+            trials share the process drawn from `seed` and differ only in their start time; its 2 x obstacles
+            chords are then the same in every trial, and one chord that runs along the start-goal line is met in
+            every trial (`--set world_per_trial`). */
+        bool worldPerTrial{true};
     };
 
     /** \brief Checks the options; throws stplan::InputError naming the offending `--set` key, e.g.
@@ -58,7 +64,8 @@ public:
     /** \brief The options this generator was built with. */
     const Options &options() const { return options_; }
 
-    /** \brief Draws the scenario. The same options (seed included) always give the same scenario. Throws
+    /** \brief Draws the scenario: `world` from `seed`, and with worldPerTrial a trialWorld that draws the same
+        simulation from the trial's seed instead. The same options (seed included) always give the same scenario. Throws
         stplan::InputError("--set speed_max: ...") when the tracks would need more than 20 million samples in all
         (very fast obstacles in a small square for a long time). */
     Scenario generate() const;

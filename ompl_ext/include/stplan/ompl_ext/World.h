@@ -24,7 +24,8 @@ public:
     void setStaticObstacles(StaticObstacles staticObstacles) { staticObstacles_ = std::move(staticObstacles); }
 
     /** \brief The obstacles present at time t, with velocities estimated from their positions at t and at
-        t - observationPeriod (zero when an obstacle was absent then). observationPeriod in s, positive. */
+        t - observationPeriod (zero when an obstacle was absent then, or jumped in between: it has just appeared
+        where it is). observationPeriod in s, positive. */
     Observation observe(double t, double observationPeriod = 0.1) const;
 
     /** \brief The true motion of every obstacle present at some time in [timeBegin, timeEnd], restricted to that
