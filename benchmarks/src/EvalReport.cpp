@@ -146,19 +146,22 @@ void EvalReport::writeSummary(std::ostream &out, const std::vector<SummaryRow> &
 void EvalReport::printTable(std::ostream &out, const std::vector<SummaryRow> &rows)
 {
     const bool swept = std::any_of(rows.begin(), rows.end(), [](const SummaryRow &r) { return !r.sweepValue.empty(); });
+    // The value column is as wide as its longest value (a sequence name), at least 10 characters.
+    std::size_t width = 10;
+    for (const auto &row : rows)
+        width = std::max(width, row.sweepValue.size());
+    const auto valueColumn = [&](const std::string &text)
+    { return swept ? text + std::string(width + 1 - std::min(width, text.size()), ' ') : std::string(); };
     char line[320];
-    std::snprintf(line, sizeof(line), "%s%-22s %-16s %7s %9s %17s %12s %12s\n", swept ? "value      " : "", "planner",
-                  "scenario", "trials", "success", "95% interval", "time_cost_s", "mean_plan_ms");
-    out << line;
+    std::snprintf(line, sizeof(line), "%-22s %-16s %7s %9s %17s %12s %12s\n", "planner", "scenario", "trials",
+                  "success", "95% interval", "time_cost_s", "mean_plan_ms");
+    out << valueColumn("value") << line;
     for (const auto &row : rows)
     {
-        char value[32] = "";
-        if (swept)
-            std::snprintf(value, sizeof(value), "%-10s ", row.sweepValue.c_str());
-        std::snprintf(line, sizeof(line), "%s%-22s %-16s %7d %8.1f%% %7.1f%% - %5.1f%% %12.2f %12.3f\n", value,
+        std::snprintf(line, sizeof(line), "%-22s %-16s %7d %8.1f%% %7.1f%% - %5.1f%% %12.2f %12.3f\n",
                       row.planner.c_str(), row.scenario.c_str(), row.trials, 100.0 * row.successRate,
                       100.0 * row.successLow, 100.0 * row.successHigh, row.meanTimeCost, row.meanPlanMs);
-        out << line;
+        out << valueColumn(row.sweepValue) << line;
     }
 }
 }  // namespace stplan::benchmarks
