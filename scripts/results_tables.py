@@ -5,12 +5,38 @@ Usage: /usr/bin/python3 scripts/results_tables.py RESULT_DIR [RESULT_DIR ...] > 
 Folders that swept the same parameter are combined into one table (planners as columns); planners run with the
 oracle are named NAME-oracle.
 """
+import csv
 import os
 import sys
 from collections import OrderedDict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_results import LABELS, SHORT, batch_info, load  # noqa: E402
+from plot_results import LABELS, SHORT, batch_info, load, read_csv  # noqa: E402
+
+EARLY = 0.5  # s: a collision this soon after the start is counted as one at the start
+
+
+def early_collisions(directory):
+    """Collisions within EARLY s of the trial's start, per planner (NAME-oracle for oracle batches): the robot
+    was still at the start, on the square's edge, where re-entering obstacles appear unannounced."""
+    runs = read_csv(os.path.join(directory, "runs.csv"))
+    if not runs:
+        return {}
+    sweep = list(runs[0].keys())[0] if list(runs[0].keys())[0] != "planner" else None
+    last = {}
+    with open(os.path.join(directory, "trajectories.csv"), newline="") as f:
+        for r in csv.DictReader(f):
+            last[(r["sweep_value"], r["planner"], r["trial"])] = float(r["t"])
+    suffix = "-oracle" if batch_info(directory).get("oracle") == "true" else ""
+    counts = {}
+    for r in runs:
+        if r["outcome"] != "collision":
+            continue
+        end = last.get((r[sweep] if sweep else "", r["planner"], r["trial"]))
+        if end is not None and end - float(r["start_time"]) < EARLY:
+            name = r["planner"] + suffix
+            counts[name] = counts.get(name, 0) + 1
+    return counts
 
 
 def cell(r):
@@ -24,10 +50,12 @@ def main():
     if len(sys.argv) < 2:
         sys.exit("usage: results_tables.py RESULT_DIR [RESULT_DIR ...]")
     by_parameter = OrderedDict()
+    early_by_parameter = {}
     budgets = {}
     for directory in sys.argv[1:]:
         parameter, rows = load(directory)
         by_parameter.setdefault(parameter, []).extend(rows)
+        early_by_parameter.setdefault(parameter, {}).update(early_collisions(directory))
         info = batch_info(directory)
         for r in rows:
             budgets[r["planner"]] = info.get("time_limit", "?")
@@ -60,6 +88,17 @@ def main():
             back = sum(float(r["mean_back_ms"]) * int(r["trials"]) for r in mine) / n
             miss = sum(float(r["deadline_miss_rate"]) * int(r["trials"]) for r in mine) / n
             print(f"| {p} | {mean:.3f} | {p95:.3f} (max over points) | {front:.3f} | {back:.3f} | {100 * miss:.2f}% |")
+        print()
+        print(f"How the trials ended, over all points (collisions in the first {EARLY} s are counted apart):\n")
+        print("| planner | trials | goal | collision | of which in the first 0.5 s | timeout | planner failure |")
+        print("|---|---|---|---|---|---|---|")
+        early = early_by_parameter.get(parameter, {})
+        for p in planners:
+            mine = [r for r in rows if r["planner"] == p]
+            total = {k: sum(int(r[k]) for r in mine) for k in ("trials", "goals", "collisions", "timeouts",
+                                                                  "planner_failures")}
+            print(f"| {p} | {total['trials']} | {total['goals']} | {total['collisions']} | {early.get(p, 0)} | "
+                  f"{total['timeouts']} | {total['planner_failures']} |")
         print()
 
 
