@@ -5,7 +5,7 @@
     (95 % bars) against the swept parameter, one line per planner;
   - sequences.png, the layout of Fig. 5: success rate and time cost per ETH/UCY sequence, one bar per planner;
   - trajectory_<sequence>.png, like Fig. 6: the pedestrians' tracks and the robot's executed path during one trial
-    (the first of trials 0-2 that reached the goal), time as colour.
+    (of trials 0-2, the most crowded one that reached the goal), time as colour.
 
 Usage: /usr/bin/python3 scripts/plot_results.py --out FIGURE_DIR RESULT_DIR [RESULT_DIR ...]
 Each RESULT_DIR is the --out folder of one `stplan sweep` (or `stplan eval`); folders that swept the same parameter
@@ -77,7 +77,7 @@ def planner_order(rows):
 
 def plot_sweep(parameter, rows, out):
     planners = planner_order(rows)
-    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.8))
     for planner in planners:
         mine = [r for r in rows if r["planner"] == planner]
         mine.sort(key=lambda r: float(r[parameter]))
@@ -98,9 +98,11 @@ def plot_sweep(parameter, rows, out):
     b.set_title("time cost (95 % interval)")
     for ax in (a, b):
         ax.grid(alpha=0.3)
-    a.legend(fontsize=8, loc="lower left")
+    # One legend for both panels, below them, where it hides no line.
+    handles, labels = a.get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, ncol=min(len(planners), 8), loc="lower center")
     fig.suptitle(f"simulation, sweep of {LABELS.get(parameter, parameter)}")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(out, dpi=120)
     plt.close(fig)
 
@@ -125,7 +127,8 @@ def plot_sequences(rows, out):
             high.append(100 * float(r["success_high"]) - p)
             cost.append(float(r["mean_time_cost"]))
             half.append(float(r["time_cost_half_width"]))
-        a.bar(xs, rate, width, yerr=[low, high], capsize=2, label=planner)
+        trials = next(iter(by.values()))["trials"] if by else "0"
+        a.bar(xs, rate, width, yerr=[low, high], capsize=2, label=f"{planner} (n={trials})")
         b.bar(xs, cost, width, yerr=half, capsize=2, label=planner)
     for ax in (a, b):
         ax.set_xticks(range(len(sequences)))
@@ -136,8 +139,9 @@ def plot_sequences(rows, out):
     a.set_title("ETH/UCY sequences: success rate (Wilson 95 % interval)")
     b.set_ylabel("mean time cost (s; a failure counts 30 s)")
     b.set_title("time cost (95 % interval)")
-    a.legend(fontsize=8, ncol=len(planners), loc="lower left")
-    fig.tight_layout()
+    handles, labels = a.get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, ncol=len(planners), loc="lower center")
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     fig.savefig(out, dpi=120)
     plt.close(fig)
 
@@ -166,15 +170,24 @@ def plot_trajectory(scenario, trial, outcome, scene_rows, path_rows, planner, ou
         ax.plot(xs, ys, color="red", linewidth=1.5, zorder=3, label=f"robot ({planner})")
         sc = ax.scatter(xs, ys, c=[t - t0 for t in t_path], cmap=cmap, norm=norm, s=14, edgecolors="red",
                         linewidths=0.4, zorder=4)
-        fig.colorbar(sc, ax=ax, label="time since the trial's start (s)")
+        fig.colorbar(sc, ax=ax, label="time since the trial's start (s)", shrink=0.8)
         ax.plot(xs[0], ys[0], "k^", markersize=8, label="start")
     ax.plot([], [], color="0.75", label="pedestrians (squares: position, colour: time)")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_aspect("equal")
+    # A scene that is much wider than high (a robot crossing an empty corridor) still gets a readable height.
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    least = 0.4 * max(x1 - x0, y1 - y0)
+    if x1 - x0 < least:
+        ax.set_xlim((x0 + x1 - least) / 2, (x0 + x1 + least) / 2)
+    if y1 - y0 < least:
+        ax.set_ylim((y0 + y1 - least) / 2, (y0 + y1 + least) / 2)
     ax.set_title(f"{SHORT.get(scenario, scenario)}: {planner}, trial {trial} ({outcome}), {t1 - t0:.1f} s")
-    ax.legend(fontsize=8, loc="upper right")
-    fig.tight_layout()
+    # At the bottom of the figure, so that it never hides the robot's path.
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=3)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
     fig.savefig(out, dpi=120)
     plt.close(fig)
 
@@ -214,14 +227,29 @@ def main():
         planners = planner_order(by_parameter["scenario"])
         planner = args.trajectory_planner if args.trajectory_planner in planners else planners[0]
         for scenario in OrderedDict((r["scenario"], True) for r in by_parameter["scenario"]):
-            # The first recorded trial that the planner brought to the goal (else trial 0).
-            recorded = sorted({int(r["trial"]) for r in scenes if r["scenario"] == scenario})
+            # Of the recorded trials, the most crowded one that the planner brought to the goal (else the most
+            # crowded one): a trial that crossed an empty scene shows nothing.
             outcomes = {int(r["trial"]): r["outcome"] for r in runs
                         if r["scenario"] == scenario and r["planner"] == planner}
-            chosen = next((t for t in recorded if outcomes.get(t) == "goal"), recorded[0] if recorded else 0)
-            scene = [r for r in scenes if r["scenario"] == scenario and int(r["trial"]) == chosen]
-            path = [r for r in paths
-                    if r["scenario"] == scenario and r["planner"] == planner and int(r["trial"]) == chosen]
+            path_of = defaultdict(list)
+            for r in paths:
+                if r["scenario"] == scenario and r["planner"] == planner:
+                    path_of[int(r["trial"])].append(r)
+            scene_of = defaultdict(list)
+            for r in scenes:
+                if r["scenario"] == scenario:
+                    scene_of[int(r["trial"])].append(r)
+
+            def crowd(trial):
+                times = [float(r["t"]) for r in path_of[trial]]
+                if not times:
+                    return 0
+                return sum(1 for r in scene_of[trial] if times[0] <= float(r["t"]) <= times[-1])
+
+            recorded = sorted(scene_of) or [0]
+            chosen = max(recorded, key=lambda t: (outcomes.get(t) == "goal", crowd(t), -t))
+            scene = scene_of[chosen]
+            path = path_of[chosen]
             out = os.path.join(args.out, f"trajectory_{scenario}.png")
             plot_trajectory(scenario, chosen, outcomes.get(chosen, "?"), scene, path, planner, out)
             written.append(out)
