@@ -226,32 +226,34 @@ def main():
         written.append(out)
         planners = planner_order(by_parameter["scenario"])
         planner = args.trajectory_planner if args.trajectory_planner in planners else planners[0]
+        # Per (scenario, trial): the planner's executed path, the recorded true obstacles and the outcome.
+        path_of, scene_of, outcome_of = defaultdict(list), defaultdict(list), {}
+        for r in paths:
+            if r["planner"] == planner:
+                path_of[(r["scenario"], int(r["trial"]))].append(r)
+        for r in scenes:
+            scene_of[(r["scenario"], int(r["trial"]))].append(r)
+        for r in runs:
+            if r["planner"] == planner:
+                outcome_of[(r["scenario"], int(r["trial"]))] = r["outcome"]
+
+        def crowd(key):
+            """Obstacle samples recorded while the robot was under way."""
+            path = path_of[key]
+            if not path:
+                return 0
+            t0, t1 = float(path[0]["t"]), float(path[-1]["t"])
+            return sum(1 for r in scene_of[key] if t0 <= float(r["t"]) <= t1)
+
         for scenario in OrderedDict((r["scenario"], True) for r in by_parameter["scenario"]):
             # Of the recorded trials, the most crowded one that the planner brought to the goal (else the most
             # crowded one): a trial that crossed an empty scene shows nothing.
-            outcomes = {int(r["trial"]): r["outcome"] for r in runs
-                        if r["scenario"] == scenario and r["planner"] == planner}
-            path_of = defaultdict(list)
-            for r in paths:
-                if r["scenario"] == scenario and r["planner"] == planner:
-                    path_of[int(r["trial"])].append(r)
-            scene_of = defaultdict(list)
-            for r in scenes:
-                if r["scenario"] == scenario:
-                    scene_of[int(r["trial"])].append(r)
-
-            def crowd(trial):
-                times = [float(r["t"]) for r in path_of[trial]]
-                if not times:
-                    return 0
-                return sum(1 for r in scene_of[trial] if times[0] <= float(r["t"]) <= times[-1])
-
-            recorded = sorted(scene_of) or [0]
-            chosen = max(recorded, key=lambda t: (outcomes.get(t) == "goal", crowd(t), -t))
-            scene = scene_of[chosen]
-            path = path_of[chosen]
+            recorded = sorted(t for s, t in scene_of if s == scenario) or [0]
+            chosen = max(recorded, key=lambda t: (outcome_of.get((scenario, t)) == "goal", crowd((scenario, t)), -t))
+            key = (scenario, chosen)
+            scene, path, outcome = scene_of[key], path_of[key], outcome_of.get(key, "?")
             out = os.path.join(args.out, f"trajectory_{scenario}.png")
-            plot_trajectory(scenario, chosen, outcomes.get(chosen, "?"), scene, path, planner, out)
+            plot_trajectory(scenario, chosen, outcome, scene, path, planner, out)
             written.append(out)
     for w in written:
         print(f"plot_results: wrote {w}")

@@ -16,23 +16,21 @@ from plot_results import LABELS, SHORT, batch_info, load, read_csv  # noqa: E402
 EARLY = 0.5  # s: a collision this soon after the start is counted as one at the start
 
 
-def early_collisions(directory):
+def early_collisions(directory, info):
     """Collisions within EARLY s of the trial's start, per planner (NAME-oracle for oracle batches): the robot
-    was still at the start, on the square's edge, where re-entering obstacles appear unannounced."""
-    runs = read_csv(os.path.join(directory, "runs.csv"))
-    if not runs:
-        return {}
-    sweep = list(runs[0].keys())[0] if list(runs[0].keys())[0] != "planner" else None
+    was still at the start, on the square's edge, where re-entering obstacles appear unannounced. A trial's end
+    is the last sample of its executed path; info is the folder's batch_info."""
+    parameter = info.get("parameter", "")
     last = {}
     with open(os.path.join(directory, "trajectories.csv"), newline="") as f:
         for r in csv.DictReader(f):
             last[(r["sweep_value"], r["planner"], r["trial"])] = float(r["t"])
-    suffix = "-oracle" if batch_info(directory).get("oracle") == "true" else ""
+    suffix = "-oracle" if info.get("oracle") == "true" else ""
     counts = {}
-    for r in runs:
+    for r in read_csv(os.path.join(directory, "runs.csv")):
         if r["outcome"] != "collision":
             continue
-        end = last.get((r[sweep] if sweep else "", r["planner"], r["trial"]))
+        end = last.get((r[parameter] if parameter else "", r["planner"], r["trial"]))
         if end is not None and end - float(r["start_time"]) < EARLY:
             name = r["planner"] + suffix
             counts[name] = counts.get(name, 0) + 1
@@ -55,8 +53,8 @@ def main():
     for directory in sys.argv[1:]:
         parameter, rows = load(directory)
         by_parameter.setdefault(parameter, []).extend(rows)
-        early_by_parameter.setdefault(parameter, {}).update(early_collisions(directory))
         info = batch_info(directory)
+        early_by_parameter.setdefault(parameter, {}).update(early_collisions(directory, info))
         for r in rows:
             budgets[r["planner"]] = info.get("time_limit", "?")
     for parameter, rows in by_parameter.items():
@@ -90,7 +88,7 @@ def main():
             print(f"| {p} | {mean:.3f} | {p95:.3f} (max over points) | {front:.3f} | {back:.3f} | {100 * miss:.2f}% |")
         print()
         print(f"How the trials ended, over all points (collisions in the first {EARLY} s are counted apart):\n")
-        print("| planner | trials | goal | collision | of which in the first 0.5 s | timeout | planner failure |")
+        print(f"| planner | trials | goal | collision | of which in the first {EARLY} s | timeout | planner failure |")
         print("|---|---|---|---|---|---|---|")
         early = early_by_parameter.get(parameter, {})
         for p in planners:

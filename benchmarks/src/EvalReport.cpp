@@ -151,7 +151,7 @@ void EvalReport::printTable(std::ostream &out, const std::vector<SummaryRow> &ro
     for (const auto &row : rows)
         width = std::max(width, row.sweepValue.size());
     const auto valueColumn = [&](const std::string &text)
-    { return swept ? text + std::string(width + 1 - std::min(width, text.size()), ' ') : std::string(); };
+    { return swept ? text + std::string(width + 1 - text.size(), ' ') : std::string(); };
     char line[320];
     std::snprintf(line, sizeof(line), "%-22s %-16s %7s %9s %17s %12s %12s\n", "planner", "scenario", "trials",
                   "success", "95% interval", "time_cost_s", "mean_plan_ms");
