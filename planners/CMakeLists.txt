@@ -4,6 +4,8 @@ add_library(stplan_planners
     src/OptimizingPlanner.cpp
     src/TimedTriangleGraph.cpp
     src/StateTimeAStar.cpp
+    src/PlanningQuery.cpp
+    src/PolicyPlanner.cpp
     src/PolicyRollout.cpp
     src/VelocitySelection.cpp
     src/WaitAndGoPlanner.cpp

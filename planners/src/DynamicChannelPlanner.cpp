@@ -7,12 +7,9 @@
 #include <limits>
 #include <queue>
 
-#include "PolicyQuery.h"
 #include "PolicyRollout.h"
 #include "TimedTriangleGraph.h"
 #include "VelocitySelection.h"
-#include "stplan/ompl_ext/StateTimeGoalRegion.h"
-#include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -298,6 +295,64 @@ private:
     double horizon_;
     Eigen::Vector2d goal_{0.0, 0.0};
 };
+
+/** Step 4, the channel follower: every control period, head for the next crossing point (slowed down to get there
+    no earlier than its crossing time), then for the goal, with the velocity-obstacle selection of VO. It holds the
+    index of the next crossing, so one follower serves one roll-out. */
+class ChannelFollower
+{
+public:
+    ChannelFollower(const ext::DynamicEnvironment &environment,
+                    std::vector<DynamicChannelPlanner::ChannelWaypoint> channel, const Eigen::Vector2d &target,
+                    double margin, const detail::VelocitySelection::Options &options)
+        : environment_(environment), channel_(std::move(channel)), target_(target), margin_(margin), options_(options)
+    {
+    }
+
+    Eigen::Vector2d operator()(const Eigen::Vector2d &p, double t, double duration)
+    {
+        passReachedCrossings(p);
+        const Eigen::Vector2d preferred = preferredVelocity(p, t, duration);
+        return detail::VelocitySelection::selectAvoiding(environment_, preferred, p, t, duration, margin_, options_);
+    }
+
+private:
+    /** A crossing within this distance (m) counts as reached. */
+    static constexpr double PASS_TOLERANCE = 0.2;
+
+    /** Moves on past the crossings reached, or already passed on the way to the next one. */
+    void passReachedCrossings(const Eigen::Vector2d &p)
+    {
+        while (next_ < channel_.size())
+        {
+            const Eigen::Vector2d &c = channel_[next_].position;
+            const Eigen::Vector2d after = next_ + 1 < channel_.size() ? channel_[next_ + 1].position : target_;
+            if ((p - c).norm() > PASS_TOLERANCE && (p - c).dot(after - c) <= 0.0)
+                break;
+            ++next_;
+        }
+    }
+
+    Eigen::Vector2d preferredVelocity(const Eigen::Vector2d &p, double t, double duration) const
+    {
+        const double vMax = options_.vMax;
+        if (next_ >= channel_.size())
+            return detail::PolicyRollout::fastestToward(p, target_, vMax, duration);
+        const Eigen::Vector2d &c = channel_[next_].position;
+        const double fastest = (c - p).cwiseAbs().maxCoeff() / vMax;
+        const double remaining = channel_[next_].time - t;
+        // Not earlier than the gate opens: slow down (or wait) to cross on time.
+        return remaining > fastest && remaining > 1e-9 ? Eigen::Vector2d((c - p) / remaining)
+                                                       : detail::PolicyRollout::fastestToward(p, c, vMax, duration);
+    }
+
+    const ext::DynamicEnvironment &environment_;
+    std::vector<DynamicChannelPlanner::ChannelWaypoint> channel_;
+    Eigen::Vector2d target_;
+    double margin_;
+    detail::VelocitySelection::Options options_;
+    std::size_t next_{0};
+};
 }  // namespace
 
 DynamicChannelPlanner::GateSchedule DynamicChannelPlanner::GateSchedule::compute(const Eigen::Vector2d &dp,
@@ -331,27 +386,14 @@ double DynamicChannelPlanner::GateSchedule::nextOpen(double tau) const
     return isOpen(tau) ? tau : closedUntil;
 }
 
-DynamicChannelPlanner::DynamicChannelPlanner(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "DC")
+DynamicChannelPlanner::DynamicChannelPlanner(const ompl::base::SpaceInformationPtr &si) : PolicyPlanner(si, "DC")
 {
-    if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("DC: the state space must be a stplan::spaces::StateTimeSpace");
-    specs_.approximateSolutions = true;
-    specs_.directed = true;
-    declareParam<double>("control_period", this, &DynamicChannelPlanner::setControlPeriod,
-                         &DynamicChannelPlanner::getControlPeriod, "0.01:0.01:1.0");
     declareParam<double>("gate_margin", this, &DynamicChannelPlanner::setGateMargin,
                          &DynamicChannelPlanner::getGateMargin, "0.0:0.01:1.0");
     declareParam<double>("max_wait", this, &DynamicChannelPlanner::setMaxWait, &DynamicChannelPlanner::getMaxWait,
                          "0.0:0.1:10.0");
     declareParam<double>("local_horizon", this, &DynamicChannelPlanner::setLocalHorizon,
                          &DynamicChannelPlanner::getLocalHorizon, "0.1:0.1:10.0");
-}
-
-void DynamicChannelPlanner::setControlPeriod(double period)
-{
-    if (!(period > 0.0 && period <= 1.0))
-        throw Exception("DC: control_period must be in (0, 1] s");
-    controlPeriod_ = period;
 }
 
 void DynamicChannelPlanner::setGateMargin(double margin)
@@ -377,88 +419,37 @@ void DynamicChannelPlanner::setLocalHorizon(double horizon)
 
 void DynamicChannelPlanner::clear()
 {
-    Planner::clear();
+    PolicyPlanner::clear();
     lastChannel_.clear();
     lastChannelComplete_ = false;
-    lastPath_.reset();
-    lastExact_ = false;
 }
 
-ompl::base::PlannerStatus DynamicChannelPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+PolicyPlanner::Policy DynamicChannelPlanner::makePolicy(const PlanningQuery &query)
 {
-    checkValidity();
-    const detail::PolicyQuery query = detail::readPolicyQuery(getName(), pdef_, si_, pis_);
-    if (query.status != ompl::base::PlannerStatus::UNKNOWN)
-        return query.status;
-    const auto *goal = query.goal;
-    const auto &checker = query.checker;
-    const ompl::base::State *start = query.start;
-
-    const auto &environment = *checker->getEnvironment();
+    const ext::DynamicEnvironment &environment = *query.checker->getEnvironment();
     const auto *space = si_->getStateSpace()->as<StateTimeSpace>();
     const double vMax = space->getVMax();
-    const double t0 = start->as<StateTimeSpace::StateType>()->time();
+    const auto *start = query.start->as<StateTimeSpace::StateType>();
+    const double t0 = start->time();
     const double endTime = space->getTimeMax();
-    const Eigen::Vector2d target = goal->getGoalPosition();
+    const Eigen::Vector2d target = query.goal->getGoalPosition();
 
     // 1-3: the channel.
     ChannelSearch search(environment, t0, gateMargin_, maxWait_, vMax, std::max(0.0, endTime - t0));
-    lastChannel_ = search.search(start->as<StateTimeSpace::StateType>()->position(), target, &lastChannelComplete_);
+    lastChannel_ = search.search(start->position(), target, &lastChannelComplete_);
 
     // 4: follow it.
-    const std::vector<ChannelWaypoint> channel = lastChannel_;
-    std::size_t next = 0;
     detail::VelocitySelection::Options options;
     options.vMax = vMax;
     options.timeHorizon = localHorizon_;
-    const double margin = gateMargin_;
-    const double passTolerance = 0.2;
-    const auto policy = [&](const Eigen::Vector2d &p, double t, double duration) -> Eigen::Vector2d
-    {
-        while (next < channel.size())
-        {
-            const Eigen::Vector2d &c = channel[next].position;
-            const Eigen::Vector2d after = next + 1 < channel.size() ? channel[next + 1].position : target;
-            if ((p - c).norm() > passTolerance && (p - c).dot(after - c) <= 0.0)
-                break;
-            ++next;  // reached, or already past it on the way to the next one
-        }
-        Eigen::Vector2d preferred;
-        if (next < channel.size())
-        {
-            const Eigen::Vector2d &c = channel[next].position;
-            const double fastest = (c - p).cwiseAbs().maxCoeff() / vMax;
-            const double remaining = channel[next].time - t;
-            // Not earlier than the gate opens: slow down (or wait) to cross on time.
-            preferred = remaining > fastest && remaining > 1e-9
-                            ? Eigen::Vector2d((c - p) / remaining)
-                            : detail::PolicyRollout::fastestToward(p, c, vMax, duration);
-        }
-        else
-            preferred = detail::PolicyRollout::fastestToward(p, target, vMax, duration);
-        detail::VelocitySelection::Options step = options;
-        step.stepDuration = duration;
-        const auto obstacles =
-            detail::VelocitySelection::collect(environment.obstacles(), p, t, margin, duration, step);
-        bool admissible = false;
-        return detail::VelocitySelection::select(obstacles, preferred, environment.boundary(),
-                                                 environment.staticObstacles(), p, step, &admissible);
-    };
-    const auto result = detail::PolicyRollout::run(si_, start, *goal, policy, controlPeriod_, endTime, ptc);
-    lastPath_ = result.path;
-    lastExact_ = result.exact;
-    return detail::PolicyRollout::report(pdef_, result, getName());
+    return ChannelFollower(environment, lastChannel_, target, gateMargin_, options);
 }
 
 void DynamicChannelPlanner::getPlannerData(ompl::base::PlannerData &data) const
 {
-    Planner::getPlannerData(data);
-    if (!lastPath_)
+    PolicyPlanner::getPlannerData(data);
+    if (!getLastRollout())
         return;
-    detail::PolicyRollout::Result result;
-    result.path = lastPath_;
-    result.exact = lastExact_;
-    detail::PolicyRollout::addToPlannerData(result, data);
     data.properties["channel_gates INTEGER"] = std::to_string(lastChannel_.size());
     data.properties["channel_complete BOOLEAN"] = lastChannelComplete_ ? "1" : "0";
 }

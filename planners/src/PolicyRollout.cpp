@@ -65,6 +65,7 @@ PolicyRollout::Result PolicyRollout::run(const ompl::base::SpaceInformationPtr &
     result.distanceToGoal = (end->position() - goal.getGoalPosition()).norm();
     return result;
 }
+
 ompl::base::PlannerStatus PolicyRollout::report(const ompl::base::ProblemDefinitionPtr &pdef, const Result &result,
                                                 const std::string &plannerName)
 {
@@ -74,22 +75,21 @@ ompl::base::PlannerStatus PolicyRollout::report(const ompl::base::ProblemDefinit
     return result.exact ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
 }
 
-void PolicyRollout::addToPlannerData(const Result &result, ompl::base::PlannerData &data)
+void PolicyRollout::addToPlannerData(const ompl::geometric::PathGeometric &path, bool exact,
+                                     ompl::base::PlannerData &data)
 {
-    if (!result.path)
-        return;
-    const std::size_t n = result.path->getStateCount();
+    const std::size_t n = path.getStateCount();
     for (std::size_t i = 0; i < n; ++i)
     {
-        const ompl::base::PlannerDataVertex vertex(result.path->getState(i));
+        const ompl::base::PlannerDataVertex vertex(path.getState(i));
         if (i == 0)
             data.addStartVertex(vertex);
-        else if (i + 1 == n && result.exact)
+        else if (i + 1 == n && exact)
             data.addGoalVertex(vertex);
         else
             data.addVertex(vertex);
         if (i > 0)
-            data.addEdge(ompl::base::PlannerDataVertex(result.path->getState(i - 1)), vertex);
+            data.addEdge(ompl::base::PlannerDataVertex(path.getState(i - 1)), vertex);
     }
 }
 }  // namespace stplan::planners::detail

@@ -7,11 +7,11 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <Eigen/Core>
-#include <functional>
 #include <memory>
 #include <string>
 
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
+#include "stplan/planners/PolicyPlanner.h"
 
 namespace stplan::planners::detail
 {
@@ -26,7 +26,7 @@ class PolicyRollout
 {
 public:
     /** \brief The velocity (m/s) to drive during [time, time + duration] from position, chosen by the policy. */
-    using Policy = std::function<Eigen::Vector2d(const Eigen::Vector2d &position, double time, double duration)>;
+    using Policy = PolicyPlanner::Policy;
 
     struct Result
     {
@@ -52,9 +52,9 @@ public:
     static ompl::base::PlannerStatus report(const ompl::base::ProblemDefinitionPtr &pdef, const Result &result,
                                             const std::string &plannerName);
 
-    /** \brief Adds the roll-out's states as a chain of vertices and edges (start vertex first, the last one a goal
-        vertex when exact). */
-    static void addToPlannerData(const Result &result, ompl::base::PlannerData &data);
+    /** \brief Adds a rolled-out path's states as a chain of vertices and edges (start vertex first, the last one a
+        goal vertex when exact). */
+    static void addToPlannerData(const ompl::geometric::PathGeometric &path, bool exact, ompl::base::PlannerData &data);
 
     /** \brief The fastest velocity (m/s) straight from position to target under the per-axis limit vMax, slowed so
         that the robot does not overshoot the target within duration (s). Zero at the target. */

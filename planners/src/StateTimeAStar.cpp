@@ -11,8 +11,8 @@
 #include <unordered_map>
 
 #include "TimedTriangleGraph.h"
-#include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
+#include "stplan/planners/PlanningQuery.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -175,26 +175,14 @@ void StateTimeAStar::setup()
 ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
-    const auto *goalRegion = dynamic_cast<const ext::StateTimeGoalRegion *>(pdef_->getGoal().get());
-    if (!goalRegion)
-    {
-        OMPL_ERROR("%s: the goal must be a StateTimeGoalRegion", getName().c_str());
-        return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-    }
-    const auto *checker = dynamic_cast<const ext::StateTimeValidityChecker *>(si_->getStateValidityChecker().get());
-    if (!checker)
-    {
-        OMPL_ERROR("%s: the validity checker must be a StateTimeValidityChecker", getName().c_str());
-        return ompl::base::PlannerStatus::ABORT;
-    }
     // Every call is a fresh search from the first valid start, so the input states are read again.
-    pis_.restart();
-    const ompl::base::State *startState = pis_.nextStart();
-    if (!startState)
-    {
-        OMPL_ERROR("%s: no valid start state", getName().c_str());
-        return ompl::base::PlannerStatus::INVALID_START;
-    }
+    const PlanningQuery query =
+        PlanningQuery::read(getName(), pdef_, si_, pis_, {ompl::base::PlannerStatus::ABORT, /*fromFirstStart=*/true});
+    if (query.status != ompl::base::PlannerStatus::UNKNOWN)
+        return query.status;
+    const ext::StateTimeGoalRegion *goalRegion = query.goal;
+    const ext::StateTimeValidityChecker *checker = query.checker.get();
+    const ompl::base::State *startState = query.start;
 
     const auto &environment = *checker->getEnvironment();
     const ext::MovingObstacles &prediction = environment.obstacles();

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "stplan/ompl_ext/StateTimeGoalRegion.h"
+#include "stplan/planners/PlanningQuery.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -55,20 +55,14 @@ void StraightLinePlanner::clear()
 ompl::base::PlannerStatus StraightLinePlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
-    const auto *goal = dynamic_cast<const ext::StateTimeGoalRegion *>(pdef_->getGoal().get());
-    if (!goal)
-    {
-        OMPL_ERROR("%s: the goal must be a StateTimeGoalRegion", getName().c_str());
-        return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-    }
-    // Every call is a fresh search from the first valid start, so the input states are read again.
-    pis_.restart();
-    const ompl::base::State *start = pis_.nextStart();
-    if (!start)
-    {
-        OMPL_ERROR("%s: no valid start state", getName().c_str());
-        return ompl::base::PlannerStatus::INVALID_START;
-    }
+    // Every call is a fresh motion from the first valid start; the obstacles are the motion validator's business,
+    // so the validity checker is not read.
+    const PlanningQuery query =
+        PlanningQuery::read(getName(), pdef_, si_, pis_, {ompl::base::PlannerStatus::UNKNOWN, /*fromFirstStart=*/true});
+    if (query.status != ompl::base::PlannerStatus::UNKNOWN)
+        return query.status;
+    const ext::StateTimeGoalRegion *goal = query.goal;
+    const ompl::base::State *start = query.start;
     if (ptc())
         return ompl::base::PlannerStatus::TIMEOUT;
 

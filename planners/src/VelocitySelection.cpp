@@ -228,4 +228,15 @@ Eigen::Vector2d VelocitySelection::select(const std::vector<VelocityObstacle> &o
     }
     return best;
 }
+
+Eigen::Vector2d VelocitySelection::selectAvoiding(const ext::DynamicEnvironment &environment,
+                                                  const Eigen::Vector2d &preferred, const Eigen::Vector2d &p, double t,
+                                                  double duration, double margin, const Options &options)
+{
+    Options step = options;
+    step.stepDuration = duration;
+    const auto obstacles = collect(environment.obstacles(), p, t, margin, duration, step);
+    bool admissible = false;
+    return select(obstacles, preferred, environment.boundary(), environment.staticObstacles(), p, step, &admissible);
+}
 }  // namespace stplan::planners::detail

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "stplan/ompl_ext/DynamicEnvironment.h"
 #include "stplan/ompl_ext/MovingObstacles.h"
 #include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/ompl_ext/WorkspaceBoundary.h"
@@ -66,5 +67,12 @@ public:
     static Eigen::Vector2d select(const std::vector<VelocityObstacle> &obstacles, const Eigen::Vector2d &preferred,
                                   const ext::WorkspaceBoundary &boundary, const ext::StaticObstacles &staticObstacles,
                                   const Eigen::Vector2d &p, const Options &options, bool *admissible);
+
+    /** \brief One step of a velocity-obstacle follower (VO, DC's channel follower): the velocity select() chooses
+        from p at time t (s) among the environment's obstacles, collected over duration (s, the control period,
+        also the options' stepDuration) with their radii plus margin (m), closest to preferred (m/s). */
+    static Eigen::Vector2d selectAvoiding(const ext::DynamicEnvironment &environment, const Eigen::Vector2d &preferred,
+                                          const Eigen::Vector2d &p, double t, double duration, double margin,
+                                          const Options &options);
 };
 }  // namespace stplan::planners::detail

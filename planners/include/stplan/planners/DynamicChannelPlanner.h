@@ -1,11 +1,9 @@
 #pragma once
 
-#include <ompl/base/Planner.h>
-#include <ompl/geometric/PathGeometric.h>
-
 #include <Eigen/Core>
-#include <memory>
 #include <vector>
+
+#include "stplan/planners/PolicyPlanner.h"
 
 namespace stplan::planners
 {
@@ -30,10 +28,10 @@ OMPL_CLASS_FORWARD(DynamicChannelPlanner);
        earlier than its crossing time), then for the goal, choosing the velocity closest to that preference outside
        every obstacle's velocity obstacle over local_horizon (the same selection as VO). The roll-out against the
        predicted obstacles is the state-time path; every segment is checked with the exact motion validator and the
-       first rejected one ends it (an approximate solution).
+       first rejected one ends it (an approximate solution). Steps 1-3 make the policy, PolicyPlanner rolls it out.
 
     Parameters (declareParam):
-    - `control_period` (s, (0, 1]): the period of the channel follower and of the path's waypoints.
+    - `control_period` (s, (0, 1]): the period of the channel follower and of the path's waypoints (PolicyPlanner).
     - `gate_margin` (m, [0, 1]): clearance kept from each gate end beyond its safe distance, and the margin of the
       follower's velocity obstacles. Larger keeps away from people and closes more gates.
     - `max_wait` (s, [0, 10]): the longest wait before a closed gate that the search accepts. 0 never waits (only
@@ -50,7 +48,7 @@ OMPL_CLASS_FORWARD(DynamicChannelPlanner);
     @par External documentation
     C. Cao, P. Trautman and S. Iba, "Dynamic Channel: A Planning Framework for Crowd Navigation", ICRA 2019,
     arXiv:1903.00143. */
-class DynamicChannelPlanner : public ompl::base::Planner
+class DynamicChannelPlanner : public PolicyPlanner
 {
 public:
     /** \brief When a gate between two discs in constant-velocity motion is too narrow: |dp + dv tau| < minWidth
@@ -84,13 +82,10 @@ public:
     explicit DynamicChannelPlanner(const ompl::base::SpaceInformationPtr &si);
     ~DynamicChannelPlanner() override = default;
 
-    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+    /** \brief The roll-out (PolicyPlanner::getPlannerData) plus the properties "channel_gates INTEGER" and
+        "channel_complete BOOLEAN" of the last channel. */
     void getPlannerData(ompl::base::PlannerData &data) const override;
     void clear() override;
-
-    /** \brief Period of the follower, s; in (0, 1]. */
-    void setControlPeriod(double period);
-    double getControlPeriod() const { return controlPeriod_; }
 
     /** \brief Clearance from gate ends beyond their safe distance, m; in [0, 1]. */
     void setGateMargin(double margin);
@@ -109,15 +104,15 @@ public:
     /** \brief Whether the last channel ends in the goal's face (otherwise in the face nearest the goal). */
     bool lastChannelReachesGoal() const { return lastChannelComplete_; }
 
+protected:
+    /** \brief Steps 1-3: searches the channel (kept for getLastChannel), then returns its follower, step 4. */
+    Policy makePolicy(const PlanningQuery &query) override;
+
 private:
-    double controlPeriod_{0.1};
     double gateMargin_{0.05};
     double maxWait_{2.0};
     double localHorizon_{1.0};
     std::vector<ChannelWaypoint> lastChannel_;
     bool lastChannelComplete_{false};
-    /** The last roll-out, for getPlannerData. */
-    std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
-    bool lastExact_{false};
 };
 }  // namespace stplan::planners

@@ -1,9 +1,6 @@
 #pragma once
 
-#include <ompl/base/Planner.h>
-#include <ompl/geometric/PathGeometric.h>
-
-#include <memory>
+#include "stplan/planners/PolicyPlanner.h"
 
 namespace stplan::planners
 {
@@ -24,10 +21,10 @@ OMPL_CLASS_FORWARD(VelocityObstaclePlanner);
     Like WG, the planner produces its state-time path by rolling the policy forward against the predicted
     obstacles (the validity checker's environment, velocities read from the predicted tracks at each step) over
     the space's time window, at the control period; every segment is checked with the exact motion validator and
-    the first rejected one ends the path (an approximate solution).
+    the first rejected one ends the path (an approximate solution); PolicyPlanner does this part.
 
     Parameters (declareParam):
-    - `control_period` (s, (0, 1]): the period of the policy and of the path's waypoints.
+    - `control_period` (s, (0, 1]): the period of the policy and of the path's waypoints (PolicyPlanner).
     - `time_horizon` (s, [0.1, 10]): tau. Longer avoids earlier and more smoothly but, in a dense crowd, leaves no
       admissible velocity more often; shorter is greedier and reacts late.
     - `safety_margin` (m, [0, 1]): added to each safe distance in the velocity obstacles (not in the validity
@@ -45,19 +42,11 @@ OMPL_CLASS_FORWARD(VelocityObstaclePlanner);
     The penalty of the fallback follows J. van den Berg, M. Lin and D. Manocha, "Reciprocal Velocity Obstacles for
     Real-Time Multi-Agent Navigation", ICRA 2008 (RVO2, https://github.com/snape/RVO2, is the reference library of
     this family). */
-class VelocityObstaclePlanner : public ompl::base::Planner
+class VelocityObstaclePlanner : public PolicyPlanner
 {
 public:
     explicit VelocityObstaclePlanner(const ompl::base::SpaceInformationPtr &si);
     ~VelocityObstaclePlanner() override = default;
-
-    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-    void getPlannerData(ompl::base::PlannerData &data) const override;
-    void clear() override;
-
-    /** \brief Period of the policy, s; in (0, 1]. */
-    void setControlPeriod(double period);
-    double getControlPeriod() const { return controlPeriod_; }
 
     /** \brief Time horizon tau of the velocity obstacles, s; in [0.1, 10]. */
     void setTimeHorizon(double horizon);
@@ -67,12 +56,11 @@ public:
     void setSafetyMargin(double margin);
     double getSafetyMargin() const { return safetyMargin_; }
 
+protected:
+    Policy makePolicy(const PlanningQuery &query) override;
+
 private:
-    double controlPeriod_{0.1};
     double timeHorizon_{2.0};
     double safetyMargin_{0.05};
-    /** The last roll-out, for getPlannerData. */
-    std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
-    bool lastExact_{false};
 };
 }  // namespace stplan::planners

@@ -1,9 +1,6 @@
 #pragma once
 
-#include <ompl/base/Planner.h>
-#include <ompl/geometric/PathGeometric.h>
-
-#include <memory>
+#include "stplan/planners/PolicyPlanner.h"
 
 namespace stplan::planners
 {
@@ -16,12 +13,14 @@ OMPL_CLASS_FORWARD(WaitAndGoPlanner);
 
     The planner produces its state-time path by rolling that policy forward against the predicted obstacles (the
     validity checker's environment) at the control period, until the goal is reached or the space's time window
-    [t0, t0 + horizon] ends. Every segment is checked with the exact motion validator; the first rejected one (an
-    obstacle running into the waiting robot, say) ends the path there. A path that reaches the goal is an exact
-    solution; any other, even the start state alone (the policy's answer is then to stay), is approximate.
+    [t0, t0 + horizon] ends (PolicyPlanner). Every segment is checked with the exact motion validator; the first
+    rejected one (an obstacle running into the waiting robot, say) ends the path there. A path that reaches the goal
+    is an exact solution; any other, even the start state alone (the policy's answer is then to stay), is
+    approximate.
 
     Parameters (declareParam):
-    - `control_period` (s, (0, 1]): the period of the policy. Shorter reacts sooner and gives more waypoints.
+    - `control_period` (s, (0, 1]): the period of the policy (PolicyPlanner). Shorter reacts sooner and gives more
+      waypoints.
     - `lookahead` (s, (0, 30]): how far ahead the straight motion must be clear to go. Longer waits more often (it
       waits for anything that will cross the line, however late); shorter goes more and is hit more when it does
       stop in an obstacle's way.
@@ -31,29 +30,20 @@ OMPL_CLASS_FORWARD(WaitAndGoPlanner);
     @par External documentation
     DESIGN.md Section 6; the "wait-and-go" baseline of D. Zhu et al., "Online State-Time Trajectory Planning Using
     Timed-ESDF in Highly Dynamic Environments" (the paper stplan implements). */
-class WaitAndGoPlanner : public ompl::base::Planner
+class WaitAndGoPlanner : public PolicyPlanner
 {
 public:
     explicit WaitAndGoPlanner(const ompl::base::SpaceInformationPtr &si);
     ~WaitAndGoPlanner() override = default;
 
-    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-    void getPlannerData(ompl::base::PlannerData &data) const override;
-    void clear() override;
-
-    /** \brief Period of the policy, s; in (0, 1]. */
-    void setControlPeriod(double period);
-    double getControlPeriod() const { return controlPeriod_; }
-
     /** \brief How long the straight motion must be clear to go, s; in (0, 30]. */
     void setLookahead(double lookahead);
     double getLookahead() const { return lookahead_; }
 
+protected:
+    Policy makePolicy(const PlanningQuery &query) override;
+
 private:
-    double controlPeriod_{0.1};
     double lookahead_{1.0};
-    /** The last roll-out, for getPlannerData. */
-    std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
-    bool lastExact_{false};
 };
 }  // namespace stplan::planners

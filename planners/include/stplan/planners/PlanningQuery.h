@@ -1,0 +1,49 @@
+#pragma once
+
+#include <ompl/base/Planner.h>
+
+#include <memory>
+#include <string>
+
+#include "stplan/ompl_ext/StateTimeGoalRegion.h"
+#include "stplan/ompl_ext/StateTimeValidityChecker.h"
+
+namespace stplan::planners
+{
+/** \brief What a state-time planner reads from its problem before it plans: the state-time goal, the validity
+    checker that holds the predicted obstacles, and the first valid start state. Every stplan planner (Straight,
+    ST-FE and the policy planners WG, VO and DC) opens its solve() with read().
+
+    When something is missing, read() logs an OMPL error naming the planner ("<name>: the goal must be a
+    StateTimeGoalRegion", "<name>: the validity checker must be a StateTimeValidityChecker", "<name>: no valid start
+    state") and sets status to what solve() returns then: UNRECOGNIZED_GOAL_TYPE, Needs::withoutChecker or
+    INVALID_START, checked in that order. Otherwise status is UNKNOWN and every pointer the planner needs is set. */
+struct PlanningQuery
+{
+    /** \brief What a planner needs of its problem, and how it answers when the checker is missing. */
+    struct Needs
+    {
+        /** \brief The status when the validity checker is not a stplan::ext::StateTimeValidityChecker. UNKNOWN for
+            a planner that does not read the predicted obstacles: the checker is then neither required nor read. */
+        ompl::base::PlannerStatus::StatusType withoutChecker{ompl::base::PlannerStatus::CRASH};
+        /** \brief Whether every call starts again from the first input start state (a fresh search per solve);
+            otherwise each call takes the next start state not taken yet, as OMPL's PlannerInputStates hands them
+            out. */
+        bool fromFirstStart{false};
+    };
+
+    /** \brief The goal region (position, tolerance and time window). */
+    const ext::StateTimeGoalRegion *goal{nullptr};
+    /** \brief The validity checker, whose environment holds the predicted obstacles; null when not needed. */
+    std::shared_ptr<const ext::StateTimeValidityChecker> checker;
+    /** \brief The start state (a stplan::spaces::StateTimeSpace state, with the robot's current velocity). */
+    const ompl::base::State *start{nullptr};
+    /** \brief UNKNOWN when the query is complete, otherwise the status solve() returns. */
+    ompl::base::PlannerStatus status{ompl::base::PlannerStatus::UNKNOWN};
+
+    /** \brief Reads the query of plannerName from its problem definition, space information and input states. */
+    static PlanningQuery read(const std::string &plannerName, const ompl::base::ProblemDefinitionPtr &pdef,
+                              const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerInputStates &inputStates,
+                              const Needs &needs);
+};
+}  // namespace stplan::planners

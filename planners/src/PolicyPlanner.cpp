@@ -1,0 +1,58 @@
+#include "stplan/planners/PolicyPlanner.h"
+
+#include <ompl/base/PlannerData.h>
+
+#include "PolicyRollout.h"
+#include "stplan/spaces/Exception.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+namespace stplan::planners
+{
+using spaces::StateTimeSpace;
+
+PolicyPlanner::PolicyPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name)
+    : ompl::base::Planner(si, name)
+{
+    if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
+        throw Exception(name + ": the state space must be a stplan::spaces::StateTimeSpace");
+    specs_.approximateSolutions = true;
+    specs_.directed = true;
+    declareParam<double>("control_period", this, &PolicyPlanner::setControlPeriod, &PolicyPlanner::getControlPeriod,
+                         "0.01:0.01:1.0");
+}
+
+void PolicyPlanner::setControlPeriod(double period)
+{
+    if (!(period > 0.0 && period <= 1.0))
+        throw Exception(getName() + ": control_period must be in (0, 1] s");
+    controlPeriod_ = period;
+}
+
+void PolicyPlanner::clear()
+{
+    Planner::clear();
+    lastPath_.reset();
+    lastExact_ = false;
+}
+
+ompl::base::PlannerStatus PolicyPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    const PlanningQuery query = PlanningQuery::read(getName(), pdef_, si_, pis_, PlanningQuery::Needs());
+    if (query.status != ompl::base::PlannerStatus::UNKNOWN)
+        return query.status;
+    const Policy policy = makePolicy(query);
+    const double endTime = si_->getStateSpace()->as<StateTimeSpace>()->getTimeMax();
+    const auto result = detail::PolicyRollout::run(si_, query.start, *query.goal, policy, controlPeriod_, endTime, ptc);
+    lastPath_ = result.path;
+    lastExact_ = result.exact;
+    return detail::PolicyRollout::report(pdef_, result, getName());
+}
+
+void PolicyPlanner::getPlannerData(ompl::base::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    if (lastPath_)
+        detail::PolicyRollout::addToPlannerData(*lastPath_, lastExact_, data);
+}
+}  // namespace stplan::planners
