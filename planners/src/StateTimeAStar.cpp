@@ -23,6 +23,7 @@ using spaces::StateTimeSpace;
 namespace
 {
 constexpr double INF = std::numeric_limits<double>::infinity();
+using CostMode = StateTimeAStar::CostMode;
 
 /** One motion primitive of PlaceNode: a velocity held for a duration. */
 struct Primitive
@@ -34,24 +35,395 @@ struct Primitive
     /** Whether it makes progress along the start-goal line. */
     bool progresses;
 };
-}  // namespace
 
-/** The state of one planning call: the graph, the nodes, OPEN. */
-struct StateTimeAStar::Search
+/** A search node: one (slice, face) pair of the timed triangle graph, holding a state. */
+struct Node
 {
-    struct Node
+    Eigen::Vector2d position;
+    /** The velocity with which the node is reached (the robot's current velocity for the start). */
+    Eigen::Vector2d velocity;
+    double time;
+    int slice;
+    int face;
+    double g;
+    double f;
+    int parent;
+    bool closed;
+};
+
+/** The motion primitives of PlaceNode: P headings at full speed (vMax on the longer axis) times Q durations up to
+    maxDuration, then Q waits when allowed. Without waits, only the headings that make progress along the query's
+    start-goal line are kept. */
+std::vector<Primitive> motionPrimitives(int headings, int durations, double maxDuration, bool allowWait, double vMax,
+                                        const Eigen::Vector2d &startToGoal)
+{
+    std::vector<Primitive> primitives;
+    const double pi = std::acos(-1.0);
+    for (int j = 0; j < headings; ++j)
+    {
+        const double angle = 2.0 * pi * j / headings;
+        const Eigen::Vector2d heading(std::cos(angle), std::sin(angle));
+        const double speed = vMax / std::max(std::abs(heading.x()), std::abs(heading.y()));
+        const bool progresses = startToGoal.dot(heading) > 1e-12;
+        if (!progresses && !allowWait)
+            continue;
+        for (int q = 1; q <= durations; ++q)
+            primitives.push_back({heading * speed, maxDuration * q / durations, heading, progresses});
+    }
+    if (allowWait)
+        for (int q = 1; q <= durations; ++q)
+            primitives.push_back(
+                {Eigen::Vector2d::Zero(), maxDuration * q / durations, Eigen::Vector2d::Zero(), false});
+    return primitives;
+}
+
+/** h: the distance to the goal, or with the time cost the shortest admissible travel time. */
+double heuristic(CostMode mode, const Eigen::Vector2d &goal, const Eigen::Vector2d &p, double vMax)
+{
+    const Eigen::Vector2d d = goal - p;
+    return mode == CostMode::TIME ? d.cwiseAbs().maxCoeff() / vMax : d.norm();
+}
+
+/** The edge cost of a step of length d (m) and duration (s) through a gate of width w (m) between two vertices of
+    the larger safe distance radius (m): NaviCost with d0 = 2 radius, on the gate width or on the step length, or
+    the elapsed time. */
+double stepCost(CostMode mode, double d, double duration, double width, double radius)
+{
+    switch (mode)
+    {
+        case CostMode::TIME:
+            return duration;
+        case CostMode::NAVI_DISTANCE:
+        {
+            const double d0 = 2.0 * radius;
+            return d > d0 || d0 <= 0.0 ? d : d * (2.0 - d / d0);
+        }
+        case CostMode::NAVI_GATE:
+            break;
+    }
+    const double d0 = 2.0 * radius;
+    return d0 > 0.0 && std::isfinite(width) ? d * std::max(1.0, 2.0 - width / d0) : d;
+}
+
+/** The settings of one search. */
+struct SearchSettings
+{
+    double vMax;
+    double timeStep;
+    int sliceCount;
+    CostMode costMode;
+};
+
+/** One planning call's A* over the timed triangle graph (Alg. 1), from the start node (slice 0) until GoalReached,
+    the horizon, OPEN running out or the termination condition. Nodes are (slice, face) pairs, at most one per key. */
+class TimedGraphAStar
+{
+public:
+    /** \brief How the search ended: the node it ends at and why. */
+    struct Outcome
+    {
+        /** A node with an exact direct motion to the goal, or -1. */
+        int reached{-1};
+        /** When the direct motion from reached arrives at the goal, s. */
+        double goalArrival{0.0};
+        /** The first node popped at the horizon, or -1. */
+        int horizonNode{-1};
+        /** The node nearest the goal. */
+        int nearest{0};
+        /** Whether the termination condition stopped the search. */
+        bool timedOut{false};
+
+        /** The node the path ends at. */
+        int last() const { return reached >= 0 ? reached : (horizonNode >= 0 ? horizonNode : nearest); }
+    };
+
+    TimedGraphAStar(const ompl::base::SpaceInformationPtr &si, const ext::DynamicEnvironment &environment,
+                    const SearchSettings &settings, const StateTimeSpace::StateType &start, const Eigen::Vector2d &goal,
+                    std::vector<Primitive> primitives, std::vector<Node> *nodes)
+        : si_(si),
+          environment_(environment),
+          settings_(settings),
+          t0_(start.time()),
+          goal_(goal),
+          primitives_(std::move(primitives)),
+          nodes_(*nodes),
+          graph_(environment.obstacles(), environment.boundary(), t0_, settings.timeStep, settings.sliceCount),
+          from_(si->allocState()),
+          to_(si->allocState())
+    {
+        const int startFace = graph_.slice(0).locate(start.position());
+        nodes_.push_back(
+            {start.position(), start.velocity(), t0_, 0, startFace, 0.0, heuristicAt(start.position()), -1, false});
+        index_[key(0, startFace)] = 0;
+        open_.push({nodes_[0].f, 0});
+        nearestDistance_ = (goal_ - start.position()).norm();
+        order_.reserve(primitives_.size());
+    }
+
+    ~TimedGraphAStar()
+    {
+        si_->freeState(from_);
+        si_->freeState(to_);
+    }
+
+    TimedGraphAStar(const TimedGraphAStar &) = delete;
+    TimedGraphAStar &operator=(const TimedGraphAStar &) = delete;
+
+    Outcome run(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        Outcome outcome;
+        while (!open_.empty())
+        {
+            if (ptc())
+            {
+                outcome.timedOut = true;
+                break;
+            }
+            const auto [f, n] = open_.top();
+            open_.pop();
+            if (nodes_[n].closed || f > nodes_[n].f)
+                continue;
+            nodes_[n].closed = true;
+            const Node node = nodes_[n];  // copy: nodes may grow below
+            fromState()->set(node.position, node.velocity, node.time);
+            if (goalReached(node, &outcome.goalArrival))
+            {
+                outcome.reached = n;
+                break;
+            }
+            if (node.slice >= settings_.sliceCount - 1)
+            {
+                outcome.horizonNode = n;
+                break;
+            }
+            if (node.face >= 0)
+                expand(n, node);
+        }
+        outcome.nearest = nearest_;
+        return outcome;
+    }
+
+private:
+    /** A face PlaceNode places a node in: the node's own face or one across an edge, with the gate crossed. */
+    struct Target
+    {
+        int face;
+        double width;
+        double radius;
+        bool filled;
+    };
+    /** The node's own face first, then up to three neighbours. */
+    struct Targets
+    {
+        std::array<Target, 4> faces;
+        int count{0};
+    };
+
+    static std::uint64_t key(int slice, int face)
+    {
+        return (static_cast<std::uint64_t>(slice) << 32) | static_cast<std::uint32_t>(face);
+    }
+
+    StateTimeSpace::StateType *fromState() { return from_->as<StateTimeSpace::StateType>(); }
+    StateTimeSpace::StateType *toState() { return to_->as<StateTimeSpace::StateType>(); }
+    double heuristicAt(const Eigen::Vector2d &p) const
+    {
+        return heuristic(settings_.costMode, goal_, p, settings_.vMax);
+    }
+    double radiusOf(int label) const
+    {
+        return label >= 0 ? environment_.obstacles().tracks()[static_cast<std::size_t>(label)].radius() : 0.0;
+    }
+
+    /** GoalReached: a straight motion from the node (held in from_) to the goal at full admissible speed, checked
+        exactly. *arrival is when it arrives, s. */
+    bool goalReached(const Node &node, double *arrival)
+    {
+        const Eigen::Vector2d toGoal = goal_ - node.position;
+        const double goalDuration = toGoal.cwiseAbs().maxCoeff() / settings_.vMax;
+        if (goalDuration <= 1e-12)
+        {
+            *arrival = node.time;
+            return true;
+        }
+        toState()->set(goal_, toGoal / goalDuration, node.time + goalDuration);
+        if (!si_->checkMotion(from_, to_))
+            return false;
+        *arrival = node.time + goalDuration;
+        return true;
+    }
+
+    /** Expands node n: PlaceNode for its own face and each face across an edge. */
+    void expand(int n, const Node &node)
+    {
+        const detail::TriangleSlice &slice = graph_.slice(node.slice);
+        Targets targets = placementTargets(node, slice);
+        rankPrimitives(node);
+        placeNodes(n, node, slice, &targets);
+    }
+
+    /** The faces to place nodes in, each with the width of the gate to it and its ends' larger safe distance. */
+    Targets placementTargets(const Node &node, const detail::TriangleSlice &slice) const
+    {
+        Targets targets;
+        targets.faces[targets.count++] = {node.face, INF, 0.0, false};
+        for (int i = 0; i < 3; ++i)
+        {
+            const int neighbor = slice.neighbors(node.face)[i];
+            if (neighbor < 0)
+                continue;
+            const auto &labels = slice.vertices(node.face);
+            const int a = labels[(i + 1) % 3];
+            const int b = labels[(i + 2) % 3];
+            const double width = (a < 0 && b < 0) ? INF : slice.gateWidth(node.face, i);
+            targets.faces[targets.count++] = {neighbor, width, std::max(radiusOf(a), radiusOf(b)), false};
+        }
+        return targets;
+    }
+
+    /** The primitives by decreasing score cos(v', p_rg) + |v'| tau, into order_. */
+    void rankPrimitives(const Node &node)
+    {
+        const Eigen::Vector2d toGoalUnit = (goal_ - node.position).normalized();
+        order_.clear();
+        for (std::size_t c = 0; c < primitives_.size(); ++c)
+        {
+            const auto &primitive = primitives_[c];
+            const double score = toGoalUnit.dot(primitive.heading) + primitive.velocity.norm() * primitive.duration;
+            order_.emplace_back(-score, static_cast<int>(c));
+        }
+        std::sort(order_.begin(), order_.end());
+    }
+
+    /** Where a primitive's motion from a node ends: position (m), time (s) and slice. */
+    struct Landing
     {
         Eigen::Vector2d position;
-        /** The velocity with which the node is reached (the robot's current velocity for the start). */
-        Eigen::Vector2d velocity;
         double time;
         int slice;
-        int face;
-        double g;
-        double f;
-        int parent;
-        bool closed;
     };
+
+    /** PlaceNode for every target at once: each primitive, best first, fills the first unfilled target face its
+        motion ends in (moved to its end slice), if the motion stays within the horizon and the workspace and
+        passes the motion validator. */
+    void placeNodes(int n, const Node &node, const detail::TriangleSlice &slice, Targets *targets)
+    {
+        int unfilled = targets->count;
+        for (const auto &[negativeScore, c] : order_)
+        {
+            (void)negativeScore;
+            const Primitive &primitive = primitives_[static_cast<std::size_t>(c)];
+            const Eigen::Vector2d end = node.position + primitive.velocity * primitive.duration;
+            const double endTime = node.time + primitive.duration;
+            const Landing landing{end, endTime, graph_.sliceAt(endTime)};
+            if (endTime > t0_ + (settings_.sliceCount - 1) * settings_.timeStep + 1e-9)
+                continue;
+            if (!environment_.boundary().contains(end))
+                continue;
+            int target = -1;
+            for (int i = 0; i < targets->count && target < 0; ++i)
+                if (!targets->faces[i].filled &&
+                    graph_.containsAt(slice.vertices(targets->faces[i].face), landing.slice, end))
+                    target = i;
+            if (target < 0)
+                continue;
+            toState()->set(end, primitive.velocity, endTime);
+            if (!si_->checkMotion(from_, to_))
+                continue;
+            targets->faces[target].filled = true;
+            --unfilled;
+            if (addChild(n, node, primitive, landing, targets->faces[target]) && unfilled == 0)
+                break;
+        }
+    }
+
+    /** Adds the node that primitive places from node n at landing, through target's gate, unless its (slice, face)
+        key holds a node with a g as low. Nodes are never moved once created, so that their children's motions stay
+        valid: a better placement for a key is a new node, and the key forgets the old one. */
+    bool addChild(int n, const Node &node, const Primitive &primitive, const Landing &landing, const Target &target)
+    {
+        const int endFace = graph_.slice(landing.slice).locate(landing.position);
+        const double step = primitive.velocity.norm() * primitive.duration;
+        const double g = node.g + stepCost(settings_.costMode, step, primitive.duration, target.width, target.radius);
+        const auto found = index_.find(key(landing.slice, endFace));
+        if (found != index_.end() && nodes_[static_cast<std::size_t>(found->second)].g <= g)
+            return false;
+        const int child = static_cast<int>(nodes_.size());
+        if (found != index_.end())
+        {
+            nodes_[static_cast<std::size_t>(found->second)].closed = true;  // superseded
+            found->second = child;
+        }
+        else
+            index_.emplace(key(landing.slice, endFace), child);
+        nodes_.push_back({landing.position, primitive.velocity, landing.time, landing.slice, endFace, g,
+                          g + heuristicAt(landing.position), n, false});
+        open_.push({nodes_.back().f, child});
+        const double distance = (goal_ - landing.position).norm();
+        if (distance < nearestDistance_)
+        {
+            nearestDistance_ = distance;
+            nearest_ = child;
+        }
+        return true;
+    }
+
+    const ompl::base::SpaceInformationPtr si_;
+    const ext::DynamicEnvironment &environment_;
+    const SearchSettings settings_;
+    const double t0_;
+    const Eigen::Vector2d goal_;
+    const std::vector<Primitive> primitives_;
+    std::vector<Node> &nodes_;
+    detail::TimedTriangleGraph graph_;
+    using Entry = std::pair<double, int>;  // (f, node)
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+    std::unordered_map<std::uint64_t, int> index_;
+    ompl::base::State *from_;
+    ompl::base::State *to_;
+    /** (score, primitive) of one expansion. */
+    std::vector<std::pair<double, int>> order_;
+    int nearest_{0};
+    double nearestDistance_{0.0};
+};
+
+/** Back-tracks from node last to the start; the start keeps the robot's own state (startState), and a reached node
+    gets the direct motion to the goal, arriving at goalArrival (s). */
+std::shared_ptr<ompl::geometric::PathGeometric> backtrack(const ompl::base::SpaceInformationPtr &si,
+                                                          const std::vector<Node> &nodes, int last, int reached,
+                                                          double goalArrival, const ompl::base::State *startState,
+                                                          const Eigen::Vector2d &goal)
+{
+    std::vector<int> chain;
+    for (int n = last; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent)
+        chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    auto path = std::make_shared<ompl::geometric::PathGeometric>(si);
+    ompl::base::State *state = si->allocState();
+    for (const int n : chain)
+    {
+        const auto &node = nodes[static_cast<std::size_t>(n)];
+        if (n == 0)
+            si->copyState(state, startState);
+        else
+            state->as<StateTimeSpace::StateType>()->set(node.position, node.velocity, node.time);
+        path->append(state);
+    }
+    if (reached >= 0 && goalArrival > nodes[static_cast<std::size_t>(reached)].time)
+    {
+        const auto &node = nodes[static_cast<std::size_t>(reached)];
+        const Eigen::Vector2d velocity = (goal - node.position) / (goalArrival - node.time);
+        state->as<StateTimeSpace::StateType>()->set(goal, velocity, goalArrival);
+        path->append(state);
+    }
+    si->freeState(state);
+    return path;
+}
+}  // namespace
+
+/** The state of one planning call, kept for getPlannerData: the nodes and how the search ended. */
+struct StateTimeAStar::Search
+{
     std::vector<Node> nodes;
     /** States for getPlannerData, allocated on demand. */
     mutable std::vector<ompl::base::State *> states;
@@ -180,260 +552,36 @@ ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTermina
         PlanningQuery::read(getName(), pdef_, si_, pis_, {ompl::base::PlannerStatus::ABORT, /*fromFirstStart=*/true});
     if (query.status != ompl::base::PlannerStatus::UNKNOWN)
         return query.status;
-    const ext::StateTimeGoalRegion *goalRegion = query.goal;
-    const ext::StateTimeValidityChecker *checker = query.checker.get();
-    const ompl::base::State *startState = query.start;
 
-    const auto &environment = *checker->getEnvironment();
-    const ext::MovingObstacles &prediction = environment.obstacles();
     const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
-    const Eigen::Vector2d goal = goalRegion->getGoalPosition();
-    const auto *start = startState->as<StateTimeSpace::StateType>();
-    const double t0 = start->time();
+    const Eigen::Vector2d goal = query.goal->getGoalPosition();
+    const auto *start = query.start->as<StateTimeSpace::StateType>();
     const int sliceCount = static_cast<int>(std::ceil(horizon_ / timeStep_ - 1e-9)) + 1;
-
     search_ = std::make_unique<Search>();
     search_->si = si_;
     search_->goal = goal;
-    auto &nodes = search_->nodes;
-    detail::TimedTriangleGraph graph(prediction, environment.boundary(), t0, timeStep_, sliceCount);
 
-    // The motion primitives of PlaceNode; the progress rule is along the query's start-goal line.
-    const Eigen::Vector2d startToGoal = goal - start->position();
-    std::vector<Primitive> primitives;
-    const double pi = std::acos(-1.0);
-    for (int j = 0; j < headings_; ++j)
-    {
-        const double angle = 2.0 * pi * j / headings_;
-        const Eigen::Vector2d heading(std::cos(angle), std::sin(angle));
-        const double speed = vMax / std::max(std::abs(heading.x()), std::abs(heading.y()));
-        const bool progresses = startToGoal.dot(heading) > 1e-12;
-        if (!progresses && !allowWait_)
-            continue;
-        for (int q = 1; q <= durations_; ++q)
-            primitives.push_back({heading * speed, maxDuration_ * q / durations_, heading, progresses});
-    }
-    if (allowWait_)
-        for (int q = 1; q <= durations_; ++q)
-            primitives.push_back(
-                {Eigen::Vector2d::Zero(), maxDuration_ * q / durations_, Eigen::Vector2d::Zero(), false});
+    // The progress rule of the motion primitives is along the query's start-goal line.
+    TimedGraphAStar astar(
+        si_, *query.checker->getEnvironment(), {vMax, timeStep_, sliceCount, costMode_}, *start, goal,
+        motionPrimitives(headings_, durations_, maxDuration_, allowWait_, vMax, goal - start->position()),
+        &search_->nodes);
+    const TimedGraphAStar::Outcome outcome = astar.run(ptc);
+    search_->goalArrival = outcome.goalArrival;
+    search_->goalNode = outcome.reached;
+    const int last = outcome.last();
+    const auto path = backtrack(si_, search_->nodes, last, outcome.reached, outcome.goalArrival, query.start, goal);
 
-    const auto heuristic = [&](const Eigen::Vector2d &p)
-    {
-        const Eigen::Vector2d d = goal - p;
-        return costMode_ == CostMode::TIME ? d.cwiseAbs().maxCoeff() / vMax : d.norm();
-    };
-    const auto radiusOf = [&](int label)
-    { return label >= 0 ? prediction.tracks()[static_cast<std::size_t>(label)].radius() : 0.0; };
-    // Edge cost of a step of length d through a gate of width w between two vertices of these radii.
-    const auto stepCost = [&](double d, double duration, double width, double radius)
-    {
-        switch (costMode_)
-        {
-            case CostMode::TIME:
-                return duration;
-            case CostMode::NAVI_DISTANCE:
-            {
-                const double d0 = 2.0 * radius;
-                return d > d0 || d0 <= 0.0 ? d : d * (2.0 - d / d0);
-            }
-            case CostMode::NAVI_GATE:
-                break;
-        }
-        const double d0 = 2.0 * radius;
-        return d0 > 0.0 && std::isfinite(width) ? d * std::max(1.0, 2.0 - width / d0) : d;
-    };
-
-    using Entry = std::pair<double, int>;  // (f, node)
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    std::unordered_map<std::uint64_t, int> index;
-    const auto key = [](int slice, int face)
-    { return (static_cast<std::uint64_t>(slice) << 32) | static_cast<std::uint32_t>(face); };
-
-    const int startFace = graph.slice(0).locate(start->position());
-    nodes.push_back(
-        {start->position(), start->velocity(), t0, 0, startFace, 0.0, heuristic(start->position()), -1, false});
-    index[key(0, startFace)] = 0;
-    open.push({nodes[0].f, 0});
-    int nearest = 0;
-    double nearestDistance = (goal - start->position()).norm();
-
-    ompl::base::State *from = si_->allocState();
-    ompl::base::State *to = si_->allocState();
-    auto *fromState = from->as<StateTimeSpace::StateType>();
-    auto *toState = to->as<StateTimeSpace::StateType>();
-
-    int reached = -1;      // a node with an exact direct motion to the goal
-    int horizonNode = -1;  // the first node popped at the horizon
-    bool timedOut = false;
-    std::vector<std::pair<double, int>> order;  // (score, primitive) of one expansion
-    order.reserve(primitives.size());
-
-    while (!open.empty())
-    {
-        if (ptc())
-        {
-            timedOut = true;
-            break;
-        }
-        const auto [f, n] = open.top();
-        open.pop();
-        if (nodes[n].closed || f > nodes[n].f)
-            continue;
-        nodes[n].closed = true;
-        const Search::Node node = nodes[n];  // copy: nodes may grow below
-
-        // GoalReached: a straight motion at full admissible speed, checked exactly.
-        const Eigen::Vector2d toGoal = goal - node.position;
-        const double goalDuration = toGoal.cwiseAbs().maxCoeff() / vMax;
-        fromState->set(node.position, node.velocity, node.time);
-        if (goalDuration <= 1e-12)
-        {
-            reached = n;
-            search_->goalArrival = node.time;
-            break;
-        }
-        toState->set(goal, toGoal / goalDuration, node.time + goalDuration);
-        if (si_->checkMotion(from, to))
-        {
-            reached = n;
-            search_->goalArrival = node.time + goalDuration;
-            break;
-        }
-        if (node.slice >= sliceCount - 1)
-        {
-            horizonNode = n;
-            break;
-        }
-        if (node.face < 0)
-            continue;
-
-        // PlaceNode for the node's own face and each face across an edge.
-        const detail::TriangleSlice &slice = graph.slice(node.slice);
-        struct Target
-        {
-            int face;
-            double width;
-            double radius;
-            bool filled;
-        };
-        std::array<Target, 4> targets;
-        int targetCount = 0;
-        targets[targetCount++] = {node.face, INF, 0.0, false};
-        for (int i = 0; i < 3; ++i)
-        {
-            const int neighbor = slice.neighbors(node.face)[i];
-            if (neighbor < 0)
-                continue;
-            const auto &labels = slice.vertices(node.face);
-            const int a = labels[(i + 1) % 3];
-            const int b = labels[(i + 2) % 3];
-            const double width = (a < 0 && b < 0) ? INF : slice.gateWidth(node.face, i);
-            targets[targetCount++] = {neighbor, width, std::max(radiusOf(a), radiusOf(b)), false};
-        }
-
-        const Eigen::Vector2d toGoalUnit = toGoal.normalized();
-        order.clear();
-        for (std::size_t c = 0; c < primitives.size(); ++c)
-        {
-            const auto &primitive = primitives[c];
-            const double score = toGoalUnit.dot(primitive.heading) + primitive.velocity.norm() * primitive.duration;
-            order.emplace_back(-score, static_cast<int>(c));
-        }
-        std::sort(order.begin(), order.end());
-
-        int unfilled = targetCount;
-        for (const auto &[negativeScore, c] : order)
-        {
-            (void)negativeScore;
-            const Primitive &primitive = primitives[static_cast<std::size_t>(c)];
-            const Eigen::Vector2d end = node.position + primitive.velocity * primitive.duration;
-            const double endTime = node.time + primitive.duration;
-            const int endSlice = graph.sliceAt(endTime);
-            if (endTime > t0 + (sliceCount - 1) * timeStep_ + 1e-9)
-                continue;
-            if (!environment.boundary().contains(end))
-                continue;
-            int target = -1;
-            for (int i = 0; i < targetCount && target < 0; ++i)
-                if (!targets[i].filled && graph.containsAt(slice.vertices(targets[i].face), endSlice, end))
-                    target = i;
-            if (target < 0)
-                continue;
-            toState->set(end, primitive.velocity, endTime);
-            if (!si_->checkMotion(from, to))
-                continue;
-            targets[target].filled = true;
-            --unfilled;
-
-            const int endFace = graph.slice(endSlice).locate(end);
-            const double step = primitive.velocity.norm() * primitive.duration;
-            const double g = node.g + stepCost(step, primitive.duration, targets[target].width, targets[target].radius);
-            // Nodes are never moved once created, so that their children's motions stay valid: a better
-            // placement for a (slice, face) key is a new node, and the key forgets the old one.
-            const auto found = index.find(key(endSlice, endFace));
-            if (found != index.end() && nodes[static_cast<std::size_t>(found->second)].g <= g)
-                continue;
-            const int child = static_cast<int>(nodes.size());
-            if (found != index.end())
-            {
-                nodes[static_cast<std::size_t>(found->second)].closed = true;  // superseded
-                found->second = child;
-            }
-            else
-                index.emplace(key(endSlice, endFace), child);
-            nodes.push_back({end, primitive.velocity, endTime, endSlice, endFace, g, g + heuristic(end), n, false});
-            open.push({nodes.back().f, child});
-            const double distance = (goal - end).norm();
-            if (distance < nearestDistance)
-            {
-                nearestDistance = distance;
-                nearest = child;
-            }
-            if (unfilled == 0)
-                break;
-        }
-    }
-    si_->freeState(from);
-    si_->freeState(to);
-
-    // Back-track to the chosen node; the start keeps the robot's own state.
-    const int last = reached >= 0 ? reached : (horizonNode >= 0 ? horizonNode : nearest);
-    std::vector<int> chain;
-    for (int n = last; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent)
-        chain.push_back(n);
-    std::reverse(chain.begin(), chain.end());
-    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-    ompl::base::State *state = si_->allocState();
-    for (const int n : chain)
-    {
-        const auto &node = nodes[static_cast<std::size_t>(n)];
-        if (n == 0)
-            si_->copyState(state, startState);
-        else
-            state->as<StateTimeSpace::StateType>()->set(node.position, node.velocity, node.time);
-        path->append(state);
-    }
-    if (reached >= 0 && search_->goalArrival > nodes[static_cast<std::size_t>(reached)].time)
-    {
-        const auto &node = nodes[static_cast<std::size_t>(reached)];
-        const Eigen::Vector2d velocity = (goal - node.position) / (search_->goalArrival - node.time);
-        state->as<StateTimeSpace::StateType>()->set(goal, velocity, search_->goalArrival);
-        path->append(state);
-    }
-    si_->freeState(state);
-    search_->goalNode = reached;
-
-    if (reached >= 0)
+    if (outcome.reached >= 0)
     {
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ompl::base::PlannerStatus::EXACT_SOLUTION;
     }
-    const double difference = (goal - nodes[static_cast<std::size_t>(last)].position).norm();
+    const double difference = (goal - search_->nodes[static_cast<std::size_t>(last)].position).norm();
     pdef_->addSolutionPath(path, true, difference, getName());
     OMPL_DEBUG("%s: partial solution (%s) %.3f m from the goal, %zu nodes", getName().c_str(),
-               timedOut ? "time out" : (horizonNode >= 0 ? "horizon" : "open list exhausted"), difference,
-               nodes.size());
+               outcome.timedOut ? "time out" : (outcome.horizonNode >= 0 ? "horizon" : "open list exhausted"),
+               difference, search_->nodes.size());
     return ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
 }
 

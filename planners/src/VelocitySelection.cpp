@@ -59,6 +59,165 @@ std::vector<Leg> legsOf(const VelocityObstacle &o, double horizon)
     }
     return legs;
 }
+
+Eigen::Vector2d clampToBox(const Eigen::Vector2d &v, double vMax)
+{
+    return v.cwiseMax(-vMax).cwiseMin(vMax);
+}
+
+/** The leg's candidates: the preferred velocity's projection onto it, and its crossings with the speed box. */
+void addLegCandidates(const Leg &leg, const Eigen::Vector2d &preferred, double vMax,
+                      std::vector<Eigen::Vector2d> *candidates)
+{
+    const double s = std::max(leg.direction.dot(preferred - leg.apex), leg.start);
+    const Eigen::Vector2d point = leg.apex + s * leg.direction + NUDGE * leg.normal;
+    candidates->push_back(point);
+    candidates->push_back(clampToBox(point, vMax));
+    for (int axis = 0; axis < 2; ++axis)
+        for (const double side : {-vMax, vMax})
+        {
+            if (std::abs(leg.direction[axis]) < 1e-12)
+                continue;
+            const double r = (side - leg.apex[axis]) / leg.direction[axis];
+            if (r < leg.start)
+                continue;
+            candidates->push_back(clampToBox(leg.apex + r * leg.direction + NUDGE * leg.normal, vMax));
+        }
+}
+
+/** The preferred velocity's projection onto the cut-off circle of obstacle o's truncated cone. */
+void addCutOffCandidates(const VelocityObstacle &o, const Eigen::Vector2d &preferred, double tau, double vMax,
+                         std::vector<Eigen::Vector2d> *candidates)
+{
+    const Eigen::Vector2d center = o.velocity + o.relativePosition / tau;
+    Eigen::Vector2d away = preferred - center;
+    if (away.norm() < 1e-12)
+        away = -o.relativePosition;
+    const Eigen::Vector2d point = center + away.normalized() * (o.radius / tau + NUDGE);
+    candidates->push_back(point);
+    candidates->push_back(clampToBox(point, vMax));
+}
+
+/** Where the legs of two of the nearest obstacles cross; nearest holds (distance to the disc, legs) per obstacle. */
+void addLegCrossings(std::vector<std::pair<double, std::vector<Leg>>> nearest, int pairwiseObstacles,
+                     std::vector<Eigen::Vector2d> *candidates)
+{
+    std::sort(nearest.begin(), nearest.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    if (static_cast<int>(nearest.size()) > pairwiseObstacles)
+        nearest.resize(static_cast<std::size_t>(pairwiseObstacles));
+    for (std::size_t i = 0; i < nearest.size(); ++i)
+        for (std::size_t j = i + 1; j < nearest.size(); ++j)
+            for (const Leg &a : nearest[i].second)
+                for (const Leg &b : nearest[j].second)
+                {
+                    const double det = cross(a.direction, b.direction);
+                    if (std::abs(det) < 1e-12)
+                        continue;
+                    const Eigen::Vector2d delta = b.apex - a.apex;
+                    const double s = cross(delta, b.direction) / det;
+                    const double r = cross(delta, a.direction) / det;
+                    if (s < a.start || r < b.start)
+                        continue;
+                    candidates->push_back(a.apex + s * a.direction + NUDGE * (a.normal + b.normal));
+                }
+}
+
+/** A polar grid over the speed box, for what the exact candidates miss (the cut-off circles' crossings). */
+void addPolarGrid(const VelocitySelection::Options &options, std::vector<Eigen::Vector2d> *candidates)
+{
+    const double reach = options.vMax * std::sqrt(2.0);
+    for (int h = 0; h < options.gridHeadings; ++h)
+    {
+        const double angle = 2.0 * PI * h / options.gridHeadings;
+        for (int k = 1; k <= options.gridSpeeds; ++k)
+            candidates->push_back(clampToBox(
+                reach * k / options.gridSpeeds * Eigen::Vector2d(std::cos(angle), std::sin(angle)), options.vMax));
+    }
+}
+
+/** Every candidate velocity: the preferred one (clamped to the box), zero, the projections of the preferred
+    velocity onto every boundary piece, the legs' crossings with the box and with each other, and the polar grid. */
+std::vector<Eigen::Vector2d> candidateVelocities(const std::vector<VelocityObstacle> &obstacles,
+                                                 const Eigen::Vector2d &preferred,
+                                                 const VelocitySelection::Options &options)
+{
+    const double tau = options.timeHorizon;
+    std::vector<Eigen::Vector2d> candidates;
+    candidates.push_back(clampToBox(preferred, options.vMax));
+    candidates.push_back(Eigen::Vector2d::Zero());
+    std::vector<std::pair<double, std::vector<Leg>>> nearest;
+    for (const auto &o : obstacles)
+    {
+        const std::vector<Leg> legs = legsOf(o, tau);
+        for (const Leg &leg : legs)
+            addLegCandidates(leg, preferred, options.vMax, &candidates);
+        addCutOffCandidates(o, preferred, tau, options.vMax, &candidates);
+        if (!legs.empty())
+            nearest.emplace_back(o.relativePosition.norm() - o.radius, legs);
+    }
+    addLegCrossings(std::move(nearest), options.pairwiseObstacles, &candidates);
+    addPolarGrid(options, &candidates);
+    return candidates;
+}
+
+/** Candidates as (distance to the preferred velocity, velocity), nearest first. */
+using RankedVelocities = std::vector<std::pair<double, Eigen::Vector2d>>;
+
+/** The candidates that respect the box and keep the next control period inside the workspace and clear of the
+    static polygons, nearest to the preferred velocity first. */
+RankedVelocities rankWithinLimits(const std::vector<Eigen::Vector2d> &candidates, const Eigen::Vector2d &preferred,
+                                  const ext::WorkspaceBoundary &boundary, const ext::StaticObstacles &staticObstacles,
+                                  const Eigen::Vector2d &p, const VelocitySelection::Options &options)
+{
+    RankedVelocities ranked;
+    ranked.reserve(candidates.size());
+    for (const auto &v : candidates)
+    {
+        if (!v.allFinite() || v.cwiseAbs().maxCoeff() > options.vMax * (1.0 + 1e-12))
+            continue;
+        const Eigen::Vector2d stepEnd = p + v * options.stepDuration;
+        if (!boundary.contains(stepEnd))
+            continue;
+        if (!staticObstacles.empty() && std::isfinite(staticObstacles.firstContactFraction(p, stepEnd)))
+            continue;
+        ranked.emplace_back((v - preferred).norm(), v);
+    }
+    std::sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    return ranked;
+}
+
+/** Whether v is outside every velocity obstacle, the static polygons' included, over the horizon tau (s). */
+bool isFree(const Eigen::Vector2d &v, const std::vector<VelocityObstacle> &obstacles,
+            const ext::StaticObstacles &staticObstacles, const Eigen::Vector2d &p, double tau)
+{
+    bool free = staticObstacles.empty() || !std::isfinite(staticObstacles.firstContactFraction(p, p + v * tau));
+    for (std::size_t i = 0; free && i < obstacles.size(); ++i)
+        free = !VelocitySelection::inside(obstacles[i], v, tau);
+    return free;
+}
+
+/** When nothing is admissible: the least penalised candidate, trading time to collision against the preference. */
+Eigen::Vector2d leastPenalised(const RankedVelocities &ranked, const std::vector<VelocityObstacle> &obstacles,
+                               const VelocitySelection::Options &options)
+{
+    const double tau = options.timeHorizon;
+    Eigen::Vector2d best = Eigen::Vector2d::Zero();
+    double bestPenalty = std::numeric_limits<double>::infinity();
+    for (const auto &[distance, v] : ranked)
+    {
+        double collision = std::numeric_limits<double>::infinity();
+        for (const auto &o : obstacles)
+            collision = std::min(
+                collision, ext::relative_motion::firstTimeWithin(-o.relativePosition, v - o.velocity, tau, o.radius));
+        const double penalty = 1.0 / std::max(collision, 1e-6) + distance / options.vMax;
+        if (penalty < bestPenalty)
+        {
+            bestPenalty = penalty;
+            best = v;
+        }
+    }
+    return best;
+}
 }  // namespace
 
 std::vector<VelocityObstacle> VelocitySelection::collect(const ext::MovingObstacles &obstacles,
@@ -110,123 +269,16 @@ Eigen::Vector2d VelocitySelection::select(const std::vector<VelocityObstacle> &o
                                           const ext::StaticObstacles &staticObstacles, const Eigen::Vector2d &p,
                                           const Options &options, bool *admissible)
 {
-    const double vMax = options.vMax;
-    const double tau = options.timeHorizon;
-    const auto clampToBox = [vMax](const Eigen::Vector2d &v) -> Eigen::Vector2d
-    { return v.cwiseMax(-vMax).cwiseMin(vMax); };
-
-    std::vector<Eigen::Vector2d> candidates;
-    candidates.push_back(clampToBox(preferred));
-    candidates.push_back(Eigen::Vector2d::Zero());
-
-    // Projections of the preferred velocity onto every boundary piece, and the legs' crossings with the box.
-    std::vector<std::pair<double, std::vector<Leg>>> nearest;
-    for (const auto &o : obstacles)
-    {
-        const std::vector<Leg> legs = legsOf(o, tau);
-        for (const Leg &leg : legs)
-        {
-            const double s = std::max(leg.direction.dot(preferred - leg.apex), leg.start);
-            const Eigen::Vector2d point = leg.apex + s * leg.direction + NUDGE * leg.normal;
-            candidates.push_back(point);
-            candidates.push_back(clampToBox(point));
-            for (int axis = 0; axis < 2; ++axis)
-                for (const double side : {-vMax, vMax})
-                {
-                    if (std::abs(leg.direction[axis]) < 1e-12)
-                        continue;
-                    const double r = (side - leg.apex[axis]) / leg.direction[axis];
-                    if (r < leg.start)
-                        continue;
-                    candidates.push_back(clampToBox(leg.apex + r * leg.direction + NUDGE * leg.normal));
-                }
-        }
-        const Eigen::Vector2d center = o.velocity + o.relativePosition / tau;
-        Eigen::Vector2d away = preferred - center;
-        if (away.norm() < 1e-12)
-            away = -o.relativePosition;
-        const Eigen::Vector2d point = center + away.normalized() * (o.radius / tau + NUDGE);
-        candidates.push_back(point);
-        candidates.push_back(clampToBox(point));
-        if (!legs.empty())
-            nearest.emplace_back(o.relativePosition.norm() - o.radius, legs);
-    }
-
-    // Where the legs of two of the nearest obstacles cross.
-    std::sort(nearest.begin(), nearest.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
-    if (static_cast<int>(nearest.size()) > options.pairwiseObstacles)
-        nearest.resize(static_cast<std::size_t>(options.pairwiseObstacles));
-    for (std::size_t i = 0; i < nearest.size(); ++i)
-        for (std::size_t j = i + 1; j < nearest.size(); ++j)
-            for (const Leg &a : nearest[i].second)
-                for (const Leg &b : nearest[j].second)
-                {
-                    const double det = cross(a.direction, b.direction);
-                    if (std::abs(det) < 1e-12)
-                        continue;
-                    const Eigen::Vector2d delta = b.apex - a.apex;
-                    const double s = cross(delta, b.direction) / det;
-                    const double r = cross(delta, a.direction) / det;
-                    if (s < a.start || r < b.start)
-                        continue;
-                    candidates.push_back(a.apex + s * a.direction + NUDGE * (a.normal + b.normal));
-                }
-
-    // A polar grid over the speed box, for what the exact candidates miss (the cut-off circles' crossings).
-    const double reach = vMax * std::sqrt(2.0);
-    for (int h = 0; h < options.gridHeadings; ++h)
-    {
-        const double angle = 2.0 * PI * h / options.gridHeadings;
-        for (int k = 1; k <= options.gridSpeeds; ++k)
-            candidates.push_back(
-                clampToBox(reach * k / options.gridSpeeds * Eigen::Vector2d(std::cos(angle), std::sin(angle))));
-    }
-
-    // Keep what respects the box and the workspace, nearest to the preferred velocity first.
-    std::vector<std::pair<double, Eigen::Vector2d>> ranked;
-    ranked.reserve(candidates.size());
-    for (const auto &v : candidates)
-    {
-        if (!v.allFinite() || v.cwiseAbs().maxCoeff() > vMax * (1.0 + 1e-12))
-            continue;
-        const Eigen::Vector2d stepEnd = p + v * options.stepDuration;
-        if (!boundary.contains(stepEnd))
-            continue;
-        if (!staticObstacles.empty() && std::isfinite(staticObstacles.firstContactFraction(p, stepEnd)))
-            continue;
-        ranked.emplace_back((v - preferred).norm(), v);
-    }
-    std::sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    const std::vector<Eigen::Vector2d> candidates = candidateVelocities(obstacles, preferred, options);
+    const RankedVelocities ranked = rankWithinLimits(candidates, preferred, boundary, staticObstacles, p, options);
     for (const auto &[distance, v] : ranked)
-    {
-        bool free = staticObstacles.empty() || !std::isfinite(staticObstacles.firstContactFraction(p, p + v * tau));
-        for (std::size_t i = 0; free && i < obstacles.size(); ++i)
-            free = !inside(obstacles[i], v, tau);
-        if (free)
+        if (isFree(v, obstacles, staticObstacles, p, options.timeHorizon))
         {
             *admissible = true;
             return v;
         }
-    }
-
-    // Nothing is admissible: the least penalised candidate, trading time to collision against the preference.
     *admissible = false;
-    Eigen::Vector2d best = Eigen::Vector2d::Zero();
-    double bestPenalty = std::numeric_limits<double>::infinity();
-    for (const auto &[distance, v] : ranked)
-    {
-        double collision = std::numeric_limits<double>::infinity();
-        for (const auto &o : obstacles)
-            collision = std::min(
-                collision, ext::relative_motion::firstTimeWithin(-o.relativePosition, v - o.velocity, tau, o.radius));
-        const double penalty = 1.0 / std::max(collision, 1e-6) + distance / vMax;
-        if (penalty < bestPenalty)
-        {
-            bestPenalty = penalty;
-            best = v;
-        }
-    }
-    return best;
+    return leastPenalised(ranked, obstacles, options);
 }
 
 Eigen::Vector2d VelocitySelection::selectAvoiding(const ext::DynamicEnvironment &environment,
