@@ -4,24 +4,26 @@
 
 namespace stplan::planners
 {
-PlanningQuery PlanningQuery::read(const std::string &plannerName, const ompl::base::ProblemDefinitionPtr &pdef,
-                                  const ompl::base::SpaceInformationPtr &si,
-                                  ompl::base::PlannerInputStates &inputStates, const Needs &needs)
+PlanningQuery PlanningQuery::read(ompl::base::Planner &planner, ompl::base::PlannerInputStates &inputStates,
+                                  const Needs &needs)
 {
+    planner.checkValidity();
+    const char *plannerName = planner.getName().c_str();
     PlanningQuery query;
-    query.goal = dynamic_cast<const ext::StateTimeGoalRegion *>(pdef->getGoal().get());
+    query.goal = dynamic_cast<const ext::StateTimeGoalRegion *>(planner.getProblemDefinition()->getGoal().get());
     if (!query.goal)
     {
-        OMPL_ERROR("%s: the goal must be a StateTimeGoalRegion", plannerName.c_str());
+        OMPL_ERROR("%s: the goal must be a StateTimeGoalRegion", plannerName);
         query.status = ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
         return query;
     }
     if (needs.withoutChecker != ompl::base::PlannerStatus::UNKNOWN)
     {
-        query.checker = std::dynamic_pointer_cast<const ext::StateTimeValidityChecker>(si->getStateValidityChecker());
+        query.checker = std::dynamic_pointer_cast<const ext::StateTimeValidityChecker>(
+            planner.getSpaceInformation()->getStateValidityChecker());
         if (!query.checker)
         {
-            OMPL_ERROR("%s: the validity checker must be a StateTimeValidityChecker", plannerName.c_str());
+            OMPL_ERROR("%s: the validity checker must be a StateTimeValidityChecker", plannerName);
             query.status = needs.withoutChecker;
             return query;
         }
@@ -31,7 +33,7 @@ PlanningQuery PlanningQuery::read(const std::string &plannerName, const ompl::ba
     query.start = inputStates.nextStart();
     if (!query.start)
     {
-        OMPL_ERROR("%s: no valid start state", plannerName.c_str());
+        OMPL_ERROR("%s: no valid start state", plannerName);
         query.status = ompl::base::PlannerStatus::INVALID_START;
     }
     return query;

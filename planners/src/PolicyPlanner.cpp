@@ -37,8 +37,7 @@ void PolicyPlanner::clear()
 
 ompl::base::PlannerStatus PolicyPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
-    checkValidity();
-    const PlanningQuery query = PlanningQuery::read(getName(), pdef_, si_, pis_, PlanningQuery::Needs());
+    const PlanningQuery query = PlanningQuery::read(*this, pis_, PlanningQuery::Needs());
     if (query.status != ompl::base::PlannerStatus::UNKNOWN)
         return query.status;
     const Policy policy = makePolicy(query);

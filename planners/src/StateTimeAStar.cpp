@@ -546,10 +546,9 @@ void StateTimeAStar::setup()
 
 ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
-    checkValidity();
     // Every call is a fresh search from the first valid start, so the input states are read again.
     const PlanningQuery query =
-        PlanningQuery::read(getName(), pdef_, si_, pis_, {ompl::base::PlannerStatus::ABORT, /*fromFirstStart=*/true});
+        PlanningQuery::read(*this, pis_, {ompl::base::PlannerStatus::ABORT, /*fromFirstStart=*/true});
     if (query.status != ompl::base::PlannerStatus::UNKNOWN)
         return query.status;
 

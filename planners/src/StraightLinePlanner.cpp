@@ -54,11 +54,10 @@ void StraightLinePlanner::clear()
 
 ompl::base::PlannerStatus StraightLinePlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
-    checkValidity();
     // Every call is a fresh motion from the first valid start; the obstacles are the motion validator's business,
     // so the validity checker is not read.
     const PlanningQuery query =
-        PlanningQuery::read(getName(), pdef_, si_, pis_, {ompl::base::PlannerStatus::UNKNOWN, /*fromFirstStart=*/true});
+        PlanningQuery::read(*this, pis_, {ompl::base::PlannerStatus::UNKNOWN, /*fromFirstStart=*/true});
     if (query.status != ompl::base::PlannerStatus::UNKNOWN)
         return query.status;
     const ext::StateTimeGoalRegion *goal = query.goal;

@@ -3,7 +3,6 @@
 #include <ompl/base/Planner.h>
 
 #include <memory>
-#include <string>
 
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
@@ -12,7 +11,7 @@ namespace stplan::planners
 {
 /** \brief What a state-time planner reads from its problem before it plans: the state-time goal, the validity
     checker that holds the predicted obstacles, and the first valid start state. Every stplan planner (Straight,
-    ST-FE and the policy planners WG, VO and DC) opens its solve() with read().
+    ST-FE and the policy planners WG, VO and DC) opens its solve() with read(*this, pis_, needs).
 
     When something is missing, read() logs an OMPL error naming the planner ("<name>: the goal must be a
     StateTimeGoalRegion", "<name>: the validity checker must be a StateTimeValidityChecker", "<name>: no valid start
@@ -41,9 +40,10 @@ struct PlanningQuery
     /** \brief UNKNOWN when the query is complete, otherwise the status solve() returns. */
     ompl::base::PlannerStatus status{ompl::base::PlannerStatus::UNKNOWN};
 
-    /** \brief Reads the query of plannerName from its problem definition, space information and input states. */
-    static PlanningQuery read(const std::string &plannerName, const ompl::base::ProblemDefinitionPtr &pdef,
-                              const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerInputStates &inputStates,
+    /** \brief The opening of planner's solve(): planner.checkValidity() (which sets the planner up if needed and
+        throws when its problem has no start state or no goal), then the query from the planner's problem
+        definition, its space information and inputStates, the planner's own PlannerInputStates. */
+    static PlanningQuery read(ompl::base::Planner &planner, ompl::base::PlannerInputStates &inputStates,
                               const Needs &needs);
 };
 }  // namespace stplan::planners
