@@ -76,44 +76,17 @@ void OptimizingPlanner::updateOptions(Setter &&setter)
     optimizer_ = TrajectoryOptimizer(options);
 }
 
+template <class T>
+void OptimizingPlanner::setOption(T Options::*field, T value)
+{
+    updateOptions([&](Options &o) { o.*field = value; });
+}
+template void OptimizingPlanner::setOption<double>(double Options::*field, double value);
+template void OptimizingPlanner::setOption<int>(int Options::*field, int value);
+
 void OptimizingPlanner::setOptimizerOptions(const TrajectoryOptimizer::Options &options)
 {
     updateOptions([&](TrajectoryOptimizer::Options &o) { o = options; });
-}
-
-void OptimizingPlanner::setQc(double qc)
-{
-    updateOptions([&](TrajectoryOptimizer::Options &o) { o.qc = qc; });
-}
-
-void OptimizingPlanner::setEpsilon(double epsilon)
-{
-    updateOptions([&](TrajectoryOptimizer::Options &o) { o.epsilon = epsilon; });
-}
-
-void OptimizingPlanner::setSigma(double sigma)
-{
-    updateOptions([&](TrajectoryOptimizer::Options &o) { o.sigmaObstacle = sigma; });
-}
-
-void OptimizingPlanner::setTimeStep(double timeStep)
-{
-    updateOptions([&](TrajectoryOptimizer::Options &o) { o.timeStep = timeStep; });
-}
-
-void OptimizingPlanner::setIterations(int iterations)
-{
-    updateOptions([&](TrajectoryOptimizer::Options &o) { o.maxIterations = iterations; });
-}
-
-void OptimizingPlanner::setEndSlack(double slack)
-{
-    updateOptions([&](TrajectoryOptimizer::Options &o) { o.endTimeSlack = slack; });
-}
-
-void OptimizingPlanner::setSlackAcceleration(double acceleration)
-{
-    updateOptions([&](TrajectoryOptimizer::Options &o) { o.slackAcceleration = acceleration; });
 }
 
 void OptimizingPlanner::setSweptQuery(const std::string &query)

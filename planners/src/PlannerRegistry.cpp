@@ -13,24 +13,29 @@
 
 namespace stplan::planners
 {
+namespace
+{
+/** The allocator of a planner whose constructor takes the space information alone. */
+template <class PlannerType>
+ompl::base::PlannerPtr allocate(const ompl::base::SpaceInformationPtr &si)
+{
+    return std::make_shared<PlannerType>(si);
+}
+}  // namespace
+
 PlannerRegistry PlannerRegistry::withDefaults()
 {
     PlannerRegistry registry;
+    registry.add("Straight", allocate<StraightLinePlanner>,
+                 "straight motion to the goal at full speed; fails when it is predicted to collide");
+    registry.add("ST-FE", allocate<StateTimeAStar>, "the paper's front end: state-time A* over timed Delaunay graphs");
+    registry.add("WG", allocate<WaitAndGoPlanner>,
+                 "wait-and-go: straight for the goal, stop while the straight motion is predicted to collide");
     registry.add(
-        "Straight", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<StraightLinePlanner>(si); },
-        "straight motion to the goal at full speed; fails when it is predicted to collide");
-    registry.add(
-        "ST-FE", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<StateTimeAStar>(si); },
-        "the paper's front end: state-time A* over timed Delaunay graphs");
-    registry.add(
-        "WG", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<WaitAndGoPlanner>(si); },
-        "wait-and-go: straight for the goal, stop while the straight motion is predicted to collide");
-    registry.add(
-        "VO", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<VelocityObstaclePlanner>(si); },
+        "VO", allocate<VelocityObstaclePlanner>,
         "velocity obstacles (Fiorini and Shiller 1998): closest admissible velocity outside every time-horizon VO");
-    registry.add(
-        "DC", [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<DynamicChannelPlanner>(si); },
-        "dynamic channels (Cao, Trautman and Iba 2019): Delaunay channel with timed gates, then VO following");
+    registry.add("DC", allocate<DynamicChannelPlanner>,
+                 "dynamic channels (Cao, Trautman and Iba 2019): Delaunay channel with timed gates, then VO following");
     OmplPlanners::addTo(registry);
     // Keep this last: every planner above gets its X+TESDF variant, and ST = ST-FE+TESDF.
     registry.addOptimizedVariants();

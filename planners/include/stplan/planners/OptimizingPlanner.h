@@ -57,26 +57,26 @@ public:
     const optimization::TrajectoryOptimizer::Options &getOptimizerOptions() const { return optimizer_.options(); }
 
     /** \brief Qc = qc I of the GP prior, m^2/s^3, positive (tesdf_qc). */
-    void setQc(double qc);
+    void setQc(double qc) { setOption(&Options::qc, qc); }
     double getQc() const { return getOptimizerOptions().qc; }
     /** \brief Safety margin eps beyond the safe distance, m, >= 0 (tesdf_epsilon). */
-    void setEpsilon(double epsilon);
+    void setEpsilon(double epsilon) { setOption(&Options::epsilon, epsilon); }
     double getEpsilon() const { return getOptimizerOptions().epsilon; }
     /** \brief sigma of the obstacle likelihood, m, positive (tesdf_sigma). */
-    void setSigma(double sigma);
+    void setSigma(double sigma) { setOption(&Options::sigmaObstacle, sigma); }
     double getSigma() const { return getOptimizerOptions().sigmaObstacle; }
     /** \brief Spacing d_t of the support states, s, in [0.01, 1] (tesdf_time_step). */
-    void setTimeStep(double timeStep);
+    void setTimeStep(double timeStep) { setOption(&Options::timeStep, timeStep); }
     double getTimeStep() const { return getOptimizerOptions().timeStep; }
     /** \brief Levenberg-Marquardt iterations at most, >= 1 (tesdf_iterations). */
-    void setIterations(int iterations);
+    void setIterations(int iterations) { setOption(&Options::maxIterations, iterations); }
     int getIterations() const { return getOptimizerOptions().maxIterations; }
     /** \brief The most time the back end may add after the inner path's end, s, >= 0 (tesdf_end_slack). */
-    void setEndSlack(double slack);
+    void setEndSlack(double slack) { setOption(&Options::endTimeSlack, slack); }
     double getEndSlack() const { return getOptimizerOptions().endTimeSlack; }
     /** \brief The acceleration the end slack assumes for changing velocity, m/s^2, positive
         (tesdf_slack_acceleration); smaller values give more slack. */
-    void setSlackAcceleration(double acceleration);
+    void setSlackAcceleration(double acceleration) { setOption(&Options::slackAcceleration, acceleration); }
     double getSlackAcceleration() const { return getOptimizerOptions().slackAcceleration; }
     /** \brief "segment" (the paper's extended velocity obstacle) or "synchronized" (tesdf_swept). */
     void setSweptQuery(const std::string &query);
@@ -113,7 +113,14 @@ private:
     std::size_t optimizedCount_{0};
     std::size_t fallbackCount_{0};
 
+    using Options = optimization::TrajectoryOptimizer::Options;
+
+    /** Applies setter to a copy of the back end's options; throws stplan::Exception, changing nothing, if the
+        result is not valid. */
     template <class Setter>
     void updateOptions(Setter &&setter);
+    /** Sets one field of the back end's options (double or int), as updateOptions does. */
+    template <class T>
+    void setOption(T Options::*field, T value);
 };
 }  // namespace stplan::planners
