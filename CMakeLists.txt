@@ -38,8 +38,10 @@ add_subdirectory(spaces)
 add_subdirectory(ompl_ext)
 add_subdirectory(optimization)
 add_subdirectory(planners)
+add_subdirectory(scenarios)
 
-# Umbrella target for downstream users: find_package(stplan) + stplan::stplan.
+# Umbrella target for downstream users: find_package(stplan) + stplan::stplan (the planning libraries).
+# The scenario sources are a target of their own, stplan::scenarios, for programs that load the datasets.
 add_library(stplan_all INTERFACE)
 add_library(stplan::stplan ALIAS stplan_all)
 target_link_libraries(stplan_all INTERFACE stplan::spaces stplan::ompl_ext stplan::optimization stplan::planners)
@@ -56,13 +58,13 @@ if(STPLAN_BUILD_TESTS)
 endif()
 
 # ---- install and export ----
-install(TARGETS stplan_all stplan_spaces stplan_ompl_ext stplan_optimization stplan_planners
+install(TARGETS stplan_all stplan_spaces stplan_ompl_ext stplan_optimization stplan_planners stplan_scenarios
         EXPORT stplanTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(folder spaces ompl_ext optimization planners)
+foreach(folder spaces ompl_ext optimization planners scenarios)
     install(DIRECTORY ${folder}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(DIRECTORY data/eth_ucy DESTINATION ${CMAKE_INSTALL_DATADIR}/stplan)

@@ -10,7 +10,7 @@ add_library(stplan_benchmarks
 )
 add_library(stplan::benchmarks ALIAS stplan_benchmarks)
 target_include_directories(stplan_benchmarks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(stplan_benchmarks PUBLIC stplan::planners stplan::ompl_ext PRIVATE stplan_warnings)
+target_link_libraries(stplan_benchmarks PUBLIC stplan::planners stplan::scenarios PRIVATE stplan_warnings)
 target_compile_definitions(stplan_benchmarks PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
 
 add_executable(stplan src/main.cpp)

@@ -15,15 +15,10 @@ add_library(stplan_ompl_ext
     src/StateTimeGoalRegion.cpp
     src/StateTimeSetup.cpp
     src/ArrivalTimeObjective.cpp
-    # scenarios: the only place where files are read
-    src/SimulationGenerator.cpp
-    src/EthUcyReader.cpp
-    src/YamlScenarioReader.cpp
-    src/ScenarioCatalog.cpp
 )
 add_library(stplan::ompl_ext ALIAS stplan_ompl_ext)
 set_target_properties(stplan_ompl_ext PROPERTIES EXPORT_NAME ompl_ext OUTPUT_NAME stplan_ompl_ext)
 target_include_directories(stplan_ompl_ext PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(stplan_ompl_ext PUBLIC stplan::spaces ompl::ompl Eigen3::Eigen PRIVATE yaml-cpp stplan_warnings)
+target_link_libraries(stplan_ompl_ext PUBLIC stplan::spaces ompl::ompl Eigen3::Eigen PRIVATE stplan_warnings)

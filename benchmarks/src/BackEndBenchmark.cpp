@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "stplan/benchmarks/ScenarioSnapshot.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/TrajectoryOptimizer.h"
 #include "stplan/planners/PlannerRegistry.h"
@@ -43,8 +43,8 @@ void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName,
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     options.linearSolver = static_cast<TrajectoryOptimizer::LinearSolver>(state.range(0));
-    const ext::ScenarioCatalog catalog(STPLAN_DATA_DIR);
-    const ext::Scenario scenario = catalog.load(scenarioName);
+    const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const scenarios::Scenario scenario = catalog.load(scenarioName);
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
     const auto registry = planners::PlannerRegistry::withDefaults();
     const std::string frontEnd = registry.contains("ST-FE") ? "ST-FE" : "Straight";

@@ -84,7 +84,7 @@ std::string BenchmarkRunner::omplVersionLine()
            std::to_string(OMPL_PATCH_VERSION);
 }
 
-BenchmarkRunner::BenchmarkRunner(const ext::Scenario &scenario, const planners::PlannerRegistry &registry,
+BenchmarkRunner::BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
                                  BenchmarkOptions options)
     : scenario_(scenario), registry_(registry), options_(std::move(options))
 {

@@ -68,7 +68,7 @@ const char *outcomeName(Outcome outcome)
     return "unknown";
 }
 
-ClosedLoopRunner::ClosedLoopRunner(const ext::Scenario &scenario, const planners::PlannerRegistry &registry,
+ClosedLoopRunner::ClosedLoopRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
                                    EvalOptions options)
     : scenario_(scenario), registry_(registry), options_(std::move(options))
 {

@@ -20,7 +20,7 @@
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalReport.h"
 #include "stplan/benchmarks/TrialBatch.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/spaces/Exception.h"
 
@@ -139,7 +139,7 @@ std::string require(const ParsedOptions &parsed, const std::string &name)
 }
 
 /** Sorts the --set key=value pairs into runner, planner and scenario settings. */
-void applySets(const std::vector<std::string> &sets, EvalOptions &eval, ext::ScenarioOptions &scenario)
+void applySets(const std::vector<std::string> &sets, EvalOptions &eval, scenarios::ScenarioOptions &scenario)
 {
     for (const auto &set : sets)
     {
@@ -234,10 +234,10 @@ EvalSetting makeSetting(const BatchArguments &arguments, const std::vector<std::
                         const std::string &scenarioName)
 {
     EvalOptions options;
-    ext::ScenarioOptions scenarioOptions;
+    scenarios::ScenarioOptions scenarioOptions;
     scenarioOptions.seed = arguments.seed;
     applySets(sets, options, scenarioOptions);
-    return EvalSetting{value, ext::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions), options};
+    return EvalSetting{value, scenarios::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions), options};
 }
 
 /** Runs the batch (or its shard), writes the files and prints the table. */
@@ -357,7 +357,7 @@ int commandBench(const std::vector<std::string> &args)
     if (options.seed > 0)
         ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed));
     EvalOptions eval;
-    ext::ScenarioOptions scenarioOptions;
+    scenarios::ScenarioOptions scenarioOptions;
     scenarioOptions.seed = options.seed;
     applySets(parsed.sets, eval, scenarioOptions);
     options.goalTolerance = eval.goalTolerance;
@@ -378,7 +378,7 @@ int commandBench(const std::vector<std::string> &args)
     for (const auto &name : plannerNames)
         if (!registry.contains(name))
             registry.create(name, nullptr);  // throws the one-line "unknown planner" error before any work
-    const ext::Scenario scenario = ext::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions);
+    const scenarios::Scenario scenario = scenarios::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions);
     // A one-shot query must be able to reach the goal inside the time window: twice the straight-line time.
     options.horizon =
         hasSet(parsed.sets, "horizon")

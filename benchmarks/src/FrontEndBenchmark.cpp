@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "stplan/benchmarks/ScenarioSnapshot.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
 
@@ -26,8 +26,8 @@ using namespace stplan;
 void planSnapshots(benchmark::State &state, const std::string &scenarioName, const std::string &plannerName)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const ext::ScenarioCatalog catalog(STPLAN_DATA_DIR);
-    const ext::Scenario scenario = catalog.load(scenarioName);
+    const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const scenarios::Scenario scenario = catalog.load(scenarioName);
     const auto snapshots = benchmarks::drawSnapshots(scenario, 50, 1);
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
     const auto registry = planners::PlannerRegistry::withDefaults();

@@ -6,7 +6,7 @@
 
 #include "stplan/benchmarks/BatchFiles.h"
 #include "stplan/benchmarks/CommandLine.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan;

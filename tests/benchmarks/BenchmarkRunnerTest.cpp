@@ -11,7 +11,7 @@
 
 #include "stplan/benchmarks/BenchmarkRunner.h"
 #include "stplan/benchmarks/CommandLine.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/spaces/Exception.h"
 
@@ -64,9 +64,9 @@ std::string query(const std::filesystem::path &db, const std::string &sql)
         db.string() + "' \"" + sql + "\"");
 }
 
-const stplan::ext::Scenario &sim()
+const stplan::scenarios::Scenario &sim()
 {
-    static const stplan::ext::Scenario scenario = stplan::ext::ScenarioCatalog(STPLAN_DATA_DIR).load("sim");
+    static const stplan::scenarios::Scenario scenario = stplan::scenarios::ScenarioCatalog(STPLAN_DATA_DIR).load("sim");
     return scenario;
 }
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalReport.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
@@ -16,9 +16,9 @@ using stplan::benchmarks::Outcome;
 
 namespace
 {
-ext::Scenario emptySquare()
+scenarios::Scenario emptySquare()
 {
-    ext::Scenario scenario{
+    scenarios::Scenario scenario{
         "empty",    ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles()),
         {0.0, 0.0}, {0.0, 0.0},
         {},         0.0,
@@ -33,7 +33,7 @@ ext::Scenario emptySquare()
 
 TEST(ClosedLoopRunner, EmptyWorldReachesTheGoalInTheShortestTime)
 {
-    const ext::Scenario scenario = emptySquare();
+    const scenarios::Scenario scenario = emptySquare();
     const auto registry = planners::PlannerRegistry::withDefaults();
     const ClosedLoopRunner runner(scenario, registry, EvalOptions());
     const auto result = runner.runTrial("Straight", 0, 1);
@@ -52,14 +52,14 @@ namespace
 {
 /** A pedestrian stands beside the robot's line, then steps onto it within one control period: at 10 Hz the
     constant-velocity prediction cannot see it coming. */
-ext::Scenario suddenStep()
+scenarios::Scenario suddenStep()
 {
     ext::ObstacleTrack walker(7, 0.3);
     walker.addSample(0.0, {5.0, 6.0});
     walker.addSample(2.7, {5.0, 6.0});
     walker.addSample(2.75, {5.0, 5.0});
     walker.addSample(40.0, {5.0, 5.0});
-    ext::Scenario scenario = emptySquare();
+    scenarios::Scenario scenario = emptySquare();
     scenario.world = ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles({walker}));
     return scenario;
 }
@@ -67,7 +67,7 @@ ext::Scenario suddenStep()
 
 TEST(ClosedLoopRunner, AnUnpredictedStepIsScoredAsACollision)
 {
-    const ext::Scenario scenario = suddenStep();
+    const scenarios::Scenario scenario = suddenStep();
     const auto registry = planners::PlannerRegistry::withDefaults();
     const auto result = ClosedLoopRunner(scenario, registry, EvalOptions()).runTrial("Straight", 0, 1);
     EXPECT_FALSE(result.success);
@@ -113,7 +113,7 @@ TEST(ClosedLoopRunner, OracleGivesThePlannerTheTrueFuture)
     walker.addSample(-1.0, {1.0, 8.0});
     walker.addSample(0.5, {2.5, 8.0});
     walker.addSample(5.0, {2.5, 9.5});
-    ext::Scenario scenario = emptySquare();
+    scenarios::Scenario scenario = emptySquare();
     scenario.world = ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles({walker}));
     std::vector<Eigen::Vector2d> seen;
     auto registry = planners::PlannerRegistry::withDefaults();
@@ -135,7 +135,7 @@ TEST(ClosedLoopRunner, OracleGivesThePlannerTheTrueFuture)
 TEST(ClosedLoopRunner, ATrialPlaysInTheWorldItsScenarioDrawsForIt)
 {
     // The shared world is empty; the world drawn for every trial has the sudden step onto the robot's line.
-    ext::Scenario scenario = emptySquare();
+    scenarios::Scenario scenario = emptySquare();
     const ext::World stepped = suddenStep().world;
     std::vector<std::uint64_t> seeds;
     scenario.trialWorld = [&](std::uint64_t trialSeed)
@@ -154,8 +154,8 @@ TEST(ClosedLoopRunner, ATrialPlaysInTheWorldItsScenarioDrawsForIt)
 
 TEST(ClosedLoopRunner, SameSeedSameResults)
 {
-    const ext::ScenarioCatalog catalog(STPLAN_DATA_DIR);
-    const ext::Scenario scenario = catalog.load("students003");
+    const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const scenarios::Scenario scenario = catalog.load("students003");
     const auto registry = planners::PlannerRegistry::withDefaults();
     const ClosedLoopRunner runner(scenario, registry, EvalOptions());
     for (int trial = 0; trial < 3; ++trial)
@@ -176,7 +176,7 @@ TEST(ClosedLoopRunner, SameSeedSameResults)
 
 TEST(ClosedLoopRunner, RejectsBadOptionsAndParameters)
 {
-    const ext::Scenario scenario = emptySquare();
+    const scenarios::Scenario scenario = emptySquare();
     const auto registry = planners::PlannerRegistry::withDefaults();
     EvalOptions options;
     options.controlPeriod = 0.0;

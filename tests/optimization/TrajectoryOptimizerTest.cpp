@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/ompl_ext/YamlScenarioReader.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
 #include "stplan/optimization/TrajectoryOptimizer.h"
@@ -28,6 +28,7 @@
 using stplan::optimization::TrajectoryOptimizer;
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace scenarios = stplan::scenarios;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -71,7 +72,7 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
     ompl::RNG::setSeed(7);
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
     const std::string plannerName = inputPlanner(registry);
-    const ext::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
     const TrajectoryOptimizer optimizer;
     const ext::ConstantVelocityPredictor predictor;
     const std::vector<std::pair<std::string, int>> scenarios = {
@@ -81,7 +82,7 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
     Tally total;
     for (const auto &[name, count] : scenarios)
     {
-        const ext::Scenario scenario = catalog.load(name);
+        const scenarios::Scenario scenario = catalog.load(name);
         ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
         const auto &si = setup.getSpaceInformation();
         const double vMax = scenario.limits.vMax;
@@ -196,7 +197,7 @@ TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)
 {
     // The straight motion passes 0.1 m below a wall (tests/resources/static_polygon.yaml): valid, but closer than the
     // back end's margin eps. Straight+TESDF must bend it out to eps, and keep it exactly valid.
-    const ext::Scenario scenario = ext::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/static_polygon.yaml");
+    const scenarios::Scenario scenario = scenarios::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/static_polygon.yaml");
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
     setup.getEnvironment()->setStaticObstacles(scenario.world.staticObstacles());
     const auto &si = setup.getSpaceInformation();

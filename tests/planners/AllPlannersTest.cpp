@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
@@ -22,6 +22,7 @@
 
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace scenarios = stplan::scenarios;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -30,19 +31,19 @@ namespace
 /** A planning query: a scenario snapshot with a random start (clear), start velocity and goal. */
 struct Query
 {
-    const ext::Scenario *scenario;
+    const scenarios::Scenario *scenario;
     double time;
     Eigen::Vector2d start;
     Eigen::Vector2d velocity;
     Eigen::Vector2d goal;
 };
 
-const std::vector<ext::Scenario> &scenarios()
+const std::vector<scenarios::Scenario> &scenarios()
 {
-    static const std::vector<ext::Scenario> loaded = []
+    static const std::vector<scenarios::Scenario> loaded = []
     {
-        const ext::ScenarioCatalog catalog(STPLAN_DATA_DIR);
-        return std::vector<ext::Scenario>{catalog.load("sim"), catalog.load("students003")};
+        const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+        return std::vector<scenarios::Scenario>{catalog.load("sim"), catalog.load("students003")};
     }();
     return loaded;
 }
@@ -106,7 +107,7 @@ TEST_P(AllPlanners, EveryReturnedSegmentPassesTheExactMotionValidator)
     int checkedSegments = 0;
     for (const Query &query : queries())
     {
-        const ext::Scenario &scenario = *query.scenario;
+        const scenarios::Scenario &scenario = *query.scenario;
         ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
         setup.getEnvironment()->setStaticObstacles(scenario.world.staticObstacles());
         setup.setObstacles(predictor.predict(scenario.world.observe(query.time, 0.1)));

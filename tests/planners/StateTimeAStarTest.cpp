@@ -9,15 +9,18 @@
 
 #include "common/RandomObstacles.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/ompl_ext/YamlScenarioReader.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/StateTimeAStar.h"
 #include "stplan/planners/StraightLinePlanner.h"
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::ext;
+using stplan::scenarios::Scenario;
+using stplan::scenarios::ScenarioCatalog;
+using stplan::scenarios::YamlScenarioReader;
 using stplan::planners::StateTimeAStar;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;

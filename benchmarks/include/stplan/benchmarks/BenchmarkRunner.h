@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "stplan/ompl_ext/Scenario.h"
+#include "stplan/scenarios/Scenario.h"
 #include "stplan/planners/PlannerRegistry.h"
 
 namespace stplan::benchmarks
@@ -75,7 +75,7 @@ class BenchmarkRunner
 {
 public:
     /** \brief Throws stplan::InputError for options out of range. */
-    BenchmarkRunner(const ext::Scenario &scenario, const planners::PlannerRegistry &registry, BenchmarkOptions options);
+    BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry, BenchmarkOptions options);
 
     /** \brief The snapshot times the runs cycle through, s. */
     const std::vector<double> &snapshotTimes() const { return snapshotTimes_; }
@@ -92,7 +92,7 @@ public:
     static std::string omplVersionLine();
 
 private:
-    const ext::Scenario &scenario_;
+    const scenarios::Scenario &scenario_;
     const planners::PlannerRegistry &registry_;
     BenchmarkOptions options_;
     std::vector<double> snapshotTimes_;

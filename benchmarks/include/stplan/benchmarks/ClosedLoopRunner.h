@@ -5,7 +5,7 @@
 
 #include "stplan/benchmarks/EvalOptions.h"
 #include "stplan/benchmarks/TrialResult.h"
-#include "stplan/ompl_ext/Scenario.h"
+#include "stplan/scenarios/Scenario.h"
 #include "stplan/planners/PlannerRegistry.h"
 
 namespace stplan::benchmarks
@@ -22,7 +22,7 @@ class ClosedLoopRunner
 {
 public:
     /** \brief Throws stplan::InputError for options out of range. */
-    ClosedLoopRunner(const ext::Scenario &scenario, const planners::PlannerRegistry &registry, EvalOptions options);
+    ClosedLoopRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry, EvalOptions options);
 
     /** \brief The seed of trial `trial` of a run seeded with `seed`. */
     static std::uint64_t trialSeed(std::uint64_t seed, int trial);
@@ -45,7 +45,7 @@ public:
 private:
     ompl::base::PlannerPtr makePlanner(const std::string &planner, const ompl::base::SpaceInformationPtr &si) const;
 
-    const ext::Scenario &scenario_;
+    const scenarios::Scenario &scenario_;
     const planners::PlannerRegistry &registry_;
     EvalOptions options_;
 };

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "stplan/ompl_ext/MovingObstacles.h"
-#include "stplan/ompl_ext/Scenario.h"
+#include "stplan/scenarios/Scenario.h"
 
 namespace stplan::benchmarks
 {
@@ -22,6 +22,6 @@ struct ScenarioSnapshot
 /** \brief count snapshots at the start times the closed-loop runner would draw for trials 0..count-1 of a run
     seeded with seed (so the start is clear of every obstacle). oracle: the true future over [t, t + 40 s] instead of
     the constant-velocity prediction. */
-std::vector<ScenarioSnapshot> drawSnapshots(const ext::Scenario &scenario, int count, std::uint64_t seed,
+std::vector<ScenarioSnapshot> drawSnapshots(const scenarios::Scenario &scenario, int count, std::uint64_t seed,
                                             bool oracle = false);
 }  // namespace stplan::benchmarks

@@ -7,7 +7,7 @@
 
 #include "stplan/benchmarks/EvalOptions.h"
 #include "stplan/benchmarks/TrialResult.h"
-#include "stplan/ompl_ext/Scenario.h"
+#include "stplan/scenarios/Scenario.h"
 #include "stplan/planners/PlannerRegistry.h"
 
 namespace stplan::benchmarks
@@ -17,7 +17,7 @@ namespace stplan::benchmarks
 struct EvalSetting
 {
     std::string value;
-    ext::Scenario scenario;
+    scenarios::Scenario scenario;
     EvalOptions options;
 };
 

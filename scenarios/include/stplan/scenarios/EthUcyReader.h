@@ -7,7 +7,7 @@
 
 #include "stplan/ompl_ext/MovingObstacles.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 /** \brief Reads a pedestrian sequence in the ETH/UCY plain-text layout (data/eth_ucy/README.md) into ground-truth
     tracks.
@@ -70,10 +70,11 @@ public:
         the file in error messages: InputError("SOURCE: no observations") for an empty list,
         InputError("SOURCE:LINE: ...") for a second annotation of a pedestrian at the same frame, and
         InputError("SOURCE: ...") when the tracks would need more than 20 million samples. */
-    MovingObstacles resample(const std::vector<Annotation> &annotations, const std::string &source = "input") const;
+    ext::MovingObstacles resample(const std::vector<Annotation> &annotations,
+                                  const std::string &source = "input") const;
 
     /** \brief parse() followed by resample(). */
-    MovingObstacles read(const std::string &path) const;
+    ext::MovingObstacles read(const std::string &path) const;
 
     /** \brief The most common positive difference between consecutive distinct frames (frame numbers, not s), the
         smaller one on a tie; 1 when there is only one distinct frame. Differences equal to within 1e-9 relative
@@ -83,4 +84,4 @@ public:
 private:
     Options options_;
 };
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

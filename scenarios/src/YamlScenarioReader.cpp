@@ -1,4 +1,4 @@
-#include "stplan/ompl_ext/YamlScenarioReader.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,7 +15,7 @@
 
 #include "stplan/spaces/Exception.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 namespace
 {
@@ -193,7 +193,7 @@ public:
         if (shapeField == nullptr)
             fail(boundaryLine, "boundary: missing required key 'shape'");
         const std::string shape = text(*shapeField, "boundary shape");
-        std::optional<WorkspaceBoundary> boundary;
+        std::optional<ext::WorkspaceBoundary> boundary;
         if (shape == "rectangle")
         {
             const auto fields =
@@ -205,7 +205,7 @@ public:
             if (!(upper.x() > lower.x() && upper.y() > lower.y()))
                 fail(boundaryLine,
                      "boundary: upper " + point(upper) + " must exceed lower " + point(lower) + " on both axes");
-            boundary = WorkspaceBoundary::rectangle(lower, upper);
+            boundary = ext::WorkspaceBoundary::rectangle(lower, upper);
         }
         else if (shape == "circle")
         {
@@ -215,7 +215,7 @@ public:
                 pair(require(fields, "center", boundaryLine, "circle boundary"), "boundary center");
             const double radius =
                 positive(require(fields, "radius", boundaryLine, "circle boundary"), "boundary radius");
-            boundary = WorkspaceBoundary::circle(center, radius);
+            boundary = ext::WorkspaceBoundary::circle(center, radius);
         }
         else
             fail(lineOf(*shapeField), "unknown boundary shape '" + shape + "' (expected rectangle or circle)");
@@ -232,7 +232,7 @@ public:
             fail(lineOf(goalField), "goal " + point(goal) + " is outside the boundary (" + boundary->describe() + ")");
 
         // limits, duration, trial window
-        RobotLimits limits;
+        ext::RobotLimits limits;
         if (const Field *f = find(top, "limits"))
         {
             const auto fields = mapping(f->value, lineOf(*f), "limits", {"v_max", "safe_distance"});
@@ -296,7 +296,7 @@ public:
         }
 
         // static obstacles: simple polygons with an optional margin
-        StaticObstacles staticObstacles;
+        ext::StaticObstacles staticObstacles;
         if (const Field *f = find(top, "static_obstacles"))
         {
             if (!f->value.IsNull())
@@ -325,7 +325,7 @@ public:
                     }
                     try
                     {
-                        staticObstacles.add(StaticPolygon(std::move(vertices), margin));
+                        staticObstacles.add(ext::StaticPolygon(std::move(vertices), margin));
                     }
                     catch (const Exception &e)
                     {
@@ -366,11 +366,11 @@ public:
                      "goal " + point(goal) + " is inside " + obstacle + " at time " + formatNumber(t0) + " s");
         }
 
-        MovingObstacles obstacles;
+        ext::MovingObstacles obstacles;
         for (std::size_t i = 0; i < specs.size(); ++i)
         {
             const ObstacleSpec &s = specs[i];
-            ObstacleTrack track(static_cast<int>(i + 1), s.radius);
+            ext::ObstacleTrack track(static_cast<int>(i + 1), s.radius);
             track.addSample(s.appear, s.start);
             if (s.disappear > s.appear)
                 track.addSample(s.disappear, s.start + s.velocity * (s.disappear - s.appear));
@@ -380,7 +380,7 @@ public:
         std::string description = "YAML scenario " + path_ + ", " + std::to_string(specs.size()) + " obstacles";
         if (!staticObstacles.empty())
             description += ", " + std::to_string(staticObstacles.size()) + " static polygons";
-        World world(*boundary, std::move(obstacles));
+        ext::World world(*boundary, std::move(obstacles));
         world.setStaticObstacles(std::move(staticObstacles));
         return Scenario{std::move(name), std::move(world),       start, goal, limits, trial[0],
                         trial[1],        std::move(description), {}};
@@ -425,4 +425,4 @@ Scenario YamlScenarioReader::read(const std::string &path) const
         throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
 }
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

@@ -1,4 +1,4 @@
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 
 #include <algorithm>
 #include <cctype>
@@ -12,12 +12,12 @@
 #include <system_error>
 #include <utility>
 
-#include "stplan/ompl_ext/EthUcyReader.h"
-#include "stplan/ompl_ext/SimulationGenerator.h"
-#include "stplan/ompl_ext/YamlScenarioReader.h"
+#include "stplan/scenarios/EthUcyReader.h"
+#include "stplan/scenarios/SimulationGenerator.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/Exception.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 namespace
 {
@@ -144,14 +144,14 @@ Scenario datasetScenario(std::string name, const EthUcyReader &reader,
                          const std::vector<EthUcyReader::Annotation> &annotations, const std::string &source,
                          const Eigen::Vector2d &center, double radius, double vMax, std::string description)
 {
-    World world(WorkspaceBoundary::circle(center, radius), reader.resample(annotations, source));
+    ext::World world(ext::WorkspaceBoundary::circle(center, radius), reader.resample(annotations, source));
     const double begin = world.timeBegin();
     const double end = std::max(begin, world.timeEnd() - DATASET_TRIAL_MARGIN);
     return Scenario{std::move(name),
                     std::move(world),
                     center - Eigen::Vector2d(radius, 0.0),
                     center + Eigen::Vector2d(radius, 0.0),
-                    RobotLimits{vMax, reader.options().radius},
+                    ext::RobotLimits{vMax, reader.options().radius},
                     begin,
                     end,
                     std::move(description),
@@ -294,4 +294,4 @@ Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOpti
     return datasetScenario(std::filesystem::path(nameOrPath).stem().string(), reader, annotations, nameOrPath, center,
                            radius, vMax, std::move(description));
 }
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

@@ -3,9 +3,9 @@
 #include <optional>
 #include <string>
 
-#include "stplan/ompl_ext/Scenario.h"
+#include "stplan/scenarios/Scenario.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 /** \brief Reads a hand-written scenario from a YAML file: a workspace boundary, the robot's start, goal and limits,
     and obstacles that move at constant velocity.
@@ -61,4 +61,4 @@ public:
 private:
     Options options_;
 };
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

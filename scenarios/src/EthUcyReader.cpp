@@ -1,4 +1,4 @@
-#include "stplan/ompl_ext/EthUcyReader.h"
+#include "stplan/scenarios/EthUcyReader.h"
 
 #include <algorithm>
 #include <charconv>
@@ -15,7 +15,7 @@
 
 #include "stplan/spaces/Exception.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 namespace
 {
@@ -190,7 +190,7 @@ double EthUcyReader::frameStep(const std::vector<Annotation> &annotations)
     return best;
 }
 
-MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annotations, const std::string &source) const
+ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annotations, const std::string &source) const
 {
     if (annotations.empty())
         throw InputError(source + ": no observations");
@@ -205,7 +205,7 @@ MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annotation
 
     const double rate = options_.sampleRate;
     std::size_t totalSamples = 0;
-    MovingObstacles obstacles;
+    ext::MovingObstacles obstacles;
     for (auto &[id, list] : byId)
     {
         std::stable_sort(list.begin(), list.end(),
@@ -235,7 +235,7 @@ MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annotation
             throw InputError(source + ": too long to resample at " + number(rate) + " Hz (pedestrian " +
                              std::to_string(id) + " spans " + number(t1 - t0) + " s)");
 
-        ObstacleTrack track(id, options_.radius);
+        ext::ObstacleTrack track(id, options_.radius);
         track.addSample(t0, positions.front());
         std::size_t segment = 0;  // times[segment] <= t <= times[segment + 1]
         for (long long k = static_cast<long long>(std::ceil(t0 * rate)); true; ++k)
@@ -260,8 +260,8 @@ MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annotation
     return obstacles;
 }
 
-MovingObstacles EthUcyReader::read(const std::string &path) const
+ext::MovingObstacles EthUcyReader::read(const std::string &path) const
 {
     return resample(parse(path), path);
 }
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "stplan/ompl_ext/ScenarioCatalog.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 
 using stplan::InputError;
 using stplan::ext::ObstacleTrack;
-using stplan::ext::Scenario;
-using stplan::ext::ScenarioCatalog;
-using stplan::ext::ScenarioOptions;
 using stplan::ext::WorkspaceBoundary;
+using stplan::scenarios::Scenario;
+using stplan::scenarios::ScenarioCatalog;
+using stplan::scenarios::ScenarioOptions;
 
 namespace
 {

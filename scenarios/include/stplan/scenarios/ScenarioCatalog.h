@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "stplan/ompl_ext/Scenario.h"
-#include "stplan/ompl_ext/ScenarioOptions.h"
+#include "stplan/scenarios/Scenario.h"
+#include "stplan/scenarios/ScenarioOptions.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 /** \brief The one place where scenario names and files are turned into Scenarios.
 
@@ -28,4 +28,4 @@ public:
 private:
     std::string dataDirectory_;
 };
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

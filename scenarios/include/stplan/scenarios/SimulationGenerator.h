@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <random>
 
-#include "stplan/ompl_ext/Scenario.h"
+#include "stplan/scenarios/Scenario.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 /** \brief The paper's simulated scenario (Sec. V-A, DESIGN.md Section 7): a square workspace [0, size]^2 with
     moving disc obstacles that never leave it.
@@ -14,7 +14,7 @@ namespace stplan::ext
     Each obstacle starts at a uniformly random position in the square with a uniformly random heading and a speed
     drawn uniformly from [speedMin, speedMax], and moves in a straight line. When it leaves the square at a point q
     it re-enters at the antipodal point centre - (q - centre) with the same velocity; the exit time is solved
-    exactly and the re-entry is stored as two samples with the same time (a jump) in its ObstacleTrack. Tracks
+    exactly and the re-entry is stored as two samples with the same time (a jump) in its ext::ObstacleTrack. Tracks
     cover [0, duration]. The robot starts at (0, size/2) and its goal is (size, size/2); a trial may start anywhere
     in [0, duration - 40 s] (a trial lasts at most 30 s, plus a 5 s planning horizon and some slack).
 
@@ -80,4 +80,4 @@ public:
 private:
     Options options_;
 };
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 /** \brief Options for building a scenario by name. Keys not set keep the scenario's own defaults (DESIGN.md
     Section 7). Set from the command line with `--set key=value`. */
@@ -16,4 +16,4 @@ struct ScenarioOptions
         period, safe_distance, v_max (sequences). Values are parsed, and checked, by the scenario that reads them. */
     std::map<std::string, std::string> overrides;
 };
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

@@ -1,4 +1,4 @@
-#include "stplan/ompl_ext/SimulationGenerator.h"
+#include "stplan/scenarios/SimulationGenerator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "stplan/spaces/Exception.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 namespace
 {
@@ -100,7 +100,7 @@ Scenario SimulationGenerator::generate() const
     const Eigen::Vector2d centre(0.5 * size, 0.5 * size);
     std::mt19937_64 engine(o.seed);
 
-    MovingObstacles obstacles;
+    ext::MovingObstacles obstacles;
     double totalSamples = 0.0;
     for (int i = 0; i < o.obstacles; ++i)
     {
@@ -125,7 +125,7 @@ Scenario SimulationGenerator::generate() const
                 break;
         }
 
-        ObstacleTrack track(i + 1, o.safeDistance);
+        ext::ObstacleTrack track(i + 1, o.safeDistance);
         track.addSample(0.0, position);
         if (velocity.isZero())
         {
@@ -171,17 +171,17 @@ Scenario SimulationGenerator::generate() const
         obstacles.add(std::move(track));
     }
 
-    const WorkspaceBoundary boundary =
-        WorkspaceBoundary::rectangle(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(size, size));
+    const ext::WorkspaceBoundary boundary =
+        ext::WorkspaceBoundary::rectangle(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(size, size));
     std::string description =
         "simulation " + number(size) + "x" + number(size) + " m, " + std::to_string(o.obstacles) + " obstacles at " +
         number(o.speedMin) + "-" + number(o.speedMax) + " m/s, seed " + std::to_string(o.seed) +
         (o.worldPerTrial ? ", an obstacle process per trial" : ", one obstacle process for all trials");
     Scenario scenario{"sim",
-                      World(boundary, std::move(obstacles)),
+                      ext::World(boundary, std::move(obstacles)),
                       Eigen::Vector2d(0.0, 0.5 * size),
                       Eigen::Vector2d(size, 0.5 * size),
-                      RobotLimits{o.vMax, o.safeDistance},
+                      ext::RobotLimits{o.vMax, o.safeDistance},
                       0.0,
                       o.duration - TRIAL_MARGIN,
                       std::move(description),
@@ -199,4 +199,4 @@ Scenario SimulationGenerator::generate() const
     }
     return scenario;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

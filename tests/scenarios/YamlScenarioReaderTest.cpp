@@ -4,14 +4,16 @@
 #include <tuple>
 #include <vector>
 
-#include "stplan/ompl_ext/YamlScenarioReader.h"
+#include "stplan/ompl_ext/StaticObstacles.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/Exception.h"
 
 using stplan::InputError;
 using stplan::ext::ObstacleTrack;
-using stplan::ext::Scenario;
+using stplan::ext::StaticObstacles;
 using stplan::ext::WorkspaceBoundary;
-using stplan::ext::YamlScenarioReader;
+using stplan::scenarios::Scenario;
+using stplan::scenarios::YamlScenarioReader;
 
 namespace
 {
@@ -153,4 +155,42 @@ TEST(YamlScenarioReader, StartAndGoalAreCheckedAtTheFirstTrialTime)
     EXPECT_LT(s.world.groundTruth().clearance(s.start, 0.0), 0.0);
     EXPECT_GT(s.world.groundTruth().clearance(s.start, 2.0), 0.0);
     EXPECT_GT(s.world.groundTruth().clearance(s.goal, 2.0), 0.0);
+}
+
+TEST(YamlScenarioReader, ReadsStaticPolygons)
+{
+    const Scenario scenario = YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/static_polygon.yaml");
+    const StaticObstacles &walls = scenario.world.staticObstacles();
+    ASSERT_EQ(walls.size(), 2u);
+    EXPECT_EQ(walls.polygons()[0].vertices().size(), 4u);
+    EXPECT_EQ(walls.polygons()[0].margin(), 0.0);
+    EXPECT_EQ(walls.polygons()[1].margin(), 0.2);
+    EXPECT_NEAR(walls.clearance({5.0, 5.0}), 0.1, 1e-12);
+    EXPECT_NE(scenario.description.find("2 static polygons"), std::string::npos);
+}
+
+TEST(YamlScenarioReader, RejectsBadStaticPolygonsWithTheirLine)
+{
+    try
+    {
+        YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/bad_static_polygon.yaml");
+        FAIL() << "a bow tie was accepted";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("bad_static_polygon.yaml:6: static obstacle 1: the polygon intersects"),
+                  std::string::npos)
+            << e.what();
+    }
+    try
+    {
+        YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/bad_static_start.yaml");
+        FAIL() << "a start inside a polygon's margin was accepted";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("bad_static_start.yaml:3: start (1, 5) is inside static obstacle 1"),
+                  std::string::npos)
+            << e.what();
+    }
 }

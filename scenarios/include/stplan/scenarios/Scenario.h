@@ -8,7 +8,7 @@
 #include "stplan/ompl_ext/RobotLimits.h"
 #include "stplan/ompl_ext/World.h"
 
-namespace stplan::ext
+namespace stplan::scenarios
 {
 /** \brief A navigation task among moving obstacles: the world (boundary and ground-truth tracks), the robot's start
     and goal positions and limits, and the window of the obstacle process in which a trial may start. */
@@ -16,10 +16,10 @@ struct Scenario
 {
     /** Short name: "sim", a sequence name, or the file's stem. */
     std::string name;
-    World world;
+    ext::World world;
     Eigen::Vector2d start{0.0, 0.0};
     Eigen::Vector2d goal{0.0, 0.0};
-    RobotLimits limits;
+    ext::RobotLimits limits;
     /** Earliest trial start time, s. */
     double trialTimeBegin{0.0};
     /** Latest trial start time, s (a trial may run on past the last sample: obstacles are then absent). */
@@ -29,9 +29,9 @@ struct Scenario
     /** When set, every trial plays in a world of its own, drawn from the trial's seed, so that trials are
         independent draws (the simulation's default); when empty, every trial shares `world` (a recorded sequence,
         or the simulation with `--set world_per_trial=0`). */
-    std::function<World(std::uint64_t trialSeed)> trialWorld;
+    std::function<ext::World(std::uint64_t trialSeed)> trialWorld;
 
     /** \brief The world of the trial with this seed: trialWorld(trialSeed) when set, `world` otherwise. */
-    World worldForTrial(std::uint64_t trialSeed) const { return trialWorld ? trialWorld(trialSeed) : world; }
+    ext::World worldForTrial(std::uint64_t trialSeed) const { return trialWorld ? trialWorld(trialSeed) : world; }
 };
-}  // namespace stplan::ext
+}  // namespace stplan::scenarios

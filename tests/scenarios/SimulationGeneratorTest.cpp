@@ -7,14 +7,14 @@
 #include <utility>
 #include <vector>
 
-#include "stplan/ompl_ext/SimulationGenerator.h"
+#include "stplan/scenarios/SimulationGenerator.h"
 #include "stplan/spaces/Exception.h"
 
 using stplan::InputError;
 using stplan::ext::ObstacleTrack;
-using stplan::ext::Scenario;
-using stplan::ext::SimulationGenerator;
 using stplan::ext::WorkspaceBoundary;
+using stplan::scenarios::Scenario;
+using stplan::scenarios::SimulationGenerator;
 
 namespace
 {

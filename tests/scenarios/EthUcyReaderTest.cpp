@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "stplan/ompl_ext/EthUcyReader.h"
+#include "stplan/scenarios/EthUcyReader.h"
 #include "stplan/spaces/Exception.h"
 
 using stplan::InputError;
-using stplan::ext::EthUcyReader;
 using stplan::ext::MovingObstacles;
 using stplan::ext::ObstacleTrack;
+using stplan::scenarios::EthUcyReader;
 
 namespace
 {
