@@ -25,6 +25,7 @@ add_feature_info(benchmarks STPLAN_BUILD_BENCHMARKS "stplan command-line tool an
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(StplanDependencies)
+include(StplanSanitizers)
 
 # Warnings for our own targets only.
 add_library(stplan_warnings INTERFACE)
@@ -49,6 +50,10 @@ set_target_properties(stplan_all PROPERTIES EXPORT_NAME stplan)
 
 if(STPLAN_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
+endif()
+
+if(STPLAN_FUZZ AND NOT STPLAN_BUILD_TESTS)
+    add_subdirectory(tests/fuzz)
 endif()
 
 if(STPLAN_BUILD_TESTS)

@@ -8,6 +8,7 @@ function(stplan_add_test name file)
         STPLAN_TEST_RESOURCES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/resources"
         STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    stplan_link_sanitizer_defaults(${name})
 endfunction()
 
 # spaces
@@ -54,12 +55,16 @@ stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benc
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
 
+# The fuzz harnesses' corpora, replayed through the harnesses with this build.
+add_subdirectory(fuzz)
+
 # A downstream CMake project configured and built against the installed tree.
 add_test(NAME CmakeExport
          COMMAND ${CMAKE_COMMAND}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+                 "-DCONSUMER_FLAGS=$<$<BOOL:${STPLAN_SANITIZE}>:-fsanitize=address,undefined,float-cast-overflow>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
 set_tests_properties(CmakeExport PROPERTIES TIMEOUT 900)
 

@@ -1,0 +1,27 @@
+# Fuzz harnesses for the readers of untrusted input, one LLVMFuzzerTestOneInput per file, with a seed corpus each
+# in corpus/<name>/ (every crash input ever found is added there as crash-<issue>-<what>).
+#   - STPLAN_FUZZ=ON (clang, scripts/fuzz.sh): real libFuzzer binaries, <Name>Fuzzer, under ASan and UBSan.
+#   - otherwise (the normal build): <Name>FuzzReplay runs the corpus once through the same harness, as a ctest test.
+set(STPLAN_FUZZ_HARNESSES
+    "EthUcyReader|eth_ucy|stplan::scenarios"
+    "YamlScenarioReader|yaml|stplan::scenarios")
+
+foreach(entry IN LISTS STPLAN_FUZZ_HARNESSES)
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 harness)
+    list(GET fields 1 corpus)
+    list(GET fields 2 library)
+    if(STPLAN_FUZZ)
+        add_executable(${harness}Fuzzer ${harness}Fuzzer.cpp)
+        target_link_options(${harness}Fuzzer PRIVATE -fsanitize=fuzzer)
+        set(target ${harness}Fuzzer)
+    else()
+        add_executable(${harness}FuzzReplay ${harness}Fuzzer.cpp ReplayMain.cpp)
+        add_test(NAME FuzzReplay.${harness} COMMAND ${harness}FuzzReplay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})
+        set_tests_properties(FuzzReplay.${harness} PROPERTIES TIMEOUT 300)
+        stplan_link_sanitizer_defaults(${harness}FuzzReplay)
+        set(target ${harness}FuzzReplay)
+    endif()
+    target_link_libraries(${target} PRIVATE ${library} stplan_warnings)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()

@@ -1,0 +1,23 @@
+// libFuzzer harness for the ETH/UCY reader: any bytes either read into tracks or raise stplan::InputError.
+// Anything else (another exception, a crash, a sanitizer report, a hang, an allocation beyond the fuzzer's
+// limit) is a defect.
+#include <cstddef>
+#include <cstdint>
+
+#include "FuzzInput.h"
+#include "stplan/scenarios/EthUcyReader.h"
+#include "stplan/spaces/Exception.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    static const stplan::fuzz::FuzzInput input(".txt");
+    try
+    {
+        const auto obstacles = stplan::scenarios::EthUcyReader().read(input.write(data, size));
+        (void)obstacles.size();
+    }
+    catch (const stplan::InputError &)
+    {
+    }
+    return 0;
+}

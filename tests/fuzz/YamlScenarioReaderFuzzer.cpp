@@ -1,0 +1,22 @@
+// libFuzzer harness for the YAML scenario reader: any bytes either read into a Scenario or raise
+// stplan::InputError. Anything else (another exception, a crash, a sanitizer report, a hang) is a defect.
+#include <cstddef>
+#include <cstdint>
+
+#include "FuzzInput.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
+#include "stplan/spaces/Exception.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    static const stplan::fuzz::FuzzInput input(".yaml");
+    try
+    {
+        const auto scenario = stplan::scenarios::YamlScenarioReader().read(input.write(data, size));
+        (void)scenario.world.groundTruth().size();
+    }
+    catch (const stplan::InputError &)
+    {
+    }
+    return 0;
+}

@@ -1,0 +1,6 @@
+name: no_radius
+boundary:
+  shape: circle
+  center: [5, 5]
+start: [0, 5]
+goal: [10, 5]

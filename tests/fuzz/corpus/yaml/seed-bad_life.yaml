@@ -1,0 +1,6 @@
+boundary: {shape: rectangle, lower: [0, 0], upper: [10, 10]}
+start: [0, 5]
+goal: [10, 5]
+duration: 30
+obstacles:
+  - {start: [5, 5], velocity: [0, 1], appear: 40}

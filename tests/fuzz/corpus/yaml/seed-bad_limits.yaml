@@ -1,0 +1,6 @@
+boundary: {shape: rectangle, lower: [0, 0], upper: [10, 10]}
+start: [0, 5]
+goal: [10, 5]
+limits:
+  safe_distance: 0.3
+  v_max: 0

@@ -1,0 +1,3 @@
+# no goal
+boundary: {shape: rectangle, lower: [0, 0], upper: [10, 10]}
+start: [0, 5]

@@ -1,0 +1,8 @@
+boundary: {shape: rectangle, lower: [0, 0], upper: [10, 10]}
+start: [0, 5]
+goal: [10, 5]
+obstacles:
+  - {start: [5, 5], velocity: [0, 1]}
+  - start: [5, 8]
+    velocity: [0, 1]
+    radius: -0.3

@@ -1,0 +1,3 @@
+boundary: {shape: rectangle, lower: [0, 0], upper: [10, 10]}
+start: [-1, 5]
+goal: [10, 5]

@@ -1,0 +1,3 @@
+boundary: {shape: rectangle, lower: [0, 0], upper: [10, 10]}
+start: [0, five]
+goal: [10, 5]

@@ -1,0 +1,8 @@
+# Only the required keys; everything else keeps its default.
+boundary:
+  shape: circle
+  center: [5, 5]
+  radius: 5
+start: [0, 5]
+goal: [10, 5]
+obstacles:

@@ -1,0 +1,25 @@
+// Default options of the sanitizer suite (cmake -DSTPLAN_SANITIZE=ON), compiled into every executable of that
+// build: the tests, the stplan tool and the benchmark targets. The runtimes read these hooks at start-up, so a
+// test run by ctest, a script that calls stplan, or a program started by hand all run under the same rules.
+// ASAN_OPTIONS, LSAN_OPTIONS and UBSAN_OPTIONS in the environment still add to or override them.
+
+extern "C"
+{
+    // Stop at the first error of any kind; look for leaks at exit; catch stack use after return.
+    const char *__asan_default_options()
+    {
+        return "detect_leaks=1:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:"
+               "check_initialization_order=1:strict_init_order=1";
+    }
+
+    const char *__ubsan_default_options()
+    {
+        return "print_stacktrace=1:halt_on_error=1";
+    }
+
+    // Leaks in third-party libraries, each one checked to be a defect there and not in stplan.
+    const char *__lsan_default_suppressions()
+    {
+        return "";
+    }
+}
