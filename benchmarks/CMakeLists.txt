@@ -15,12 +15,18 @@ target_compile_definitions(stplan_benchmarks PRIVATE STPLAN_DATA_DIR="${STPLAN_D
 
 add_executable(stplan src/main.cpp)
 target_link_libraries(stplan PRIVATE stplan_benchmarks stplan_warnings)
-install(TARGETS stplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+stplan_link_sanitizer_defaults(stplan)
+# The tool needs its runner library at run time: install both (the library has no public headers to install).
+install(TARGETS stplan stplan_benchmarks
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # Google Benchmark micro-benchmarks (run them from a Release build).
 add_executable(stplan_frontend_benchmark src/FrontEndBenchmark.cpp)
 target_link_libraries(stplan_frontend_benchmark PRIVATE stplan_benchmarks benchmark::benchmark stplan_warnings)
 target_compile_definitions(stplan_frontend_benchmark PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
+stplan_link_sanitizer_defaults(stplan_frontend_benchmark)
 add_executable(stplan_backend_benchmark src/BackEndBenchmark.cpp)
 target_link_libraries(stplan_backend_benchmark PRIVATE stplan_benchmarks benchmark::benchmark stplan_warnings)
 target_compile_definitions(stplan_backend_benchmark PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
+stplan_link_sanitizer_defaults(stplan_backend_benchmark)

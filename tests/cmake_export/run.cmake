@@ -1,5 +1,5 @@
 # Installs the build tree into a scratch prefix, then configures, builds and runs a tiny downstream project that
-# uses find_package(stplan) and links stplan::stplan.
+# uses find_package(stplan) and links stplan::stplan, and runs the installed stplan tool.
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BINARY_DIR}" --prefix "${WORK_DIR}/prefix"
                 RESULT_VARIABLE result OUTPUT_QUIET)
@@ -8,6 +8,7 @@ if(NOT result EQUAL 0)
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/cmake_export/consumer" -B "${WORK_DIR}/build"
                         -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+                        "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}"
                 RESULT_VARIABLE result)
 if(NOT result EQUAL 0)
     message(FATAL_ERROR "configuring the consumer failed: ${result}")
@@ -21,3 +22,11 @@ message(STATUS "consumer printed: ${output}")
 if(NOT result EQUAL 0 OR NOT output MATCHES "exact solution")
     message(FATAL_ERROR "the consumer did not plan: ${result} ${output}")
 endif()
+
+# The installed tool starts and finds its libraries from the prefix alone (no build tree on the library path).
+execute_process(COMMAND "${WORK_DIR}/prefix/bin/stplan" planners RESULT_VARIABLE result OUTPUT_VARIABLE output
+                ERROR_VARIABLE errors)
+if(NOT result EQUAL 0 OR NOT output MATCHES "ST-FE")
+    message(FATAL_ERROR "the installed stplan did not run: ${result} ${errors}")
+endif()
+message(STATUS "installed stplan planners listed: ${output}")
