@@ -8,6 +8,7 @@ function(stplan_add_test name file)
         STPLAN_TEST_RESOURCES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/resources"
         STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    stplan_link_sanitizer_defaults(${name})
 endfunction()
 
 # spaces
@@ -20,23 +21,25 @@ stplan_add_test(WorkspaceBoundaryTest ompl_ext/WorkspaceBoundaryTest.cpp LIBS st
 stplan_add_test(WorldTest ompl_ext/WorldTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StateTimeMotionValidatorTest ompl_ext/StateTimeMotionValidatorTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StateTimeValidityCheckerTest ompl_ext/StateTimeValidityCheckerTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(SimulationGeneratorTest ompl_ext/SimulationGeneratorTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(EthUcyReaderTest ompl_ext/EthUcyReaderTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(YamlScenarioReaderTest ompl_ext/YamlScenarioReaderTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(ScenarioCatalogTest ompl_ext/ScenarioCatalogTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StaticObstaclesTest ompl_ext/StaticObstaclesTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(ArrivalTimeObjectiveTest ompl_ext/ArrivalTimeObjectiveTest.cpp LIBS stplan::ompl_ext)
 
+# scenarios (the simulation generator and the dataset readers)
+stplan_add_test(SimulationGeneratorTest scenarios/SimulationGeneratorTest.cpp LIBS stplan::scenarios)
+stplan_add_test(EthUcyReaderTest scenarios/EthUcyReaderTest.cpp LIBS stplan::scenarios)
+stplan_add_test(YamlScenarioReaderTest scenarios/YamlScenarioReaderTest.cpp LIBS stplan::scenarios)
+stplan_add_test(ScenarioCatalogTest scenarios/ScenarioCatalogTest.cpp LIBS stplan::scenarios)
+
 # planners
 stplan_add_test(StraightLinePlannerTest planners/StraightLinePlannerTest.cpp LIBS stplan::planners)
-stplan_add_test(StateTimeAStarTest planners/StateTimeAStarTest.cpp LIBS stplan::planners)
+stplan_add_test(StateTimeAStarTest planners/StateTimeAStarTest.cpp LIBS stplan::planners stplan::scenarios)
 stplan_add_test(OptimizingPlannerTest planners/OptimizingPlannerTest.cpp LIBS stplan::planners)
 stplan_add_test(WaitAndGoTest planners/WaitAndGoTest.cpp LIBS stplan::planners)
 stplan_add_test(VelocityObstacleTest planners/VelocityObstacleTest.cpp LIBS stplan::planners)
 stplan_add_test(DynamicChannelTest planners/DynamicChannelTest.cpp LIBS stplan::planners)
 stplan_add_test(OmplPlannersTest planners/OmplPlannersTest.cpp LIBS stplan::planners)
 # every registered planner, one ctest test each (at least 50 queries, every returned segment checked)
-stplan_add_test(AllPlannersTest planners/AllPlannersTest.cpp LIBS stplan::planners)
+stplan_add_test(AllPlannersTest planners/AllPlannersTest.cpp LIBS stplan::planners stplan::scenarios)
 
 # optimization (the back end; the residual tests reach the private headers in optimization/src/)
 stplan_add_test(FactorJacobianTest optimization/FactorJacobianTest.cpp LIBS stplan::optimization Ceres::ceres)
@@ -44,7 +47,7 @@ target_include_directories(FactorJacobianTest PRIVATE ${PROJECT_SOURCE_DIR}/opti
 stplan_add_test(GpPriorTest optimization/GpPriorTest.cpp LIBS stplan::optimization)
 stplan_add_test(TimedEsdfTest optimization/TimedEsdfTest.cpp LIBS stplan::optimization)
 stplan_add_test(SupportTrajectoryTest optimization/SupportTrajectoryTest.cpp LIBS stplan::optimization)
-stplan_add_test(TrajectoryOptimizerTest optimization/TrajectoryOptimizerTest.cpp LIBS stplan::planners)
+stplan_add_test(TrajectoryOptimizerTest optimization/TrajectoryOptimizerTest.cpp LIBS stplan::planners stplan::scenarios)
 
 # benchmarks (the closed-loop runner and the command line)
 stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS stplan::benchmarks)
@@ -52,12 +55,16 @@ stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benc
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
 
+# The fuzz harnesses' corpora, replayed through the harnesses with this build.
+add_subdirectory(fuzz)
+
 # A downstream CMake project configured and built against the installed tree.
 add_test(NAME CmakeExport
          COMMAND ${CMAKE_COMMAND}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+                 "-DCONSUMER_FLAGS=$<$<BOOL:${STPLAN_SANITIZE}>:-fsanitize=address,undefined,float-cast-overflow>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
 set_tests_properties(CmakeExport PROPERTIES TIMEOUT 900)
 

@@ -1,0 +1,297 @@
+#include "stplan/scenarios/ScenarioCatalog.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <initializer_list>
+#include <map>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include "stplan/scenarios/EthUcyReader.h"
+#include "stplan/scenarios/SimulationGenerator.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
+#include "stplan/spaces/Exception.h"
+
+namespace stplan::scenarios
+{
+namespace
+{
+/** One shipped ETH/UCY sequence: its file under DATA/eth_ucy/, its default annotation period and its boundary
+    circle.
+
+    The circles were derived once from the data (docs/SEQUENCES.md): the centre is the centre of the box spanned by
+    the 2nd and 98th percentiles of all annotated positions (per axis, rounded to 1 cm); the radius R is the largest
+    multiple of 0.1 m, not above half the box's width, for which both the start (centre - (R, 0)) and the goal
+    (centre + (R, 0)) lie in walkable, mostly free space: at least 10 distinct pedestrians pass within 0.5 m of the
+    point, and a pedestrian is within 0.4 m (C_s) of it at most 20% of the time (10 Hz resampling). */
+struct Sequence
+{
+    const char *name;
+    /** Default time per annotation, s. */
+    double period;
+    /** Boundary circle centre and radius, m. */
+    double centerX;
+    double centerY;
+    double radius;
+    /** Extra words about the period for the description. */
+    const char *periodNote;
+};
+
+/** biwi_eth's annotations are 6 video frames apart, not 10: data/eth_ucy/README.md. */
+constexpr double BIWI_ETH_PERIOD = 0.4 * 10.0 / 6.0;
+constexpr double DEFAULT_PERIOD = 0.4;
+
+const Sequence SEQUENCES[] = {
+    {"students001", DEFAULT_PERIOD, 7.82, 6.88, 5.5, ""},
+    {"students003", DEFAULT_PERIOD, 7.73, 7.05, 7.1, ""},
+    {"crowds_zara01", DEFAULT_PERIOD, 7.59, 5.36, 7.2, ""},
+    {"crowds_zara02", DEFAULT_PERIOD, 7.50, 6.36, 7.3, ""},
+    {"crowds_zara03", DEFAULT_PERIOD, 7.53, 6.42, 7.4, ""},
+    {"biwi_eth", BIWI_ETH_PERIOD, 4.69, 4.83, 8.5, "rescaled, see data/eth_ucy/README.md"},
+    {"biwi_hotel", DEFAULT_PERIOD, 1.06, -2.83, 2.2, ""},
+};
+
+/** The robot's limits on the pedestrian sequences (DESIGN.md Section 7). */
+constexpr double DATASET_V_MAX = 1.5;
+constexpr double DATASET_SAFE_DISTANCE = 0.4;
+/** A trial on a sequence starts no later than this long before its last annotation, s. */
+constexpr double DATASET_TRIAL_MARGIN = 30.0;
+/** The rate the sequences are resampled at, Hz. */
+constexpr double DATASET_SAMPLE_RATE = 10.0;
+
+const char *const SIM_KEYS[] = {"obstacles", "speed_min", "speed_max", "safe_distance",
+                                "v_max",     "size",      "duration",  "world_per_trial"};
+const char *const DATASET_KEYS[] = {"period", "safe_distance", "v_max"};
+const char *const YAML_KEYS[] = {"safe_distance", "v_max"};
+
+std::string number(double value, const char *format = "%g")
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), format, value);
+    return buffer;
+}
+
+std::string point(const Eigen::Vector2d &p)
+{
+    return "(" + number(p.x()) + ", " + number(p.y()) + ")";
+}
+
+/** The overrides, checked against the keys a scenario knows and parsed as finite numbers. */
+template <std::size_t N>
+std::map<std::string, double> parseOverrides(const ScenarioOptions &options, const char *const (&known)[N],
+                                             const std::string &scenario)
+{
+    std::string list;
+    for (const char *key : known)
+        list += (list.empty() ? "" : ", ") + std::string(key);
+    for (const auto &entry : options.overrides)
+    {
+        if (std::find_if(std::begin(known), std::end(known), [&](const char *k) { return entry.first == k; }) ==
+            std::end(known))
+            throw InputError("--set " + entry.first + ": not an option of scenario " + scenario + " (known: " + list +
+                             ")");
+    }
+    std::map<std::string, double> values;
+    for (const auto &[key, raw] : options.overrides)
+    {
+        std::string_view text(raw);
+        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+            text.remove_prefix(1);
+        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+            text.remove_suffix(1);
+        if (!text.empty() && text.front() == '+')
+            text.remove_prefix(1);
+        double value = 0.0;
+        const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+            !std::isfinite(value))
+            throw InputError("--set " + key + ": '" + raw + "' is not a finite number");
+        values[key] = value;
+    }
+    return values;
+}
+
+double valueOr(const std::map<std::string, double> &values, const std::string &key, double fallback)
+{
+    const auto it = values.find(key);
+    return it == values.end() ? fallback : it->second;
+}
+
+/** The q-quantile (0 <= q <= 1) of values by linear interpolation between order statistics (numpy's default). */
+double percentile(std::vector<double> values, double q)
+{
+    std::sort(values.begin(), values.end());
+    const double h = q * static_cast<double>(values.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(h));
+    const std::size_t hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+bool endsWithYaml(const std::string &path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext == ".yaml" || ext == ".yml";
+}
+
+/** A pedestrian scenario: tracks, a boundary circle and start and goal on its horizontal diameter. */
+Scenario datasetScenario(std::string name, const EthUcyReader &reader,
+                         const std::vector<EthUcyReader::Annotation> &annotations, const std::string &source,
+                         const Eigen::Vector2d &center, double radius, double vMax, std::string description)
+{
+    ext::World world(ext::WorkspaceBoundary::circle(center, radius), reader.resample(annotations, source));
+    const double begin = world.timeBegin();
+    const double end = std::max(begin, world.timeEnd() - DATASET_TRIAL_MARGIN);
+    return Scenario{std::move(name),
+                    std::move(world),
+                    center - Eigen::Vector2d(radius, 0.0),
+                    center + Eigen::Vector2d(radius, 0.0),
+                    ext::RobotLimits{vMax, reader.options().radius},
+                    begin,
+                    end,
+                    std::move(description),
+                    {}};
+}
+
+double checkedVMax(const std::map<std::string, double> &values, double fallback)
+{
+    const double vMax = valueOr(values, "v_max", fallback);
+    if (vMax <= 0.0)
+        throw InputError("--set v_max: must be a positive number (m/s), got " + number(vMax));
+    return vMax;
+}
+}  // namespace
+
+ScenarioCatalog::ScenarioCatalog(std::string dataDirectory) : dataDirectory_(std::move(dataDirectory)) {}
+
+std::vector<std::string> ScenarioCatalog::names()
+{
+    std::vector<std::string> names{"sim"};
+    for (const Sequence &s : SEQUENCES)
+        names.emplace_back(s.name);
+    return names;
+}
+
+Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOptions &options) const
+{
+    if (nameOrPath == "sim")
+    {
+        const auto values = parseOverrides(options, SIM_KEYS, "sim");
+        SimulationGenerator::Options o;
+        if (const auto it = values.find("obstacles"); it != values.end())
+        {
+            if (it->second != std::floor(it->second) || it->second < 0.0 || it->second > 1e9)
+                throw InputError("--set obstacles: must be a whole number >= 0, got '" +
+                                 options.overrides.at("obstacles") + "'");
+            o.obstacles = static_cast<int>(it->second);
+        }
+        o.speedMin = valueOr(values, "speed_min", o.speedMin);
+        o.speedMax = valueOr(values, "speed_max", o.speedMax);
+        o.safeDistance = valueOr(values, "safe_distance", o.safeDistance);
+        o.vMax = valueOr(values, "v_max", o.vMax);
+        o.size = valueOr(values, "size", o.size);
+        o.duration = valueOr(values, "duration", o.duration);
+        if (const auto it = values.find("world_per_trial"); it != values.end())
+        {
+            if (it->second != 0.0 && it->second != 1.0)
+                throw InputError(
+                    "--set world_per_trial: must be 1 (an obstacle process per trial) or 0 (one for all "
+                    "trials), got '" +
+                    options.overrides.at("world_per_trial") + "'");
+            o.worldPerTrial = it->second == 1.0;
+        }
+        o.seed = options.seed;
+        return SimulationGenerator(o).generate();
+    }
+
+    for (const Sequence &s : SEQUENCES)
+    {
+        if (nameOrPath != s.name)
+            continue;
+        const auto values = parseOverrides(options, DATASET_KEYS, s.name);
+        EthUcyReader::Options o;
+        o.period = valueOr(values, "period", s.period);
+        o.sampleRate = DATASET_SAMPLE_RATE;
+        o.radius = valueOr(values, "safe_distance", DATASET_SAFE_DISTANCE);
+        const EthUcyReader reader(o);
+        const double vMax = checkedVMax(values, DATASET_V_MAX);
+        const std::string file =
+            (std::filesystem::path(dataDirectory_) / "eth_ucy" / (std::string(s.name) + ".txt")).string();
+
+        std::string periodText = number(o.period, "%.3g") + " s per annotation";
+        if (values.count("period") != 0)
+            periodText += std::string(" (--set period") +
+                          (*s.periodNote != '\0'
+                               ? std::string("; the default ") + number(s.period, "%.3g") + " s is " + s.periodNote
+                               : std::string()) +
+                          ")";
+        else if (*s.periodNote != '\0')
+            periodText += std::string(" (") + s.periodNote + ")";
+        const Eigen::Vector2d center(s.centerX, s.centerY);
+        std::string description = std::string(s.name) + ", " + periodText + ", boundary circle centre " +
+                                  point(center) + " radius " + number(s.radius) + " m";
+        return datasetScenario(s.name, reader, reader.parse(file), file, center, s.radius, vMax,
+                               std::move(description));
+    }
+
+    std::error_code error;
+    if (!std::filesystem::exists(nameOrPath, error))
+    {
+        std::string known;
+        for (const std::string &n : names())
+            known += (known.empty() ? "" : ", ") + n;
+        throw InputError("--scenario " + nameOrPath + ": unknown scenario (known: " + known + ") and no such file");
+    }
+
+    if (endsWithYaml(nameOrPath))
+    {
+        const auto values = parseOverrides(options, YAML_KEYS, nameOrPath);
+        YamlScenarioReader::Options o;
+        if (const auto it = values.find("safe_distance"); it != values.end())
+            o.safeDistance = it->second;
+        if (const auto it = values.find("v_max"); it != values.end())
+            o.vMax = it->second;
+        return YamlScenarioReader(o).read(nameOrPath);
+    }
+
+    // A dataset file in the ETH/UCY layout, with a boundary circle fitted now.
+    const auto values = parseOverrides(options, DATASET_KEYS, nameOrPath);
+    EthUcyReader::Options o;
+    o.period = valueOr(values, "period", DEFAULT_PERIOD);
+    o.sampleRate = DATASET_SAMPLE_RATE;
+    o.radius = valueOr(values, "safe_distance", DATASET_SAFE_DISTANCE);
+    const EthUcyReader reader(o);
+    const double vMax = checkedVMax(values, DATASET_V_MAX);
+    const std::vector<EthUcyReader::Annotation> annotations = reader.parse(nameOrPath);
+
+    std::vector<double> xs;
+    std::vector<double> ys;
+    xs.reserve(annotations.size());
+    ys.reserve(annotations.size());
+    for (const EthUcyReader::Annotation &a : annotations)
+    {
+        xs.push_back(a.position.x());
+        ys.push_back(a.position.y());
+    }
+    const Eigen::Vector2d lower(percentile(xs, 0.02), percentile(ys, 0.02));
+    const Eigen::Vector2d upper(percentile(xs, 0.98), percentile(ys, 0.98));
+    const Eigen::Vector2d center = 0.5 * (lower + upper);
+    const double radius = 0.5 * (upper - lower).minCoeff();
+    if (!(radius > 0.0))
+        throw InputError(nameOrPath +
+                         ": cannot fit a boundary circle: the box of the 2nd-98th percentiles of the "
+                         "positions has an empty side");
+    std::string description = "dataset " + nameOrPath + ", " + number(o.period, "%.3g") +
+                              " s per annotation, boundary circle centre " + point(center) + " radius " +
+                              number(radius) +
+                              " m fitted at load time (centre of the 2nd-98th percentile box of the positions, "
+                              "radius half its smaller side)";
+    return datasetScenario(std::filesystem::path(nameOrPath).stem().string(), reader, annotations, nameOrPath, center,
+                           radius, vMax, std::move(description));
+}
+}  // namespace stplan::scenarios

@@ -1,0 +1,428 @@
+#include "stplan/scenarios/YamlScenarioReader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "stplan/spaces/Exception.h"
+
+namespace stplan::scenarios
+{
+namespace
+{
+constexpr double DEFAULT_DURATION = 60.0;
+
+std::string formatNumber(double value)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%g", value);
+    return buffer;
+}
+
+std::string point(const Eigen::Vector2d &p)
+{
+    return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")";
+}
+
+/** A value in a mapping, with the line of its key (used when the value itself has no useful mark, e.g. null). */
+struct Field
+{
+    YAML::Node key;
+    YAML::Node value;
+};
+
+/** An obstacle as written in the file. */
+struct ObstacleSpec
+{
+    Eigen::Vector2d start{0.0, 0.0};
+    Eigen::Vector2d velocity{0.0, 0.0};
+    double radius{0.0};
+    double appear{0.0};
+    double disappear{0.0};
+    int line{0};
+};
+
+/** Reads one file; every error names the file and a 1-based line. */
+class Parser
+{
+public:
+    explicit Parser(std::string path) : path_(std::move(path)) {}
+
+    [[noreturn]] void fail(int line, const std::string &reason) const
+    {
+        throw InputError(path_ + ":" + std::to_string(line) + ": " + reason);
+    }
+
+    static int lineOf(const YAML::Node &node)
+    {
+        const YAML::Mark mark = node.Mark();
+        return mark.is_null() ? 1 : mark.line + 1;
+    }
+
+    static int lineOf(const Field &field)
+    {
+        if (field.value.IsNull() || field.value.Mark().is_null())
+            return lineOf(field.key);
+        return lineOf(field.value);
+    }
+
+    /** The entries of a mapping; fails on a non-mapping, a non-scalar, repeated or unknown key. */
+    std::map<std::string, Field> mapping(const YAML::Node &node, int line, const std::string &what,
+                                         std::initializer_list<const char *> allowed) const
+    {
+        if (!node.IsMap())
+            fail(line, what + " must be a mapping");
+        std::map<std::string, Field> fields;
+        for (auto it = node.begin(); it != node.end(); ++it)
+        {
+            if (!it->first.IsScalar())
+                fail(lineOf(it->first), what + ": a key must be a plain name");
+            const std::string key = it->first.Scalar();
+            bool known = false;
+            std::string list;
+            for (const char *name : allowed)
+            {
+                known = known || key == name;
+                list += (list.empty() ? "" : ", ") + std::string(name);
+            }
+            if (!known)
+                fail(lineOf(it->first), what + ": unknown key '" + key + "' (expected " + list + ")");
+            if (fields.count(key) != 0)
+                fail(lineOf(it->first), what + ": repeated key '" + key + "'");
+            fields.emplace(key, Field{it->first, it->second});
+        }
+        return fields;
+    }
+
+    const Field &require(const std::map<std::string, Field> &fields, const std::string &key, int line,
+                         const std::string &what) const
+    {
+        const auto it = fields.find(key);
+        if (it == fields.end())
+            fail(line, what + ": missing required key '" + key + "'");
+        return it->second;
+    }
+
+    static const Field *find(const std::map<std::string, Field> &fields, const std::string &key)
+    {
+        const auto it = fields.find(key);
+        return it == fields.end() ? nullptr : &it->second;
+    }
+
+    double numberAt(const YAML::Node &node, int line, const std::string &what) const
+    {
+        if (!node.IsScalar())
+            fail(line, what + " must be a number");
+        double value = 0.0;
+        try
+        {
+            value = node.as<double>();
+        }
+        catch (const YAML::Exception &)
+        {
+            fail(line, what + " must be a number, got '" + node.Scalar() + "'");
+        }
+        if (!std::isfinite(value))
+            fail(line, what + " must be a finite number, got '" + node.Scalar() + "'");
+        return value;
+    }
+
+    double numberOf(const Field &field, const std::string &what) const
+    {
+        return numberAt(field.value, lineOf(field), what);
+    }
+
+    double positive(const Field &field, const std::string &what) const
+    {
+        const double value = numberOf(field, what);
+        if (value <= 0.0)
+            fail(lineOf(field), what + " must be positive, got " + formatNumber(value));
+        return value;
+    }
+
+    Eigen::Vector2d pair(const Field &field, const std::string &what) const
+    {
+        const int line = lineOf(field);
+        if (!field.value.IsSequence() || field.value.size() != 2)
+            fail(line, what + " must be a pair [x, y]");
+        return Eigen::Vector2d(numberAt(field.value[0], line, what + "[0]"),
+                               numberAt(field.value[1], line, what + "[1]"));
+    }
+
+    std::string text(const Field &field, const std::string &what) const
+    {
+        if (!field.value.IsScalar())
+            fail(lineOf(field), what + " must be a string");
+        return field.value.Scalar();
+    }
+
+    Scenario read(const YAML::Node &root, const YamlScenarioReader::Options &overrides) const
+    {
+        if (!root.IsMap())
+            fail(lineOf(root), "expected a mapping with at least boundary, start and goal");
+        const int rootLine = lineOf(root);
+        const auto top = mapping(
+            root, rootLine, "scenario",
+            {"name", "boundary", "start", "goal", "limits", "duration", "trial_time", "obstacles", "static_obstacles"});
+
+        std::string name = std::filesystem::path(path_).stem().string();
+        if (const Field *f = find(top, "name"))
+        {
+            name = text(*f, "name");
+            if (name.empty())
+                fail(lineOf(*f), "name must not be empty");
+        }
+
+        // boundary
+        const Field &boundaryField = require(top, "boundary", rootLine, "scenario");
+        const int boundaryLine = lineOf(boundaryField);
+        if (!boundaryField.value.IsMap())
+            fail(boundaryLine, "boundary must be a mapping");
+        const Field *shapeField = find(
+            mapping(boundaryField.value, boundaryLine, "boundary", {"shape", "lower", "upper", "center", "radius"}),
+            "shape");
+        if (shapeField == nullptr)
+            fail(boundaryLine, "boundary: missing required key 'shape'");
+        const std::string shape = text(*shapeField, "boundary shape");
+        std::optional<ext::WorkspaceBoundary> boundary;
+        if (shape == "rectangle")
+        {
+            const auto fields =
+                mapping(boundaryField.value, boundaryLine, "rectangle boundary", {"shape", "lower", "upper"});
+            const Eigen::Vector2d lower =
+                pair(require(fields, "lower", boundaryLine, "rectangle boundary"), "boundary lower");
+            const Eigen::Vector2d upper =
+                pair(require(fields, "upper", boundaryLine, "rectangle boundary"), "boundary upper");
+            if (!(upper.x() > lower.x() && upper.y() > lower.y()))
+                fail(boundaryLine,
+                     "boundary: upper " + point(upper) + " must exceed lower " + point(lower) + " on both axes");
+            boundary = ext::WorkspaceBoundary::rectangle(lower, upper);
+        }
+        else if (shape == "circle")
+        {
+            const auto fields =
+                mapping(boundaryField.value, boundaryLine, "circle boundary", {"shape", "center", "radius"});
+            const Eigen::Vector2d center =
+                pair(require(fields, "center", boundaryLine, "circle boundary"), "boundary center");
+            const double radius =
+                positive(require(fields, "radius", boundaryLine, "circle boundary"), "boundary radius");
+            boundary = ext::WorkspaceBoundary::circle(center, radius);
+        }
+        else
+            fail(lineOf(*shapeField), "unknown boundary shape '" + shape + "' (expected rectangle or circle)");
+
+        // start and goal
+        const Field &startField = require(top, "start", rootLine, "scenario");
+        const Field &goalField = require(top, "goal", rootLine, "scenario");
+        const Eigen::Vector2d start = pair(startField, "start");
+        const Eigen::Vector2d goal = pair(goalField, "goal");
+        if (!boundary->contains(start))
+            fail(lineOf(startField),
+                 "start " + point(start) + " is outside the boundary (" + boundary->describe() + ")");
+        if (!boundary->contains(goal))
+            fail(lineOf(goalField), "goal " + point(goal) + " is outside the boundary (" + boundary->describe() + ")");
+
+        // limits, duration, trial window
+        ext::RobotLimits limits;
+        if (const Field *f = find(top, "limits"))
+        {
+            const auto fields = mapping(f->value, lineOf(*f), "limits", {"v_max", "safe_distance"});
+            if (const Field *g = find(fields, "v_max"))
+                limits.vMax = positive(*g, "limits v_max");
+            if (const Field *g = find(fields, "safe_distance"))
+                limits.safeDistance = positive(*g, "limits safe_distance");
+        }
+        if (overrides.vMax)
+            limits.vMax = *overrides.vMax;
+        if (overrides.safeDistance)
+            limits.safeDistance = *overrides.safeDistance;
+
+        double duration = DEFAULT_DURATION;
+        if (const Field *f = find(top, "duration"))
+            duration = positive(*f, "duration");
+
+        Eigen::Vector2d trial(0.0, 0.0);
+        if (const Field *f = find(top, "trial_time"))
+        {
+            trial = pair(*f, "trial_time");
+            if (trial[1] < trial[0])
+                fail(lineOf(*f), "trial_time [" + formatNumber(trial[0]) + ", " + formatNumber(trial[1]) +
+                                     "] ends before it begins");
+        }
+
+        // obstacles
+        std::vector<ObstacleSpec> specs;
+        if (const Field *f = find(top, "obstacles"))
+        {
+            if (!f->value.IsNull())
+            {
+                if (!f->value.IsSequence())
+                    fail(lineOf(*f), "obstacles must be a list");
+                for (std::size_t i = 0; i < f->value.size(); ++i)
+                {
+                    const YAML::Node item = f->value[i];
+                    const std::string what = "obstacle " + std::to_string(i + 1);
+                    const int line = lineOf(item);
+                    const auto fields =
+                        mapping(item, line, what, {"start", "velocity", "radius", "appear", "disappear"});
+                    ObstacleSpec spec;
+                    spec.line = line;
+                    spec.start = pair(require(fields, "start", line, what), what + " start");
+                    spec.velocity = pair(require(fields, "velocity", line, what), what + " velocity");
+                    spec.radius = limits.safeDistance;
+                    if (const Field *g = find(fields, "radius"))
+                        spec.radius = positive(*g, what + " radius");
+                    spec.appear = 0.0;
+                    if (const Field *g = find(fields, "appear"))
+                        spec.appear = numberOf(*g, what + " appear");
+                    spec.disappear = duration;
+                    if (const Field *g = find(fields, "disappear"))
+                        spec.disappear = numberOf(*g, what + " disappear");
+                    if (spec.disappear < spec.appear)
+                        fail(line, what + ": disappear (" + formatNumber(spec.disappear) + " s) is before appear (" +
+                                       formatNumber(spec.appear) + " s)");
+                    specs.push_back(spec);
+                }
+            }
+        }
+
+        // static obstacles: simple polygons with an optional margin
+        ext::StaticObstacles staticObstacles;
+        if (const Field *f = find(top, "static_obstacles"))
+        {
+            if (!f->value.IsNull())
+            {
+                if (!f->value.IsSequence())
+                    fail(lineOf(*f), "static_obstacles must be a list");
+                for (std::size_t i = 0; i < f->value.size(); ++i)
+                {
+                    const YAML::Node item = f->value[i];
+                    const std::string what = "static obstacle " + std::to_string(i + 1);
+                    const int line = lineOf(item);
+                    const auto fields = mapping(item, line, what, {"polygon", "margin"});
+                    const Field &polygonField = require(fields, "polygon", line, what);
+                    if (!polygonField.value.IsSequence() || polygonField.value.size() < 3)
+                        fail(lineOf(polygonField), what + " polygon must be a list of at least three [x, y] pairs");
+                    std::vector<Eigen::Vector2d> vertices;
+                    for (std::size_t k = 0; k < polygonField.value.size(); ++k)
+                        vertices.push_back(pair(Field{polygonField.key, polygonField.value[k]},
+                                                what + " vertex " + std::to_string(k + 1)));
+                    double margin = 0.0;
+                    if (const Field *g = find(fields, "margin"))
+                    {
+                        margin = numberOf(*g, what + " margin");
+                        if (margin < 0.0)
+                            fail(lineOf(*g), what + " margin must not be negative, got " + formatNumber(margin));
+                    }
+                    try
+                    {
+                        staticObstacles.add(ext::StaticPolygon(std::move(vertices), margin));
+                    }
+                    catch (const Exception &e)
+                    {
+                        // "StaticPolygon: the polygon intersects itself" -> "static obstacle 2: ..."
+                        std::string reason = e.what();
+                        const std::string prefix = "StaticPolygon: ";
+                        if (reason.rfind(prefix, 0) == 0)
+                            reason = reason.substr(prefix.size());
+                        fail(lineOf(polygonField), what + ": " + reason);
+                    }
+                }
+            }
+        }
+        for (std::size_t i = 0; i < staticObstacles.size(); ++i)
+        {
+            const std::string obstacle = "static obstacle " + std::to_string(i + 1);
+            if (staticObstacles.polygons()[i].clearance(start) < 0.0)
+                fail(lineOf(startField), "start " + point(start) + " is inside " + obstacle);
+            if (staticObstacles.polygons()[i].clearance(goal) < 0.0)
+                fail(lineOf(goalField), "goal " + point(goal) + " is inside " + obstacle);
+        }
+
+        // start and goal must be free at the first trial start time
+        const double t0 = trial[0];
+        for (std::size_t i = 0; i < specs.size(); ++i)
+        {
+            const ObstacleSpec &s = specs[i];
+            if (t0 < s.appear || t0 > s.disappear)
+                continue;
+            const Eigen::Vector2d o = s.start + s.velocity * (t0 - s.appear);
+            const std::string obstacle = "obstacle " + std::to_string(i + 1) + " (line " + std::to_string(s.line) +
+                                         ", at " + point(o) + " with radius " + formatNumber(s.radius) + ")";
+            if ((start - o).norm() < s.radius)
+                fail(lineOf(startField),
+                     "start " + point(start) + " is inside " + obstacle + " at time " + formatNumber(t0) + " s");
+            if ((goal - o).norm() < s.radius)
+                fail(lineOf(goalField),
+                     "goal " + point(goal) + " is inside " + obstacle + " at time " + formatNumber(t0) + " s");
+        }
+
+        ext::MovingObstacles obstacles;
+        for (std::size_t i = 0; i < specs.size(); ++i)
+        {
+            const ObstacleSpec &s = specs[i];
+            ext::ObstacleTrack track(static_cast<int>(i + 1), s.radius);
+            track.addSample(s.appear, s.start);
+            if (s.disappear > s.appear)
+                track.addSample(s.disappear, s.start + s.velocity * (s.disappear - s.appear));
+            obstacles.add(std::move(track));
+        }
+
+        std::string description = "YAML scenario " + path_ + ", " + std::to_string(specs.size()) + " obstacles";
+        if (!staticObstacles.empty())
+            description += ", " + std::to_string(staticObstacles.size()) + " static polygons";
+        ext::World world(*boundary, std::move(obstacles));
+        world.setStaticObstacles(std::move(staticObstacles));
+        return Scenario{std::move(name), std::move(world),       start, goal, limits, trial[0],
+                        trial[1],        std::move(description), {}};
+    }
+
+private:
+    std::string path_;
+};
+}  // namespace
+
+YamlScenarioReader::YamlScenarioReader(const Options &options) : options_(options)
+{
+    if (options_.safeDistance && (!std::isfinite(*options_.safeDistance) || *options_.safeDistance <= 0.0))
+        throw InputError("--set safe_distance: must be a positive number (m), got " +
+                         formatNumber(*options_.safeDistance));
+    if (options_.vMax && (!std::isfinite(*options_.vMax) || *options_.vMax <= 0.0))
+        throw InputError("--set v_max: must be a positive number (m/s), got " + formatNumber(*options_.vMax));
+}
+
+Scenario YamlScenarioReader::read(const std::string &path) const
+{
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error))
+        throw InputError(path + ": cannot open (it is a directory)");
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError(path + ": cannot open");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad())
+        throw InputError(path + ": cannot read");
+
+    Parser parser(path);
+    try
+    {
+        return parser.read(YAML::Load(buffer.str()), options_);
+    }
+    catch (const YAML::Exception &e)
+    {
+        if (e.mark.is_null())
+            throw InputError(path + ": " + e.msg);
+        throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
+}
+}  // namespace stplan::scenarios
