@@ -1,0 +1,298 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "stplan/scenarios/ScenarioCatalog.h"
+#include "stplan/spaces/Exception.h"
+
+using stplan::InputError;
+using stplan::ext::ObstacleTrack;
+using stplan::ext::WorkspaceBoundary;
+using stplan::scenarios::Scenario;
+using stplan::scenarios::ScenarioCatalog;
+using stplan::scenarios::ScenarioOptions;
+
+namespace
+{
+const std::string RESOURCES = STPLAN_TEST_RESOURCES_DIR;
+const std::string DATA = STPLAN_DATA_DIR;
+
+ScenarioOptions withOverrides(std::map<std::string, std::string> overrides, std::uint64_t seed = 1)
+{
+    ScenarioOptions options;
+    options.seed = seed;
+    options.overrides = std::move(overrides);
+    return options;
+}
+
+std::string errorOf(const std::string &name, const ScenarioOptions &options = ScenarioOptions())
+{
+    try
+    {
+        ScenarioCatalog(DATA).load(name, options);
+    }
+    catch (const InputError &e)
+    {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+bool startsWith(const std::string &text, const std::string &prefix)
+{
+    return text.rfind(prefix, 0) == 0;
+}
+
+struct SequenceCircle
+{
+    std::string name;
+    double x;
+    double y;
+    double radius;
+    std::size_t pedestrians;
+};
+
+/** The table of docs/SEQUENCES.md (pedestrian counts from data/eth_ucy/README.md). */
+const std::vector<SequenceCircle> SEQUENCES = {
+    {"students001", 7.82, 6.88, 5.5, 415},   {"students003", 7.73, 7.05, 7.1, 434},
+    {"crowds_zara01", 7.59, 5.36, 7.2, 148}, {"crowds_zara02", 7.50, 6.36, 7.3, 204},
+    {"crowds_zara03", 7.53, 6.42, 7.4, 137}, {"biwi_eth", 4.69, 4.83, 8.5, 360},
+    {"biwi_hotel", 1.06, -2.83, 2.2, 389},
+};
+}  // namespace
+
+TEST(ScenarioCatalog, Names)
+{
+    EXPECT_EQ(ScenarioCatalog::names(),
+              (std::vector<std::string>{"sim", "students001", "students003", "crowds_zara01", "crowds_zara02",
+                                        "crowds_zara03", "biwi_eth", "biwi_hotel"}));
+}
+
+TEST(ScenarioCatalog, SimulationWithSeedAndOverrides)
+{
+    const ScenarioCatalog catalog(DATA);
+    const Scenario a = catalog.load("sim");
+    EXPECT_EQ(a.name, "sim");
+    EXPECT_EQ(a.world.groundTruth().size(), 40u);
+    EXPECT_EQ(a.description, "simulation 10x10 m, 40 obstacles at 1.2-1.8 m/s, seed 1, an obstacle process per trial");
+
+    const Scenario b = catalog.load("sim", withOverrides({{"obstacles", "12"},
+                                                          {"speed_min", "0.5"},
+                                                          {"speed_max", " 0.75 "},
+                                                          {"safe_distance", "0.2"},
+                                                          {"v_max", "2.6"},
+                                                          {"size", "12"},
+                                                          {"duration", "120"}},
+                                                         9));
+    EXPECT_EQ(b.description, "simulation 12x12 m, 12 obstacles at 0.5-0.75 m/s, seed 9, an obstacle process per trial");
+    EXPECT_EQ(b.world.groundTruth().size(), 12u);
+    EXPECT_DOUBLE_EQ(b.limits.safeDistance, 0.2);
+    EXPECT_DOUBLE_EQ(b.limits.vMax, 2.6);
+    EXPECT_EQ(b.goal, Eigen::Vector2d(12.0, 6.0));
+    EXPECT_DOUBLE_EQ(b.world.timeEnd(), 120.0);
+    EXPECT_DOUBLE_EQ(b.trialTimeEnd, 80.0);
+    EXPECT_DOUBLE_EQ(b.world.groundTruth().tracks()[0].radius(), 0.2);
+
+    // The seed comes from the options.
+    const Scenario c = catalog.load("sim", withOverrides({}, 9));
+    const Scenario d = catalog.load("sim", withOverrides({}, 9));
+    EXPECT_EQ(c.world.groundTruth().tracks()[3].positions(), d.world.groundTruth().tracks()[3].positions());
+    EXPECT_NE(c.world.groundTruth().tracks()[3].positions()[0], a.world.groundTruth().tracks()[3].positions()[0]);
+}
+
+TEST(ScenarioCatalog, SimulationRejectsBadOverrides)
+{
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"period", "0.4"}})), "--set period: not an option"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "abc"}})),
+                           "--set obstacles: 'abc' is not a finite number"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "2.5"}})),
+                           "--set obstacles: must be a whole number >= 0"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "-3"}})),
+                           "--set obstacles: must be a whole number >= 0"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "20000"}})), "--set obstacles:"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"size", "inf"}})), "--set size: 'inf' is not a finite"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"size", ""}})), "--set size: '' is not a finite"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"v_max", "1.8m"}})), "--set v_max: '1.8m' is not"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"speed_min", "2"}})), "--set speed_max:"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"duration", "30"}})), "--set duration:"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"safe_distance", "0"}})), "--set safe_distance:"));
+    EXPECT_TRUE(
+        startsWith(errorOf("sim", withOverrides({{"world_per_trial", "2"}})), "--set world_per_trial: must be 1"));
+}
+
+TEST(ScenarioCatalog, SimulationWorldPerTrialSwitch)
+{
+    const ScenarioCatalog catalog(DATA);
+    EXPECT_TRUE(catalog.load("sim").trialWorld);
+    EXPECT_TRUE(catalog.load("sim", withOverrides({{"world_per_trial", "1"}})).trialWorld);
+    EXPECT_FALSE(catalog.load("sim", withOverrides({{"world_per_trial", "0"}})).trialWorld);
+    EXPECT_FALSE(catalog.load("students003").trialWorld);
+}
+
+TEST(ScenarioCatalog, EverySequenceLoadsWithItsCircle)
+{
+    const ScenarioCatalog catalog(DATA);
+    for (const SequenceCircle &expected : SEQUENCES)
+    {
+        SCOPED_TRACE(expected.name);
+        const Scenario s = catalog.load(expected.name);
+        EXPECT_EQ(s.name, expected.name);
+        const WorkspaceBoundary &b = s.world.boundary();
+        ASSERT_EQ(b.shape(), WorkspaceBoundary::Shape::CIRCLE);
+        EXPECT_DOUBLE_EQ(b.center().x(), expected.x);
+        EXPECT_DOUBLE_EQ(b.center().y(), expected.y);
+        EXPECT_DOUBLE_EQ(b.radius(), expected.radius);
+        EXPECT_LT((s.start - Eigen::Vector2d(expected.x - expected.radius, expected.y)).norm(), 1e-12);
+        EXPECT_LT((s.goal - Eigen::Vector2d(expected.x + expected.radius, expected.y)).norm(), 1e-12);
+        EXPECT_DOUBLE_EQ(s.limits.vMax, 1.5);
+        EXPECT_DOUBLE_EQ(s.limits.safeDistance, 0.4);
+        EXPECT_EQ(s.world.groundTruth().size(), expected.pedestrians);
+        for (const ObstacleTrack &track : s.world.groundTruth().tracks())
+            EXPECT_DOUBLE_EQ(track.radius(), 0.4);
+        EXPECT_DOUBLE_EQ(s.trialTimeBegin, s.world.timeBegin());
+        EXPECT_DOUBLE_EQ(s.trialTimeEnd, std::max(s.world.timeBegin(), s.world.timeEnd() - 30.0));
+        EXPECT_GT(s.trialTimeEnd, s.trialTimeBegin + 60.0);
+        EXPECT_TRUE(startsWith(s.description, expected.name + ", " + (expected.name == "biwi_eth" ? "0.667" : "0.4") +
+                                                  " s per annotation"))
+            << s.description;
+    }
+}
+
+/** The rule the circles were chosen by (docs/SEQUENCES.md): start and goal are walked through (at least 10
+    pedestrians pass within 0.5 m) and mostly free (a pedestrian within C_s at most 20% of the 10 Hz frames). */
+TEST(ScenarioCatalog, StartAndGoalAreWalkableAndMostlyFree)
+{
+    const ScenarioCatalog catalog(DATA);
+    for (const SequenceCircle &expected : SEQUENCES)
+    {
+        SCOPED_TRACE(expected.name);
+        const Scenario s = catalog.load(expected.name);
+        for (const Eigen::Vector2d &p : {s.start, s.goal})
+        {
+            std::set<int> passing;
+            for (const ObstacleTrack &track : s.world.groundTruth().tracks())
+                for (const Eigen::Vector2d &q : track.positions())
+                    if ((q - p).norm() < 0.5)
+                        passing.insert(track.id());
+            EXPECT_GE(passing.size(), 10u);
+
+            int frames = 0;
+            int occupied = 0;
+            for (long k = 0; k / 10.0 <= s.world.timeEnd(); ++k, ++frames)
+                occupied += s.world.groundTruth().clearance(p, k / 10.0) < 0.0;
+            EXPECT_LE(occupied, frames / 5) << occupied << " of " << frames << " frames";
+        }
+    }
+}
+
+TEST(ScenarioCatalog, BiwiEthPeriod)
+{
+    const ScenarioCatalog catalog(DATA);
+    const Scenario rescaled = catalog.load("biwi_eth");
+    EXPECT_EQ(rescaled.description.rfind("biwi_eth, 0.667 s per annotation (rescaled, see data/eth_ucy/README.md)", 0),
+              0u)
+        << rescaled.description;
+    // Pedestrian 2 first appears two annotations after the first frame.
+    const auto &tracks = rescaled.world.groundTruth().tracks();
+    EXPECT_EQ(tracks[1].id(), 2);
+    EXPECT_DOUBLE_EQ(tracks[1].beginTime(), 2.0 * 0.4 * 10.0 / 6.0);
+
+    const Scenario raw = catalog.load("biwi_eth", withOverrides({{"period", "0.4"}}));
+    EXPECT_DOUBLE_EQ(raw.world.groundTruth().tracks()[1].beginTime(), 0.8);
+    EXPECT_NE(raw.description.find("0.4 s per annotation (--set period"), std::string::npos) << raw.description;
+    EXPECT_NEAR(raw.world.timeEnd() / rescaled.world.timeEnd(), 0.6, 1e-12);
+}
+
+TEST(ScenarioCatalog, SequenceOverrides)
+{
+    const Scenario s = ScenarioCatalog(DATA).load(
+        "crowds_zara01", withOverrides({{"safe_distance", "0.5"}, {"v_max", "1.0"}, {"period", "0.5"}}));
+    EXPECT_DOUBLE_EQ(s.limits.safeDistance, 0.5);
+    EXPECT_DOUBLE_EQ(s.limits.vMax, 1.0);
+    for (const ObstacleTrack &track : s.world.groundTruth().tracks())
+        EXPECT_DOUBLE_EQ(track.radius(), 0.5);
+    EXPECT_DOUBLE_EQ(s.world.timeEnd(), 9010.0 / 10.0 * 0.5);  // crowds_zara01's frames run from 0 to 9010
+
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"obstacles", "3"}})),
+                           "--set obstacles: not an option of scenario students003 (known: period, safe_distance, "
+                           "v_max)"));
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"period", "-1"}})), "--set period:"));
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"period", "nan"}})), "--set period: 'nan'"));
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"v_max", "0"}})), "--set v_max:"));
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"safe_distance", "x"}})), "--set safe_distance:"));
+}
+
+TEST(ScenarioCatalog, UnknownName)
+{
+    EXPECT_EQ(errorOf("students002"),
+              "--scenario students002: unknown scenario (known: sim, students001, students003, "
+              "crowds_zara01, crowds_zara02, crowds_zara03, biwi_eth, biwi_hotel) and no such "
+              "file");
+    const std::string message = ScenarioCatalog("/nonexistent").load("sim").name;  // sim needs no data
+    EXPECT_EQ(message, "sim");
+    try
+    {
+        ScenarioCatalog("/nonexistent").load("students003");
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("students003.txt: cannot open"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ScenarioCatalog, DatasetPathGetsAFittedCircle)
+{
+    // small_sequence.txt: x = -1, 0, 1, 2, 4, 5, 5 and y = 0, 0, 1, 1, 2, 5, 7, so the 2nd-98th percentile box is
+    // [-0.88, 5] x [0, 6.76]: centre (2.06, 3.38), radius half the smaller side, 2.94.
+    const std::string file = RESOURCES + "/small_sequence.txt";
+    const Scenario s = ScenarioCatalog(DATA).load(file);
+    EXPECT_EQ(s.name, "small_sequence");
+    const WorkspaceBoundary &b = s.world.boundary();
+    ASSERT_EQ(b.shape(), WorkspaceBoundary::Shape::CIRCLE);
+    EXPECT_NEAR(b.center().x(), 2.06, 1e-12);
+    EXPECT_NEAR(b.center().y(), 3.38, 1e-12);
+    EXPECT_NEAR(b.radius(), 2.94, 1e-12);
+    EXPECT_LT((s.start - Eigen::Vector2d(2.06 - 2.94, 3.38)).norm(), 1e-12);
+    EXPECT_LT((s.goal - Eigen::Vector2d(2.06 + 2.94, 3.38)).norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(s.limits.vMax, 1.5);
+    EXPECT_DOUBLE_EQ(s.limits.safeDistance, 0.4);
+    EXPECT_EQ(s.world.groundTruth().size(), 3u);
+    EXPECT_DOUBLE_EQ(s.world.timeEnd(), 2.0);  // 0.4 s per annotation
+    EXPECT_DOUBLE_EQ(s.trialTimeBegin, 0.0);
+    EXPECT_DOUBLE_EQ(s.trialTimeEnd, 0.0);  // shorter than 30 s
+    EXPECT_NE(s.description.find("fitted"), std::string::npos) << s.description;
+
+    const Scenario slow = ScenarioCatalog(DATA).load(file, withOverrides({{"period", "1"}, {"v_max", "0.8"}}));
+    EXPECT_DOUBLE_EQ(slow.world.timeEnd(), 5.0);
+    EXPECT_DOUBLE_EQ(slow.limits.vMax, 0.8);
+
+    // The shipped tables' centres follow the same rule (their radii follow the walkability rule instead).
+    const Scenario s3 = ScenarioCatalog(DATA).load(DATA + "/eth_ucy/students003.txt");
+    EXPECT_EQ(s3.name, "students003");
+    EXPECT_NEAR(s3.world.boundary().center().x(), 7.73, 0.005);
+    EXPECT_NEAR(s3.world.boundary().center().y(), 7.05, 0.005);
+    EXPECT_NEAR(s3.world.boundary().radius(), 5.93, 0.005);
+
+    // Errors in the file keep naming it.
+    const std::string message = errorOf(RESOURCES + "/bad_number.txt");
+    EXPECT_TRUE(startsWith(message, RESOURCES + "/bad_number.txt:2: ")) << message;
+    EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"size", "3"}})), "--set size: not an option"));
+}
+
+TEST(ScenarioCatalog, YamlPathWithOverrides)
+{
+    const std::string file = RESOURCES + "/good_scenario.yaml";
+    const Scenario s = ScenarioCatalog(DATA).load(file, withOverrides({{"safe_distance", "0.35"}, {"v_max", "1"}}));
+    EXPECT_EQ(s.name, "gap_wall");
+    EXPECT_DOUBLE_EQ(s.limits.safeDistance, 0.35);
+    EXPECT_DOUBLE_EQ(s.limits.vMax, 1.0);
+    EXPECT_DOUBLE_EQ(s.world.groundTruth().tracks()[1].radius(), 0.35);
+    EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"period", "0.4"}})), "--set period: not an option"));
+    const std::string message = errorOf(RESOURCES + "/bad_unknown_key.yaml");
+    EXPECT_TRUE(startsWith(message, RESOURCES + "/bad_unknown_key.yaml:8: ")) << message;
+}
