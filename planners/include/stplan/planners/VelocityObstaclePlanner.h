@@ -57,6 +57,8 @@ public:
     double getSafetyMargin() const { return safetyMargin_; }
 
 protected:
+    /** \brief The admissible velocity closest to the fastest one toward the query's goal, outside every velocity
+        obstacle over time_horizon. */
     Policy makePolicy(const PlanningQuery &query) override;
 
 private:

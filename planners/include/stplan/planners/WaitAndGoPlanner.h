@@ -41,6 +41,7 @@ public:
     double getLookahead() const { return lookahead_; }
 
 protected:
+    /** \brief Straight for the query's goal at full speed while that motion is clear for the look-ahead, else stop. */
     Policy makePolicy(const PlanningQuery &query) override;
 
 private:
