@@ -8,8 +8,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "factors/BoundaryFactor.h"
@@ -131,77 +134,225 @@ void returnInput(const ompl::geometric::PathGeometric &input, const Eigen::Vecto
     summary->outputMeanSquaredAcceleration = summary->inputMeanSquaredAcceleration;
 }
 
-/** The problem and the solve, for any field. */
-Summary run(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query,
-            SupportTrajectory support, const TimedEsdf &field, const ext::WorkspaceBoundary &boundary,
-            const ompl::base::PlannerTerminationCondition &ptc, ompl::geometric::PathGeometric *output,
-            Clock::time_point begin)
+/** Resamples the query's path into *support, or fills summary and *output and returns false when there is nothing
+    to optimize. */
+bool resampleSupportStates(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query,
+                           const ompl::base::PlannerTerminationCondition &ptc, SupportTrajectory *support,
+                           Summary *summary, ompl::geometric::PathGeometric *output, Clock::time_point begin)
 {
     const ompl::geometric::PathGeometric &input = *query.path;
-    const Eigen::Vector2d &startVelocity = query.startVelocity;
-    Summary summary;
-    const auto &si = input.getSpaceInformation();
-    const auto *space = si->getStateSpace()->as<spaces::StateTimeSpace>();
-    const std::size_t n = support.size();
-    summary.supportStates = n;
-    const double limit = space->getVMax() * (1.0 - options.velocityMargin);
-    const bool holdExactly = query.endCondition == TrajectoryOptimizer::EndCondition::HOLD_EXACTLY;
-    const std::vector<double> &times = support.times();
-    std::vector<Eigen::Vector2d> &p = support.positions();
-    std::vector<Eigen::Vector2d> &v = support.velocities();
-    v[0] = startVelocity;
-    const Eigen::Vector2d endTarget = p[n - 1];
-
-    ceres::Problem problem;
-    for (std::size_t i = 0; i < n; ++i)
+    const auto *space =
+        dynamic_cast<const spaces::StateTimeSpace *>(input.getSpaceInformation()->getStateSpace().get());
+    if (space == nullptr)
     {
-        problem.AddParameterBlock(p[i].data(), 2);
-        problem.AddParameterBlock(v[i].data(), 2);
+        summary->termination = Summary::Termination::FAILURE;
+        summary->message = "the path's state space is not a stplan::spaces::StateTimeSpace";
+        *output = input;
+        summary->totalMs = msSince(begin);
+        return false;
     }
-    problem.SetParameterBlockConstant(p[0].data());
-    problem.SetParameterBlockConstant(v[0].data());
-    if (holdExactly)
-        problem.SetParameterBlockConstant(p[n - 1].data());
-    if (options.boundVelocities)
+    if (input.getStateCount() >= 2 && !ptc())
     {
-        // The per-axis speed limit is a box: hard bounds on every free velocity (the initial guess clamped into it).
-        for (std::size_t i = 1; i < n; ++i)
+        *support = SupportTrajectory::fromPath(input, options.timeStep,
+                                               slackSteps(options, input, query.startVelocity, space->getVMax()));
+        if (support->size() >= 2)
+            return true;
+        summary->message = "the path does not move forward in time";
+    }
+    else
+        summary->message = input.getStateCount() < 2 ? "a path of fewer than two states" : "no time left";
+    returnInput(input, query.startVelocity, options.timeStep, summary, output);
+    summary->totalMs = msSince(begin);
+    return false;
+}
+
+/** The summary of a call that failed with an exception (which must not leave optimize()). */
+Summary failure(const TrajectoryOptimizer::Query &query, const char *what, ompl::geometric::PathGeometric *output,
+                Clock::time_point begin)
+{
+    Summary summary;
+    summary.termination = Summary::Termination::FAILURE;
+    summary.message = what;
+    *output = *query.path;
+    summary.fellBack = true;
+    summary.totalMs = msSince(begin);
+    return summary;
+}
+
+/** Resamples the query's support states and hands them to optimizeResampled(support, begin), which returns the
+    summary; a path with nothing to optimize, or an exception, ends the call with the input. */
+template <typename OptimizeResampled>
+Summary withSupportStates(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query,
+                          const ompl::base::PlannerTerminationCondition &ptc, ompl::geometric::PathGeometric *output,
+                          const OptimizeResampled &optimizeResampled)
+{
+    const auto begin = Clock::now();
+    try
+    {
+        Summary summary;
+        SupportTrajectory support;
+        if (!resampleSupportStates(options, query, ptc, &support, &summary, output, begin))
+            return summary;
+        return optimizeResampled(std::move(support), begin);
+    }
+    catch (const std::exception &e)
+    {
+        return failure(query, e.what(), output, begin);
+    }
+}
+
+/** The GRID field over the support states' bounding box with room to move (GRID_PADDING plus eps), within the
+    workspace's box. */
+GridTimedEsdf gridField(const TrajectoryOptimizer::Options &options, const SupportTrajectory &support,
+                        const ext::DynamicEnvironment &environment)
+{
+    GridTimedEsdf::Options gridOptions;
+    gridOptions.resolution = options.gridResolution;
+    Eigen::Vector2d lower = support.positions().front();
+    Eigen::Vector2d upper = lower;
+    for (const Eigen::Vector2d &p : support.positions())
+    {
+        lower = lower.cwiseMin(p);
+        upper = upper.cwiseMax(p);
+    }
+    const Eigen::Vector2d padding = Eigen::Vector2d::Constant(GRID_PADDING + options.epsilon);
+    lower = (lower - padding).cwiseMax(environment.boundary().lowerCorner());
+    upper = (upper + padding).cwiseMin(environment.boundary().upperCorner());
+    return GridTimedEsdf(lower, upper, environment.obstacles(), environment.staticObstacles(), support.times(),
+                         gridOptions);
+}
+
+AnalyticTimedEsdf::Options analyticFieldOptions(const TrajectoryOptimizer::Options &options)
+{
+    AnalyticTimedEsdf::Options fieldOptions;
+    fieldOptions.sweptQuery =
+        options.sweptSegment ? AnalyticTimedEsdf::SweptQuery::SEGMENT : AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED;
+    return fieldOptions;
+}
+
+/** The duration of the motion that leaves each support state (0 for the last), the analytic field's slices. */
+std::vector<double> motionDurations(const std::vector<double> &times)
+{
+    std::vector<double> durations(times.size(), 0.0);
+    for (std::size_t i = 0; i + 1 < times.size(); ++i)
+        durations[i] = times[i + 1] - times[i];
+    return durations;
+}
+
+/** The MAP problem of DESIGN.md Section 5 on the support states xi_i = (p_i, v_i), which Ceres optimizes in place:
+    xi_0 fixed at the robot's state, the GP prior and the speed limits on every motion between consecutive states,
+    the boundary and obstacle hinges on every free position, and the soft end point of a partial input. The blocks
+    are added state by state in a fixed order, which fixes Ceres's ordering and so its arithmetic. */
+class MapProblem
+{
+public:
+    MapProblem(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query, double speedLimit,
+               const TimedEsdf &field, const ext::WorkspaceBoundary &boundary, SupportTrajectory *support)
+        : options_(options),
+          holdExactly_(query.endCondition == TrajectoryOptimizer::EndCondition::HOLD_EXACTLY),
+          speedLimit_(speedLimit),
+          field_(field),
+          boundary_(boundary),
+          times_(support->times()),
+          p_(support->positions()),
+          v_(support->velocities()),
+          n_(support->size()),
+          prior_(options.qc)
+    {
+        v_[0] = query.startVelocity;
+        const Eigen::Vector2d endTarget = p_[n_ - 1];
+        addSupportStates();
+        if (options_.boundVelocities)
+            boundVelocities();
+        for (std::size_t i = 1; i < n_; ++i)
+        {
+            addMotionFactors(i);
+            if (positionFree(i))
+                addStateFactors(i);
+        }
+        if (!holdExactly_)
+            problem_.AddResidualBlock(EndPointFactor::create(endTarget, options_.sigmaEnd), nullptr, p_[n_ - 1].data());
+    }
+
+    ceres::Problem &ceresProblem() { return problem_; }
+
+private:
+    /** The parameter blocks p_i, v_i, with xi_0 and (for an exact input) the last position held constant. */
+    void addSupportStates()
+    {
+        for (std::size_t i = 0; i < n_; ++i)
+        {
+            problem_.AddParameterBlock(p_[i].data(), 2);
+            problem_.AddParameterBlock(v_[i].data(), 2);
+        }
+        problem_.SetParameterBlockConstant(p_[0].data());
+        problem_.SetParameterBlockConstant(v_[0].data());
+        if (holdExactly_)
+            problem_.SetParameterBlockConstant(p_[n_ - 1].data());
+    }
+
+    /** The per-axis speed limit is a box: hard bounds on every free velocity (the initial guess clamped into it). */
+    void boundVelocities()
+    {
+        for (std::size_t i = 1; i < n_; ++i)
             for (int k = 0; k < 2; ++k)
             {
-                v[i][k] = std::clamp(v[i][k], -limit, limit);
-                problem.SetParameterLowerBound(v[i].data(), k, -limit);
-                problem.SetParameterUpperBound(v[i].data(), k, limit);
+                v_[i][k] = std::clamp(v_[i][k], -speedLimit_, speedLimit_);
+                problem_.SetParameterLowerBound(v_[i].data(), k, -speedLimit_);
+                problem_.SetParameterUpperBound(v_[i].data(), k, speedLimit_);
             }
     }
-    const GpPrior prior(options.qc);
-    const auto positionFree = [&](std::size_t i) { return i > 0 && !(holdExactly && i == n - 1); };
-    for (std::size_t i = 1; i < n; ++i)
-    {
-        const double dt = times[i] - times[i - 1];
-        problem.AddResidualBlock(GpPriorFactor::create(prior, dt), nullptr, p[i - 1].data(), v[i - 1].data(),
-                                 p[i].data(), v[i].data());
-        if (!options.boundVelocities)
-            problem.AddResidualBlock(VelocityLimitFactor::create(limit, options.sigmaVelocity), nullptr, v[i].data());
-        if (positionFree(i - 1) || positionFree(i))
-            problem.AddResidualBlock(SegmentSpeedFactor::create(dt, limit, options.sigmaVelocity), nullptr,
-                                     p[i - 1].data(), p[i].data());
-        if (!positionFree(i))
-            continue;
-        problem.AddResidualBlock(BoundaryFactor::create(boundary, options.boundaryEpsilon, options.sigmaBoundary),
-                                 nullptr, p[i].data());
-        if (options.pointFactors)
-            problem.AddResidualBlock(
-                PointObstacleFactor::create(&field, times[i], options.epsilon, options.sigmaObstacle), nullptr,
-                p[i].data());
-        if (options.sweptFactors && i + 1 < n)
-            problem.AddResidualBlock(SweptObstacleFactor::create(&field, times[i], times[i + 1] - times[i],
-                                                                 options.epsilon, options.sigmaObstacle),
-                                     nullptr, p[i].data(), v[i].data());
-    }
-    if (!holdExactly)
-        problem.AddResidualBlock(EndPointFactor::create(endTarget, options.sigmaEnd), nullptr, p[n - 1].data());
-    summary.residualBlocks = static_cast<std::size_t>(problem.NumResidualBlocks());
 
+    /** The motion from xi_{i-1} to xi_i: the GP prior, the velocity hinge (unless the velocities are bounded) and
+        the speed of the straight motion between the positions (unless both are fixed). */
+    void addMotionFactors(std::size_t i)
+    {
+        const double dt = times_[i] - times_[i - 1];
+        problem_.AddResidualBlock(GpPriorFactor::create(prior_, dt), nullptr, p_[i - 1].data(), v_[i - 1].data(),
+                                  p_[i].data(), v_[i].data());
+        if (!options_.boundVelocities)
+            problem_.AddResidualBlock(VelocityLimitFactor::create(speedLimit_, options_.sigmaVelocity), nullptr,
+                                      v_[i].data());
+        if (positionFree(i - 1) || positionFree(i))
+            problem_.AddResidualBlock(SegmentSpeedFactor::create(dt, speedLimit_, options_.sigmaVelocity), nullptr,
+                                      p_[i - 1].data(), p_[i].data());
+    }
+
+    /** The free state xi_i: the workspace boundary, the Timed-ESDF at (p_i, t_i) and the swept distance of the
+        motion that leaves it. */
+    void addStateFactors(std::size_t i)
+    {
+        problem_.AddResidualBlock(BoundaryFactor::create(boundary_, options_.boundaryEpsilon, options_.sigmaBoundary),
+                                  nullptr, p_[i].data());
+        if (options_.pointFactors)
+            problem_.AddResidualBlock(
+                PointObstacleFactor::create(&field_, times_[i], options_.epsilon, options_.sigmaObstacle), nullptr,
+                p_[i].data());
+        if (options_.sweptFactors && i + 1 < n_)
+            problem_.AddResidualBlock(SweptObstacleFactor::create(&field_, times_[i], times_[i + 1] - times_[i],
+                                                                  options_.epsilon, options_.sigmaObstacle),
+                                      nullptr, p_[i].data(), v_[i].data());
+    }
+
+    bool positionFree(std::size_t i) const { return i > 0 && !(holdExactly_ && i == n_ - 1); }
+
+    const TrajectoryOptimizer::Options &options_;
+    const bool holdExactly_;
+    const double speedLimit_;
+    const TimedEsdf &field_;
+    const ext::WorkspaceBoundary &boundary_;
+    const std::vector<double> &times_;
+    std::vector<Eigen::Vector2d> &p_;
+    std::vector<Eigen::Vector2d> &v_;
+    const std::size_t n_;
+    const GpPrior prior_;
+    ceres::Problem problem_;
+};
+
+/** Levenberg-Marquardt with a sparse normal Cholesky solve, silent, single-threaded, stopped by callback. */
+ceres::Solver::Options levenbergMarquardtOptions(const TrajectoryOptimizer::Options &options,
+                                                 ceres::IterationCallback *callback)
+{
     ceres::Solver::Options solverOptions;
     solverOptions.minimizer_type = ceres::TRUST_REGION;
     solverOptions.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -212,67 +363,102 @@ Summary run(const TrajectoryOptimizer::Options &options, const TrajectoryOptimiz
     solverOptions.num_threads = 1;
     solverOptions.logging_type = ceres::SILENT;
     solverOptions.minimizer_progress_to_stdout = false;
+    solverOptions.callbacks.push_back(callback);
+    return solverOptions;
+}
+
+Summary::Termination terminationOf(ceres::TerminationType type)
+{
+    switch (type)
+    {
+        case ceres::CONVERGENCE:
+            return Summary::Termination::CONVERGED;
+        case ceres::NO_CONVERGENCE:
+            return Summary::Termination::NO_CONVERGENCE;
+        case ceres::USER_SUCCESS:
+            return Summary::Termination::STOPPED;
+        default:
+            return Summary::Termination::FAILURE;
+    }
+}
+
+/** Solves the problem and records the solver's figures in summary. */
+void solve(const ceres::Solver::Options &solverOptions, ceres::Problem *problem, Summary *summary)
+{
+    const auto solveBegin = Clock::now();
+    ceres::Solver::Summary ceresSummary;
+    ceres::Solve(solverOptions, problem, &ceresSummary);
+    summary->solveMs = msSince(solveBegin);
+    summary->iterations = ceresSummary.num_successful_steps + ceresSummary.num_unsuccessful_steps;
+    summary->initialCost = ceresSummary.initial_cost;
+    summary->finalCost = ceresSummary.final_cost;
+    summary->termination = terminationOf(ceresSummary.termination_type);
+    summary->message = ceresSummary.message;
+}
+
+/** Unpacks the optimized support states into *output (up to the goal, if the query has one) and re-validates them
+    with the exact motion validator; the input is returned instead when the solve failed or when the optimized path
+    becomes invalid earlier than the input does. */
+void unpackAndValidate(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query,
+                       const SupportTrajectory &support, Summary *summary, ompl::geometric::PathGeometric *output)
+{
+    const ompl::geometric::PathGeometric &input = *query.path;
+    const double inputEnd = input.getState(input.getStateCount() - 1)->as<spaces::StateTimeSpace::StateType>()->time();
+    const double inputInvalid = firstInvalidTime(input);
+    summary->inputValid = std::isinf(inputInvalid);
+    summary->inputMeanSquaredAcceleration = meanSquaredAcceleration(input, query.startVelocity, options.timeStep);
+    if (summary->termination == Summary::Termination::FAILURE)
+    {
+        *output = input;
+        summary->fellBack = true;
+    }
+    else
+    {
+        *output = support.toPath(input.getSpaceInformation());
+        if (query.goal != nullptr)
+            truncateAtGoal(*query.goal, output);
+        const double optimizedInvalid = firstInvalidTime(*output);
+        summary->optimizedValid = std::isinf(optimizedInvalid);
+        if (optimizedInvalid < inputInvalid)
+        {
+            *output = input;
+            summary->fellBack = true;
+        }
+    }
+    summary->outputMeanSquaredAcceleration =
+        meanSquaredAcceleration(*output, query.startVelocity, options.timeStep, inputEnd);
+}
+
+/** Builds the MAP problem on the support states, solves it, and unpacks and re-validates the result, for any
+    field. */
+Summary optimizeSupport(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query,
+                        SupportTrajectory support, const TimedEsdf &field, const ext::WorkspaceBoundary &boundary,
+                        const ompl::base::PlannerTerminationCondition &ptc, ompl::geometric::PathGeometric *output,
+                        Clock::time_point begin)
+{
+    Summary summary;
+    summary.supportStates = support.size();
+    const auto *space = query.path->getSpaceInformation()->getStateSpace()->as<spaces::StateTimeSpace>();
+    const double speedLimit = space->getVMax() * (1.0 - options.velocityMargin);
+    MapProblem problem(options, query, speedLimit, field, boundary, &support);
+    summary.residualBlocks = static_cast<std::size_t>(problem.ceresProblem().NumResidualBlocks());
+
     TerminationCallback callback(ptc);
-    solverOptions.callbacks.push_back(&callback);
+    const ceres::Solver::Options solverOptions = levenbergMarquardtOptions(options, &callback);
     std::string optionsError;
     if (!solverOptions.IsValid(&optionsError))
     {
         summary.termination = Summary::Termination::FAILURE;
         summary.message = optionsError;
-        returnInput(input, startVelocity, options.timeStep, &summary, output);
+        returnInput(*query.path, query.startVelocity, options.timeStep, &summary, output);
         summary.totalMs = msSince(begin);
         return summary;
     }
     summary.buildMs = msSince(begin);
-
-    const auto solveBegin = Clock::now();
-    ceres::Solver::Summary ceresSummary;
-    ceres::Solve(solverOptions, &problem, &ceresSummary);
-    summary.solveMs = msSince(solveBegin);
-    summary.iterations = ceresSummary.num_successful_steps + ceresSummary.num_unsuccessful_steps;
-    summary.initialCost = ceresSummary.initial_cost;
-    summary.finalCost = ceresSummary.final_cost;
-    switch (ceresSummary.termination_type)
-    {
-        case ceres::CONVERGENCE:
-            summary.termination = Summary::Termination::CONVERGED;
-            break;
-        case ceres::NO_CONVERGENCE:
-            summary.termination = Summary::Termination::NO_CONVERGENCE;
-            break;
-        case ceres::USER_SUCCESS:
-            summary.termination = Summary::Termination::STOPPED;
-            break;
-        default:
-            summary.termination = Summary::Termination::FAILURE;
-            break;
-    }
-    summary.message = ceresSummary.message;
+    solve(solverOptions, &problem.ceresProblem(), &summary);
 
     const auto validateBegin = Clock::now();
-    const double inputEnd = input.getState(input.getStateCount() - 1)->as<spaces::StateTimeSpace::StateType>()->time();
-    const double inputInvalid = firstInvalidTime(input);
-    summary.inputValid = std::isinf(inputInvalid);
-    summary.inputMeanSquaredAcceleration = meanSquaredAcceleration(input, startVelocity, options.timeStep);
-    if (summary.termination == Summary::Termination::FAILURE)
-    {
-        *output = input;
-        summary.fellBack = true;
-    }
-    else
-    {
-        *output = support.toPath(si);
-        if (query.goal != nullptr)
-            truncateAtGoal(*query.goal, output);
-        const double optimizedInvalid = firstInvalidTime(*output);
-        summary.optimizedValid = std::isinf(optimizedInvalid);
-        if (optimizedInvalid < inputInvalid)
-        {
-            *output = input;
-            summary.fellBack = true;
-        }
-    }
-    summary.outputMeanSquaredAcceleration = meanSquaredAcceleration(*output, startVelocity, options.timeStep, inputEnd);
+    unpackAndValidate(options, query, support, &summary, output);
     summary.validateMs = msSince(validateBegin);
     summary.totalMs = msSince(begin);
     return summary;
@@ -354,99 +540,25 @@ TrajectoryOptimizer::TrajectoryOptimizer(const Options &options) : options_(opti
 
 TrajectoryOptimizer::TrajectoryOptimizer() : TrajectoryOptimizer(Options()) {}
 
-namespace
-{
-/** Resamples the query's path into *support, or fills summary and *output and returns false when there is nothing
-    to optimize. */
-bool prepare(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query,
-             const ompl::base::PlannerTerminationCondition &ptc, SupportTrajectory *support, Summary *summary,
-             ompl::geometric::PathGeometric *output, Clock::time_point begin)
-{
-    const ompl::geometric::PathGeometric &input = *query.path;
-    const auto *space =
-        dynamic_cast<const spaces::StateTimeSpace *>(input.getSpaceInformation()->getStateSpace().get());
-    if (space == nullptr)
-    {
-        summary->termination = Summary::Termination::FAILURE;
-        summary->message = "the path's state space is not a stplan::spaces::StateTimeSpace";
-        *output = input;
-        summary->totalMs = msSince(begin);
-        return false;
-    }
-    if (input.getStateCount() >= 2 && !ptc())
-    {
-        *support = SupportTrajectory::fromPath(input, options.timeStep,
-                                               slackSteps(options, input, query.startVelocity, space->getVMax()));
-        if (support->size() >= 2)
-            return true;
-        summary->message = "the path does not move forward in time";
-    }
-    else
-        summary->message = input.getStateCount() < 2 ? "a path of fewer than two states" : "no time left";
-    returnInput(input, query.startVelocity, options.timeStep, summary, output);
-    summary->totalMs = msSince(begin);
-    return false;
-}
-
-/** The summary of a call that failed with an exception (which must not leave optimize()). */
-Summary failure(const TrajectoryOptimizer::Query &query, const char *what, ompl::geometric::PathGeometric *output,
-                Clock::time_point begin)
-{
-    Summary summary;
-    summary.termination = Summary::Termination::FAILURE;
-    summary.message = what;
-    *output = *query.path;
-    summary.fellBack = true;
-    summary.totalMs = msSince(begin);
-    return summary;
-}
-}  // namespace
-
 Summary TrajectoryOptimizer::optimize(const Query &query, const ext::DynamicEnvironment &environment,
                                       const ompl::base::PlannerTerminationCondition &ptc,
                                       ompl::geometric::PathGeometric *output) const
 {
-    const auto begin = Clock::now();
-    try
-    {
-        Summary summary;
-        SupportTrajectory support;
-        if (!prepare(options_, query, ptc, &support, &summary, output, begin))
-            return summary;
-        const std::vector<double> &times = support.times();
-        if (options_.field == Field::GRID)
-        {
-            GridTimedEsdf::Options gridOptions;
-            gridOptions.resolution = options_.gridResolution;
-            // The grid covers the initial guess with room to move (GRID_PADDING), within the workspace's box.
-            Eigen::Vector2d lower = support.positions().front();
-            Eigen::Vector2d upper = lower;
-            for (const Eigen::Vector2d &p : support.positions())
-            {
-                lower = lower.cwiseMin(p);
-                upper = upper.cwiseMax(p);
-            }
-            const Eigen::Vector2d padding = Eigen::Vector2d::Constant(GRID_PADDING + options_.epsilon);
-            lower = (lower - padding).cwiseMax(environment.boundary().lowerCorner());
-            upper = (upper + padding).cwiseMin(environment.boundary().upperCorner());
-            const GridTimedEsdf field(lower, upper, environment.obstacles(), environment.staticObstacles(), times,
-                                      gridOptions);
-            return run(options_, query, std::move(support), field, environment.boundary(), ptc, output, begin);
-        }
-        AnalyticTimedEsdf::Options fieldOptions;
-        fieldOptions.sweptQuery = options_.sweptSegment ? AnalyticTimedEsdf::SweptQuery::SEGMENT
-                                                        : AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED;
-        AnalyticTimedEsdf field(environment.obstacles(), environment.staticObstacles(), fieldOptions);
-        std::vector<double> durations(times.size(), 0.0);
-        for (std::size_t i = 0; i + 1 < times.size(); ++i)
-            durations[i] = times[i + 1] - times[i];
-        field.setSlices(times, durations);
-        return run(options_, query, std::move(support), field, environment.boundary(), ptc, output, begin);
-    }
-    catch (const std::exception &e)
-    {
-        return failure(query, e.what(), output, begin);
-    }
+    return withSupportStates(options_, query, ptc, output,
+                             [&](SupportTrajectory support, Clock::time_point begin)
+                             {
+                                 if (options_.field == Field::GRID)
+                                 {
+                                     const GridTimedEsdf field = gridField(options_, support, environment);
+                                     return optimizeSupport(options_, query, std::move(support), field,
+                                                            environment.boundary(), ptc, output, begin);
+                                 }
+                                 AnalyticTimedEsdf field(environment.obstacles(), environment.staticObstacles(),
+                                                         analyticFieldOptions(options_));
+                                 field.setSlices(support.times(), motionDurations(support.times()));
+                                 return optimizeSupport(options_, query, std::move(support), field,
+                                                        environment.boundary(), ptc, output, begin);
+                             });
 }
 
 Summary TrajectoryOptimizer::optimize(const Query &query, const TimedEsdf &field,
@@ -454,18 +566,9 @@ Summary TrajectoryOptimizer::optimize(const Query &query, const TimedEsdf &field
                                       const ompl::base::PlannerTerminationCondition &ptc,
                                       ompl::geometric::PathGeometric *output) const
 {
-    const auto begin = Clock::now();
-    try
-    {
-        Summary summary;
-        SupportTrajectory support;
-        if (!prepare(options_, query, ptc, &support, &summary, output, begin))
-            return summary;
-        return run(options_, query, std::move(support), field, boundary, ptc, output, begin);
-    }
-    catch (const std::exception &e)
-    {
-        return failure(query, e.what(), output, begin);
-    }
+    return withSupportStates(
+        options_, query, ptc, output,
+        [&](SupportTrajectory support, Clock::time_point begin)
+        { return optimizeSupport(options_, query, std::move(support), field, boundary, ptc, output, begin); });
 }
 }  // namespace stplan::optimization
