@@ -4,11 +4,13 @@
 #include <cmath>
 #include <random>
 
+#include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 
 using namespace stplan::ext;
+using namespace stplan::test;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;
 
@@ -16,10 +18,7 @@ namespace
 {
 StateTimeSetupPtr makeSetup(const MovingObstacles &obstacles)
 {
-    auto setup =
-        std::make_shared<StateTimeSetup>(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), RobotLimits{1.8, 0.5});
-    setup->setObstacles(obstacles);
-    return setup;
+    return makeStateTimeSetup(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), RobotLimits{1.8, 0.5}, obstacles);
 }
 
 /** True when some 1 ms sample of the straight motion is strictly inside an obstacle's disc. */
@@ -128,10 +127,7 @@ TEST(StateTimeMotionValidator, RejectsBackwardTimeAndOverSpeed)
 TEST(StateTimeMotionValidator, LastValidIsTheFirstContact)
 {
     // An obstacle at rest at (5, 5); the robot drives along y = 5 at 1 m/s from x = 1: contact at x = 4.5, t = 3.5.
-    ObstacleTrack still(1, 0.5);
-    still.addSample(0.0, {5.0, 5.0});
-    still.setTailVelocity({0.0, 0.0});
-    const auto holder = makeSetup(MovingObstacles({still}));
+    const auto holder = makeSetup(MovingObstacles({movingDisc(1, {5.0, 5.0}, {0.0, 0.0}, 0.5)}));
     StateTimeSetup &setup = *holder;
     const auto si = setup.getSpaceInformation();
     ob::ScopedState<StateTimeSpace> a(setup.getStateTimeSpace()), b(setup.getStateTimeSpace()),
@@ -154,10 +150,7 @@ TEST(StateTimeMotionValidator, LastValidIsTheFirstContact)
 TEST(StateTimeMotionValidator, WaitingLetsACrossingObstaclePass)
 {
     // An obstacle crosses y = 5 at x = 5 moving up at 1 m/s, there at t = 5.
-    ObstacleTrack crossing(1, 0.5);
-    crossing.addSample(0.0, {5.0, 0.0});
-    crossing.setTailVelocity({0.0, 1.0});
-    const auto holder = makeSetup(MovingObstacles({crossing}));
+    const auto holder = makeSetup(MovingObstacles({movingDisc(1, {5.0, 0.0}, {0.0, 1.0}, 0.5)}));
     StateTimeSetup &setup = *holder;
     const auto si = setup.getSpaceInformation();
     ob::ScopedState<StateTimeSpace> a(setup.getStateTimeSpace()), b(setup.getStateTimeSpace());

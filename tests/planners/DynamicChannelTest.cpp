@@ -3,17 +3,17 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <random>
 
-#include "stplan/ompl_ext/StateTimeMotionValidator.h"
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/DynamicChannelPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::test;
 using stplan::planners::DynamicChannelPlanner;
 using stplan::spaces::StateTimeSpace;
 using Gate = DynamicChannelPlanner::GateSchedule;
@@ -24,28 +24,7 @@ namespace
 {
 std::shared_ptr<StateTimeSetup> makeSetup(const MovingObstacles &obstacles)
 {
-    StateTimeSetup::Options options;
-    options.horizon = 10.0;
-    auto setup = std::make_shared<StateTimeSetup>(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
-                                                  RobotLimits{1.8, 0.3}, options);
-    setup->setObstacles(obstacles);
-    setup->setPlanner(std::make_shared<DynamicChannelPlanner>(setup->getSpaceInformation()));
-    return setup;
-}
-
-ObstacleTrack movingDisc(int id, const Eigen::Vector2d &position, const Eigen::Vector2d &velocity)
-{
-    ObstacleTrack track(id, 0.3);
-    track.addSample(0.0, position);
-    track.setTailVelocity(velocity);
-    return track;
-}
-
-void expectEverySegmentValid(const StateTimeSetup &setup)
-{
-    const og::PathGeometric &path = setup.getSolutionPath();
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        EXPECT_TRUE(setup.getSpaceInformation()->checkMotion(path.getState(i), path.getState(i + 1))) << i;
+    return withPlanner<DynamicChannelPlanner>(makeSquareSetup(obstacles, 10.0));
 }
 
 /** Where (y) and when the path crosses x = 5. */
@@ -116,7 +95,7 @@ TEST(DynamicChannelPlanner, GoesStraightInAnEmptyWorld)
     auto setup = makeSetup(MovingObstacles());
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectEverySegmentValid(*setup);
+    EXPECT_TRUE(everySegmentValid(*setup));
     const og::PathGeometric &path = setup->getSolutionPath();
     for (std::size_t i = 0; i < path.getStateCount(); ++i)
         EXPECT_NEAR(path.getState(i)->as<StateTimeSpace::StateType>()->y(), 5.0,
@@ -133,7 +112,7 @@ TEST(DynamicChannelPlanner, ChannelAvoidsAGateTooNarrowToPass)
         makeSetup(MovingObstacles({movingDisc(1, {5.0, 4.75}, {0.0, 0.0}), movingDisc(2, {5.0, 5.25}, {0.0, 0.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectEverySegmentValid(*setup);
+    EXPECT_TRUE(everySegmentValid(*setup));
     const auto *planner = setup->getPlanner()->as<DynamicChannelPlanner>();
     EXPECT_TRUE(planner->lastChannelReachesGoal());
     ASSERT_FALSE(planner->getLastChannel().empty());
@@ -157,12 +136,9 @@ TEST(DynamicChannelPlanner, DoesNotCrossAGateWhileItIsClosed)
         makeSetup(MovingObstacles({movingDisc(1, {5.0, 2.0}, {0.0, 1.0}), movingDisc(2, {5.0, 8.0}, {0.0, -1.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectEverySegmentValid(*setup);
-    const auto validator =
-        std::dynamic_pointer_cast<StateTimeMotionValidator>(setup->getSpaceInformation()->getMotionValidator());
+    EXPECT_TRUE(everySegmentValid(*setup));
     const og::PathGeometric &path = setup->getSolutionPath();
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        EXPECT_GE(validator->minimumClearance(path.getState(i), path.getState(i + 1)), 0.0);
+    EXPECT_GE(minimumClearance(*setup, path), 0.0);
     double y = 0.0;
     double t = 0.0;
     ASSERT_TRUE(crossing(path, &y, &t));

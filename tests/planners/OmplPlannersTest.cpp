@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/ArrivalTimeObjective.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/OmplPlanners.h"
@@ -17,6 +18,7 @@
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::test;
 using stplan::planners::OmplPlanners;
 using stplan::planners::PlannerRegistry;
 using stplan::planners::ValidatedPlanner;
@@ -28,8 +30,7 @@ namespace
 {
 std::shared_ptr<StateTimeSetup> makeSetup()
 {
-    auto setup =
-        std::make_shared<StateTimeSetup>(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), RobotLimits{1.8, 0.3});
+    auto setup = makeSquareSetup(MovingObstacles());
     setup->setQuery({1.0, 5.0}, {0.0, 0.0}, 0.0, {4.0, 5.0});
     return setup;
 }
@@ -225,17 +226,14 @@ TEST(OmplPlanners, Issue5BITstarReturnsAfterFindingTheDirectPath)
     EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(0.3)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner->getName(), "BITstar");  // not renamed to kBITstar
     const auto *path = setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-    for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
-        EXPECT_TRUE(setup->getSpaceInformation()->checkMotion(path->getState(i), path->getState(i + 1)));
+    EXPECT_TRUE(everySegmentValid(*setup, *path));
 }
 
 // Regression (issue 5): OMPL 1.5.2's FMT dereferenced a missing (or stale, after clear()) goal state when no valid
 // goal state could be sampled.
 TEST(OmplPlanners, Issue5FMTSurvivesAGoalItCannotSample)
 {
-    ObstacleTrack parked(1, 0.3);
-    parked.addSample(0.0, {4.0, 5.0});
-    parked.setTailVelocity({0.0, 0.0});
+    const ObstacleTrack parked = movingDisc(1, {4.0, 5.0}, {0.0, 0.0});
     auto setup = makeSetup();
     const auto planner = PlannerRegistry::withDefaults().create("FMT", setup->getSpaceInformation());
     // First a goal it can sample (FMT keeps that goal state), then, after clear() as in the closed loop, one it
@@ -252,9 +250,7 @@ TEST(OmplPlanners, Issue5FMTSurvivesAGoalItCannotSample)
         const auto pdef = setup->getProblemDefinition();
         if (pdef->hasSolution())
         {
-            const auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
-            for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
-                EXPECT_TRUE(setup->getSpaceInformation()->checkMotion(path->getState(i), path->getState(i + 1)));
+            EXPECT_TRUE(everySegmentValid(*setup, *pdef->getSolutionPath()->as<og::PathGeometric>()));
         }
     }
 }

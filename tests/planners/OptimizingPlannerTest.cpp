@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/planners/OptimizingPlanner.h"
@@ -17,6 +18,7 @@
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
+using namespace stplan::test;
 using stplan::planners::OptimizingPlanner;
 using stplan::planners::PlannerRegistry;
 namespace ext = stplan::ext;
@@ -32,15 +34,19 @@ bool endsWith(const std::string &text, const std::string &suffix)
 
 std::shared_ptr<ext::StateTimeSetup> crossingSetup()
 {
-    auto setup = std::make_shared<ext::StateTimeSetup>(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
-                                                       ext::RobotLimits{1.8, 0.3});
     // An obstacle that crosses the straight line well behind the robot: the straight motion is valid.
-    ext::ObstacleTrack walker(1, 0.3);
-    walker.addSample(0.0, {2.0, 9.0});
-    walker.setTailVelocity({0.0, -1.0});
-    setup->setObstacles(ext::MovingObstacles({walker}));
+    auto setup = makeSquareSetup(ext::MovingObstacles({movingDisc(1, {2.0, 9.0}, {0.0, -1.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     return setup;
+}
+
+/** Registers the straight-line planner under name, as a user registers a planner of their own. */
+void addStraightLineAs(PlannerRegistry &registry, const std::string &name, const std::string &description)
+{
+    registry.add(
+        name,
+        [](const ob::SpaceInformationPtr &si) { return std::make_shared<stplan::planners::StraightLinePlanner>(si); },
+        description);
 }
 }  // namespace
 
@@ -63,20 +69,14 @@ TEST(PlannerRegistry, EveryPlannerHasATesdfVariantAndStIsStFeTesdf)
 TEST(PlannerRegistry, AddOptimizedVariantsCoversPlannersAddedLaterAndIsIdempotent)
 {
     PlannerRegistry registry;
-    registry.add(
-        "Mine",
-        [](const ob::SpaceInformationPtr &si) { return std::make_shared<stplan::planners::StraightLinePlanner>(si); },
-        "a user's planner");
+    addStraightLineAs(registry, "Mine", "a user's planner");
     registry.addOptimizedVariants();
     EXPECT_TRUE(registry.contains("Mine+TESDF"));
     EXPECT_FALSE(registry.contains("ST"));  // no ST-FE, no ST
     const std::size_t count = registry.names().size();
     registry.addOptimizedVariants();
     EXPECT_EQ(registry.names().size(), count);
-    registry.add(
-        "ST-FE",
-        [](const ob::SpaceInformationPtr &si) { return std::make_shared<stplan::planners::StraightLinePlanner>(si); },
-        "a stand-in");
+    addStraightLineAs(registry, "ST-FE", "a stand-in");
     registry.addOptimizedVariants();
     EXPECT_TRUE(registry.contains("ST-FE+TESDF"));
     EXPECT_TRUE(registry.contains("ST"));
@@ -146,10 +146,7 @@ TEST(OptimizingPlanner, SolveRunsTheInnerPlannerThenTheBackEndAndReportsBoth)
 TEST(OptimizingPlanner, ReturnsTheInnerStatusWhenItFindsNothing)
 {
     const auto setup = crossingSetup();
-    ext::ObstacleTrack wall(2, 0.3);
-    wall.addSample(0.0, {5.0, 5.0});
-    wall.setTailVelocity({0.0, 0.0});
-    setup->setObstacles(ext::MovingObstacles({wall}));
+    setup->setObstacles(ext::MovingObstacles({movingDisc(2, {5.0, 5.0}, {0.0, 0.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     const auto &si = setup->getSpaceInformation();
     auto planner = std::make_shared<OptimizingPlanner>(si, std::make_shared<stplan::planners::StraightLinePlanner>(si),

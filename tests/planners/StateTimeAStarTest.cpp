@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/ScenarioCatalog.h"
@@ -18,6 +19,7 @@
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::test;
 using stplan::planners::StateTimeAStar;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;
@@ -30,25 +32,12 @@ const std::string RESOURCES = STPLAN_TEST_RESOURCES_DIR;
 std::shared_ptr<StateTimeSetup> makeSetup(const WorkspaceBoundary &boundary, const RobotLimits &limits,
                                           const MovingObstacles &obstacles)
 {
-    auto setup = std::make_shared<StateTimeSetup>(boundary, limits);
-    setup->setObstacles(obstacles);
-    setup->setPlanner(std::make_shared<StateTimeAStar>(setup->getSpaceInformation()));
-    return setup;
+    return withPlanner<StateTimeAStar>(makeStateTimeSetup(boundary, limits, obstacles));
 }
 
 std::shared_ptr<StateTimeSetup> squareSetup(const MovingObstacles &obstacles)
 {
-    return makeSetup(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), RobotLimits{1.8, 0.3}, obstacles);
-}
-
-/** Every segment of the path passes the exact validator; returns the number of segments. */
-::testing::AssertionResult everySegmentValid(const StateTimeSetup &setup, const og::PathGeometric &path)
-{
-    const auto si = setup.getSpaceInformation();
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
-            return ::testing::AssertionFailure() << "segment " << i << " of " << path.getStateCount() - 1;
-    return ::testing::AssertionSuccess();
+    return withPlanner<StateTimeAStar>(makeSquareSetup(obstacles));
 }
 
 const StateTimeSpace::StateType *stateAt(const og::PathGeometric &path, std::size_t i)
@@ -181,13 +170,7 @@ TEST(StateTimeAStar, WaitsForAnObstacleThatBlocksTheCorridor)
 
 TEST(StateTimeAStar, HandlesFewAndDegenerateObstacles)
 {
-    const auto still = [](int id, double x, double y)
-    {
-        ObstacleTrack track(id, 0.3);
-        track.addSample(0.0, {x, y});
-        track.setTailVelocity({0.0, 0.0});
-        return track;
-    };
+    const auto still = [](int id, double x, double y) { return movingDisc(id, {x, y}, {0.0, 0.0}); };
     const std::vector<MovingObstacles> worlds = {
         MovingObstacles(),                                          // none
         MovingObstacles({still(0, 5.0, 5.0)}),                      // one, on the line
@@ -209,10 +192,7 @@ TEST(StateTimeAStar, HandlesFewAndDegenerateObstacles)
 
 TEST(StateTimeAStar, GoalOccupiedGivesAValidPartialPath)
 {
-    ObstacleTrack squatter(0, 0.3);
-    squatter.addSample(0.0, {10.0, 5.0});
-    squatter.setTailVelocity({0.0, 0.0});
-    const auto setup = squareSetup(MovingObstacles({squatter}));
+    const auto setup = squareSetup(MovingObstacles({movingDisc(0, {10.0, 5.0}, {0.0, 0.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
     const og::PathGeometric &path = setup->getSolutionPath();
@@ -224,10 +204,7 @@ TEST(StateTimeAStar, GoalOccupiedGivesAValidPartialPath)
 TEST(StateTimeAStar, GoalCrossedByAnObstacleIsReachedAfterIt)
 {
     // An obstacle walks through the goal; the robot arrives once it has gone.
-    ObstacleTrack walker(0, 0.3);
-    walker.addSample(0.0, {9.0, 0.0});
-    walker.setTailVelocity({0.0, 1.0});
-    const auto setup = squareSetup(MovingObstacles({walker}));
+    const auto setup = squareSetup(MovingObstacles({movingDisc(0, {9.0, 0.0}, {0.0, 1.0})}));
     setup->setQuery({6.0, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0});
     ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(everySegmentValid(*setup, setup->getSolutionPath()));
@@ -235,10 +212,7 @@ TEST(StateTimeAStar, GoalCrossedByAnObstacleIsReachedAfterIt)
 
 TEST(StateTimeAStar, StartInCollisionIsInvalidStart)
 {
-    ObstacleTrack onTop(0, 0.3);
-    onTop.addSample(0.0, {0.1, 5.0});
-    onTop.setTailVelocity({0.0, 0.0});
-    const auto setup = squareSetup(MovingObstacles({onTop}));
+    const auto setup = squareSetup(MovingObstacles({movingDisc(0, {0.1, 5.0}, {0.0, 0.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     EXPECT_EQ(setup->solve(1.0), ob::PlannerStatus::INVALID_START);
 }
@@ -272,10 +246,7 @@ TEST(StateTimeAStar, ParametersPlannerDataAndClear)
     EXPECT_THROW(params.setParam("cost_mode", "fastest"), stplan::Exception);
     EXPECT_THROW(params.setParam("headings", "2"), stplan::Exception);
 
-    ObstacleTrack still(0, 0.3);
-    still.addSample(0.0, {5.0, 5.0});
-    still.setTailVelocity({0.0, 0.0});
-    setup->setObstacles(MovingObstacles({still}));
+    setup->setObstacles(MovingObstacles({movingDisc(0, {5.0, 5.0}, {0.0, 0.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     ob::PlannerData data(setup->getSpaceInformation());

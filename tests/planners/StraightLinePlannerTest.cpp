@@ -2,6 +2,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
@@ -9,6 +10,7 @@
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::test;
 using stplan::planners::StraightLinePlanner;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;
@@ -18,11 +20,7 @@ namespace
 {
 std::shared_ptr<StateTimeSetup> makeSetup(const MovingObstacles &obstacles)
 {
-    auto setup =
-        std::make_shared<StateTimeSetup>(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), RobotLimits{1.8, 0.3});
-    setup->setObstacles(obstacles);
-    setup->setPlanner(std::make_shared<StraightLinePlanner>(setup->getSpaceInformation()));
-    return setup;
+    return withPlanner<StraightLinePlanner>(makeSquareSetup(obstacles));
 }
 }  // namespace
 
@@ -41,10 +39,7 @@ TEST(StraightLinePlanner, ExactSolutionInAnEmptyWorldTakesTheShortestTime)
 
 TEST(StraightLinePlanner, BlockedLineFailsWithoutAPath)
 {
-    ObstacleTrack still(1, 0.3);
-    still.addSample(0.0, {5.0, 5.0});
-    still.setTailVelocity({0.0, 0.0});
-    auto setup = makeSetup(MovingObstacles({still}));
+    auto setup = makeSetup(MovingObstacles({movingDisc(1, {5.0, 5.0}, {0.0, 0.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     EXPECT_EQ(setup->solve(1.0), ob::PlannerStatus::ABORT);
     EXPECT_FALSE(setup->haveSolutionPath());
@@ -75,9 +70,7 @@ TEST(StraightLinePlanner, EveryReturnedPathPassesTheExactValidator)
             continue;
         }
         ++exact;
-        const og::PathGeometric &path = setup->getSolutionPath();
-        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-            ASSERT_TRUE(setup->getSpaceInformation()->checkMotion(path.getState(i), path.getState(i + 1)));
+        ASSERT_TRUE(everySegmentValid(*setup));
     }
     EXPECT_GT(exact, 20);
     EXPECT_GT(failed, 20);

@@ -3,16 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 
-#include "stplan/ompl_ext/StateTimeMotionValidator.h"
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/VelocityObstaclePlanner.h"
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::test;
 using stplan::planners::VelocityObstaclePlanner;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;
@@ -22,36 +22,14 @@ namespace
 {
 std::shared_ptr<StateTimeSetup> makeSetup(const MovingObstacles &obstacles)
 {
-    StateTimeSetup::Options options;
-    options.horizon = 10.0;
-    auto setup = std::make_shared<StateTimeSetup>(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
-                                                  RobotLimits{1.8, 0.3}, options);
-    setup->setObstacles(obstacles);
-    setup->setPlanner(std::make_shared<VelocityObstaclePlanner>(setup->getSpaceInformation()));
-    return setup;
-}
-
-ObstacleTrack movingDisc(int id, const Eigen::Vector2d &position, const Eigen::Vector2d &velocity)
-{
-    ObstacleTrack track(id, 0.3);
-    track.addSample(0.0, position);
-    track.setTailVelocity(velocity);
-    return track;
+    return withPlanner<VelocityObstaclePlanner>(makeSquareSetup(obstacles, 10.0));
 }
 
 /** The smallest exact clearance along the solution, checking every segment on the way. */
 double checkedClearance(const StateTimeSetup &setup)
 {
-    const og::PathGeometric &path = setup.getSolutionPath();
-    const auto validator =
-        std::dynamic_pointer_cast<StateTimeMotionValidator>(setup.getSpaceInformation()->getMotionValidator());
-    double clearance = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-    {
-        EXPECT_TRUE(setup.getSpaceInformation()->checkMotion(path.getState(i), path.getState(i + 1))) << i;
-        clearance = std::min(clearance, validator->minimumClearance(path.getState(i), path.getState(i + 1)));
-    }
-    return clearance;
+    EXPECT_TRUE(everySegmentValid(setup));
+    return minimumClearance(setup, setup.getSolutionPath());
 }
 }  // namespace
 

@@ -4,12 +4,14 @@
 
 #include <memory>
 
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/WaitAndGoPlanner.h"
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::test;
 using stplan::planners::WaitAndGoPlanner;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;
@@ -19,28 +21,7 @@ namespace
 {
 std::shared_ptr<StateTimeSetup> makeSetup(const MovingObstacles &obstacles, double horizon = 10.0)
 {
-    StateTimeSetup::Options options;
-    options.horizon = horizon;
-    auto setup = std::make_shared<StateTimeSetup>(WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
-                                                  RobotLimits{1.8, 0.3}, options);
-    setup->setObstacles(obstacles);
-    setup->setPlanner(std::make_shared<WaitAndGoPlanner>(setup->getSpaceInformation()));
-    return setup;
-}
-
-ObstacleTrack movingDisc(int id, const Eigen::Vector2d &position, const Eigen::Vector2d &velocity)
-{
-    ObstacleTrack track(id, 0.3);
-    track.addSample(0.0, position);
-    track.setTailVelocity(velocity);
-    return track;
-}
-
-void expectEverySegmentValid(const StateTimeSetup &setup)
-{
-    const og::PathGeometric &path = setup.getSolutionPath();
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        EXPECT_TRUE(setup.getSpaceInformation()->checkMotion(path.getState(i), path.getState(i + 1))) << i;
+    return withPlanner<WaitAndGoPlanner>(makeSquareSetup(obstacles, horizon));
 }
 }  // namespace
 
@@ -55,7 +36,7 @@ TEST(WaitAndGoPlanner, GoesStraightAtFullSpeedInAnEmptyWorld)
     EXPECT_LE((end->position() - Eigen::Vector2d(9.0, 5.0)).norm(), 0.3);
     EXPECT_NEAR(end->time(), 1.0 + end->x() / 1.8, 1e-9);
     EXPECT_NEAR(end->y(), 5.0, 1e-9);
-    expectEverySegmentValid(*setup);
+    EXPECT_TRUE(everySegmentValid(*setup));
 }
 
 TEST(WaitAndGoPlanner, WaitsForACrossingObstacleThenGoes)
@@ -64,7 +45,7 @@ TEST(WaitAndGoPlanner, WaitsForACrossingObstacleThenGoes)
     auto setup = makeSetup(MovingObstacles({movingDisc(1, {3.0, 6.7}, {0.0, -1.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     ASSERT_EQ(setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectEverySegmentValid(*setup);
+    EXPECT_TRUE(everySegmentValid(*setup));
     const og::PathGeometric &path = setup->getSolutionPath();
     bool waited = false;
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
@@ -90,7 +71,7 @@ TEST(WaitAndGoPlanner, ReturnsTheValidPrefixWhenAnObstacleRunsIntoTheWaitingRobo
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     EXPECT_EQ(setup->solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
     ASSERT_TRUE(setup->haveSolutionPath());
-    expectEverySegmentValid(*setup);
+    EXPECT_TRUE(everySegmentValid(*setup));
     const og::PathGeometric &path = setup->getSolutionPath();
     const auto *end = path.getState(path.getStateCount() - 1)->as<StateTimeSpace::StateType>();
     EXPECT_LT(end->time(), 6.0 / 1.5);  // cut before the predicted contact
