@@ -12,6 +12,7 @@ endfunction()
 
 # spaces
 stplan_add_test(StateTimeSpaceTest spaces/StateTimeSpaceTest.cpp LIBS stplan::spaces)
+stplan_add_test(StateTimeProjectionTest spaces/StateTimeProjectionTest.cpp LIBS stplan::spaces)
 
 # ompl_ext
 stplan_add_test(RelativeMotionTest ompl_ext/RelativeMotionTest.cpp LIBS stplan::ompl_ext)

@@ -5,38 +5,24 @@
 #include <sstream>
 #include <vector>
 
+#include "common/OffsetSpace.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
 namespace ob = ompl::base;
 using stplan::spaces::StateTimeSpace;
-
-namespace
-{
-std::shared_ptr<StateTimeSpace> makeSpace()
-{
-    StateTimeSpace::Options options;
-    options.positionMin = {-1.0, 2.0};
-    options.positionMax = {9.0, 12.0};
-    options.vMax = 1.5;
-    options.timeMin = 3.0;
-    options.timeMax = 8.0;
-    auto space = std::make_shared<StateTimeSpace>(options);
-    space->setup();
-    return space;
-}
-}  // namespace
+using stplan::test::offsetSpace;
 
 TEST(StateTimeSpace, PassesOmplSanityChecks)
 {
     ompl::RNG::setSeed(1);
-    auto space = makeSpace();
+    auto space = offsetSpace();
     EXPECT_NO_THROW(space->sanityChecks());
 }
 
 TEST(StateTimeSpace, TypedAccessorsRoundTrip)
 {
-    auto space = makeSpace();
+    auto space = offsetSpace();
     ob::ScopedState<StateTimeSpace> s(space);
     s->set({1.0, 3.0}, {0.5, -0.25}, 4.5);
     EXPECT_DOUBLE_EQ(s->x(), 1.0);
@@ -51,7 +37,7 @@ TEST(StateTimeSpace, TypedAccessorsRoundTrip)
 
 TEST(StateTimeSpace, BoundsComeFromWorkspaceSpeedAndWindow)
 {
-    auto space = makeSpace();
+    auto space = offsetSpace();
     EXPECT_DOUBLE_EQ(space->getPositionBounds().low[0], -1.0);
     EXPECT_DOUBLE_EQ(space->getPositionBounds().high[1], 12.0);
     EXPECT_DOUBLE_EQ(space->getVelocitySpace()->getBounds().low[1], -1.5);
@@ -65,7 +51,7 @@ TEST(StateTimeSpace, BoundsComeFromWorkspaceSpeedAndWindow)
 
 TEST(StateTimeSpace, DistanceIsWeightedSumAndSymmetric)
 {
-    auto space = makeSpace();
+    auto space = offsetSpace();
     ob::ScopedState<StateTimeSpace> a(space), b(space);
     a->set({0.0, 3.0}, {0.0, 0.0}, 4.0);
     b->set({3.0, 7.0}, {1.0, 0.0}, 6.0);
@@ -77,7 +63,7 @@ TEST(StateTimeSpace, DistanceIsWeightedSumAndSymmetric)
 
 TEST(StateTimeSpace, InterpolationHitsEndPointsAndMidpoint)
 {
-    auto space = makeSpace();
+    auto space = offsetSpace();
     ob::ScopedState<StateTimeSpace> a(space), b(space), m(space);
     a->set({0.0, 3.0}, {1.0, 0.0}, 4.0);
     b->set({4.0, 5.0}, {-1.0, 1.0}, 6.0);
@@ -95,7 +81,7 @@ TEST(StateTimeSpace, InterpolationHitsEndPointsAndMidpoint)
 
 TEST(StateTimeSpace, EnforceBoundsClampsEveryComponent)
 {
-    auto space = makeSpace();
+    auto space = offsetSpace();
     ob::ScopedState<StateTimeSpace> s(space);
     s->set({-5.0, 20.0}, {3.0, -3.0}, 100.0);
     EXPECT_FALSE(space->satisfiesBounds(s.get()));
@@ -110,7 +96,7 @@ TEST(StateTimeSpace, EnforceBoundsClampsEveryComponent)
 
 TEST(StateTimeSpace, CopyAndEqual)
 {
-    auto space = makeSpace();
+    auto space = offsetSpace();
     ob::ScopedState<StateTimeSpace> a(space), b(space);
     a->set({1.0, 4.0}, {0.2, 0.3}, 5.0);
     space->copyState(b.get(), a.get());
@@ -121,7 +107,7 @@ TEST(StateTimeSpace, CopyAndEqual)
 
 TEST(StateTimeSpace, SerializationRoundTrips)
 {
-    auto space = makeSpace();
+    auto space = offsetSpace();
     ob::ScopedState<StateTimeSpace> a(space), b(space);
     a->set({1.25, 4.5}, {-0.75, 0.125}, 6.375);
     std::vector<char> buffer(space->getSerializationLength());
@@ -133,7 +119,7 @@ TEST(StateTimeSpace, SerializationRoundTrips)
 TEST(StateTimeSpace, SamplerCoversTheBounds)
 {
     ompl::RNG::setSeed(1);
-    auto space = makeSpace();
+    auto space = offsetSpace();
     auto sampler = space->allocStateSampler();
     ob::ScopedState<StateTimeSpace> s(space);
     double low[5] = {1e9, 1e9, 1e9, 1e9, 1e9};
@@ -160,7 +146,7 @@ TEST(StateTimeSpace, SamplerCoversTheBounds)
 
 TEST(StateTimeSpace, DefaultProjectionIsPositionAndTime)
 {
-    auto space = makeSpace();
+    auto space = offsetSpace();
     auto projection = space->getDefaultProjection();
     ASSERT_TRUE(projection);
     EXPECT_EQ(projection->getDimension(), 3u);
