@@ -1,0 +1,267 @@
+#include "stplan/scenarios/EthUcyReader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include "stplan/spaces/Exception.h"
+
+namespace stplan::scenarios
+{
+namespace
+{
+/** Guard against files whose frame numbers would make the resampled tracks absurdly long. */
+constexpr std::size_t MAX_SAMPLES = 20000000;
+/** Grid times closer than this (s) to a track's first or last annotation time are left out: the annotation time
+    itself is a sample. */
+constexpr double TIME_EPSILON = 1e-9;
+
+const char *const FIELD_NAMES[4] = {"frame", "pedestrian id", "x", "y"};
+
+std::string number(double value)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%g", value);
+    return buffer;
+}
+
+bool isBlank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+/** Parses the whole of text as a double (an optional leading '+' allowed); false unless it is a finite number. */
+bool parseDouble(std::string_view text, double *value, bool *finite)
+{
+    if (!text.empty() && text.front() == '+')
+    {
+        text.remove_prefix(1);
+        if (!text.empty() && (text.front() == '+' || text.front() == '-'))
+            return false;
+    }
+    if (text.empty())
+        return false;
+    const auto result = std::from_chars(text.data(), text.data() + text.size(), *value);
+    if (result.ptr != text.data() + text.size())
+        return false;
+    if (result.ec == std::errc::result_out_of_range)
+    {
+        *finite = false;
+        return true;
+    }
+    if (result.ec != std::errc())
+        return false;
+    *finite = std::isfinite(*value);
+    return true;
+}
+}  // namespace
+
+EthUcyReader::EthUcyReader(const Options &options) : options_(options)
+{
+    if (!std::isfinite(options_.period) || options_.period <= 0.0)
+        throw InputError("--set period: must be a positive number (s per annotation), got " + number(options_.period));
+    if (!std::isfinite(options_.radius) || options_.radius <= 0.0)
+        throw InputError("--set safe_distance: must be a positive number (m), got " + number(options_.radius));
+    if (!std::isfinite(options_.sampleRate) || options_.sampleRate <= 0.0)
+        throw Exception("EthUcyReader: the sample rate must be a positive number (Hz), got " +
+                        number(options_.sampleRate));
+}
+
+std::vector<EthUcyReader::Annotation> EthUcyReader::parse(const std::string &path) const
+{
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error))
+        throw InputError(path + ": cannot open (it is a directory)");
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError(path + ": cannot open");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad())
+        throw InputError(path + ": cannot read");
+    const std::string text = buffer.str();
+
+    std::vector<Annotation> annotations;
+    std::size_t lineNumber = 0;
+    std::size_t begin = 0;
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        begin = 3;  // a UTF-8 byte order mark
+    while (begin < text.size())
+    {
+        std::size_t end = text.find('\n', begin);
+        if (end == std::string::npos)
+            end = text.size();
+        const std::string_view line(text.data() + begin, end - begin);
+        begin = end + 1;
+        ++lineNumber;
+
+        std::string_view fields[4];
+        std::size_t count = 0;
+        std::size_t i = 0;
+        while (i < line.size())
+        {
+            while (i < line.size() && isBlank(line[i]))
+                ++i;
+            if (i == line.size())
+                break;
+            std::size_t j = i;
+            while (j < line.size() && !isBlank(line[j]))
+                ++j;
+            if (count < 4)
+                fields[count] = line.substr(i, j - i);
+            ++count;
+            i = j;
+        }
+        if (count == 0)
+            continue;
+        const std::string where = path + ":" + std::to_string(lineNumber) + ": ";
+        if (count != 4)
+            throw InputError(where + "expected 4 fields (frame, pedestrian id, x, y), found " + std::to_string(count));
+
+        double values[4];
+        for (std::size_t k = 0; k < 4; ++k)
+        {
+            bool finite = false;
+            if (!parseDouble(fields[k], &values[k], &finite))
+                throw InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is not a number");
+            if (!finite)
+                throw InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is not a finite number");
+        }
+        if (values[1] != std::floor(values[1]))
+            throw InputError(where + "pedestrian id '" + std::string(fields[1]) + "' is not a whole number");
+        if (values[1] < static_cast<double>(INT_MIN) || values[1] > static_cast<double>(INT_MAX))
+            throw InputError(where + "pedestrian id '" + std::string(fields[1]) + "' is out of range");
+
+        Annotation annotation;
+        annotation.frame = values[0];
+        annotation.id = static_cast<int>(values[1]);
+        annotation.position = Eigen::Vector2d(values[2], values[3]);
+        annotation.line = lineNumber;
+        annotations.push_back(annotation);
+    }
+    if (annotations.empty())
+        throw InputError(path + ": no observations");
+    return annotations;
+}
+
+double EthUcyReader::frameStep(const std::vector<Annotation> &annotations)
+{
+    std::vector<double> frames;
+    frames.reserve(annotations.size());
+    for (const Annotation &a : annotations)
+        frames.push_back(a.frame);
+    std::sort(frames.begin(), frames.end());
+    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    if (frames.size() < 2)
+        return 1.0;
+
+    std::vector<double> differences;
+    differences.reserve(frames.size() - 1);
+    for (std::size_t i = 1; i < frames.size(); ++i)
+        differences.push_back(frames[i] - frames[i - 1]);
+    std::sort(differences.begin(), differences.end());
+
+    // Groups of (nearly) equal differences, in increasing order; the first largest group wins.
+    double best = differences.front();
+    std::size_t bestCount = 0;
+    for (std::size_t i = 0; i < differences.size();)
+    {
+        const double value = differences[i];
+        const double tolerance = 1e-9 * std::max(1.0, std::abs(value));
+        std::size_t j = i;
+        while (j < differences.size() && differences[j] - value <= tolerance)
+            ++j;
+        if (j - i > bestCount)
+        {
+            best = value;
+            bestCount = j - i;
+        }
+        i = j;
+    }
+    return best;
+}
+
+ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annotations, const std::string &source) const
+{
+    if (annotations.empty())
+        throw InputError(source + ": no observations");
+    const double step = frameStep(annotations);
+    double firstFrame = annotations.front().frame;
+    for (const Annotation &a : annotations)
+        firstFrame = std::min(firstFrame, a.frame);
+
+    std::map<int, std::vector<const Annotation *>> byId;
+    for (const Annotation &a : annotations)
+        byId[a.id].push_back(&a);
+
+    const double rate = options_.sampleRate;
+    std::size_t totalSamples = 0;
+    ext::MovingObstacles obstacles;
+    for (auto &[id, list] : byId)
+    {
+        std::stable_sort(list.begin(), list.end(),
+                         [](const Annotation *a, const Annotation *b) { return a->frame < b->frame; });
+        std::vector<double> times;
+        std::vector<Eigen::Vector2d> positions;
+        times.reserve(list.size());
+        positions.reserve(list.size());
+        for (std::size_t i = 0; i < list.size(); ++i)
+        {
+            if (i > 0 && list[i]->frame == list[i - 1]->frame)
+                throw InputError(source + ":" + std::to_string(list[i]->line) + ": pedestrian " + std::to_string(id) +
+                                 " already has a line for frame " + number(list[i]->frame) + " (line " +
+                                 std::to_string(list[i - 1]->line) + ")");
+            const double t = (list[i]->frame - firstFrame) / step * options_.period;
+            if (!std::isfinite(t))
+                throw InputError(source + ":" + std::to_string(list[i]->line) + ": frame " + number(list[i]->frame) +
+                                 " gives a time that is not finite");
+            times.push_back(t);
+            positions.push_back(list[i]->position);
+        }
+
+        const double t0 = times.front();
+        const double t1 = times.back();
+        const double span = (t1 - t0) * rate + 2.0;
+        if (span > static_cast<double>(MAX_SAMPLES - totalSamples))
+            throw InputError(source + ": too long to resample at " + number(rate) + " Hz (pedestrian " +
+                             std::to_string(id) + " spans " + number(t1 - t0) + " s)");
+
+        ext::ObstacleTrack track(id, options_.radius);
+        track.addSample(t0, positions.front());
+        std::size_t segment = 0;  // times[segment] <= t <= times[segment + 1]
+        for (long long k = static_cast<long long>(std::ceil(t0 * rate)); true; ++k)
+        {
+            const double t = static_cast<double>(k) / rate;
+            if (t >= t1 - TIME_EPSILON)
+                break;
+            if (t <= t0 + TIME_EPSILON)
+                continue;
+            while (segment + 2 < times.size() && times[segment + 1] < t)
+                ++segment;
+            const double ta = times[segment];
+            const double tb = times[segment + 1];
+            const double s = std::clamp((t - ta) / (tb - ta), 0.0, 1.0);
+            track.addSample(t, positions[segment] + s * (positions[segment + 1] - positions[segment]));
+        }
+        if (times.size() > 1)
+            track.addSample(t1, positions.back());
+        totalSamples += track.sampleCount();
+        obstacles.add(std::move(track));
+    }
+    return obstacles;
+}
+
+ext::MovingObstacles EthUcyReader::read(const std::string &path) const
+{
+    return resample(parse(path), path);
+}
+}  // namespace stplan::scenarios

@@ -1,0 +1,202 @@
+#include "stplan/scenarios/SimulationGenerator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "stplan/spaces/Exception.h"
+
+namespace stplan::scenarios
+{
+namespace
+{
+/** The largest number of obstacles accepted (a guard against typos that would exhaust memory). */
+constexpr int MAX_OBSTACLES = 10000;
+/** The duration limits, s. */
+constexpr double MIN_DURATION = 60.0;
+constexpr double MAX_DURATION = 86400.0;
+/** Trials start no later than this long before the end of the obstacle process, s. */
+constexpr double TRIAL_MARGIN = 40.0;
+/** Obstacles whose chord through the square is shorter than this (m) are redrawn. */
+constexpr double MIN_CHORD = 0.01;
+/** The smallest side of the square accepted, m. */
+constexpr double MIN_SIZE = 1.0;
+/** A guard against options that would need absurd amounts of memory: the most samples of all tracks together. */
+constexpr double MAX_SAMPLES = 20e6;
+constexpr double TWO_PI = 6.283185307179586476925286766559;
+
+std::string number(double value)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%g", value);
+    return buffer;
+}
+
+/** The point where a ray from position at velocity leaves the square after time t (its exit time), snapped onto
+    the face it crosses and clamped into the square against rounding. */
+Eigen::Vector2d exitPoint(const Eigen::Vector2d &position, const Eigen::Vector2d &velocity, double t, double size)
+{
+    Eigen::Vector2d q = position + velocity * t;
+    for (int axis = 0; axis < 2; ++axis)
+    {
+        const double v = velocity[axis];
+        if (v != 0.0)
+        {
+            const double face = v > 0.0 ? size : 0.0;
+            if ((face - position[axis]) / v <= t)
+                q[axis] = face;  // this axis limits the exit (both do at a corner)
+        }
+        q[axis] = std::clamp(q[axis], 0.0, size);
+    }
+    return q;
+}
+}  // namespace
+
+SimulationGenerator::SimulationGenerator(const Options &options) : options_(options)
+{
+    const Options &o = options_;
+    if (o.obstacles < 0 || o.obstacles > MAX_OBSTACLES)
+        throw InputError("--set obstacles: must be a whole number >= 0 (and at most " + std::to_string(MAX_OBSTACLES) +
+                         "), got " + std::to_string(o.obstacles));
+    if (!std::isfinite(o.speedMin) || o.speedMin < 0.0)
+        throw InputError("--set speed_min: must be a finite number >= 0 (m/s), got " + number(o.speedMin));
+    if (!std::isfinite(o.speedMax) || o.speedMax < o.speedMin)
+        throw InputError("--set speed_max: must be a finite number >= speed_min (" + number(o.speedMin) +
+                         " m/s), got " + number(o.speedMax));
+    if (!std::isfinite(o.size) || o.size < MIN_SIZE)
+        throw InputError("--set size: must be a number >= " + number(MIN_SIZE) + " (m), got " + number(o.size));
+    if (!std::isfinite(o.duration) || o.duration < MIN_DURATION || o.duration > MAX_DURATION)
+        throw InputError("--set duration: must be between " + number(MIN_DURATION) + " and " + number(MAX_DURATION) +
+                         " s (trials start up to duration - " + number(TRIAL_MARGIN) + " s), got " +
+                         number(o.duration));
+    if (!std::isfinite(o.safeDistance) || o.safeDistance <= 0.0)
+        throw InputError("--set safe_distance: must be a positive number (m), got " + number(o.safeDistance));
+    if (!std::isfinite(o.vMax) || o.vMax <= 0.0)
+        throw InputError("--set v_max: must be a positive number (m/s), got " + number(o.vMax));
+}
+
+double SimulationGenerator::exitTime(const Eigen::Vector2d &position, const Eigen::Vector2d &velocity, double size)
+{
+    double t = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 2; ++axis)
+    {
+        const double v = velocity[axis];
+        if (v > 0.0)
+            t = std::min(t, (size - position[axis]) / v);
+        else if (v < 0.0)
+            t = std::min(t, -position[axis] / v);
+    }
+    return std::max(t, 0.0);
+}
+
+Scenario SimulationGenerator::generate() const
+{
+    const Options &o = options_;
+    const double size = o.size;
+    const Eigen::Vector2d centre(0.5 * size, 0.5 * size);
+    std::mt19937_64 engine(o.seed);
+
+    ext::MovingObstacles obstacles;
+    double totalSamples = 0.0;
+    for (int i = 0; i < o.obstacles; ++i)
+    {
+        Eigen::Vector2d position;
+        Eigen::Vector2d velocity;
+        double forward = 0.0;   // time from the start to the first exit, s
+        double backward = 0.0;  // time from the entry of the current chord to the start, s
+        while (true)
+        {
+            // One draw per statement: the order of evaluation of function arguments is unspecified.
+            const double x = size * uniform01(engine);
+            const double y = size * uniform01(engine);
+            const double heading = TWO_PI * uniform01(engine);
+            const double speed = o.speedMin + (o.speedMax - o.speedMin) * uniform01(engine);
+            position = Eigen::Vector2d(x, y);
+            velocity = speed * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+            if (speed == 0.0)
+                break;
+            forward = exitTime(position, velocity, size);
+            backward = exitTime(position, -velocity, size);
+            if ((forward + backward) * speed >= MIN_CHORD)
+                break;
+        }
+
+        ext::ObstacleTrack track(i + 1, o.safeDistance);
+        track.addSample(0.0, position);
+        if (velocity.isZero())
+        {
+            track.addSample(o.duration, position);
+            obstacles.add(std::move(track));
+            continue;
+        }
+
+        // The motion is periodic: chord A (through the start position) from a0 to a1, a jump to b0 = 2c - a1,
+        // chord B from b0 to b1 = 2c - a0, a jump to a0, and so on; both chords take the same time.
+        const Eigen::Vector2d a0 = exitPoint(position, -velocity, backward, size);
+        const Eigen::Vector2d a1 = exitPoint(position, velocity, forward, size);
+        const Eigen::Vector2d b0 = 2.0 * centre - a1;
+        const Eigen::Vector2d b1 = 2.0 * centre - a0;
+        const double period = forward + backward;
+        // Exits happen at forward + k * period < duration, k = 0, 1, ...; two samples each, plus the two ends.
+        const double exits = forward < o.duration ? std::floor((o.duration - forward) / period) + 1.0 : 0.0;
+        totalSamples += 2.0 * exits + 2.0;
+        if (totalSamples > MAX_SAMPLES)
+            throw InputError("--set speed_max: the obstacles would re-enter the square too often (more than " +
+                             number(MAX_SAMPLES) + " track samples); lower speed_max or duration, or raise size");
+
+        Eigen::Vector2d entry = position;  // where the current chord was entered (or the start)
+        Eigen::Vector2d exit = a1;
+        double entryTime = 0.0;
+        double exitAt = forward;
+        bool onA = true;
+        for (long k = 1; exitAt < o.duration; ++k)
+        {
+            track.addSample(exitAt, exit);
+            entry = onA ? b0 : a0;
+            exit = onA ? b1 : a1;
+            onA = !onA;
+            track.addSample(exitAt, entry);
+            entryTime = exitAt;
+            exitAt = forward + static_cast<double>(k) * period;
+        }
+        // The position at the end, on the current chord.
+        const double fraction = std::clamp((o.duration - entryTime) / (exitAt - entryTime), 0.0, 1.0);
+        Eigen::Vector2d last = entry + (exit - entry) * fraction;
+        last = last.cwiseMax(0.0).cwiseMin(size);
+        track.addSample(o.duration, last);
+        obstacles.add(std::move(track));
+    }
+
+    const ext::WorkspaceBoundary boundary =
+        ext::WorkspaceBoundary::rectangle(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(size, size));
+    std::string description =
+        "simulation " + number(size) + "x" + number(size) + " m, " + std::to_string(o.obstacles) + " obstacles at " +
+        number(o.speedMin) + "-" + number(o.speedMax) + " m/s, seed " + std::to_string(o.seed) +
+        (o.worldPerTrial ? ", an obstacle process per trial" : ", one obstacle process for all trials");
+    Scenario scenario{"sim",
+                      ext::World(boundary, std::move(obstacles)),
+                      Eigen::Vector2d(0.0, 0.5 * size),
+                      Eigen::Vector2d(size, 0.5 * size),
+                      ext::RobotLimits{o.vMax, o.safeDistance},
+                      0.0,
+                      o.duration - TRIAL_MARGIN,
+                      std::move(description),
+                      {}};
+    if (o.worldPerTrial)
+    {
+        Options shared = o;
+        shared.worldPerTrial = false;
+        scenario.trialWorld = [shared](std::uint64_t trialSeed)
+        {
+            Options trial = shared;
+            trial.seed = trialSeed;
+            return SimulationGenerator(trial).generate().world;
+        };
+    }
+    return scenario;
+}
+}  // namespace stplan::scenarios

@@ -1,0 +1,277 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "stplan/scenarios/EthUcyReader.h"
+#include "stplan/spaces/Exception.h"
+
+using stplan::InputError;
+using stplan::ext::MovingObstacles;
+using stplan::ext::ObstacleTrack;
+using stplan::scenarios::EthUcyReader;
+
+namespace
+{
+const std::string RESOURCES = STPLAN_TEST_RESOURCES_DIR;
+const std::string DATA = std::string(STPLAN_DATA_DIR) + "/eth_ucy/";
+
+EthUcyReader reader(double period = 0.4)
+{
+    EthUcyReader::Options options;
+    options.period = period;
+    return EthUcyReader(options);
+}
+
+const ObstacleTrack &trackOf(const MovingObstacles &obstacles, int id)
+{
+    for (const ObstacleTrack &track : obstacles.tracks())
+        if (track.id() == id)
+            return track;
+    throw std::runtime_error("no track " + std::to_string(id));
+}
+
+Eigen::Vector2d at(const ObstacleTrack &track, double t)
+{
+    Eigen::Vector2d p(NAN, NAN);
+    EXPECT_TRUE(track.positionAt(t, &p)) << "track " << track.id() << " absent at " << t;
+    return p;
+}
+
+/** The sample of the track at time t (which must be one of its sample times). */
+Eigen::Vector2d sampleAt(const ObstacleTrack &track, double t)
+{
+    for (std::size_t i = 0; i < track.sampleCount(); ++i)
+        if (std::abs(track.times()[i] - t) < 1e-9)
+            return track.positions()[i];
+    ADD_FAILURE() << "track " << track.id() << " has no sample at " << t;
+    return Eigen::Vector2d(NAN, NAN);
+}
+
+std::string errorOf(const std::string &path)
+{
+    try
+    {
+        reader().read(path);
+    }
+    catch (const InputError &e)
+    {
+        return e.what();
+    }
+    return "(no error)";
+}
+}  // namespace
+
+/** Lines and pedestrians per sequence, from data/eth_ucy/README.md. */
+TEST(EthUcyReader, EveryShippedSequenceLoadsWithTheReadmeCounts)
+{
+    const std::map<std::string, std::pair<std::size_t, std::size_t>> expected = {
+        {"biwi_eth", {5492, 360}},      {"biwi_hotel", {6543, 389}},    {"crowds_zara01", {5153, 148}},
+        {"crowds_zara02", {9722, 204}}, {"crowds_zara03", {5005, 137}}, {"students001", {21813, 415}},
+        {"students003", {17953, 434}},
+    };
+    const EthUcyReader r = reader();
+    for (const auto &[name, counts] : expected)
+    {
+        const auto annotations = r.parse(DATA + name + ".txt");
+        EXPECT_EQ(annotations.size(), counts.first) << name;
+        EXPECT_DOUBLE_EQ(EthUcyReader::frameStep(annotations), 10.0) << name;
+        const MovingObstacles tracks = r.resample(annotations, name);
+        EXPECT_EQ(tracks.size(), counts.second) << name;
+        for (const ObstacleTrack &track : tracks.tracks())
+        {
+            ASSERT_FALSE(track.empty());
+            EXPECT_DOUBLE_EQ(track.radius(), 0.4);
+            EXPECT_FALSE(track.hasTail());
+            // Inner samples are on the 10 Hz grid; times increase strictly (no jumps in pedestrian data).
+            for (std::size_t i = 1; i < track.sampleCount(); ++i)
+            {
+                ASSERT_LT(track.times()[i - 1], track.times()[i]) << name << " pedestrian " << track.id();
+                if (i + 1 < track.sampleCount())
+                {
+                    const double k = track.times()[i] * 10.0;
+                    ASSERT_NEAR(k, std::round(k), 1e-9) << name << " pedestrian " << track.id();
+                }
+            }
+        }
+    }
+}
+
+TEST(EthUcyReader, Students003FirstPedestrianInterpolatedAt10Hz)
+{
+    // students003.txt, pedestrian 1: frames 0, 10, 20, ... 150 (0 to 6 s at 0.4 s per annotation).
+    const MovingObstacles tracks = reader().read(DATA + "students003.txt");
+    EXPECT_EQ(tracks.size(), 434u);
+    const ObstacleTrack &p1 = trackOf(tracks, 1);
+    EXPECT_DOUBLE_EQ(p1.beginTime(), 0.0);
+    EXPECT_DOUBLE_EQ(p1.endTime(), 6.0);
+    EXPECT_EQ(p1.sampleCount(), 61u);
+    // Lines "0.0 1.0 9.0499997139 6.03809293275" and "10.0 1.0 9.42546946947 6.11541870786".
+    const Eigen::Vector2d a(9.0499997139, 6.03809293275);
+    const Eigen::Vector2d b(9.42546946947, 6.11541870786);
+    const Eigen::Vector2d c(9.80093922504, 6.19298314276);  // frame 20
+    EXPECT_LT((sampleAt(p1, 0.0) - a).norm(), 1e-12);
+    EXPECT_LT((sampleAt(p1, 0.1) - (a + 0.25 * (b - a))).norm(), 1e-12);
+    EXPECT_LT((sampleAt(p1, 0.2) - (a + 0.5 * (b - a))).norm(), 1e-12);
+    EXPECT_LT((sampleAt(p1, 0.3) - (a + 0.75 * (b - a))).norm(), 1e-12);
+    EXPECT_LT((sampleAt(p1, 0.4) - b).norm(), 1e-12);
+    EXPECT_LT((sampleAt(p1, 0.7) - (b + 0.75 * (c - b))).norm(), 1e-12);
+    EXPECT_LT((sampleAt(p1, 6.0) - Eigen::Vector2d(15.1987378916, 7.06433007152)).norm(), 1e-12);
+    Eigen::Vector2d p;
+    EXPECT_FALSE(p1.positionAt(6.05, &p));
+}
+
+TEST(EthUcyReader, BiwiEthPresenceIsExactAtBothPeriods)
+{
+    // biwi_eth.txt starts at frame 780; pedestrian 1 has frames 780..820, pedestrian 2 frames 800..1020.
+    const std::string file = DATA + "biwi_eth.txt";
+    {
+        const MovingObstacles tracks = reader(0.4).read(file);
+        const ObstacleTrack &p1 = trackOf(tracks, 1);
+        const ObstacleTrack &p2 = trackOf(tracks, 2);
+        EXPECT_DOUBLE_EQ(p1.beginTime(), 0.0);
+        EXPECT_DOUBLE_EQ(p1.endTime(), 1.6);
+        EXPECT_DOUBLE_EQ(p2.beginTime(), 0.8);
+        EXPECT_DOUBLE_EQ(p2.endTime(), 9.6);
+        // 780: (8.46, 3.59), 790: (9.57, 3.79), 800: (10.67, 3.99).
+        EXPECT_LT((sampleAt(p1, 0.1) - Eigen::Vector2d(8.7375, 3.64)).norm(), 1e-12);
+        EXPECT_LT((sampleAt(p1, 0.5) - Eigen::Vector2d(9.845, 3.84)).norm(), 1e-12);
+        EXPECT_LT((sampleAt(p2, 0.8) - Eigen::Vector2d(13.64, 5.8)).norm(), 1e-12);
+    }
+    {
+        const double period = 0.4 * 10.0 / 6.0;  // the rescaled reading, data/eth_ucy/README.md
+        const MovingObstacles tracks = reader(period).read(file);
+        const ObstacleTrack &p1 = trackOf(tracks, 1);
+        const ObstacleTrack &p2 = trackOf(tracks, 2);
+        EXPECT_DOUBLE_EQ(p1.beginTime(), 0.0);
+        EXPECT_DOUBLE_EQ(p1.endTime(), 4.0 * period);
+        EXPECT_DOUBLE_EQ(p2.beginTime(), 2.0 * period);  // 1.333 s: off the grid, still exact
+        EXPECT_DOUBLE_EQ(p2.endTime(), 24.0 * period);
+        EXPECT_LT((sampleAt(p1, 0.1) - Eigen::Vector2d(8.46 + 0.15 * 1.11, 3.59 + 0.15 * 0.2)).norm(), 1e-12);
+        EXPECT_LT((sampleAt(p1, 0.7) - Eigen::Vector2d(9.57 + 0.05 * 1.10, 3.79 + 0.05 * 0.2)).norm(), 1e-12);
+        EXPECT_DOUBLE_EQ(p2.times()[0], 2.0 * period);
+        EXPECT_DOUBLE_EQ(p2.times()[1], 1.4);
+        Eigen::Vector2d p;
+        EXPECT_FALSE(p2.positionAt(1.3, &p));
+        EXPECT_TRUE(p2.positionAt(2.0 * period, &p));
+        EXPECT_LT((p - Eigen::Vector2d(13.64, 5.8)).norm(), 1e-12);
+    }
+}
+
+TEST(EthUcyReader, SmallFileWithCrLfBlankLinesHolesAndDecimalFrames)
+{
+    // small_sequence.txt: frames 0, 10, 20, 40, 50 (so a step of 10); pedestrian 1 at frames 0, 10, 20, 40 (a
+    // hole at 30), pedestrian 2 at 0 and 50, pedestrian 3 only at 40; a blank line; tabs and spaces.
+    const std::string file = RESOURCES + "/small_sequence.txt";
+    const auto annotations = reader().parse(file);
+    ASSERT_EQ(annotations.size(), 7u);
+    EXPECT_EQ(annotations[3].line, 5u);  // after the blank line 4
+    EXPECT_EQ(annotations[3].id, 1);
+    EXPECT_DOUBLE_EQ(annotations[3].frame, 20.0);
+    EXPECT_DOUBLE_EQ(EthUcyReader::frameStep(annotations), 10.0);
+
+    const MovingObstacles tracks = reader().read(file);
+    ASSERT_EQ(tracks.size(), 3u);
+    EXPECT_EQ(tracks.tracks()[0].id(), 1);
+    EXPECT_EQ(tracks.tracks()[1].id(), 2);
+    EXPECT_EQ(tracks.tracks()[2].id(), 3);
+
+    const ObstacleTrack &p1 = tracks.tracks()[0];
+    EXPECT_DOUBLE_EQ(p1.beginTime(), 0.0);
+    EXPECT_DOUBLE_EQ(p1.endTime(), 1.6);
+    EXPECT_EQ(p1.sampleCount(), 17u);
+    EXPECT_LT((sampleAt(p1, 0.1) - Eigen::Vector2d(0.25, 0.0)).norm(), 1e-12);
+    EXPECT_LT((sampleAt(p1, 0.6) - Eigen::Vector2d(1.5, 0.5)).norm(), 1e-12);
+    EXPECT_LT((sampleAt(p1, 1.2) - Eigen::Vector2d(3.0, 1.0)).norm(), 1e-12);  // across the hole
+    EXPECT_LT((sampleAt(p1, 1.5) - Eigen::Vector2d(3.75, 1.0)).norm(), 1e-12);
+
+    const ObstacleTrack &p2 = tracks.tracks()[1];
+    EXPECT_DOUBLE_EQ(p2.endTime(), 2.0);
+    EXPECT_EQ(p2.sampleCount(), 21u);
+    EXPECT_LT((at(p2, 1.0) - Eigen::Vector2d(5.0, 6.0)).norm(), 1e-12);
+
+    const ObstacleTrack &p3 = tracks.tracks()[2];
+    EXPECT_EQ(p3.sampleCount(), 1u);
+    EXPECT_DOUBLE_EQ(p3.beginTime(), 1.6);
+    EXPECT_DOUBLE_EQ(p3.endTime(), 1.6);
+    Eigen::Vector2d p;
+    EXPECT_TRUE(p3.positionAt(1.6, &p));
+    EXPECT_EQ(p, Eigen::Vector2d(-1.0, 2.0));
+    EXPECT_FALSE(p3.positionAt(1.5, &p));
+    EXPECT_FALSE(p3.positionAt(1.7, &p));
+}
+
+TEST(EthUcyReader, LastAnnotationOffTheGridIsASample)
+{
+    // At 0.25 s per annotation pedestrian 2 ends at 1.25 s: samples 0, 0.1, ..., 1.2 and 1.25.
+    EthUcyReader::Options options;
+    options.period = 0.25;
+    options.radius = 0.3;
+    const MovingObstacles tracks = EthUcyReader(options).read(RESOURCES + "/small_sequence.txt");
+    const ObstacleTrack &p2 = tracks.tracks()[1];
+    EXPECT_DOUBLE_EQ(p2.radius(), 0.3);
+    ASSERT_EQ(p2.sampleCount(), 14u);
+    EXPECT_DOUBLE_EQ(p2.times()[12], 1.2);
+    EXPECT_DOUBLE_EQ(p2.times()[13], 1.25);
+    EXPECT_LT((p2.positions()[12] - Eigen::Vector2d(5.0, 5.0 + 2.0 * 1.2 / 1.25)).norm(), 1e-12);
+    EXPECT_EQ(p2.positions()[13], Eigen::Vector2d(5.0, 7.0));
+}
+
+TEST(EthUcyReader, FrameStepIsTheMostCommonDifference)
+{
+    auto make = [](std::vector<double> frames)
+    {
+        std::vector<EthUcyReader::Annotation> list;
+        for (double f : frames)
+        {
+            EthUcyReader::Annotation a;
+            a.frame = f;
+            list.push_back(a);
+        }
+        return list;
+    };
+    EXPECT_DOUBLE_EQ(EthUcyReader::frameStep(make({0, 10, 20, 30, 100, 110})), 10.0);
+    EXPECT_DOUBLE_EQ(EthUcyReader::frameStep(make({30, 0, 10, 10, 20})), 10.0);  // order and repeats do not matter
+    EXPECT_DOUBLE_EQ(EthUcyReader::frameStep(make({0, 5, 15})), 5.0);            // a tie: the smaller
+    EXPECT_DOUBLE_EQ(EthUcyReader::frameStep(make({0.0, 0.1, 0.2, 0.3})), 0.1);  // rounding in the differences
+    EXPECT_DOUBLE_EQ(EthUcyReader::frameStep(make({7})), 1.0);
+}
+
+TEST(EthUcyReader, BadInputNamesFileAndLine)
+{
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"bad_fields.txt:3: ", "expected 4 fields"},
+        {"bad_extra_field.txt:2: ", "found 5"},
+        {"bad_number.txt:2: ", "x 'abc' is not a number"},
+        {"bad_nan.txt:4: ", "y 'nan' is not a finite number"},
+        {"bad_overflow.txt:2: ", "not a finite number"},
+        {"bad_id.txt:2: ", "pedestrian id '1.5' is not a whole number"},
+        {"bad_duplicate.txt:4: ", "pedestrian 1 already has a line for frame 10 (line 2)"},
+        {"bad_empty.txt: ", "no observations"},
+    };
+    for (const auto &[where, reason] : cases)
+    {
+        const std::string file = where.substr(0, where.find(':'));
+        const std::string message = errorOf(RESOURCES + "/" + file);
+        EXPECT_NE(message.find(RESOURCES + "/" + where), std::string::npos) << message;
+        EXPECT_NE(message.find(reason), std::string::npos) << message;
+    }
+    EXPECT_EQ(errorOf(RESOURCES + "/no_such_file.txt"), RESOURCES + "/no_such_file.txt: cannot open");
+    EXPECT_NE(errorOf(RESOURCES).find("cannot open"), std::string::npos);
+}
+
+TEST(EthUcyReader, BadOptions)
+{
+    EthUcyReader::Options options;
+    options.period = 0.0;
+    EXPECT_THROW(EthUcyReader{options}, InputError);
+    options = EthUcyReader::Options();
+    options.radius = -0.4;
+    EXPECT_THROW(EthUcyReader{options}, InputError);
+    options = EthUcyReader::Options();
+    options.sampleRate = std::nan("");
+    EXPECT_THROW(EthUcyReader{options}, stplan::Exception);
+    EXPECT_THROW(reader().resample({}), InputError);
+}
