@@ -1,8 +1,10 @@
 # The closed-loop evaluation and benchmark runners, used by the stplan tool and by the tests.
 add_library(stplan_benchmarks
     src/ClosedLoopRunner.cpp
+    src/EvalOptionTable.cpp
     src/EvalReport.cpp
     src/CommandLine.cpp
+    src/TextValues.cpp
     src/ScenarioSnapshot.cpp
     src/TrialBatch.cpp
     src/BatchFiles.cpp

@@ -53,6 +53,7 @@ stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS st
 stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
+stplan_add_test(EvalOptionTableTest benchmarks/EvalOptionTableTest.cpp LIBS stplan::benchmarks)
 
 # A downstream CMake project configured and built against the installed tree.
 add_test(NAME CmakeExport

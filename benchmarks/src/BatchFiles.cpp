@@ -5,9 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <tuple>
 
+#include "TextValues.h"
+#include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::benchmarks
@@ -63,9 +64,14 @@ const char *SCENE_HEADER = "sweep_value,scenario,trial,id,t,x,y";
 /** Trials per setting whose true obstacles scenes.csv records. */
 constexpr int SCENE_TRIALS = 3;
 
-std::string trajectoryKey(const std::string &value, const std::string &planner, const std::string &scenario, int trial)
+/** The first `count` fields of a line of trajectories.csv (4: sweep value, planner, scenario, trial) or of
+    scenes.csv (3: sweep value, scenario, trial), joined: the key that finds the trial a line belongs to. */
+std::string joinFields(const std::vector<std::string> &fields, std::size_t count)
 {
-    return value + "," + planner + "," + scenario + "," + std::to_string(trial);
+    std::string key = fields[0];
+    for (std::size_t i = 1; i < count; ++i)
+        key += "," + fields[i];
+    return key;
 }
 
 void writeOutputs(const std::string &directory, const std::string &parameter, const std::string &information,
@@ -85,14 +91,101 @@ void writeOutputs(const std::string &directory, const std::string &parameter, co
     info << "parameter=" << parameter << '\n' << information;
 }
 
-/** batch.info's lines after the first: the closed-loop settings that label a batch's results. */
-std::string describe(const EvalOptions &options)
+/** batch.info: the swept parameter's name, and the closed-loop settings that label a batch's results. */
+struct BatchInformation
 {
-    std::ostringstream out;
-    out << "oracle=" << (options.oracle ? "true" : "false") << '\n'
-        << "realtime=" << (options.realtime ? "true" : "false") << '\n'
-        << "time_limit=" << options.timeLimit << '\n';
-    return out.str();
+    std::string parameter;
+    std::string settings;
+};
+
+BatchInformation readInformation(const std::string &shard)
+{
+    auto info = openForReading(shard, "batch.info");
+    std::string line;
+    std::getline(info, line);
+    if (line.rfind("parameter=", 0) != 0)
+        throw InputError(shard + "/batch.info:1: expected parameter=NAME");
+    BatchInformation information{line.substr(10), ""};
+    while (std::getline(info, line))
+        information.settings += line + '\n';
+    return information;
+}
+
+/** A trial read back from a shard, with its position in the batch. */
+struct PlacedTrial
+{
+    std::size_t setting;
+    std::size_t planner;
+    TrialResult result;
+};
+
+/** Every shard's trials in canonical order (by setting, planner, trial); throws if a trial is in two shards. */
+std::vector<PlacedTrial> readTrials(const std::vector<std::string> &shards)
+{
+    std::vector<PlacedTrial> all;
+    for (const auto &shard : shards)
+    {
+        auto in = openForReading(shard, "runs_detail.csv");
+        std::vector<std::pair<std::size_t, std::size_t>> positions;
+        auto trials = EvalReport::readRunsDetail(in, shard + "/runs_detail.csv", &positions);
+        for (std::size_t i = 0; i < trials.size(); ++i)
+            all.push_back({positions[i].first, positions[i].second, std::move(trials[i])});
+    }
+    const auto key = [](const PlacedTrial &t) { return std::tie(t.setting, t.planner, t.result.trial); };
+    std::sort(all.begin(), all.end(), [&key](const PlacedTrial &a, const PlacedTrial &b) { return key(a) < key(b); });
+    for (std::size_t i = 1; i < all.size(); ++i)
+        if (key(all[i]) == key(all[i - 1]))
+            throw InputError("merge: trial " + std::to_string(all[i].result.trial) + " of " + all[i].result.planner +
+                             " appears in two shards");
+    return all;
+}
+
+/** Where the lines of trajectories.csv and scenes.csv go in a merge: the canonical rank of the trial they belong
+    to, found by the key their first fields spell. */
+struct LineRanks
+{
+    std::map<std::string, std::size_t> trajectory;
+    std::map<std::string, std::size_t> scene;
+};
+
+/** The lines of one shard's trajectories.csv (or scenes.csv), each with the rank of its trial. */
+void readKeyedLines(const std::string &shard, bool scenes, const LineRanks &ranks, std::size_t &order,
+                    std::vector<KeyedLine> &lines)
+{
+    const std::string file = scenes ? "scenes.csv" : "trajectories.csv";
+    auto in = openForReading(shard, file);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line))
+    {
+        if (line.empty())
+            continue;
+        const auto fields = detail::splitFields(line, ',');
+        if (fields.size() != 7)
+            throw InputError(shard + "/" + file + ": malformed line");
+        const auto &rank = scenes ? ranks.scene : ranks.trajectory;
+        const auto it = rank.find(joinFields(fields, scenes ? 3 : 4));
+        lines.push_back({it == rank.end() ? 0 : it->second, order++, line});
+    }
+}
+
+/** Trajectories and scenes of all shards, re-ordered as the single run writes them. */
+void writeMergedLines(const std::string &directory, const std::vector<std::string> &shards, const LineRanks &ranks)
+{
+    std::vector<KeyedLine> trajectoryLines;
+    std::vector<KeyedLine> sceneLines;
+    std::size_t order = 0;
+    for (const auto &shard : shards)
+    {
+        readKeyedLines(shard, false, ranks, order, trajectoryLines);
+        readKeyedLines(shard, true, ranks, order, sceneLines);
+    }
+    auto trajectories = openForWriting(directory, "trajectories.csv");
+    trajectories << TRAJECTORY_HEADER << '\n';
+    writeSorted(trajectories, std::move(trajectoryLines));
+    auto scenes = openForWriting(directory, "scenes.csv");
+    scenes << SCENE_HEADER << '\n';
+    writeSorted(scenes, std::move(sceneLines));
 }
 }  // namespace
 
@@ -104,7 +197,8 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
     for (const auto &job : jobs)
         positions.emplace_back(job.setting, job.planner);
     const auto rows = EvalReport::summarise(results);
-    writeOutputs(directory, parameter, describe(batch.settings().front().options), results, positions, rows);
+    writeOutputs(directory, parameter, EvalOptionTable::record(batch.settings().front().options), results, positions,
+                 rows);
 
     auto trajectories = openForWriting(directory, "trajectories.csv");
     trajectories << TRAJECTORY_HEADER << '\n';
@@ -147,94 +241,23 @@ std::vector<SummaryRow> BatchFiles::merge(const std::vector<std::string> &shards
 {
     if (shards.empty())
         throw InputError("merge: needs at least one shard folder");
-    std::string parameter;
-    std::string information;
-    {
-        auto info = openForReading(shards.front(), "batch.info");
-        std::string line;
-        std::getline(info, line);
-        if (line.rfind("parameter=", 0) != 0)
-            throw InputError(shards.front() + "/batch.info:1: expected parameter=NAME");
-        parameter = line.substr(10);
-        while (std::getline(info, line))
-            information += line + '\n';
-    }
-    // Trials in canonical order: by setting, planner, trial.
-    std::vector<std::tuple<std::size_t, std::size_t, int, TrialResult>> all;
-    for (const auto &shard : shards)
-    {
-        auto in = openForReading(shard, "runs_detail.csv");
-        std::vector<std::pair<std::size_t, std::size_t>> positions;
-        auto trials = EvalReport::readRunsDetail(in, shard + "/runs_detail.csv", &positions);
-        for (std::size_t i = 0; i < trials.size(); ++i)
-            all.emplace_back(positions[i].first, positions[i].second, trials[i].trial, std::move(trials[i]));
-    }
-    std::sort(all.begin(), all.end(),
-              [](const auto &a, const auto &b)
-              {
-                  return std::tie(std::get<0>(a), std::get<1>(a), std::get<2>(a)) <
-                         std::tie(std::get<0>(b), std::get<1>(b), std::get<2>(b));
-              });
+    const BatchInformation information = readInformation(shards.front());
+    std::vector<PlacedTrial> trials = readTrials(shards);
     std::vector<TrialResult> results;
     std::vector<std::pair<std::size_t, std::size_t>> positions;
-    std::map<std::string, std::size_t> trajectoryRank;
-    std::map<std::string, std::size_t> sceneRank;
-    for (std::size_t i = 0; i < all.size(); ++i)
+    LineRanks ranks;
+    for (std::size_t i = 0; i < trials.size(); ++i)
     {
-        auto &r = std::get<3>(all[i]);
-        if (i > 0 && std::tie(std::get<0>(all[i]), std::get<1>(all[i]), std::get<2>(all[i])) ==
-                         std::tie(std::get<0>(all[i - 1]), std::get<1>(all[i - 1]), std::get<2>(all[i - 1])))
-            throw InputError("merge: trial " + std::to_string(r.trial) + " of " + r.planner + " appears in two shards");
-        trajectoryRank[trajectoryKey(r.sweepValue, r.planner, r.scenario, r.trial)] = i;
-        sceneRank.emplace(r.sweepValue + "," + r.scenario + "," + std::to_string(r.trial), i);
-        positions.emplace_back(std::get<0>(all[i]), std::get<1>(all[i]));
+        auto &r = trials[i].result;
+        const std::string trial = std::to_string(r.trial);
+        ranks.trajectory[joinFields({r.sweepValue, r.planner, r.scenario, trial}, 4)] = i;
+        ranks.scene.emplace(joinFields({r.sweepValue, r.scenario, trial}, 3), i);
+        positions.emplace_back(trials[i].setting, trials[i].planner);
         results.push_back(std::move(r));
     }
     const auto rows = EvalReport::summarise(results);
-    writeOutputs(directory, parameter, information, results, positions, rows);
-
-    // Trajectories and scenes, re-ordered as the single run writes them.
-    std::vector<KeyedLine> trajectoryLines;
-    std::vector<KeyedLine> sceneLines;
-    std::size_t order = 0;
-    for (const auto &shard : shards)
-    {
-        for (const bool scenes : {false, true})
-        {
-            auto in = openForReading(shard, scenes ? "scenes.csv" : "trajectories.csv");
-            std::string line;
-            std::getline(in, line);
-            while (std::getline(in, line))
-            {
-                if (line.empty())
-                    continue;
-                std::vector<std::string> fields;
-                std::stringstream stream(line);
-                std::string field;
-                while (std::getline(stream, field, ','))
-                    fields.push_back(field);
-                if (fields.size() != 7)
-                    throw InputError(shard + (scenes ? "/scenes.csv" : "/trajectories.csv") + ": malformed line");
-                if (scenes)
-                {
-                    const auto it = sceneRank.find(fields[0] + "," + fields[1] + "," + fields[2]);
-                    sceneLines.push_back({it == sceneRank.end() ? 0 : it->second, order++, line});
-                }
-                else
-                {
-                    const auto it =
-                        trajectoryRank.find(fields[0] + "," + fields[1] + "," + fields[2] + "," + fields[3]);
-                    trajectoryLines.push_back({it == trajectoryRank.end() ? 0 : it->second, order++, line});
-                }
-            }
-        }
-    }
-    auto trajectories = openForWriting(directory, "trajectories.csv");
-    trajectories << TRAJECTORY_HEADER << '\n';
-    writeSorted(trajectories, std::move(trajectoryLines));
-    auto scenes = openForWriting(directory, "scenes.csv");
-    scenes << SCENE_HEADER << '\n';
-    writeSorted(scenes, std::move(sceneLines));
+    writeOutputs(directory, information.parameter, information.settings, results, positions, rows);
+    writeMergedLines(directory, shards, ranks);
     return rows;
 }
 }  // namespace stplan::benchmarks

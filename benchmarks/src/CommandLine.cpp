@@ -4,7 +4,6 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -15,13 +14,15 @@
 #include <set>
 #include <sstream>
 
+#include "TextValues.h"
 #include "stplan/benchmarks/BatchFiles.h"
 #include "stplan/benchmarks/BenchmarkRunner.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
+#include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/benchmarks/EvalReport.h"
 #include "stplan/benchmarks/TrialBatch.h"
-#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 
 #ifndef STPLAN_DATA_DIR
@@ -32,22 +33,56 @@ namespace stplan::benchmarks
 {
 namespace
 {
-const char *USAGE =
+using detail::parseInteger;
+using detail::parseNumber;
+
+const char *COMMANDS =
     "usage: stplan planners [--describe]\n"
     "       stplan eval --scenario NAME --planner P1[,P2...] --trials N --seed S [--set key=value]... --out DIR\n"
     "                   [--jobs N] [--shard i/n]\n"
     "       stplan sweep --param NAME=V1,V2,... (then the eval options; NAME is a --set key or scenario)\n"
     "       stplan merge --out DIR SHARD_DIR...\n"
     "       stplan bench --scenario NAME --planner P1[,P2...] [--runs N] [--time-limit SECONDS] [--seed S]\n"
-    "                    [--at T1[,T2...]] [--set key=value]... --out FILE.log\n"
-    "\n"
-    "NAME is sim, a sequence (students001, students003, crowds_zara01, crowds_zara02, crowds_zara03, biwi_eth,\n"
-    "biwi_hotel), or a path to an ETH/UCY-layout dataset or a .yaml scenario. --set keys: control_period,\n"
-    "max_time, goal_tolerance, time_limit, horizon, oracle, realtime, safety_margin; planner.PARAM for a planner "
-    "parameter; scenario "
-    "keys\n"
-    "(sim: obstacles, speed_min, speed_max, safe_distance, v_max, size, duration; sequences: period,\n"
-    "safe_distance, v_max).\n";
+    "                    [--at T1[,T2...]] [--set key=value]... --out FILE.log\n";
+
+/** The width of the widest line of COMMANDS, which the paragraph after them keeps to. */
+constexpr std::size_t USAGE_WIDTH = 106;
+
+/** The words of text on lines of at most width characters (a longer word has a line of its own). */
+std::string wrapWords(const std::string &text, std::size_t width)
+{
+    std::stringstream words(text);
+    std::string word;
+    std::string wrapped;
+    std::size_t lineLength = 0;
+    while (words >> word)
+    {
+        if (lineLength > 0)
+        {
+            const bool fits = lineLength + 1 + word.size() <= width;
+            wrapped += fits ? ' ' : '\n';
+            lineLength = fits ? lineLength + 1 : 0;
+        }
+        wrapped += word;
+        lineLength += word.size();
+    }
+    return wrapped + '\n';
+}
+
+/** stplan --help: the commands, then the scenario names and the --set keys, those of EvalOptionTable first. */
+std::string usage()
+{
+    std::string keys;
+    for (const auto &row : EvalOptionTable::rows())
+        keys += (keys.empty() ? "" : ", ") + std::string(row.key);
+    const std::string names =
+        "NAME is sim, a sequence (students001, students003, crowds_zara01, crowds_zara02, crowds_zara03, biwi_eth, "
+        "biwi_hotel), or a path to an ETH/UCY-layout dataset or a .yaml scenario. --set keys: " +
+        keys +
+        "; planner.PARAM for a planner parameter; scenario keys (sim: obstacles, speed_min, speed_max, safe_distance, "
+        "v_max, size, duration; sequences: period, safe_distance, v_max).";
+    return std::string(COMMANDS) + "\n" + wrapWords(names, USAGE_WIDTH);
+}
 
 std::string dataDirectory()
 {
@@ -58,49 +93,13 @@ std::string dataDirectory()
 
 std::vector<std::string> splitList(const std::string &text, const std::string &option)
 {
-    std::vector<std::string> items;
-    std::stringstream stream(text);
-    std::string item;
-    while (std::getline(stream, item, ','))
-    {
+    const std::vector<std::string> items = detail::splitFields(text, ',');
+    for (const auto &item : items)
         if (item.empty())
             throw InputError(option + " " + text + ": empty name in the list");
-        items.push_back(item);
-    }
     if (items.empty())
         throw InputError(option + ": needs at least one name");
     return items;
-}
-
-double parseNumber(const std::string &text, const std::string &option)
-{
-    char *end = nullptr;
-    errno = 0;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-        throw InputError(option + " " + text + ": not a finite number");
-    return value;
-}
-
-long long parseInteger(const std::string &text, const std::string &option, long long minimum)
-{
-    char *end = nullptr;
-    errno = 0;
-    const long long value = std::strtoll(text.c_str(), &end, 10);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-        throw InputError(option + " " + text + ": not a whole number");
-    if (value < minimum)
-        throw InputError(option + " " + text + ": must be at least " + std::to_string(minimum));
-    return value;
-}
-
-bool parseBool(const std::string &text, const std::string &option)
-{
-    if (text == "true" || text == "1" || text == "yes")
-        return true;
-    if (text == "false" || text == "0" || text == "no")
-        return false;
-    throw InputError(option + " " + text + ": must be true or false");
 }
 
 /** Options after the subcommand: --name value pairs, --set may repeat. */
@@ -138,7 +137,22 @@ std::string require(const ParsedOptions &parsed, const std::string &name)
     return it->second;
 }
 
-/** Sorts the --set key=value pairs into runner, planner and scenario settings. */
+/** The value of an optional option, or null. */
+const std::string *findOption(const ParsedOptions &parsed, const std::string &name)
+{
+    const auto it = parsed.single.find(name);
+    return it == parsed.single.end() ? nullptr : &it->second;
+}
+
+/** Throws the one-line "unknown planner" error for the first name the registry does not know, before any work. */
+void requireKnownPlanners(const planners::PlannerRegistry &registry, const std::vector<std::string> &names)
+{
+    for (const auto &name : names)
+        if (!registry.contains(name))
+            registry.create(name, nullptr);
+}
+
+/** Sorts the --set key=value pairs into closed-loop (with planner) and scenario settings. */
 void applySets(const std::vector<std::string> &sets, EvalOptions &eval, scenarios::ScenarioOptions &scenario)
 {
     for (const auto &set : sets)
@@ -148,30 +162,7 @@ void applySets(const std::vector<std::string> &sets, EvalOptions &eval, scenario
             throw InputError("--set " + set + ": expected key=value");
         const std::string key = set.substr(0, equals);
         const std::string value = set.substr(equals + 1);
-        const std::string option = "--set " + key;
-        if (key.rfind("planner.", 0) == 0)
-        {
-            if (key.size() == 8)
-                throw InputError(option + ": needs a parameter name after planner.");
-            eval.plannerParameters[key.substr(8)] = value;
-        }
-        else if (key == "control_period")
-            eval.controlPeriod = parseNumber(value, option);
-        else if (key == "max_time")
-            eval.maxTime = parseNumber(value, option);
-        else if (key == "goal_tolerance")
-            eval.goalTolerance = parseNumber(value, option);
-        else if (key == "time_limit")
-            eval.timeLimit = parseNumber(value, option);
-        else if (key == "horizon")
-            eval.horizon = parseNumber(value, option);
-        else if (key == "oracle")
-            eval.oracle = parseBool(value, option);
-        else if (key == "realtime")
-            eval.realtime = parseBool(value, option);
-        else if (key == "safety_margin")
-            eval.safetyMargin = parseNumber(value, option);
-        else
+        if (!EvalOptionTable::set(key, value, eval))
             scenario.overrides[key] = value;  // checked by the scenario that reads it
     }
 }
@@ -212,19 +203,17 @@ BatchArguments parseBatchArguments(const ParsedOptions &parsed)
     arguments.seed = static_cast<std::uint64_t>(parseInteger(require(parsed, "--seed"), "--seed", 0));
     arguments.out = require(parsed, "--out");
     arguments.sets = parsed.sets;
-    const auto jobs = parsed.single.find("--jobs");
-    if (jobs != parsed.single.end())
-        arguments.jobs = static_cast<int>(parseInteger(jobs->second, "--jobs", 1));
-    const auto shard = parsed.single.find("--shard");
-    if (shard != parsed.single.end())
+    if (const auto *jobs = findOption(parsed, "--jobs"))
+        arguments.jobs = static_cast<int>(parseInteger(*jobs, "--jobs", 1));
+    if (const auto *shard = findOption(parsed, "--shard"))
     {
-        const auto slash = shard->second.find('/');
+        const auto slash = shard->find('/');
         if (slash == std::string::npos)
-            throw InputError("--shard " + shard->second + ": expected i/n, with 0 <= i < n");
-        arguments.shard.index = static_cast<int>(parseInteger(shard->second.substr(0, slash), "--shard", 0));
-        arguments.shard.count = static_cast<int>(parseInteger(shard->second.substr(slash + 1), "--shard", 1));
+            throw InputError("--shard " + *shard + ": expected i/n, with 0 <= i < n");
+        arguments.shard.index = static_cast<int>(parseInteger(shard->substr(0, slash), "--shard", 0));
+        arguments.shard.count = static_cast<int>(parseInteger(shard->substr(slash + 1), "--shard", 1));
         if (arguments.shard.index >= arguments.shard.count)
-            throw InputError("--shard " + shard->second + ": expected i/n, with 0 <= i < n");
+            throw InputError("--shard " + *shard + ": expected i/n, with 0 <= i < n");
     }
     return arguments;
 }
@@ -245,9 +234,7 @@ int runBatch(const BatchArguments &arguments, std::vector<EvalSetting> settings,
              const char *command)
 {
     const planners::PlannerRegistry registry = planners::PlannerRegistry::withDefaults();
-    for (const auto &name : arguments.planners)
-        if (!registry.contains(name))
-            registry.create(name, nullptr);  // throws the one-line "unknown planner" error before any work
+    requireKnownPlanners(registry, arguments.planners);
     const TrialBatch batch(std::move(settings), arguments.planners, arguments.trials, arguments.seed, registry);
     batch.check();
     for (const auto &setting : batch.settings())
@@ -333,6 +320,60 @@ bool hasSet(const std::vector<std::string> &sets, const std::string &key)
     return false;
 }
 
+/** bench's settings from its options and --set pairs (the horizon only when it is set: its default depends on
+    the scenario); the scenario's settings go into scenarioOptions. */
+BenchmarkOptions readBenchmarkOptions(const ParsedOptions &parsed, scenarios::ScenarioOptions &scenarioOptions)
+{
+    for (const auto &row : EvalOptionTable::rows())
+        if (row.closedLoopOnly && hasSet(parsed.sets, row.key))
+            throw InputError(std::string("--set ") + row.key + ": a closed-loop setting, not used by stplan bench");
+    BenchmarkOptions options;
+    if (const auto *seed = findOption(parsed, "--seed"))
+        options.seed = static_cast<std::uint64_t>(parseInteger(*seed, "--seed", 0));
+    // OMPL's planners draw from RNGs seeded from this (0 is not a seed OMPL accepts).
+    if (options.seed > 0)
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed));
+    EvalOptions eval;
+    scenarioOptions.seed = options.seed;
+    applySets(parsed.sets, eval, scenarioOptions);
+    options.goalTolerance = eval.goalTolerance;
+    options.observationPeriod = eval.controlPeriod;
+    options.oracle = eval.oracle;
+    options.plannerParameters = eval.plannerParameters;
+    if (hasSet(parsed.sets, "horizon"))
+        options.horizon = eval.horizon;
+    if (const auto *limit = findOption(parsed, "--time-limit"))
+        options.timeLimit = parseNumber(*limit, "--time-limit");
+    else if (hasSet(parsed.sets, "time_limit"))
+        options.timeLimit = eval.timeLimit;
+    if (!(options.timeLimit > 0.0))
+        throw InputError("--time-limit: must be a positive number of seconds");
+    if (const auto *at = findOption(parsed, "--at"))
+        for (const auto &time : splitList(*at, "--at"))
+            options.snapshotTimes.push_back(parseNumber(time, "--at"));
+    return options;
+}
+
+/** Runs per planner when --runs is not given: within a minute. OMPL checks the time limit every 0.1 s, and a run
+    costs a little more than its limit. */
+int defaultRuns(double timeLimit, std::size_t planners)
+{
+    const double perRun = std::ceil(timeLimit / 0.1 - 1e-9) * 0.1 + 0.05;
+    const double budget = 45.0 / (static_cast<double>(planners) * perRun);
+    return static_cast<int>(std::clamp(std::floor(budget), 1.0, 20.0));
+}
+
+void printBenchmarkTable(const std::vector<BenchmarkSummaryRow> &rows)
+{
+    std::cout << std::left << std::setw(28) << "planner" << std::right << std::setw(6) << "runs" << std::setw(9)
+              << "solved" << std::setw(9) << "approx" << std::setw(12) << "mean_time_s" << std::setw(15)
+              << "mean_arrival_s" << '\n';
+    for (const auto &row : rows)
+        std::cout << std::left << std::setw(28) << row.planner << std::right << std::setw(6) << row.runs << std::setw(9)
+                  << row.solved << std::setw(9) << row.approximate << std::setw(12) << std::fixed
+                  << std::setprecision(3) << row.meanTime << std::setw(15) << row.meanArrivalTime << '\n';
+}
+
 /** stplan bench: one-shot queries on scenario snapshots through OMPL's Benchmark (BenchmarkRunner). */
 int commandBench(const std::vector<std::string> &args)
 {
@@ -341,58 +382,21 @@ int commandBench(const std::vector<std::string> &args)
     const std::string scenarioName = require(parsed, "--scenario");
     const auto plannerNames = splitList(require(parsed, "--planner"), "--planner");
     const std::string out = require(parsed, "--out");
-    const auto option = [&parsed](const std::string &name) -> const std::string *
-    {
-        const auto it = parsed.single.find(name);
-        return it == parsed.single.end() ? nullptr : &it->second;
-    };
-
-    for (const char *key : {"max_time", "realtime", "safety_margin"})
-        if (hasSet(parsed.sets, key))
-            throw InputError(std::string("--set ") + key + ": a closed-loop setting, not used by stplan bench");
-    BenchmarkOptions options;
-    if (const auto *seed = option("--seed"))
-        options.seed = static_cast<std::uint64_t>(parseInteger(*seed, "--seed", 0));
-    // OMPL's planners draw from RNGs seeded from this (0 is not a seed OMPL accepts).
-    if (options.seed > 0)
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed));
-    EvalOptions eval;
     scenarios::ScenarioOptions scenarioOptions;
-    scenarioOptions.seed = options.seed;
-    applySets(parsed.sets, eval, scenarioOptions);
-    options.goalTolerance = eval.goalTolerance;
-    options.observationPeriod = eval.controlPeriod;
-    options.oracle = eval.oracle;
-    options.plannerParameters = eval.plannerParameters;
-    if (const auto *limit = option("--time-limit"))
-        options.timeLimit = parseNumber(*limit, "--time-limit");
-    else if (hasSet(parsed.sets, "time_limit"))
-        options.timeLimit = eval.timeLimit;
-    if (!(options.timeLimit > 0.0))
-        throw InputError("--time-limit: must be a positive number of seconds");
-    if (const auto *at = option("--at"))
-        for (const auto &time : splitList(*at, "--at"))
-            options.snapshotTimes.push_back(parseNumber(time, "--at"));
+    BenchmarkOptions options = readBenchmarkOptions(parsed, scenarioOptions);
 
     const planners::PlannerRegistry registry = planners::PlannerRegistry::withDefaults();
-    for (const auto &name : plannerNames)
-        if (!registry.contains(name))
-            registry.create(name, nullptr);  // throws the one-line "unknown planner" error before any work
-    const scenarios::Scenario scenario = scenarios::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions);
+    requireKnownPlanners(registry, plannerNames);
+    const scenarios::Scenario scenario =
+        scenarios::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions);
     // A one-shot query must be able to reach the goal inside the time window: twice the straight-line time.
-    options.horizon =
-        hasSet(parsed.sets, "horizon")
-            ? eval.horizon
-            : std::max(5.0, 2.0 * (scenario.goal - scenario.start).cwiseAbs().maxCoeff() / scenario.limits.vMax);
-    if (const auto *runs = option("--runs"))
+    if (!hasSet(parsed.sets, "horizon"))
+        options.horizon =
+            std::max(5.0, 2.0 * (scenario.goal - scenario.start).cwiseAbs().maxCoeff() / scenario.limits.vMax);
+    if (const auto *runs = findOption(parsed, "--runs"))
         options.runs = static_cast<int>(parseInteger(*runs, "--runs", 1));
     else
-    {
-        // Within a minute: OMPL checks the time limit every 0.1 s, and a run costs a little more than its limit.
-        const double perRun = std::ceil(options.timeLimit / 0.1 - 1e-9) * 0.1 + 0.05;
-        const double budget = 45.0 / (static_cast<double>(plannerNames.size()) * perRun);
-        options.runs = static_cast<int>(std::clamp(std::floor(budget), 1.0, 20.0));
-    }
+        options.runs = defaultRuns(options.timeLimit, plannerNames.size());
 
     const BenchmarkRunner runner(scenario, registry, options);
     runner.check(plannerNames);
@@ -405,14 +409,7 @@ int commandBench(const std::vector<std::string> &args)
     log.close();
     if (!log)
         throw InputError("--out " + out + ": cannot write the file");
-
-    std::cout << std::left << std::setw(28) << "planner" << std::right << std::setw(6) << "runs" << std::setw(9)
-              << "solved" << std::setw(9) << "approx" << std::setw(12) << "mean_time_s" << std::setw(15)
-              << "mean_arrival_s" << '\n';
-    for (const auto &row : rows)
-        std::cout << std::left << std::setw(28) << row.planner << std::right << std::setw(6) << row.runs << std::setw(9)
-                  << row.solved << std::setw(9) << row.approximate << std::setw(12) << std::fixed
-                  << std::setprecision(3) << row.meanTime << std::setw(15) << row.meanArrivalTime << '\n';
+    printBenchmarkTable(rows);
     std::cerr << "bench: wrote " << out << " (ompl_benchmark_statistics " << out << " -d FILE.db makes the Planner "
               << "Arena database)\n";
     return 0;
@@ -426,7 +423,7 @@ int runCommandLine(const std::vector<std::string> &arguments)
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h" || arguments[0] == "help")
         {
-            std::cout << USAGE;
+            std::cout << usage();
             return arguments.empty() ? 2 : 0;
         }
         const std::string &command = arguments[0];

@@ -17,7 +17,9 @@ namespace stplan::benchmarks
     - runs_detail.csv: every trial with each planning call's times and its position in the batch (what merge reads);
     - trajectories.csv: the executed robot paths; scenes.csv: the true obstacle positions during trials 0-2 of every
       setting, every 0.2 s (for the trajectory figures);
-    - batch.info: the swept parameter's name, and the oracle, realtime and time_limit settings. */
+    - batch.info: `parameter=NAME` (the swept parameter, empty for an eval), then the closed-loop settings as
+      EvalOptionTable::record writes them (key=value, every row of the table, then planner.NAME=VALUE). They are
+      those of the first setting: in a sweep over a closed-loop setting, the swept column holds each row's value. */
 class BatchFiles
 {
 public:

@@ -6,7 +6,8 @@
 namespace stplan::benchmarks
 {
 /** \brief Settings of the closed-loop evaluation (DESIGN.md Section 7). Set from the command line with
-    `--set key=value` (the key is given after each field). */
+    `--set key=value` (the key is given after each field); EvalOptionTable holds each field's key and range, and a
+    new field needs a row there. */
 struct EvalOptions
 {
     /** control_period: the robot executes this much of each plan before planning again, s. */
