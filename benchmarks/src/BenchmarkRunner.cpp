@@ -12,7 +12,9 @@
 #include <limits>
 #include <sstream>
 
+#include "ConfiguredPlanner.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
+#include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
@@ -45,36 +47,101 @@ void requirePositive(double value, const char *option)
         throw InputError(std::string(option) + ": must be a positive number");
 }
 
-/** The named planner with the parameters that it declares set (the others are for other planners). */
-ompl::base::PlannerPtr makePlanner(const planners::PlannerRegistry &registry, const std::string &plannerName,
-                                   const ompl::base::SpaceInformationPtr &si,
-                                   const std::map<std::string, std::string> &parameters, bool requireAll)
+void addExperimentParameters(ompl::tools::Benchmark &benchmark, const scenarios::Scenario &scenario,
+                             const BenchmarkOptions &options, std::size_t snapshots)
 {
-    ompl::base::PlannerPtr planner = registry.create(plannerName, si);
-    for (const auto &[name, value] : parameters)
+    benchmark.addExperimentParameter("scenario", "TEXT", oneToken(scenario.name));
+    benchmark.addExperimentParameter("snapshots", "INTEGER", std::to_string(snapshots));
+    benchmark.addExperimentParameter("scenario_seed", "INTEGER", std::to_string(options.seed));
+    benchmark.addExperimentParameter("horizon", "REAL", ompl::toString(options.horizon));
+    benchmark.addExperimentParameter("goal_tolerance", "REAL", ompl::toString(options.goalTolerance));
+    benchmark.addExperimentParameter("v_max", "REAL", ompl::toString(scenario.limits.vMax));
+    benchmark.addExperimentParameter("safe_distance", "REAL", ompl::toString(scenario.limits.safeDistance));
+    benchmark.addExperimentParameter("oracle", "BOOLEAN", options.oracle ? "1" : "0");
+}
+
+/** The run properties of the query: which snapshot it was, and the planner's front-end and back-end times (a
+    planner without that split is all front end). */
+void addSnapshotProperties(const ompl::base::PlannerPtr &planner, std::size_t snapshot, double t,
+                           ompl::tools::Benchmark::RunProperties &run)
+{
+    planners::OptimizingPlanner::addRunProperties(planner, run);
+    run["snapshot INTEGER"] = std::to_string(snapshot);
+    run["snapshot_time REAL"] = ompl::toString(t);
+    if (run.count("front_end_time REAL") == 0)
     {
-        const std::string option = "--set planner." + name + "=" + value;
-        if (!planner->params().hasParam(name))
-        {
-            if (requireAll)
-                throw InputError(option + ": " + plannerName + " has no such parameter");
-            continue;
-        }
-        try
-        {
-            if (!planner->params().setParam(name, value))
-                throw InputError(option + ": not a valid value");
-        }
-        catch (const InputError &)
-        {
-            throw;
-        }
-        catch (const std::exception &e)
-        {
-            throw InputError(option + ": " + e.what());
-        }
+        run["front_end_time REAL"] = run["time REAL"];
+        run["back_end_time REAL"] = "0";
     }
-    return planner;
+}
+
+/** The run properties of the returned path: its minimum clearance from the predicted obstacles (through the motion
+    validator) and from the true ones, and, for an exact solution, its arrival time after the snapshot time t. */
+void addPathProperties(const ext::StateTimeSetup &setup, const ext::StateTimeMotionValidator *validator,
+                       const ext::World &world, double t, ompl::tools::Benchmark::RunProperties &run)
+{
+    double clearance = std::numeric_limits<double>::infinity();
+    double trueClearance = std::numeric_limits<double>::infinity();
+    double arrival = std::numeric_limits<double>::quiet_NaN();
+    if (setup.haveSolutionPath())
+    {
+        const auto &path = setup.getSolutionPath();
+        const auto &truth = world.groundTruth();
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        {
+            const auto *a = path.getState(i)->as<StateTimeSpace::StateType>();
+            const auto *b = path.getState(i + 1)->as<StateTimeSpace::StateType>();
+            if (validator)
+                clearance = std::min(clearance, validator->minimumClearance(a, b));
+            trueClearance =
+                std::min({trueClearance, truth.minimumClearance(a->position(), a->time(), b->position(), b->time()),
+                          world.staticObstacles().minimumClearance(a->position(), b->position())});
+        }
+        if (setup.haveExactSolutionPath())
+            arrival = path.getState(path.getStateCount() - 1)->as<StateTimeSpace::StateType>()->time() - t;
+    }
+    run["min_clearance REAL"] = real(clearance);
+    run["true_min_clearance REAL"] = real(trueClearance);
+    run["arrival_time REAL"] = real(arrival);
+}
+
+/** Writes OMPL's log. Debian's OMPL writes "OMPL version " with an empty version: the real one goes in the first
+    line. */
+void writeLog(const ompl::tools::Benchmark &benchmark, std::ostream &log)
+{
+    std::ostringstream buffer;
+    if (!benchmark.saveResultsToStream(buffer))
+        throw Exception("bench: OMPL's Benchmark recorded no data");
+    const std::string text = buffer.str();
+    const std::size_t endOfLine = text.find('\n');
+    log << BenchmarkRunner::omplVersionLine() << text.substr(endOfLine == std::string::npos ? text.size() : endOfLine);
+}
+
+/** One planner's summary line from the runs that OMPL's Benchmark recorded. */
+BenchmarkSummaryRow summarise(const ompl::tools::Benchmark::PlannerExperiment &experiment)
+{
+    BenchmarkSummaryRow row;
+    row.planner = experiment.name;
+    for (const auto &r : experiment.runs)
+    {
+        ++row.runs;
+        const auto value = [&r](const std::string &key)
+        {
+            const auto it = r.find(key);
+            return it == r.end() ? std::string() : it->second;
+        };
+        const bool solved = value("solved BOOLEAN") == "1";
+        row.solved += solved ? 1 : 0;
+        row.approximate += !solved && value("approximate solution BOOLEAN") == "1" ? 1 : 0;
+        row.meanTime += std::stod(value("time REAL").empty() ? "0" : value("time REAL"));
+        if (solved && !value("arrival_time REAL").empty())
+            row.meanArrivalTime += std::stod(value("arrival_time REAL"));
+    }
+    if (row.runs > 0)
+        row.meanTime /= row.runs;
+    if (row.solved > 0)
+        row.meanArrivalTime /= row.solved;
+    return row;
 }
 }  // namespace
 
@@ -92,10 +159,9 @@ BenchmarkRunner::BenchmarkRunner(const scenarios::Scenario &scenario, const plan
         throw InputError("--runs: must be at least 1");
     requirePositive(options_.timeLimit, "--time-limit");
     requirePositive(options_.memoryLimit, "memory limit");
-    requirePositive(options_.horizon, "--set horizon");
-    requirePositive(options_.observationPeriod, "--set control_period");
-    if (!std::isfinite(options_.goalTolerance) || options_.goalTolerance < 0.0)
-        throw InputError("--set goal_tolerance: must be a non-negative number");
+    EvalOptionTable::checkRange("horizon", options_.horizon);
+    EvalOptionTable::checkRange("control_period", options_.observationPeriod);
+    EvalOptionTable::checkRange("goal_tolerance", options_.goalTolerance);
     snapshotTimes_ = options_.snapshotTimes;
     if (snapshotTimes_.empty())
     {
@@ -128,7 +194,8 @@ void BenchmarkRunner::check(const std::vector<std::string> &plannerNames) const
             throw InputError("--set planner." + name + "=" + value + ": none of the planners has such a parameter");
     }
     for (const auto &plannerName : plannerNames)
-        makePlanner(registry_, plannerName, si, options_.plannerParameters, false);
+        detail::createConfiguredPlanner(registry_, plannerName, si, options_.plannerParameters,
+                                        detail::UndeclaredParameter::SKIP);
 }
 
 std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::string> &plannerNames,
@@ -145,7 +212,8 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
 
     std::vector<ompl::base::PlannerPtr> planners;
     for (const auto &plannerName : plannerNames)
-        planners.push_back(makePlanner(registry_, plannerName, si, options_.plannerParameters, false));
+        planners.push_back(detail::createConfiguredPlanner(registry_, plannerName, si, options_.plannerParameters,
+                                                           detail::UndeclaredParameter::SKIP));
 
     const ext::ConstantVelocityPredictor predictor;
     const auto applySnapshot = [&](std::size_t k)
@@ -161,14 +229,7 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
     setup.setPlanner(planners.front());
 
     ompl::tools::Benchmark benchmark(setup, oneToken(scenario_.name));
-    benchmark.addExperimentParameter("scenario", "TEXT", oneToken(scenario_.name));
-    benchmark.addExperimentParameter("snapshots", "INTEGER", std::to_string(snapshotTimes_.size()));
-    benchmark.addExperimentParameter("scenario_seed", "INTEGER", std::to_string(options_.seed));
-    benchmark.addExperimentParameter("horizon", "REAL", ompl::toString(options_.horizon));
-    benchmark.addExperimentParameter("goal_tolerance", "REAL", ompl::toString(options_.goalTolerance));
-    benchmark.addExperimentParameter("v_max", "REAL", ompl::toString(scenario_.limits.vMax));
-    benchmark.addExperimentParameter("safe_distance", "REAL", ompl::toString(scenario_.limits.safeDistance));
-    benchmark.addExperimentParameter("oracle", "BOOLEAN", options_.oracle ? "1" : "0");
+    addExperimentParameters(benchmark, scenario_, options_, snapshotTimes_.size());
     for (const auto &planner : planners)
         benchmark.addPlanner(planner);
 
@@ -192,39 +253,9 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
     benchmark.setPostRunEvent(
         [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
         {
-            planners::OptimizingPlanner::addRunProperties(planner, run);
             const std::size_t k = runIndex % snapshotTimes_.size();
-            const double t = snapshotTimes_[k];
-            run["snapshot INTEGER"] = std::to_string(k);
-            run["snapshot_time REAL"] = ompl::toString(t);
-            if (run.count("front_end_time REAL") == 0)
-            {
-                run["front_end_time REAL"] = run["time REAL"];
-                run["back_end_time REAL"] = "0";
-            }
-            double clearance = std::numeric_limits<double>::infinity();
-            double trueClearance = std::numeric_limits<double>::infinity();
-            double arrival = std::numeric_limits<double>::quiet_NaN();
-            if (setup.haveSolutionPath())
-            {
-                const auto &path = setup.getSolutionPath();
-                const auto &truth = scenario_.world.groundTruth();
-                for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-                {
-                    const auto *a = path.getState(i)->as<StateTimeSpace::StateType>();
-                    const auto *b = path.getState(i + 1)->as<StateTimeSpace::StateType>();
-                    if (validator)
-                        clearance = std::min(clearance, validator->minimumClearance(a, b));
-                    trueClearance = std::min(
-                        {trueClearance, truth.minimumClearance(a->position(), a->time(), b->position(), b->time()),
-                         scenario_.world.staticObstacles().minimumClearance(a->position(), b->position())});
-                }
-                if (setup.haveExactSolutionPath())
-                    arrival = path.getState(path.getStateCount() - 1)->as<StateTimeSpace::StateType>()->time() - t;
-            }
-            run["min_clearance REAL"] = real(clearance);
-            run["true_min_clearance REAL"] = real(trueClearance);
-            run["arrival_time REAL"] = real(arrival);
+            addSnapshotProperties(planner, k, snapshotTimes_[k], run);
+            addPathProperties(setup, validator.get(), scenario_.world, snapshotTimes_[k], run);
             ++runIndex;
         });
 
@@ -236,40 +267,10 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
     benchmark.benchmark(request);
     std::cerr << '\n';
 
-    // Debian's OMPL writes "OMPL version " with an empty version: put the real one in the first line.
-    std::ostringstream buffer;
-    if (!benchmark.saveResultsToStream(buffer))
-        throw Exception("bench: OMPL's Benchmark recorded no data");
-    const std::string text = buffer.str();
-    const std::size_t endOfLine = text.find('\n');
-    log << omplVersionLine() << text.substr(endOfLine == std::string::npos ? text.size() : endOfLine);
-
+    writeLog(benchmark, log);
     std::vector<BenchmarkSummaryRow> rows;
     for (const auto &experiment : benchmark.getRecordedExperimentData().planners)
-    {
-        BenchmarkSummaryRow row;
-        row.planner = experiment.name;
-        for (const auto &r : experiment.runs)
-        {
-            ++row.runs;
-            const auto value = [&r](const std::string &key)
-            {
-                const auto it = r.find(key);
-                return it == r.end() ? std::string() : it->second;
-            };
-            const bool solved = value("solved BOOLEAN") == "1";
-            row.solved += solved ? 1 : 0;
-            row.approximate += !solved && value("approximate solution BOOLEAN") == "1" ? 1 : 0;
-            row.meanTime += std::stod(value("time REAL").empty() ? "0" : value("time REAL"));
-            if (solved && !value("arrival_time REAL").empty())
-                row.meanArrivalTime += std::stod(value("arrival_time REAL"));
-        }
-        if (row.runs > 0)
-            row.meanTime /= row.runs;
-        if (row.solved > 0)
-            row.meanArrivalTime /= row.solved;
-        rows.push_back(row);
-    }
+        rows.push_back(summarise(experiment));
     return rows;
 }
 }  // namespace stplan::benchmarks

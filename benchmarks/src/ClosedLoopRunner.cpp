@@ -9,7 +9,10 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <vector>
 
+#include "ConfiguredPlanner.h"
+#include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/RelativeMotion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
@@ -22,6 +25,7 @@ namespace stplan::benchmarks
 {
 namespace
 {
+using ompl::geometric::PathGeometric;
 using spaces::StateTimeSpace;
 
 std::uint64_t splitMix64(std::uint64_t &state)
@@ -37,12 +41,6 @@ double uniform01(std::uint64_t &state)
     return static_cast<double>(splitMix64(state) >> 11) * 0x1.0p-53;
 }
 
-void requirePositive(double value, const char *key)
-{
-    if (!std::isfinite(value) || value <= 0.0)
-        throw InputError(std::string("--set ") + key + ": must be a positive number");
-}
-
 /** A waypoint of the executed motion. */
 struct Waypoint
 {
@@ -50,6 +48,246 @@ struct Waypoint
     double time;
 };
 
+/** One planning call: its wall-clock time and the path it returned (null when it found none). */
+struct PlanningCall
+{
+    double ms;
+    ompl::base::PathPtr path;
+};
+
+/** One trial's closed loop (DESIGN.md Section 7): the robot's state, the plan it executes, and what the trial has
+    measured so far (written into the result). Each cycle observes, plans under the time limit, applies the deadline
+    rule and executes one control period; ended() says when the trial is over. */
+class TrialLoop
+{
+public:
+    TrialLoop(const EvalOptions &options, const ext::World &world, const scenarios::Scenario &scenario,
+              ext::StateTimeSetup &setup, ompl::base::PlannerPtr planner, TrialResult &result)
+        : options_(options),
+          world_(world),
+          setup_(setup),
+          planner_(std::move(planner)),
+          optimizing_(dynamic_cast<const planners::OptimizingPlanner *>(planner_.get())),
+          goal_(scenario.goal),
+          t0_(result.startTime),
+          deadline_(result.startTime + options.maxTime),
+          position_(scenario.start),
+          t_(result.startTime),
+          result_(result)
+    {
+        result_.minClearance = std::numeric_limits<double>::infinity();
+        result_.executed.emplace_back(position_.x(), position_.y(), t_);
+    }
+
+    /** \brief At the start of a cycle: true once the trial is over, with its outcome set (the goal reached, a
+        collision, or the time up). */
+    bool ended()
+    {
+        if (finished_)
+            return true;
+        if ((position_ - goal_).norm() <= options_.goalTolerance)
+        {
+            result_.success = true;
+            result_.outcome = Outcome::GOAL;
+            return true;
+        }
+        if (t_ >= deadline_ - 1e-9)
+        {
+            result_.outcome = Outcome::TIMEOUT;
+            return true;
+        }
+        return false;
+    }
+
+    /** \brief Observe and predict: gives the planner the obstacles as observed now and predicted at constant
+        velocity (or their true future, with the oracle option), widened by the safety margin, and the query from
+        the robot's current state. */
+    void observe()
+    {
+        ext::MovingObstacles believed = options_.oracle
+                                            ? world_.groundTruthWindow(t_, deadline_ + options_.horizon)
+                                            : predictor_.predict(world_.observe(t_, options_.controlPeriod));
+        if (options_.safetyMargin > 0.0)
+            addSafetyMargin(believed);
+        setup_.setObstacles(std::move(believed));
+        setup_.setQuery(position_, velocity_, t_, goal_);
+    }
+
+    /** \brief One planning call under the wall-clock budget; records its times. */
+    PlanningCall plan()
+    {
+        const auto begin = std::chrono::steady_clock::now();
+        planner_->clear();
+        planner_->setProblemDefinition(setup_.getProblemDefinition());
+        const ompl::base::PlannerStatus status =
+            planner_->solve(ompl::base::timedPlannerTerminationCondition(options_.timeLimit));
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+        result_.planMs.push_back(ms);
+        // An X+TESDF planner reports its own split; any other planner is all front end.
+        result_.frontMs.push_back(optimizing_ != nullptr ? optimizing_->getLastFrontEndMs() : ms);
+        result_.backMs.push_back(optimizing_ != nullptr ? optimizing_->getLastBackEndMs() : 0.0);
+
+        const auto pdef = setup_.getProblemDefinition();
+        const bool hasPath = (status == ompl::base::PlannerStatus::EXACT_SOLUTION ||
+                              status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) &&
+                             pdef->hasSolution();
+        return {ms, hasPath ? pdef->getSolutionPath() : nullptr};
+    }
+
+    /** \brief The deadline rule: with the realtime option, a plan that came later than the control period is not
+        used; the robot goes on executing the plan it has (holding its position once that plan ends). Otherwise the
+        new plan is taken. Returns false, with the outcome set, when the robot has no plan to execute. */
+    bool applyDeadlineRule(const PlanningCall &call)
+    {
+        const bool late = options_.realtime && call.ms > 1e3 * options_.controlPeriod && currentPlan_ != nullptr;
+        if (late)
+            ++result_.deadlineMisses;
+        else if (call.path)
+            currentPlan_ = std::make_unique<PathGeometric>(*call.path->as<PathGeometric>());
+        else
+        {
+            result_.outcome = Outcome::PLANNER_FAILURE;
+            return false;
+        }
+        return true;
+    }
+
+    /** \brief Executes one control period of the current plan, segment by segment, scoring each against the
+        ground truth; the trial ends inside it at the goal, at a contact or on leaving the workspace. */
+    void executeControlPeriod()
+    {
+        const Eigen::Vector2d cycleStart = position_;
+        const double cycleBegin = t_;
+        for (const Waypoint &target : cycleTargets())
+        {
+            const double dt = target.time - t_;
+            const Eigen::Vector2d step = target.position - position_;
+            const Eigen::Vector2d v = step / dt;
+            advance(v, segmentEnd(target, v, dt));
+            if (finished_)
+                break;
+        }
+        recordCycleAcceleration(cycleStart, cycleBegin);
+    }
+
+    /** \brief The trial's time cost (the maximum time for a failure) and mean squared acceleration. */
+    void score()
+    {
+        result_.timeCost = result_.success ? t_ - t0_ : options_.maxTime;
+        result_.meanSquaredAcceleration = cycles_ > 0 ? sumSquaredAcceleration_ / cycles_ : 0.0;
+    }
+
+private:
+    /** The margin never puts the robot inside a disc it is outside of now: near obstacles get less. */
+    void addSafetyMargin(ext::MovingObstacles &believed) const
+    {
+        for (auto &track : believed.tracks())
+        {
+            Eigen::Vector2d now;
+            const double slack =
+                track.positionAt(t_, &now) ? (position_ - now).norm() - track.radius() - 1e-6 : options_.safetyMargin;
+            const double margin = std::clamp(slack, 0.0, options_.safetyMargin);
+            if (margin > 0.0)
+                track.setRadius(track.radius() + margin);
+        }
+    }
+
+    /** The breakpoints of the next control period: the plan's waypoints inside it and its end. */
+    std::vector<Waypoint> cycleTargets() const
+    {
+        const PathGeometric &path = *currentPlan_;
+        const double cycleEnd = std::min(t_ + options_.controlPeriod, deadline_);
+        std::vector<Waypoint> targets;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const double ti = path.getState(i)->as<StateTimeSpace::StateType>()->time();
+            if (ti > t_ + 1e-12 && ti < cycleEnd - 1e-12)
+                targets.push_back({optimization::SupportTrajectory::positionAt(path, ti), ti});
+        }
+        targets.push_back({optimization::SupportTrajectory::positionAt(path, cycleEnd), cycleEnd});
+        return targets;
+    }
+
+    /** Where the straight motion at velocity v towards target, dt from now, stops: the first instant at which the goal
+       is reached, an obstacle is touched or the workspace is left (which ends the trial, with its outcome), else the
+        target's time. */
+    double segmentEnd(const Waypoint &target, const Eigen::Vector2d &v, double dt)
+    {
+        const auto &truth = world_.groundTruth();
+        const auto &staticObstacles = world_.staticObstacles();
+        const auto &boundary = world_.boundary();
+        const double goalTau = ext::relative_motion::firstTimeWithin(position_ - goal_, v, dt, options_.goalTolerance);
+        const double contact = std::min(truth.firstContactTime(position_, t_, target.position, target.time),
+                                        t_ + dt * staticObstacles.firstContactFraction(position_, target.position));
+        const double outside = boundary.contains(target.position)
+                                   ? std::numeric_limits<double>::infinity()
+                                   : t_ + dt * boundary.insideFraction(position_, target.position);
+        const double failure = std::min(contact, outside);
+        if (std::isfinite(goalTau) && t_ + goalTau <= failure)
+        {
+            result_.success = true;
+            result_.outcome = Outcome::GOAL;
+            finished_ = true;
+            return t_ + goalTau;
+        }
+        if (std::isfinite(failure))
+        {
+            result_.outcome = Outcome::COLLISION;
+            finished_ = true;
+            return failure;
+        }
+        return target.time;
+    }
+
+    /** Moves the robot at velocity v until `end`, scoring the motion against the ground truth. */
+    void advance(const Eigen::Vector2d &v, double end)
+    {
+        const auto &truth = world_.groundTruth();
+        const auto &staticObstacles = world_.staticObstacles();
+        const Eigen::Vector2d endPosition = position_ + v * (end - t_);
+        result_.minClearance = std::min({result_.minClearance, truth.minimumClearance(position_, t_, endPosition, end),
+                                         staticObstacles.minimumClearance(position_, endPosition)});
+        if (result_.outcome == Outcome::COLLISION)
+            result_.minClearance = std::min(
+                {result_.minClearance, truth.clearance(endPosition, end), staticObstacles.clearance(endPosition)});
+        result_.pathLength += (endPosition - position_).norm();
+        position_ = endPosition;
+        velocity_ = v;
+        t_ = end;
+        result_.executed.emplace_back(position_.x(), position_.y(), t_);
+    }
+
+    /** The cycle's mean velocity, and its change since the previous cycle. */
+    void recordCycleAcceleration(const Eigen::Vector2d &cycleStart, double cycleBegin)
+    {
+        if (t_ <= cycleBegin)
+            return;
+        const Eigen::Vector2d cycleVelocity = (position_ - cycleStart) / (t_ - cycleBegin);
+        sumSquaredAcceleration_ += ((cycleVelocity - previousCycleVelocity_) / options_.controlPeriod).squaredNorm();
+        previousCycleVelocity_ = cycleVelocity;
+        ++cycles_;
+    }
+
+    const EvalOptions &options_;
+    const ext::World &world_;
+    ext::StateTimeSetup &setup_;
+    const ompl::base::PlannerPtr planner_;
+    const planners::OptimizingPlanner *const optimizing_;
+    const ext::ConstantVelocityPredictor predictor_{};
+    const Eigen::Vector2d goal_;
+    const double t0_;
+    const double deadline_;
+
+    Eigen::Vector2d position_;
+    Eigen::Vector2d velocity_{Eigen::Vector2d::Zero()};
+    double t_;
+    std::unique_ptr<PathGeometric> currentPlan_;
+    bool finished_{false};
+    double sumSquaredAcceleration_{0.0};
+    Eigen::Vector2d previousCycleVelocity_{Eigen::Vector2d::Zero()};  // the robot starts at rest
+    int cycles_{0};
+    TrialResult &result_;
+};
 }  // namespace
 
 const char *outcomeName(Outcome outcome)
@@ -72,14 +310,7 @@ ClosedLoopRunner::ClosedLoopRunner(const scenarios::Scenario &scenario, const pl
                                    EvalOptions options)
     : scenario_(scenario), registry_(registry), options_(std::move(options))
 {
-    requirePositive(options_.controlPeriod, "control_period");
-    requirePositive(options_.maxTime, "max_time");
-    requirePositive(options_.timeLimit, "time_limit");
-    requirePositive(options_.horizon, "horizon");
-    if (!std::isfinite(options_.goalTolerance) || options_.goalTolerance < 0.0)
-        throw InputError("--set goal_tolerance: must be a non-negative number");
-    if (!std::isfinite(options_.safetyMargin) || options_.safetyMargin < 0.0)
-        throw InputError("--set safety_margin: must be a non-negative number");
+    EvalOptionTable::check(options_);
 }
 
 std::uint64_t ClosedLoopRunner::trialSeed(std::uint64_t seed, int trial)
@@ -112,27 +343,8 @@ double ClosedLoopRunner::drawStartTime(std::uint64_t trialSeed, const ext::World
 ompl::base::PlannerPtr ClosedLoopRunner::makePlanner(const std::string &plannerName,
                                                      const ompl::base::SpaceInformationPtr &si) const
 {
-    ompl::base::PlannerPtr planner = registry_.create(plannerName, si);
-    for (const auto &[name, value] : options_.plannerParameters)
-    {
-        const std::string option = "--set planner." + name + "=" + value;
-        if (!planner->params().hasParam(name))
-            throw InputError(option + ": " + plannerName + " has no such parameter");
-        try
-        {
-            if (!planner->params().setParam(name, value))
-                throw InputError(option + ": not a valid value");
-        }
-        catch (const InputError &)
-        {
-            throw;
-        }
-        catch (const std::exception &e)
-        {
-            throw InputError(option + ": " + e.what());
-        }
-    }
-    return planner;
+    return detail::createConfiguredPlanner(registry_, plannerName, si, options_.plannerParameters,
+                                           detail::UndeclaredParameter::REJECT);
 }
 
 void ClosedLoopRunner::checkPlanner(const std::string &plannerName) const
@@ -160,158 +372,18 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
     ext::StateTimeSetup setup(world.boundary(), scenario_.limits, setupOptions);
     ompl::base::PlannerPtr planner = makePlanner(plannerName, setup.getSpaceInformation());
     setup.setPlanner(planner);
-    // Static polygons are part of the map: the planner knows them as they are, and they are scored below.
+    // Static polygons are part of the map: the planner knows them as they are, and they are scored too.
     setup.getEnvironment()->setStaticObstacles(world.staticObstacles());
-    const auto &staticObstacles = world.staticObstacles();
-    const auto *optimizing = dynamic_cast<const planners::OptimizingPlanner *>(planner.get());
 
-    const auto &truth = world.groundTruth();
-    const auto &boundary = world.boundary();
-    const ext::ConstantVelocityPredictor predictor;
-    const Eigen::Vector2d goal = scenario_.goal;
-    const double t0 = result.startTime;
-    const double deadline = t0 + options_.maxTime;
-
-    Eigen::Vector2d position = scenario_.start;
-    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
-    double t = t0;
-    double sumSquaredAcceleration = 0.0;
-    Eigen::Vector2d previousCycleVelocity = Eigen::Vector2d::Zero();  // the robot starts at rest
-    int cycles = 0;
-    result.minClearance = std::numeric_limits<double>::infinity();
-    result.executed.emplace_back(position.x(), position.y(), t);
-    bool finished = false;
-    std::unique_ptr<ompl::geometric::PathGeometric> currentPlan;
-
-    while (!finished)
+    TrialLoop loop(options_, world, scenario_, setup, std::move(planner), result);
+    while (!loop.ended())
     {
-        if ((position - goal).norm() <= options_.goalTolerance)
-        {
-            result.success = true;
-            result.outcome = Outcome::GOAL;
+        loop.observe();
+        if (!loop.applyDeadlineRule(loop.plan()))
             break;
-        }
-        if (t >= deadline - 1e-9)
-        {
-            result.outcome = Outcome::TIMEOUT;
-            break;
-        }
-
-        // Observe and predict.
-        ext::MovingObstacles believed = options_.oracle ? world.groundTruthWindow(t, deadline + options_.horizon)
-                                                        : predictor.predict(world.observe(t, options_.controlPeriod));
-        if (options_.safetyMargin > 0.0)
-            for (auto &track : believed.tracks())
-            {
-                // The margin never puts the robot inside a disc it is outside of now: near obstacles get less.
-                Eigen::Vector2d now;
-                const double slack =
-                    track.positionAt(t, &now) ? (position - now).norm() - track.radius() - 1e-6 : options_.safetyMargin;
-                const double margin = std::clamp(slack, 0.0, options_.safetyMargin);
-                if (margin > 0.0)
-                    track.setRadius(track.radius() + margin);
-            }
-        setup.setObstacles(std::move(believed));
-        setup.setQuery(position, velocity, t, goal);
-
-        // Plan.
-        const auto begin = std::chrono::steady_clock::now();
-        planner->clear();
-        planner->setProblemDefinition(setup.getProblemDefinition());
-        const ompl::base::PlannerStatus status =
-            planner->solve(ompl::base::timedPlannerTerminationCondition(options_.timeLimit));
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-        result.planMs.push_back(ms);
-        // An X+TESDF planner reports its own split; any other planner is all front end.
-        result.frontMs.push_back(optimizing != nullptr ? optimizing->getLastFrontEndMs() : ms);
-        result.backMs.push_back(optimizing != nullptr ? optimizing->getLastBackEndMs() : 0.0);
-
-        const auto pdef = setup.getProblemDefinition();
-        const bool hasPath = (status == ompl::base::PlannerStatus::EXACT_SOLUTION ||
-                              status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) &&
-                             pdef->hasSolution();
-        // Deadline semantics: a plan that came later than the control period is not used; the robot goes on
-        // executing the plan it has (holding its position once that plan ends).
-        const bool late = options_.realtime && ms > 1e3 * options_.controlPeriod && currentPlan != nullptr;
-        if (late)
-            ++result.deadlineMisses;
-        else if (hasPath)
-            currentPlan = std::make_unique<ompl::geometric::PathGeometric>(
-                *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
-        else
-        {
-            result.outcome = Outcome::PLANNER_FAILURE;
-            break;
-        }
-        const auto &path = *currentPlan;
-
-        // Execute one control period: the breakpoints are the path's waypoints inside it and its end.
-        const double cycleEnd = std::min(t + options_.controlPeriod, deadline);
-        std::vector<Waypoint> targets;
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        {
-            const double ti = path.getState(i)->as<StateTimeSpace::StateType>()->time();
-            if (ti > t + 1e-12 && ti < cycleEnd - 1e-12)
-                targets.push_back({optimization::SupportTrajectory::positionAt(path, ti), ti});
-        }
-        targets.push_back({optimization::SupportTrajectory::positionAt(path, cycleEnd), cycleEnd});
-
-        const Eigen::Vector2d cycleStart = position;
-        const double cycleBegin = t;
-        for (const Waypoint &target : targets)
-        {
-            const double dt = target.time - t;
-            const Eigen::Vector2d step = target.position - position;
-            const Eigen::Vector2d v = step / dt;
-            // First instants at which the goal is reached, an obstacle is touched, the workspace is left.
-            const double goalTau =
-                ext::relative_motion::firstTimeWithin(position - goal, v, dt, options_.goalTolerance);
-            const double contact = std::min(truth.firstContactTime(position, t, target.position, target.time),
-                                            t + dt * staticObstacles.firstContactFraction(position, target.position));
-            const double outside = boundary.contains(target.position)
-                                       ? std::numeric_limits<double>::infinity()
-                                       : t + dt * boundary.insideFraction(position, target.position);
-            const double failure = std::min(contact, outside);
-            double end = target.time;
-            if (std::isfinite(goalTau) && t + goalTau <= failure)
-            {
-                end = t + goalTau;
-                result.success = true;
-                result.outcome = Outcome::GOAL;
-                finished = true;
-            }
-            else if (std::isfinite(failure))
-            {
-                end = failure;
-                result.outcome = Outcome::COLLISION;
-                finished = true;
-            }
-            const Eigen::Vector2d endPosition = position + v * (end - t);
-            result.minClearance = std::min({result.minClearance, truth.minimumClearance(position, t, endPosition, end),
-                                            staticObstacles.minimumClearance(position, endPosition)});
-            if (result.outcome == Outcome::COLLISION)
-                result.minClearance = std::min(
-                    {result.minClearance, truth.clearance(endPosition, end), staticObstacles.clearance(endPosition)});
-            result.pathLength += (endPosition - position).norm();
-            position = endPosition;
-            velocity = v;
-            t = end;
-            result.executed.emplace_back(position.x(), position.y(), t);
-            if (finished)
-                break;
-        }
-        // The cycle's mean velocity, and its change since the previous cycle.
-        if (t > cycleBegin)
-        {
-            const Eigen::Vector2d cycleVelocity = (position - cycleStart) / (t - cycleBegin);
-            sumSquaredAcceleration += ((cycleVelocity - previousCycleVelocity) / options_.controlPeriod).squaredNorm();
-            previousCycleVelocity = cycleVelocity;
-            ++cycles;
-        }
+        loop.executeControlPeriod();
     }
-
-    result.timeCost = result.success ? t - t0 : options_.maxTime;
-    result.meanSquaredAcceleration = cycles > 0 ? sumSquaredAcceleration / cycles : 0.0;
+    loop.score();
     return result;
 }
 }  // namespace stplan::benchmarks
