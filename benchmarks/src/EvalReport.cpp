@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "TextValues.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::benchmarks
@@ -44,6 +45,68 @@ double EvalReport::quantile(std::vector<double> values, double q)
     return values[below] + (position - below) * (values[above] - values[below]);
 }
 
+namespace
+{
+/** The row's count of the trials that ended with this outcome. */
+int &outcomeCount(SummaryRow &row, Outcome outcome)
+{
+    switch (outcome)
+    {
+        case Outcome::GOAL:
+            return row.goals;
+        case Outcome::COLLISION:
+            return row.collisions;
+        case Outcome::TIMEOUT:
+            return row.timeouts;
+        case Outcome::PLANNER_FAILURE:
+            break;
+    }
+    return row.plannerFailures;
+}
+
+/** The summary of one group of trials (one swept value, planner and scenario). */
+SummaryRow summariseGroup(const std::tuple<std::string, std::string, std::string> &key,
+                          const std::vector<const TrialResult *> &group)
+{
+    SummaryRow row;
+    row.sweepValue = std::get<0>(key);
+    row.planner = std::get<1>(key);
+    row.scenario = std::get<2>(key);
+    row.trials = static_cast<int>(group.size());
+    std::vector<double> planMs, frontMs, backMs, timeCosts;
+    int successes = 0;
+    int misses = 0;
+    double acceleration = 0.0;
+    for (const auto *trial : group)
+    {
+        successes += trial->success ? 1 : 0;
+        timeCosts.push_back(trial->timeCost);
+        planMs.insert(planMs.end(), trial->planMs.begin(), trial->planMs.end());
+        frontMs.insert(frontMs.end(), trial->frontMs.begin(), trial->frontMs.end());
+        backMs.insert(backMs.end(), trial->backMs.begin(), trial->backMs.end());
+        misses += trial->deadlineMisses;
+        if (trial->success)
+            acceleration += trial->meanSquaredAcceleration;
+        ++outcomeCount(row, trial->outcome);
+    }
+    row.successRate = static_cast<double>(successes) / row.trials;
+    row.meanTimeCost = mean(timeCosts);
+    double variance = 0.0;
+    for (const double c : timeCosts)
+        variance += (c - row.meanTimeCost) * (c - row.meanTimeCost);
+    variance = timeCosts.size() > 1 ? variance / (timeCosts.size() - 1) : 0.0;
+    row.timeCostHalfWidth = 1.96 * std::sqrt(variance / timeCosts.size());
+    std::tie(row.successLow, row.successHigh) = EvalReport::wilsonInterval(successes, row.trials);
+    row.meanPlanMs = mean(planMs);
+    row.p95PlanMs = EvalReport::quantile(planMs, 0.95);
+    row.meanFrontMs = mean(frontMs);
+    row.meanBackMs = mean(backMs);
+    row.meanSquaredAcceleration = successes > 0 ? acceleration / successes : 0.0;
+    row.deadlineMissRate = planMs.empty() ? 0.0 : static_cast<double>(misses) / planMs.size();
+    return row;
+}
+}  // namespace
+
 std::vector<SummaryRow> EvalReport::summarise(const std::vector<TrialResult> &trials)
 {
     using Key = std::tuple<std::string, std::string, std::string>;
@@ -58,59 +121,7 @@ std::vector<SummaryRow> EvalReport::summarise(const std::vector<TrialResult> &tr
     }
     std::vector<SummaryRow> rows;
     for (const auto &key : order)
-    {
-        const auto &group = groups[key];
-        SummaryRow row;
-        row.sweepValue = std::get<0>(key);
-        row.planner = std::get<1>(key);
-        row.scenario = std::get<2>(key);
-        row.trials = static_cast<int>(group.size());
-        std::vector<double> planMs, frontMs, backMs, timeCosts;
-        int successes = 0;
-        int misses = 0;
-        double acceleration = 0.0;
-        for (const auto *trial : group)
-        {
-            successes += trial->success ? 1 : 0;
-            timeCosts.push_back(trial->timeCost);
-            planMs.insert(planMs.end(), trial->planMs.begin(), trial->planMs.end());
-            frontMs.insert(frontMs.end(), trial->frontMs.begin(), trial->frontMs.end());
-            backMs.insert(backMs.end(), trial->backMs.begin(), trial->backMs.end());
-            misses += trial->deadlineMisses;
-            if (trial->success)
-                acceleration += trial->meanSquaredAcceleration;
-            switch (trial->outcome)
-            {
-                case Outcome::GOAL:
-                    ++row.goals;
-                    break;
-                case Outcome::COLLISION:
-                    ++row.collisions;
-                    break;
-                case Outcome::TIMEOUT:
-                    ++row.timeouts;
-                    break;
-                case Outcome::PLANNER_FAILURE:
-                    ++row.plannerFailures;
-                    break;
-            }
-        }
-        row.successRate = static_cast<double>(successes) / row.trials;
-        row.meanTimeCost = mean(timeCosts);
-        double variance = 0.0;
-        for (const double c : timeCosts)
-            variance += (c - row.meanTimeCost) * (c - row.meanTimeCost);
-        variance = timeCosts.size() > 1 ? variance / (timeCosts.size() - 1) : 0.0;
-        row.timeCostHalfWidth = 1.96 * std::sqrt(variance / timeCosts.size());
-        std::tie(row.successLow, row.successHigh) = wilsonInterval(successes, row.trials);
-        row.meanPlanMs = mean(planMs);
-        row.p95PlanMs = quantile(planMs, 0.95);
-        row.meanFrontMs = mean(frontMs);
-        row.meanBackMs = mean(backMs);
-        row.meanSquaredAcceleration = successes > 0 ? acceleration / successes : 0.0;
-        row.deadlineMissRate = planMs.empty() ? 0.0 : static_cast<double>(misses) / planMs.size();
-        rows.push_back(row);
-    }
+        rows.push_back(summariseGroup(key, groups[key]));
     return rows;
 }
 
@@ -180,11 +191,7 @@ std::string joinNumbers(const std::vector<double> &values)
 
 std::vector<std::string> splitCsvLine(const std::string &line)
 {
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    std::string field;
-    while (std::getline(stream, field, ','))
-        fields.push_back(field);
+    std::vector<std::string> fields = detail::splitFields(line, ',');
     if (!line.empty() && line.back() == ',')
         fields.emplace_back();
     return fields;
