@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ToolRun.h"
 #include "stplan/benchmarks/BatchFiles.h"
 #include "stplan/benchmarks/CommandLine.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
@@ -11,17 +12,10 @@
 
 using namespace stplan;
 using namespace stplan::benchmarks;
+using stplan::benchmarks::test::readFile;
 
 namespace
 {
-std::string readFile(const std::filesystem::path &path)
-{
-    std::ifstream in(path);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
-
 /** The CSV with the named columns blanked (the wall-clock timing columns). */
 std::string withoutColumns(const std::string &csv, const std::vector<std::string> &names)
 {
@@ -62,12 +56,7 @@ std::filesystem::path scratch(const std::string &name)
 
 int run(const std::vector<std::string> &arguments)
 {
-    testing::internal::CaptureStderr();
-    testing::internal::CaptureStdout();
-    const int code = runCommandLine(arguments);
-    testing::internal::GetCapturedStderr();
-    testing::internal::GetCapturedStdout();
-    return code;
+    return test::runTool(arguments).code;
 }
 }  // namespace
 

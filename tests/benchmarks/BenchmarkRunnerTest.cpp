@@ -9,14 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "ToolRun.h"
 #include "stplan/benchmarks/BenchmarkRunner.h"
 #include "stplan/benchmarks/CommandLine.h"
-#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 
 using stplan::benchmarks::BenchmarkOptions;
 using stplan::benchmarks::BenchmarkRunner;
+using stplan::benchmarks::test::readFile;
+using stplan::benchmarks::test::runTool;
 
 namespace
 {
@@ -28,14 +31,6 @@ std::filesystem::path scratch(const std::string &name)
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
     return path;
-}
-
-std::string readFile(const std::filesystem::path &path)
-{
-    std::ifstream in(path);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
 }
 
 /** Runs a shell command and returns its standard output. */
@@ -140,39 +135,29 @@ TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerAren
 
 TEST(BenchmarkRunner, CommandLineRejectsAnUnknownPlannerWithExitCode2)
 {
-    const auto dir = scratch("cli");
-    testing::internal::CaptureStderr();
-    const int code = stplan::benchmarks::runCommandLine(
-        {"bench", "--scenario", "sim", "--planner", "NoSuchPlanner", "--out", (dir / "x.log").string()});
-    const std::string errors = testing::internal::GetCapturedStderr();
-    EXPECT_EQ(code, 2);
-    EXPECT_NE(errors.find("--planner NoSuchPlanner"), std::string::npos) << errors;
-    EXPECT_FALSE(std::filesystem::exists(dir / "x.log"));
+    const auto log = scratch("cli") / "x.log";
+    const auto run = runTool({"bench", "--scenario", "sim", "--planner", "NoSuchPlanner", "--out", log.string()});
+    EXPECT_EQ(run.code, 2);
+    EXPECT_NE(run.errors.find("--planner NoSuchPlanner"), std::string::npos) << run.errors;
+    EXPECT_FALSE(std::filesystem::exists(log));
 }
 
 TEST(BenchmarkRunner, CommandLineRejectsAParameterNoPlannerHasBeforeWritingAnything)
 {
-    const auto dir = scratch("cli_param");
-    testing::internal::CaptureStderr();
-    const int code = stplan::benchmarks::runCommandLine({"bench", "--scenario", "sim", "--planner", "VO,WG", "--set",
-                                                         "planner.range=1", "--out", (dir / "x.log").string()});
-    const std::string errors = testing::internal::GetCapturedStderr();
-    EXPECT_EQ(code, 2);
-    EXPECT_NE(errors.find("planner.range=1: none of the planners"), std::string::npos) << errors;
-    EXPECT_FALSE(std::filesystem::exists(dir / "x.log"));
+    const auto log = scratch("cli_param") / "x.log";
+    const auto run = runTool(
+        {"bench", "--scenario", "sim", "--planner", "VO,WG", "--set", "planner.range=1", "--out", log.string()});
+    EXPECT_EQ(run.code, 2);
+    EXPECT_NE(run.errors.find("planner.range=1: none of the planners"), std::string::npos) << run.errors;
+    EXPECT_FALSE(std::filesystem::exists(log));
 }
 
 TEST(BenchmarkRunner, CommandLineWritesTheLog)
 {
     const auto dir = scratch("cli_log");
     const auto log = dir / "stu3.log";
-    testing::internal::CaptureStderr();
-    testing::internal::CaptureStdout();
-    const int code =
-        stplan::benchmarks::runCommandLine({"bench", "--scenario", "students003", "--planner", "VO,WG", "--runs", "2",
-                                            "--time-limit", "0.1", "--seed", "4", "--out", log.string()});
-    const std::string errors = testing::internal::GetCapturedStderr();
-    const std::string table = testing::internal::GetCapturedStdout();
+    const auto [code, table, errors] = runTool({"bench", "--scenario", "students003", "--planner", "VO,WG", "--runs",
+                                                "2", "--time-limit", "0.1", "--seed", "4", "--out", log.string()});
     ASSERT_EQ(code, 0) << errors;
     EXPECT_NE(table.find("geometric_VO"), std::string::npos) << table;
     const std::string text = readFile(log);

@@ -2,38 +2,19 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "ToolRun.h"
 #include "stplan/benchmarks/CommandLine.h"
 
 using stplan::benchmarks::runCommandLine;
+using stplan::benchmarks::test::readFile;
+using stplan::benchmarks::test::runTool;
 
 namespace
 {
-/** Runs the tool in-process, returning its exit code and what it wrote to stderr. */
-int run(const std::vector<std::string> &arguments, std::string *errors = nullptr)
-{
-    testing::internal::CaptureStderr();
-    testing::internal::CaptureStdout();
-    const int code = runCommandLine(arguments);
-    const std::string err = testing::internal::GetCapturedStderr();
-    testing::internal::GetCapturedStdout();
-    if (errors)
-        *errors = err;
-    return code;
-}
-
-std::string readFile(const std::filesystem::path &path)
-{
-    std::ifstream in(path);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
-
 /** The CSV without the wall-clock timing columns (the last n of each row). */
 std::string withoutLastColumns(const std::string &csv, int n)
 {
@@ -77,8 +58,8 @@ TEST(CommandLine, EvalWritesTheContractsColumnsReproducibly)
     a.push_back(dirA.string());
     auto b = common;
     b.push_back(dirB.string());
-    ASSERT_EQ(run(a), 0);
-    ASSERT_EQ(run(b), 0);
+    ASSERT_EQ(runTool(a).code, 0);
+    ASSERT_EQ(runTool(b).code, 0);
     const std::string runsA = readFile(dirA / "runs.csv");
     const std::string summaryA = readFile(dirA / "summary.csv");
     EXPECT_EQ(runsA.substr(0, runsA.find('\n')),
@@ -101,6 +82,11 @@ TEST(CommandLine, BadInputExitsWithCodeTwoAndOneLine)
         std::vector<std::string> arguments;
         std::string mention;
     };
+    const auto evalWithSet = [&out](const std::string &set) -> std::vector<std::string>
+    {
+        return {"eval",   "--scenario", "sim",   "--planner", "Straight", "--trials", "1",
+                "--seed", "1",          "--out", out,         "--set",    set};
+    };
     const std::vector<Case> cases = {
         {{"eval", "--scenario", "nowhere", "--planner", "Straight", "--trials", "1", "--seed", "1", "--out", out},
          "--scenario nowhere"},
@@ -110,26 +96,19 @@ TEST(CommandLine, BadInputExitsWithCodeTwoAndOneLine)
          "--trials"},
         {{"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "0", "--seed", "1", "--out", out},
          "--trials"},
-        {{"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "1", "--seed", "1", "--out", out, "--set",
-          "time_limit=nan"},
-         "--set time_limit"},
-        {{"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "1", "--seed", "1", "--out", out, "--set",
-          "obstacles=inf"},
-         "--set obstacles"},
-        {{"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "1", "--seed", "1", "--out", out, "--set",
-          "colour=blue"},
-         "--set colour"},
-        {{"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "1", "--seed", "1", "--out", out, "--set",
-          "planner.no_such=1"},
-         "--set planner.no_such"},
+        {evalWithSet("time_limit=nan"), "--set time_limit"},
+        {evalWithSet("obstacles=inf"), "--set obstacles"},
+        {evalWithSet("colour=blue"), "--set colour"},
+        {evalWithSet("planner.no_such=1"), "--set planner.no_such"},
         {{"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "1", "--out", out}, "--seed"},
         {{"eval", "--scenario", "sim", "--bogus", "1"}, "--bogus"},
         {{"frobnicate"}, "frobnicate"},
     };
     for (const auto &c : cases)
     {
-        std::string errors;
-        EXPECT_EQ(run(c.arguments, &errors), 2) << c.mention;
+        const auto run = runTool(c.arguments);
+        const std::string &errors = run.errors;
+        EXPECT_EQ(run.code, 2) << c.mention;
         EXPECT_NE(errors.find(c.mention), std::string::npos) << errors;
         EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
     }
