@@ -13,6 +13,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_results import batch_info, seconds, with_settings  # noqa: E402
+
 
 def read(path):
     with open(path, newline="") as f:
@@ -29,7 +32,7 @@ def plot_summary(rows, out):
     a.set_ylim(0, 100)
     a.set_title("success rate")
     b.bar(labels, cost, color="tab:orange")
-    b.set_ylabel("mean time cost (s; failures count 30 s)")
+    b.set_ylabel(f"mean time cost (s; failures count {seconds(rows, 'max_time')})")
     b.set_title("time cost")
     for ax in (a, b):
         ax.tick_params(axis="x", labelsize=8)
@@ -70,7 +73,8 @@ def main():
     if len(sys.argv) != 2:
         sys.exit("usage: plot_eval.py RESULTS_DIR")
     directory = sys.argv[1]
-    plot_summary(read(os.path.join(directory, "summary.csv")), os.path.join(directory, "summary.png"))
+    rows = with_settings(read(os.path.join(directory, "summary.csv")), batch_info(directory))
+    plot_summary(rows, os.path.join(directory, "summary.png"))
     trajectories = os.path.join(directory, "trajectories.csv")
     if os.path.exists(trajectories):
         plot_trajectories(read(trajectories), os.path.join(directory, "trajectories.png"))

@@ -45,9 +45,15 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+# The closed-loop settings the figures and tables quote, at their defaults: what a batch.info that does not record
+# them (one written before it recorded every setting) stands for.
+DEFAULT_SETTINGS = {"max_time": "30", "control_period": "0.1"}
+
+
 def batch_info(directory):
-    """batch.info as a dict: parameter, oracle, realtime, time_limit."""
-    info = {}
+    """batch.info as a dict: parameter, then the closed-loop settings (control_period, max_time, oracle, realtime,
+    time_limit, ...); max_time and control_period have their defaults when the file does not record them."""
+    info = dict(DEFAULT_SETTINGS)
     path = os.path.join(directory, "batch.info")
     if os.path.exists(path):
         with open(path) as f:
@@ -58,10 +64,29 @@ def batch_info(directory):
     return info
 
 
+def with_settings(rows, info):
+    """The rows, each given its batch's max_time and control_period (the swept column already holds the setting
+    that a sweep varies)."""
+    for r in rows:
+        for key in DEFAULT_SETTINGS:
+            r.setdefault(key, info[key])
+    return rows
+
+
+def seconds(rows, key):
+    """A closed-loop setting of the rows in seconds, for a label: "30 s", or "max_time (10, 20 s)" when the rows
+    differ in it."""
+    values = sorted({float(r[key]) for r in rows})
+    if len(values) == 1:
+        return f"{values[0]:g} s"
+    return f"{key} (" + ", ".join(f"{v:g}" for v in values) + " s)"
+
+
 def load(directory):
-    """The batch's parameter and its summary rows; planners run with the oracle are named NAME-oracle."""
+    """The batch's parameter and its summary rows, with their settings (with_settings); planners run with the
+    oracle are named NAME-oracle."""
     info = batch_info(directory)
-    rows = read_csv(os.path.join(directory, "summary_full.csv"))
+    rows = with_settings(read_csv(os.path.join(directory, "summary_full.csv")), info)
     if info.get("oracle") == "true":
         for r in rows:
             r["planner"] += "-oracle"
@@ -94,7 +119,7 @@ def plot_sweep(parameter, rows, out):
     a.set_ylim(0, 105)
     a.set_title("success rate (Wilson 95 % interval)")
     b.set_xlabel(LABELS.get(parameter, parameter))
-    b.set_ylabel("mean time cost (s; a failure counts 30 s)")
+    b.set_ylabel(f"mean time cost (s; a failure counts {seconds(rows, 'max_time')})")
     b.set_title("time cost (95 % interval)")
     for ax in (a, b):
         ax.grid(alpha=0.3)
@@ -137,7 +162,7 @@ def plot_sequences(rows, out):
     a.set_ylabel("success rate (%)")
     a.set_ylim(0, 105)
     a.set_title("ETH/UCY sequences: success rate (Wilson 95 % interval)")
-    b.set_ylabel("mean time cost (s; a failure counts 30 s)")
+    b.set_ylabel(f"mean time cost (s; a failure counts {seconds(rows, 'max_time')})")
     b.set_title("time cost (95 % interval)")
     handles, labels = a.get_legend_handles_labels()
     fig.legend(handles, labels, fontsize=8, ncol=len(planners), loc="lower center")

@@ -11,7 +11,7 @@ import sys
 from collections import OrderedDict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_results import LABELS, SHORT, batch_info, load, read_csv  # noqa: E402
+from plot_results import LABELS, SHORT, batch_info, load, read_csv, seconds  # noqa: E402
 
 EARLY = 0.5  # s: a collision this soon after the start is counted as one at the start
 
@@ -49,20 +49,18 @@ def main():
         sys.exit("usage: results_tables.py RESULT_DIR [RESULT_DIR ...]")
     by_parameter = OrderedDict()
     early_by_parameter = {}
-    budgets = {}
     for directory in sys.argv[1:]:
         parameter, rows = load(directory)
         by_parameter.setdefault(parameter, []).extend(rows)
         info = batch_info(directory)
         early_by_parameter.setdefault(parameter, {}).update(early_collisions(directory, info))
-        for r in rows:
-            budgets[r["planner"]] = info.get("time_limit", "?")
     for parameter, rows in by_parameter.items():
         planners = list(OrderedDict((r["planner"], True) for r in rows))
         key = "scenario" if parameter == "scenario" else parameter
         values = list(OrderedDict((r[key] if key in r else r["scenario"], True) for r in rows))
         print(f"### {LABELS.get(parameter, parameter or 'evaluation')}\n")
-        print("Each cell: success rate [Wilson 95 % interval]; mean time cost (a failure counts 30 s). "
+        print(f"Each cell: success rate [Wilson 95 % interval]; mean time cost (a failure counts "
+              f"{seconds(rows, 'max_time')}). "
               "Trials per cell: " + ", ".join(f"{p} {next(r['trials'] for r in rows if r['planner'] == p)}"
                                               for p in planners) + ".\n")
         print("| " + (LABELS.get(parameter, parameter) or "scenario") + " | " + " | ".join(planners) + " |")
@@ -74,7 +72,8 @@ def main():
                 cells.append(cell(match[0]) if match else "")
             print(f"| {SHORT.get(v, v)} | " + " | ".join(cells) + " |")
         print()
-        print("Planning time per call, mean / p95 (ms), and fraction of calls over the 0.1 s period:\n")
+        print(f"Planning time per call, mean / p95 (ms), and fraction of calls over the "
+              f"{seconds(rows, 'control_period')} period:\n")
         print("| planner | mean | p95 | front end | back end | deadline misses |")
         print("|---|---|---|---|---|---|")
         for p in planners:
