@@ -442,6 +442,19 @@ int runCommandLine(const std::vector<std::string> &arguments)
             return commandBench(arguments);
         throw InputError(command + ": unknown command (planners, eval, sweep, merge, bench)");
     }
+    // The libraries name the setting or the unknown name; the tool adds how it was given: `--set KEY=VALUE`, and
+    // `--KIND NAME` for a name of a kind (`--planner NAME`).
+    catch (const SettingError &e)
+    {
+        std::cerr << "stplan: --set " << e.setting() << ": " << e.problem() << '\n';
+        return 2;
+    }
+    catch (const UnknownNameError &e)
+    {
+        std::cerr << "stplan: --" << e.kind() << " " << e.name() << ": unknown " << e.kind() << " (known: " << e.known()
+                  << ")\n";
+        return 2;
+    }
     catch (const InputError &e)
     {
         std::cerr << "stplan: " << e.what() << '\n';

@@ -84,12 +84,7 @@ ompl::base::PlannerPtr PlannerRegistry::create(const std::string &name, const om
 {
     const auto it = entries_.find(name);
     if (it == entries_.end())
-    {
-        std::string known;
-        for (const auto &n : order_)
-            known += (known.empty() ? "" : ", ") + n;
-        throw InputError("--planner " + name + ": unknown planner (known: " + known + ")");
-    }
+        throw UnknownNameError("planner", name, order_);
     return it->second.allocator(si);
 }
 
@@ -102,7 +97,7 @@ const std::string &PlannerRegistry::description(const std::string &name) const
 {
     const auto it = entries_.find(name);
     if (it == entries_.end())
-        throw InputError("--planner " + name + ": unknown planner");
+        throw UnknownNameError("planner", name, order_);
     return it->second.description;
 }
 }  // namespace stplan::planners

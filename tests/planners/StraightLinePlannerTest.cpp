@@ -106,10 +106,13 @@ TEST(PlannerRegistry, CreatesByNameAndRejectsUnknownNames)
     try
     {
         registry.create("NoSuchPlanner", setup->getSpaceInformation());
-        FAIL() << "expected an InputError";
+        FAIL() << "expected an UnknownNameError";
     }
-    catch (const stplan::InputError &e)
+    catch (const stplan::UnknownNameError &e)
     {
-        EXPECT_NE(std::string(e.what()).find("--planner NoSuchPlanner"), std::string::npos);
+        EXPECT_EQ(e.kind(), "planner");
+        EXPECT_EQ(e.name(), "NoSuchPlanner");
+        EXPECT_EQ(e.known().rfind("Straight, ST-FE, WG, VO, DC, ", 0), 0u) << e.known();
+        EXPECT_EQ(std::string(e.what()), "unknown planner 'NoSuchPlanner' (known: " + e.known() + ")");
     }
 }
