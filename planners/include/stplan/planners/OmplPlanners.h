@@ -14,7 +14,7 @@ namespace stplan::planners
     arrival-time objective (stplan::ext::ArrivalTimeObjective) and re-checks every returned segment with the exact
     motion validator, so no planner can report a motion back in time as valid. Their declareParam parameters (for
     example RRT's `range`, RRTstar's `rewire_factor`, FMT's `num_samples`) are reachable by name, as
-    `--set planner.NAME=value` on the command line. They use the goal region's time sampling (bidirectional
+    the tools' planner settings set them (params().setParam). They use the goal region's time sampling (bidirectional
     planners root their goal trees at the goal position at sampled arrival times) and run until the termination
     condition unless they stop at their first solution (the non-optimizing ones do).
 

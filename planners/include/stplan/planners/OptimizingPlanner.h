@@ -25,7 +25,7 @@ OMPL_CLASS_FORWARD(OptimizingPlanner);
 
     Parameters: the inner planner's, forwarded under their own names, plus the back end's under the prefix
     `tesdf_` (tesdf_qc, tesdf_epsilon, tesdf_sigma, tesdf_time_step, tesdf_iterations, tesdf_end_slack,
-    tesdf_slack_acceleration, tesdf_swept, tesdf_field), so that `--set planner.NAME=value` reaches both.
+    tesdf_slack_acceleration, tesdf_swept, tesdf_field), so that a planner parameter set by name reaches both.
 
     Requires a stplan::ext::StateTimeValidityChecker (the back end reads the predicted obstacles, the static
     polygons and the boundary from its environment), like the front end does.

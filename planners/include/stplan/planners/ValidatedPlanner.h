@@ -36,7 +36,7 @@ OMPL_CLASS_FORWARD(ValidatedPlanner);
     none, before the inner planner's setup() reads it.
 
     The decorator takes the inner planner's name, specs (with approximate solutions), parameters (setting one sets
-    the inner planner's) and progress properties, so OMPL's Benchmark and `--set planner.NAME=value` see the inner
+    the inner planner's) and progress properties, so OMPL's Benchmark and the tools' planner settings see the inner
     planner. getPlannerData() adds the property `truncated_segments INTEGER`: how many solution segments the last
     solve() had to cut. */
 class ValidatedPlanner : public ompl::base::Planner
