@@ -68,9 +68,9 @@ bool parseDouble(std::string_view text, double *value, bool *finite)
 EthUcyReader::EthUcyReader(const Options &options) : options_(options)
 {
     if (!std::isfinite(options_.period) || options_.period <= 0.0)
-        throw InputError("--set period: must be a positive number (s per annotation), got " + number(options_.period));
+        throw SettingError("period", "must be a positive number (s per annotation), got " + number(options_.period));
     if (!std::isfinite(options_.radius) || options_.radius <= 0.0)
-        throw InputError("--set safe_distance: must be a positive number (m), got " + number(options_.radius));
+        throw SettingError("safe_distance", "must be a positive number (m), got " + number(options_.radius));
     if (!std::isfinite(options_.sampleRate) || options_.sampleRate <= 0.0)
         throw Exception("EthUcyReader: the sample rate must be a positive number (Hz), got " +
                         number(options_.sampleRate));

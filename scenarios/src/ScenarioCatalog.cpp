@@ -93,8 +93,7 @@ std::map<std::string, double> parseOverrides(const ScenarioOptions &options, con
     {
         if (std::find_if(std::begin(known), std::end(known), [&](const char *k) { return entry.first == k; }) ==
             std::end(known))
-            throw InputError("--set " + entry.first + ": not an option of scenario " + scenario + " (known: " + list +
-                             ")");
+            throw SettingError(entry.first, "not an option of scenario " + scenario + " (known: " + list + ")");
     }
     std::map<std::string, double> values;
     for (const auto &[key, raw] : options.overrides)
@@ -110,7 +109,7 @@ std::map<std::string, double> parseOverrides(const ScenarioOptions &options, con
         const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
         if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
             !std::isfinite(value))
-            throw InputError("--set " + key + ": '" + raw + "' is not a finite number");
+            throw SettingError(key, "'" + raw + "' is not a finite number");
         values[key] = value;
     }
     return values;
@@ -162,7 +161,7 @@ double checkedVMax(const std::map<std::string, double> &values, double fallback)
 {
     const double vMax = valueOr(values, "v_max", fallback);
     if (vMax <= 0.0)
-        throw InputError("--set v_max: must be a positive number (m/s), got " + number(vMax));
+        throw SettingError("v_max", "must be a positive number (m/s), got " + number(vMax));
     return vMax;
 }
 }  // namespace
@@ -186,8 +185,8 @@ Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOpti
         if (const auto it = values.find("obstacles"); it != values.end())
         {
             if (it->second != std::floor(it->second) || it->second < 0.0 || it->second > 1e9)
-                throw InputError("--set obstacles: must be a whole number >= 0, got '" +
-                                 options.overrides.at("obstacles") + "'");
+                throw SettingError("obstacles",
+                                   "must be a whole number >= 0, got '" + options.overrides.at("obstacles") + "'");
             o.obstacles = static_cast<int>(it->second);
         }
         o.speedMin = valueOr(values, "speed_min", o.speedMin);
@@ -199,10 +198,9 @@ Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOpti
         if (const auto it = values.find("world_per_trial"); it != values.end())
         {
             if (it->second != 0.0 && it->second != 1.0)
-                throw InputError(
-                    "--set world_per_trial: must be 1 (an obstacle process per trial) or 0 (one for all "
-                    "trials), got '" +
-                    options.overrides.at("world_per_trial") + "'");
+                throw SettingError("world_per_trial",
+                                   "must be 1 (an obstacle process per trial) or 0 (one for all trials), got '" +
+                                       options.overrides.at("world_per_trial") + "'");
             o.worldPerTrial = it->second == 1.0;
         }
         o.seed = options.seed;
@@ -225,7 +223,7 @@ Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOpti
 
         std::string periodText = number(o.period, "%.3g") + " s per annotation";
         if (values.count("period") != 0)
-            periodText += std::string(" (--set period") +
+            periodText += std::string(" (period overridden") +
                           (*s.periodNote != '\0'
                                ? std::string("; the default ") + number(s.period, "%.3g") + " s is " + s.periodNote
                                : std::string()) +

@@ -60,23 +60,23 @@ SimulationGenerator::SimulationGenerator(const Options &options) : options_(opti
 {
     const Options &o = options_;
     if (o.obstacles < 0 || o.obstacles > MAX_OBSTACLES)
-        throw InputError("--set obstacles: must be a whole number >= 0 (and at most " + std::to_string(MAX_OBSTACLES) +
-                         "), got " + std::to_string(o.obstacles));
+        throw SettingError("obstacles", "must be a whole number >= 0 (and at most " + std::to_string(MAX_OBSTACLES) +
+                                            "), got " + std::to_string(o.obstacles));
     if (!std::isfinite(o.speedMin) || o.speedMin < 0.0)
-        throw InputError("--set speed_min: must be a finite number >= 0 (m/s), got " + number(o.speedMin));
+        throw SettingError("speed_min", "must be a finite number >= 0 (m/s), got " + number(o.speedMin));
     if (!std::isfinite(o.speedMax) || o.speedMax < o.speedMin)
-        throw InputError("--set speed_max: must be a finite number >= speed_min (" + number(o.speedMin) +
-                         " m/s), got " + number(o.speedMax));
+        throw SettingError("speed_max", "must be a finite number >= speed_min (" + number(o.speedMin) + " m/s), got " +
+                                            number(o.speedMax));
     if (!std::isfinite(o.size) || o.size < MIN_SIZE)
-        throw InputError("--set size: must be a number >= " + number(MIN_SIZE) + " (m), got " + number(o.size));
+        throw SettingError("size", "must be a number >= " + number(MIN_SIZE) + " (m), got " + number(o.size));
     if (!std::isfinite(o.duration) || o.duration < MIN_DURATION || o.duration > MAX_DURATION)
-        throw InputError("--set duration: must be between " + number(MIN_DURATION) + " and " + number(MAX_DURATION) +
-                         " s (trials start up to duration - " + number(TRIAL_MARGIN) + " s), got " +
-                         number(o.duration));
+        throw SettingError("duration", "must be between " + number(MIN_DURATION) + " and " + number(MAX_DURATION) +
+                                           " s (trials start up to duration - " + number(TRIAL_MARGIN) + " s), got " +
+                                           number(o.duration));
     if (!std::isfinite(o.safeDistance) || o.safeDistance <= 0.0)
-        throw InputError("--set safe_distance: must be a positive number (m), got " + number(o.safeDistance));
+        throw SettingError("safe_distance", "must be a positive number (m), got " + number(o.safeDistance));
     if (!std::isfinite(o.vMax) || o.vMax <= 0.0)
-        throw InputError("--set v_max: must be a positive number (m/s), got " + number(o.vMax));
+        throw SettingError("v_max", "must be a positive number (m/s), got " + number(o.vMax));
 }
 
 double SimulationGenerator::exitTime(const Eigen::Vector2d &position, const Eigen::Vector2d &velocity, double size)
@@ -145,8 +145,9 @@ Scenario SimulationGenerator::generate() const
         const double exits = forward < o.duration ? std::floor((o.duration - forward) / period) + 1.0 : 0.0;
         totalSamples += 2.0 * exits + 2.0;
         if (totalSamples > MAX_SAMPLES)
-            throw InputError("--set speed_max: the obstacles would re-enter the square too often (more than " +
-                             number(MAX_SAMPLES) + " track samples); lower speed_max or duration, or raise size");
+            throw SettingError("speed_max", "the obstacles would re-enter the square too often (more than " +
+                                                number(MAX_SAMPLES) +
+                                                " track samples); lower speed_max or duration, or raise size");
 
         Eigen::Vector2d entry = position;  // where the current chord was entered (or the start)
         Eigen::Vector2d exit = a1;

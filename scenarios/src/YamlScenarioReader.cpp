@@ -394,10 +394,10 @@ private:
 YamlScenarioReader::YamlScenarioReader(const Options &options) : options_(options)
 {
     if (options_.safeDistance && (!std::isfinite(*options_.safeDistance) || *options_.safeDistance <= 0.0))
-        throw InputError("--set safe_distance: must be a positive number (m), got " +
-                         formatNumber(*options_.safeDistance));
+        throw SettingError("safe_distance",
+                           "must be a positive number (m), got " + formatNumber(*options_.safeDistance));
     if (options_.vMax && (!std::isfinite(*options_.vMax) || *options_.vMax <= 0.0))
-        throw InputError("--set v_max: must be a positive number (m/s), got " + formatNumber(*options_.vMax));
+        throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(*options_.vMax));
 }
 
 Scenario YamlScenarioReader::read(const std::string &path) const

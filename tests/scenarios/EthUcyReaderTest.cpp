@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/InputErrors.h"
 #include "stplan/scenarios/EthUcyReader.h"
 #include "stplan/spaces/Exception.h"
 
@@ -52,15 +53,7 @@ Eigen::Vector2d sampleAt(const ObstacleTrack &track, double t)
 
 std::string errorOf(const std::string &path)
 {
-    try
-    {
-        reader().read(path);
-    }
-    catch (const InputError &e)
-    {
-        return e.what();
-    }
-    return "(no error)";
+    return stplan::test::inputErrorOf([&] { reader().read(path); });
 }
 }  // namespace
 
@@ -264,14 +257,14 @@ TEST(EthUcyReader, BadInputNamesFileAndLine)
 
 TEST(EthUcyReader, BadOptions)
 {
-    EthUcyReader::Options options;
-    options.period = 0.0;
-    EXPECT_THROW(EthUcyReader{options}, InputError);
-    options = EthUcyReader::Options();
-    options.radius = -0.4;
-    EXPECT_THROW(EthUcyReader{options}, InputError);
-    options = EthUcyReader::Options();
-    options.sampleRate = std::nan("");
-    EXPECT_THROW(EthUcyReader{options}, stplan::Exception);
+    EthUcyReader::Options badPeriod;
+    badPeriod.period = 0.0;
+    EXPECT_EQ(stplan::test::settingOf([&] { EthUcyReader{badPeriod}; }), "period");
+    EthUcyReader::Options badRadius;
+    badRadius.radius = -0.4;
+    EXPECT_EQ(stplan::test::settingOf([&] { EthUcyReader{badRadius}; }), "safe_distance");
+    EthUcyReader::Options badRate;
+    badRate.sampleRate = std::nan("");
+    EXPECT_THROW(EthUcyReader{badRate}, stplan::Exception);
     EXPECT_THROW(reader().resample({}), InputError);
 }

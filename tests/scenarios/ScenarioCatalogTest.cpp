@@ -4,8 +4,10 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "common/InputErrors.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 
@@ -31,15 +33,7 @@ ScenarioOptions withOverrides(std::map<std::string, std::string> overrides, std:
 
 std::string errorOf(const std::string &name, const ScenarioOptions &options = ScenarioOptions())
 {
-    try
-    {
-        ScenarioCatalog(DATA).load(name, options);
-    }
-    catch (const InputError &e)
-    {
-        return e.what();
-    }
-    return "(no error)";
+    return stplan::test::inputErrorOf([&] { ScenarioCatalog(DATA).load(name, options); });
 }
 
 bool startsWith(const std::string &text, const std::string &prefix)
@@ -106,22 +100,67 @@ TEST(ScenarioCatalog, SimulationWithSeedAndOverrides)
 
 TEST(ScenarioCatalog, SimulationRejectsBadOverrides)
 {
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"period", "0.4"}})), "--set period: not an option"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "abc"}})),
-                           "--set obstacles: 'abc' is not a finite number"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "2.5"}})),
-                           "--set obstacles: must be a whole number >= 0"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "-3"}})),
-                           "--set obstacles: must be a whole number >= 0"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "20000"}})), "--set obstacles:"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"size", "inf"}})), "--set size: 'inf' is not a finite"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"size", ""}})), "--set size: '' is not a finite"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"v_max", "1.8m"}})), "--set v_max: '1.8m' is not"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"speed_min", "2"}})), "--set speed_max:"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"duration", "30"}})), "--set duration:"));
-    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"safe_distance", "0"}})), "--set safe_distance:"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"period", "0.4"}})), "period: not an option"));
     EXPECT_TRUE(
-        startsWith(errorOf("sim", withOverrides({{"world_per_trial", "2"}})), "--set world_per_trial: must be 1"));
+        startsWith(errorOf("sim", withOverrides({{"obstacles", "abc"}})), "obstacles: 'abc' is not a finite number"));
+    EXPECT_TRUE(
+        startsWith(errorOf("sim", withOverrides({{"obstacles", "2.5"}})), "obstacles: must be a whole number >= 0"));
+    EXPECT_TRUE(
+        startsWith(errorOf("sim", withOverrides({{"obstacles", "-3"}})), "obstacles: must be a whole number >= 0"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"obstacles", "20000"}})), "obstacles:"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"size", "inf"}})), "size: 'inf' is not a finite"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"size", ""}})), "size: '' is not a finite"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"v_max", "1.8m"}})), "v_max: '1.8m' is not"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"speed_min", "2"}})), "speed_max:"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"duration", "30"}})), "duration:"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"safe_distance", "0"}})), "safe_distance:"));
+    EXPECT_TRUE(startsWith(errorOf("sim", withOverrides({{"world_per_trial", "2"}})), "world_per_trial: must be 1"));
+}
+
+TEST(ScenarioCatalog, BadSettingsThrowSettingErrorsNamingTheSetting)
+{
+    const std::string sequenceFile = RESOURCES + "/small_sequence.txt";
+    const std::string yamlFile = RESOURCES + "/good_scenario.yaml";
+    // scenario, setting, value, the setting the error names
+    const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases = {
+        {"sim", "nonsense", "1", "nonsense"},
+        {"sim", "obstacles", "-1", "obstacles"},
+        {"sim", "obstacles", "abc", "obstacles"},
+        {"sim", "obstacles", "20000", "obstacles"},
+        {"sim", "speed_min", "2", "speed_max"},
+        {"sim", "world_per_trial", "2", "world_per_trial"},
+        {"sim", "v_max", "0", "v_max"},
+        {"students003", "period", "0", "period"},
+        {"students003", "safe_distance", "-1", "safe_distance"},
+        {"students003", "v_max", "0", "v_max"},
+        {sequenceFile, "size", "3", "size"},
+        {sequenceFile, "v_max", "0", "v_max"},
+        {yamlFile, "safe_distance", "0", "safe_distance"},
+        {yamlFile, "period", "1", "period"},
+    };
+    for (const auto &[scenario, key, value, named] : cases)
+        EXPECT_EQ(stplan::test::settingOf(
+                      [&] {
+                          ScenarioCatalog(DATA).load(scenario, withOverrides({{key, value}}));
+                      }),
+                  named)
+            << scenario << " with " << key << "=" << value;
+    // Errors about a name or a file are not about a setting.
+    EXPECT_EQ(stplan::test::settingOf([] { ScenarioCatalog(DATA).load("students002"); }), "(another error)");
+    EXPECT_EQ(stplan::test::settingOf([] { ScenarioCatalog(DATA).load(RESOURCES + "/bad_number.txt"); }),
+              "(another error)");
+
+    try
+    {
+        ScenarioCatalog(DATA).load("sim", withOverrides({{"v_max", "0"}}));
+        ADD_FAILURE() << "no error";
+    }
+    catch (const stplan::SettingError &e)
+    {
+        EXPECT_EQ(e.setting(), "v_max");
+        EXPECT_EQ(e.problem(), "must be a positive number (m/s), got 0");
+        EXPECT_EQ(std::string(e.what()), "v_max: must be a positive number (m/s), got 0");
+    }
 }
 
 TEST(ScenarioCatalog, SimulationWorldPerTrialSwitch)
@@ -203,7 +242,7 @@ TEST(ScenarioCatalog, BiwiEthPeriod)
 
     const Scenario raw = catalog.load("biwi_eth", withOverrides({{"period", "0.4"}}));
     EXPECT_DOUBLE_EQ(raw.world.groundTruth().tracks()[1].beginTime(), 0.8);
-    EXPECT_NE(raw.description.find("0.4 s per annotation (--set period"), std::string::npos) << raw.description;
+    EXPECT_NE(raw.description.find("0.4 s per annotation (period overridden;"), std::string::npos) << raw.description;
     EXPECT_NEAR(raw.world.timeEnd() / rescaled.world.timeEnd(), 0.6, 1e-12);
 }
 
@@ -218,12 +257,12 @@ TEST(ScenarioCatalog, SequenceOverrides)
     EXPECT_DOUBLE_EQ(s.world.timeEnd(), 9010.0 / 10.0 * 0.5);  // crowds_zara01's frames run from 0 to 9010
 
     EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"obstacles", "3"}})),
-                           "--set obstacles: not an option of scenario students003 (known: period, safe_distance, "
+                           "obstacles: not an option of scenario students003 (known: period, safe_distance, "
                            "v_max)"));
-    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"period", "-1"}})), "--set period:"));
-    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"period", "nan"}})), "--set period: 'nan'"));
-    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"v_max", "0"}})), "--set v_max:"));
-    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"safe_distance", "x"}})), "--set safe_distance:"));
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"period", "-1"}})), "period:"));
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"period", "nan"}})), "period: 'nan'"));
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"v_max", "0"}})), "v_max:"));
+    EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"safe_distance", "x"}})), "safe_distance:"));
 }
 
 TEST(ScenarioCatalog, UnknownName)
@@ -281,7 +320,7 @@ TEST(ScenarioCatalog, DatasetPathGetsAFittedCircle)
     // Errors in the file keep naming it.
     const std::string message = errorOf(RESOURCES + "/bad_number.txt");
     EXPECT_TRUE(startsWith(message, RESOURCES + "/bad_number.txt:2: ")) << message;
-    EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"size", "3"}})), "--set size: not an option"));
+    EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"size", "3"}})), "size: not an option"));
 }
 
 TEST(ScenarioCatalog, YamlPathWithOverrides)
@@ -292,7 +331,7 @@ TEST(ScenarioCatalog, YamlPathWithOverrides)
     EXPECT_DOUBLE_EQ(s.limits.safeDistance, 0.35);
     EXPECT_DOUBLE_EQ(s.limits.vMax, 1.0);
     EXPECT_DOUBLE_EQ(s.world.groundTruth().tracks()[1].radius(), 0.35);
-    EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"period", "0.4"}})), "--set period: not an option"));
+    EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"period", "0.4"}})), "period: not an option"));
     const std::string message = errorOf(RESOURCES + "/bad_unknown_key.yaml");
     EXPECT_TRUE(startsWith(message, RESOURCES + "/bad_unknown_key.yaml:8: ")) << message;
 }

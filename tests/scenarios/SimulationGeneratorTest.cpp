@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/InputErrors.h"
 #include "stplan/scenarios/SimulationGenerator.h"
 #include "stplan/spaces/Exception.h"
 
@@ -36,15 +37,7 @@ void forEachPiece(const ObstacleTrack &track, F &&f)
 
 std::string messageOf(const SimulationGenerator::Options &options)
 {
-    try
-    {
-        SimulationGenerator generator(options);
-    }
-    catch (const InputError &e)
-    {
-        return e.what();
-    }
-    return "";
+    return stplan::test::inputErrorOf([&] { SimulationGenerator{options}; });
 }
 }  // namespace
 
@@ -299,18 +292,18 @@ TEST(SimulationGenerator, ExitTime)
 TEST(SimulationGenerator, RejectsBadOptionsNamingTheKey)
 {
     const std::vector<std::pair<std::string, void (*)(SimulationGenerator::Options &)>> cases = {
-        {"--set obstacles: must be a whole number >= 0", [](SimulationGenerator::Options &o) { o.obstacles = -1; }},
-        {"--set obstacles:", [](SimulationGenerator::Options &o) { o.obstacles = 1000000; }},
-        {"--set speed_min:", [](SimulationGenerator::Options &o) { o.speedMin = -0.1; }},
-        {"--set speed_min:", [](SimulationGenerator::Options &o) { o.speedMin = std::nan(""); }},
-        {"--set speed_max:", [](SimulationGenerator::Options &o) { o.speedMax = 1.0; }},
-        {"--set speed_max:", [](SimulationGenerator::Options &o) { o.speedMax = HUGE_VAL; }},
-        {"--set size:", [](SimulationGenerator::Options &o) { o.size = 0.0; }},
-        {"--set size:", [](SimulationGenerator::Options &o) { o.size = 0.5; }},
-        {"--set duration:", [](SimulationGenerator::Options &o) { o.duration = 59.0; }},
-        {"--set duration:", [](SimulationGenerator::Options &o) { o.duration = 1e9; }},
-        {"--set safe_distance:", [](SimulationGenerator::Options &o) { o.safeDistance = 0.0; }},
-        {"--set v_max:", [](SimulationGenerator::Options &o) { o.vMax = -1.8; }},
+        {"obstacles: must be a whole number >= 0", [](SimulationGenerator::Options &o) { o.obstacles = -1; }},
+        {"obstacles:", [](SimulationGenerator::Options &o) { o.obstacles = 1000000; }},
+        {"speed_min:", [](SimulationGenerator::Options &o) { o.speedMin = -0.1; }},
+        {"speed_min:", [](SimulationGenerator::Options &o) { o.speedMin = std::nan(""); }},
+        {"speed_max:", [](SimulationGenerator::Options &o) { o.speedMax = 1.0; }},
+        {"speed_max:", [](SimulationGenerator::Options &o) { o.speedMax = HUGE_VAL; }},
+        {"size:", [](SimulationGenerator::Options &o) { o.size = 0.0; }},
+        {"size:", [](SimulationGenerator::Options &o) { o.size = 0.5; }},
+        {"duration:", [](SimulationGenerator::Options &o) { o.duration = 59.0; }},
+        {"duration:", [](SimulationGenerator::Options &o) { o.duration = 1e9; }},
+        {"safe_distance:", [](SimulationGenerator::Options &o) { o.safeDistance = 0.0; }},
+        {"v_max:", [](SimulationGenerator::Options &o) { o.vMax = -1.8; }},
     };
     for (const auto &[expected, change] : cases)
     {
@@ -337,7 +330,7 @@ TEST(SimulationGenerator, RejectsBadOptionsNamingTheKey)
     }
     catch (const InputError &e)
     {
-        EXPECT_EQ(std::string(e.what()).rfind("--set speed_max:", 0), 0u) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind("speed_max:", 0), 0u) << e.what();
     }
 }
 

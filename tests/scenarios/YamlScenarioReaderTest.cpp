@@ -4,11 +4,11 @@
 #include <tuple>
 #include <vector>
 
+#include "common/InputErrors.h"
 #include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/Exception.h"
 
-using stplan::InputError;
 using stplan::ext::ObstacleTrack;
 using stplan::ext::StaticObstacles;
 using stplan::ext::WorkspaceBoundary;
@@ -21,15 +21,7 @@ const std::string RESOURCES = STPLAN_TEST_RESOURCES_DIR;
 
 std::string errorOf(const std::string &file)
 {
-    try
-    {
-        YamlScenarioReader().read(RESOURCES + "/" + file);
-    }
-    catch (const InputError &e)
-    {
-        return e.what();
-    }
-    return "(no error)";
+    return stplan::test::inputErrorOf([&] { YamlScenarioReader().read(RESOURCES + "/" + file); });
 }
 }  // namespace
 
@@ -102,12 +94,12 @@ TEST(YamlScenarioReader, OverridesReplaceLimitsAndDefaultRadii)
     EXPECT_DOUBLE_EQ(tracks[1].radius(), 0.4);
     EXPECT_DOUBLE_EQ(tracks[2].radius(), 0.4);
 
-    YamlScenarioReader::Options bad;
-    bad.vMax = 0.0;
-    EXPECT_THROW(YamlScenarioReader{bad}, InputError);
-    bad = YamlScenarioReader::Options();
-    bad.safeDistance = -1.0;
-    EXPECT_THROW(YamlScenarioReader{bad}, InputError);
+    YamlScenarioReader::Options badSpeed;
+    badSpeed.vMax = 0.0;
+    EXPECT_EQ(stplan::test::settingOf([&] { YamlScenarioReader{badSpeed}; }), "v_max");
+    YamlScenarioReader::Options badDistance;
+    badDistance.safeDistance = -1.0;
+    EXPECT_EQ(stplan::test::settingOf([&] { YamlScenarioReader{badDistance}; }), "safe_distance");
 }
 
 TEST(YamlScenarioReader, ErrorsNameFileAndLine)
@@ -159,7 +151,7 @@ TEST(YamlScenarioReader, StartAndGoalAreCheckedAtTheFirstTrialTime)
 
 TEST(YamlScenarioReader, ReadsStaticPolygons)
 {
-    const Scenario scenario = YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/static_polygon.yaml");
+    const Scenario scenario = YamlScenarioReader().read(RESOURCES + "/static_polygon.yaml");
     const StaticObstacles &walls = scenario.world.staticObstacles();
     ASSERT_EQ(walls.size(), 2u);
     EXPECT_EQ(walls.polygons()[0].vertices().size(), 4u);
@@ -171,26 +163,10 @@ TEST(YamlScenarioReader, ReadsStaticPolygons)
 
 TEST(YamlScenarioReader, RejectsBadStaticPolygonsWithTheirLine)
 {
-    try
-    {
-        YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/bad_static_polygon.yaml");
-        FAIL() << "a bow tie was accepted";
-    }
-    catch (const InputError &e)
-    {
-        EXPECT_NE(std::string(e.what()).find("bad_static_polygon.yaml:6: static obstacle 1: the polygon intersects"),
-                  std::string::npos)
-            << e.what();
-    }
-    try
-    {
-        YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/bad_static_start.yaml");
-        FAIL() << "a start inside a polygon's margin was accepted";
-    }
-    catch (const InputError &e)
-    {
-        EXPECT_NE(std::string(e.what()).find("bad_static_start.yaml:3: start (1, 5) is inside static obstacle 1"),
-                  std::string::npos)
-            << e.what();
-    }
+    const std::string bowTie = errorOf("bad_static_polygon.yaml");
+    EXPECT_NE(bowTie.find("bad_static_polygon.yaml:6: static obstacle 1: the polygon intersects"), std::string::npos)
+        << bowTie;
+    const std::string startInside = errorOf("bad_static_start.yaml");
+    EXPECT_NE(startInside.find("bad_static_start.yaml:3: start (1, 5) is inside static obstacle 1"), std::string::npos)
+        << startInside;
 }

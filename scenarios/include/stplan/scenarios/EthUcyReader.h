@@ -53,8 +53,8 @@ public:
         std::size_t line{0};
     };
 
-    /** \brief Checks the options: throws stplan::InputError("--set period: ...") for a bad period,
-        InputError("--set safe_distance: ...") for a bad radius, and stplan::Exception for a bad sample rate. */
+    /** \brief Checks the options: throws stplan::SettingError naming the setting "period" for a bad period and
+        "safe_distance" for a bad radius, and stplan::Exception for a bad sample rate. */
     explicit EthUcyReader(const Options &options);
     /** \brief A reader with the default options (0.4 s per annotation, 10 Hz, 0.4 m). */
     EthUcyReader() : EthUcyReader(Options()) {}

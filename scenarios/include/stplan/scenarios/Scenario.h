@@ -28,7 +28,7 @@ struct Scenario
     std::string description;
     /** When set, every trial plays in a world of its own, drawn from the trial's seed, so that trials are
         independent draws (the simulation's default); when empty, every trial shares `world` (a recorded sequence,
-        or the simulation with `--set world_per_trial=0`). */
+        or the simulation with the setting world_per_trial = 0). */
     std::function<ext::World(std::uint64_t trialSeed)> trialWorld;
 
     /** \brief The world of the trial with this seed: trialWorld(trialSeed) when set, `world` otherwise. */

@@ -29,36 +29,37 @@ namespace stplan::scenarios
 class SimulationGenerator
 {
 public:
-    /** \brief The parameters of the simulation. The defaults are the paper's. */
+    /** \brief The parameters of the simulation. The defaults are the paper's. A field's setting name, the key of
+        ScenarioOptions::overrides and the name stplan::SettingError gives, is in brackets. */
     struct Options
     {
-        /** Number of obstacles, at least 0 and at most 10000 (`--set obstacles`). */
+        /** Number of obstacles, at least 0 and at most 10000 (setting `obstacles`). */
         int obstacles{40};
-        /** Lowest obstacle speed, m/s, at least 0 (`--set speed_min`). */
+        /** Lowest obstacle speed, m/s, at least 0 (setting `speed_min`). */
         double speedMin{1.2};
-        /** Highest obstacle speed, m/s, at least speedMin (`--set speed_max`). */
+        /** Highest obstacle speed, m/s, at least speedMin (setting `speed_max`). */
         double speedMax{1.8};
-        /** Side of the square workspace, m, at least 1 (`--set size`). */
+        /** Side of the square workspace, m, at least 1 (setting `size`). */
         double size{10.0};
-        /** Time span of the obstacle process, s, at least 60 and at most 86400 (`--set duration`). */
+        /** Time span of the obstacle process, s, at least 60 and at most 86400 (setting `duration`). */
         double duration{600.0};
         /** Centre-to-centre safe distance C_s between the robot and every obstacle, m, positive; it is also every
-            obstacle's radius (`--set safe_distance`). */
+            obstacle's radius (setting `safe_distance`). */
         double safeDistance{0.3};
-        /** Robot speed limit per axis, m/s, positive (`--set v_max`). */
+        /** Robot speed limit per axis, m/s, positive (setting `v_max`). */
         double vMax{1.8};
-        /** Seed of the obstacle process (`--seed`). */
+        /** Seed of the obstacle process (ScenarioOptions::seed). */
         std::uint64_t seed{1};
         /** When true (the default), generate() sets Scenario::trialWorld: every trial of an evaluation draws an
             obstacle process of its own from its trial seed, so the trials are independent. When false, all
             trials share the process drawn from `seed` and differ only in their start time; its 2 x obstacles
             chords are then the same in every trial, and one chord that runs along the start-goal line is met in
-            every trial (`--set world_per_trial`). */
+            every trial (setting `world_per_trial`). */
         bool worldPerTrial{true};
     };
 
-    /** \brief Checks the options; throws stplan::InputError naming the offending `--set` key, e.g.
-        "--set obstacles: must be a whole number >= 0, got -1". */
+    /** \brief Checks the options; throws stplan::SettingError naming the offending setting, e.g. "obstacles: must be
+        a whole number >= 0 (and at most 10000), got -1". */
     explicit SimulationGenerator(const Options &options);
 
     /** \brief The options this generator was built with. */
@@ -66,7 +67,7 @@ public:
 
     /** \brief Draws the scenario: `world` from `seed`, and with worldPerTrial a trialWorld that draws the same
         simulation from the trial's seed instead. The same options (seed included) always give the same scenario. Throws
-        stplan::InputError("--set speed_max: ...") when the tracks would need more than 20 million samples in all
+        stplan::SettingError naming speed_max when the tracks would need more than 20 million samples in all
         (very fast obstacles in a small square for a long time). */
     Scenario generate() const;
 

@@ -40,7 +40,7 @@ namespace stplan::scenarios
 class YamlScenarioReader
 {
 public:
-    /** \brief Values that replace the file's own (from `--set` on the command line). */
+    /** \brief Values that replace the file's own (the scenario settings safe_distance and v_max). */
     struct Options
     {
         /** Replaces limits.safe_distance (m), and with it the radius of the obstacles that do not give one. */
@@ -51,8 +51,8 @@ public:
 
     /** \brief A reader that takes every value from the file. */
     YamlScenarioReader() = default;
-    /** \brief A reader with overrides; throws stplan::InputError("--set safe_distance: ...") or
-        InputError("--set v_max: ...") unless they are positive finite numbers. */
+    /** \brief A reader with overrides; throws stplan::SettingError naming safe_distance or v_max unless they are
+        positive finite numbers. */
     explicit YamlScenarioReader(const Options &options);
 
     /** \brief Reads and checks the file at path. */
