@@ -5,6 +5,7 @@ add_library(stplan_scenarios
     src/EthUcyReader.cpp
     src/YamlScenarioReader.cpp
     src/ScenarioCatalog.cpp
+    src/Text.cpp
 )
 add_library(stplan::scenarios ALIAS stplan_scenarios)
 set_target_properties(stplan_scenarios PROPERTIES EXPORT_NAME scenarios OUTPUT_NAME stplan_scenarios)

@@ -4,21 +4,20 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <utility>
 
+#include "Text.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::scenarios
 {
 namespace
 {
+using detail::formatNumber;
+
 /** Guard against files whose frame numbers would make the resampled tracks absurdly long. */
 constexpr std::size_t MAX_SAMPLES = 20000000;
 /** Grid times closer than this (s) to a track's first or last annotation time are left out: the annotation time
@@ -26,13 +25,6 @@ constexpr std::size_t MAX_SAMPLES = 20000000;
 constexpr double TIME_EPSILON = 1e-9;
 
 const char *const FIELD_NAMES[4] = {"frame", "pedestrian id", "x", "y"};
-
-std::string number(double value)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof(buffer), "%g", value);
-    return buffer;
-}
 
 bool isBlank(char c)
 {
@@ -68,27 +60,18 @@ bool parseDouble(std::string_view text, double *value, bool *finite)
 EthUcyReader::EthUcyReader(const Options &options) : options_(options)
 {
     if (!std::isfinite(options_.period) || options_.period <= 0.0)
-        throw SettingError("period", "must be a positive number (s per annotation), got " + number(options_.period));
+        throw SettingError("period",
+                           "must be a positive number (s per annotation), got " + formatNumber(options_.period));
     if (!std::isfinite(options_.radius) || options_.radius <= 0.0)
-        throw SettingError("safe_distance", "must be a positive number (m), got " + number(options_.radius));
+        throw SettingError("safe_distance", "must be a positive number (m), got " + formatNumber(options_.radius));
     if (!std::isfinite(options_.sampleRate) || options_.sampleRate <= 0.0)
         throw Exception("EthUcyReader: the sample rate must be a positive number (Hz), got " +
-                        number(options_.sampleRate));
+                        formatNumber(options_.sampleRate));
 }
 
 std::vector<EthUcyReader::Annotation> EthUcyReader::parse(const std::string &path) const
 {
-    std::error_code error;
-    if (std::filesystem::is_directory(path, error))
-        throw InputError(path + ": cannot open (it is a directory)");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError(path + ": cannot open");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad())
-        throw InputError(path + ": cannot read");
-    const std::string text = buffer.str();
+    const std::string text = detail::readFile(path);
 
     std::vector<Annotation> annotations;
     std::size_t lineNumber = 0;
@@ -218,12 +201,12 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
         {
             if (i > 0 && list[i]->frame == list[i - 1]->frame)
                 throw InputError(source + ":" + std::to_string(list[i]->line) + ": pedestrian " + std::to_string(id) +
-                                 " already has a line for frame " + number(list[i]->frame) + " (line " +
+                                 " already has a line for frame " + formatNumber(list[i]->frame) + " (line " +
                                  std::to_string(list[i - 1]->line) + ")");
             const double t = (list[i]->frame - firstFrame) / step * options_.period;
             if (!std::isfinite(t))
-                throw InputError(source + ":" + std::to_string(list[i]->line) + ": frame " + number(list[i]->frame) +
-                                 " gives a time that is not finite");
+                throw InputError(source + ":" + std::to_string(list[i]->line) + ": frame " +
+                                 formatNumber(list[i]->frame) + " gives a time that is not finite");
             times.push_back(t);
             positions.push_back(list[i]->position);
         }
@@ -232,8 +215,8 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
         const double t1 = times.back();
         const double span = (t1 - t0) * rate + 2.0;
         if (span > static_cast<double>(MAX_SAMPLES - totalSamples))
-            throw InputError(source + ": too long to resample at " + number(rate) + " Hz (pedestrian " +
-                             std::to_string(id) + " spans " + number(t1 - t0) + " s)");
+            throw InputError(source + ": too long to resample at " + formatNumber(rate) + " Hz (pedestrian " +
+                             std::to_string(id) + " spans " + formatNumber(t1 - t0) + " s)");
 
         ext::ObstacleTrack track(id, options_.radius);
         track.addSample(t0, positions.front());

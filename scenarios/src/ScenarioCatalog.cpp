@@ -4,7 +4,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <initializer_list>
 #include <map>
@@ -12,6 +11,7 @@
 #include <system_error>
 #include <utility>
 
+#include "Text.h"
 #include "stplan/scenarios/EthUcyReader.h"
 #include "stplan/scenarios/SimulationGenerator.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
@@ -69,17 +69,8 @@ const char *const SIM_KEYS[] = {"obstacles", "speed_min", "speed_max", "safe_dis
 const char *const DATASET_KEYS[] = {"period", "safe_distance", "v_max"};
 const char *const YAML_KEYS[] = {"safe_distance", "v_max"};
 
-std::string number(double value, const char *format = "%g")
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof(buffer), format, value);
-    return buffer;
-}
-
-std::string point(const Eigen::Vector2d &p)
-{
-    return "(" + number(p.x()) + ", " + number(p.y()) + ")";
-}
+using detail::formatNumber;
+using detail::formatPoint;
 
 /** The overrides, checked against the keys a scenario knows and parsed as finite numbers. */
 template <std::size_t N>
@@ -161,8 +152,138 @@ double checkedVMax(const std::map<std::string, double> &values, double fallback)
 {
     const double vMax = valueOr(values, "v_max", fallback);
     if (vMax <= 0.0)
-        throw SettingError("v_max", "must be a positive number (m/s), got " + number(vMax));
+        throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(vMax));
     return vMax;
+}
+
+/** The simulation, with its settings (obstacles and world_per_trial as whole numbers, 0 or 1 for the latter). */
+Scenario loadSimulation(const ScenarioOptions &options)
+{
+    const auto values = parseOverrides(options, SIM_KEYS, "sim");
+    SimulationGenerator::Options o;
+    if (const auto it = values.find("obstacles"); it != values.end())
+    {
+        if (it->second != std::floor(it->second) || it->second < 0.0 || it->second > 1e9)
+            throw SettingError("obstacles",
+                               "must be a whole number >= 0, got '" + options.overrides.at("obstacles") + "'");
+        o.obstacles = static_cast<int>(it->second);
+    }
+    o.speedMin = valueOr(values, "speed_min", o.speedMin);
+    o.speedMax = valueOr(values, "speed_max", o.speedMax);
+    o.safeDistance = valueOr(values, "safe_distance", o.safeDistance);
+    o.vMax = valueOr(values, "v_max", o.vMax);
+    o.size = valueOr(values, "size", o.size);
+    o.duration = valueOr(values, "duration", o.duration);
+    if (const auto it = values.find("world_per_trial"); it != values.end())
+    {
+        if (it->second != 0.0 && it->second != 1.0)
+            throw SettingError("world_per_trial",
+                               "must be 1 (an obstacle process per trial) or 0 (one for all trials), got '" +
+                                   options.overrides.at("world_per_trial") + "'");
+        o.worldPerTrial = it->second == 1.0;
+    }
+    o.seed = options.seed;
+    return SimulationGenerator(o).generate();
+}
+
+/** The reader of a dataset with the settings period and safe_distance, defaultPeriod s per annotation unless set. */
+EthUcyReader datasetReader(const std::map<std::string, double> &values, double defaultPeriod)
+{
+    EthUcyReader::Options o;
+    o.period = valueOr(values, "period", defaultPeriod);
+    o.sampleRate = DATASET_SAMPLE_RATE;
+    o.radius = valueOr(values, "safe_distance", DATASET_SAFE_DISTANCE);
+    return EthUcyReader(o);
+}
+
+/** The timing part of a shipped sequence's description: the period, and a word when it is not the default or the
+    default has a note. */
+std::string describePeriod(const Sequence &s, double period, bool periodSet)
+{
+    std::string text = formatNumber(period, "%.3g") + " s per annotation";
+    const bool noted = *s.periodNote != '\0';
+    if (periodSet)
+        text += std::string(" (period overridden") +
+                (noted ? std::string("; the default ") + formatNumber(s.period, "%.3g") + " s is " + s.periodNote
+                       : std::string()) +
+                ")";
+    else if (noted)
+        text += std::string(" (") + s.periodNote + ")";
+    return text;
+}
+
+/** A shipped sequence, read from dataDirectory/eth_ucy/NAME.txt with its tabled boundary circle. */
+Scenario loadSequence(const Sequence &s, const std::string &dataDirectory, const ScenarioOptions &options)
+{
+    const auto values = parseOverrides(options, DATASET_KEYS, s.name);
+    const EthUcyReader reader = datasetReader(values, s.period);
+    const double vMax = checkedVMax(values, DATASET_V_MAX);
+    const std::string file =
+        (std::filesystem::path(dataDirectory) / "eth_ucy" / (std::string(s.name) + ".txt")).string();
+    const Eigen::Vector2d center(s.centerX, s.centerY);
+    std::string description =
+        std::string(s.name) + ", " + describePeriod(s, reader.options().period, values.count("period") != 0) +
+        ", boundary circle centre " + formatPoint(center) + " radius " + formatNumber(s.radius) + " m";
+    return datasetScenario(s.name, reader, reader.parse(file), file, center, s.radius, vMax, std::move(description));
+}
+
+/** A hand-written YAML scenario, with the settings safe_distance and v_max replacing the file's limits. */
+Scenario loadYamlFile(const std::string &path, const ScenarioOptions &options)
+{
+    const auto values = parseOverrides(options, YAML_KEYS, path);
+    YamlScenarioReader::Options o;
+    if (const auto it = values.find("safe_distance"); it != values.end())
+        o.safeDistance = it->second;
+    if (const auto it = values.find("v_max"); it != values.end())
+        o.vMax = it->second;
+    return YamlScenarioReader(o).read(path);
+}
+
+/** A boundary circle, m. */
+struct Circle
+{
+    Eigen::Vector2d center;
+    double radius;
+};
+
+/** The boundary circle fitted to a dataset: the centre of the box of the 2nd-98th percentiles of the positions,
+    radius half its smaller side. */
+Circle fittedCircle(const std::vector<EthUcyReader::Annotation> &annotations, const std::string &path)
+{
+    std::vector<double> xs;
+    std::vector<double> ys;
+    xs.reserve(annotations.size());
+    ys.reserve(annotations.size());
+    for (const EthUcyReader::Annotation &a : annotations)
+    {
+        xs.push_back(a.position.x());
+        ys.push_back(a.position.y());
+    }
+    const Eigen::Vector2d lower(percentile(xs, 0.02), percentile(ys, 0.02));
+    const Eigen::Vector2d upper(percentile(xs, 0.98), percentile(ys, 0.98));
+    const double radius = 0.5 * (upper - lower).minCoeff();
+    if (!(radius > 0.0))
+        throw InputError(path +
+                         ": cannot fit a boundary circle: the box of the 2nd-98th percentiles of the "
+                         "positions has an empty side");
+    return Circle{0.5 * (lower + upper), radius};
+}
+
+/** A dataset file in the ETH/UCY layout, with a boundary circle fitted now. */
+Scenario loadDatasetFile(const std::string &path, const ScenarioOptions &options)
+{
+    const auto values = parseOverrides(options, DATASET_KEYS, path);
+    const EthUcyReader reader = datasetReader(values, DEFAULT_PERIOD);
+    const double vMax = checkedVMax(values, DATASET_V_MAX);
+    const std::vector<EthUcyReader::Annotation> annotations = reader.parse(path);
+    const auto [center, radius] = fittedCircle(annotations, path);
+    std::string description = "dataset " + path + ", " + formatNumber(reader.options().period, "%.3g") +
+                              " s per annotation, boundary circle centre " + formatPoint(center) + " radius " +
+                              formatNumber(radius) +
+                              " m fitted at load time (centre of the 2nd-98th percentile box of the positions, "
+                              "radius half its smaller side)";
+    return datasetScenario(std::filesystem::path(path).stem().string(), reader, annotations, path, center, radius, vMax,
+                           std::move(description));
 }
 }  // namespace
 
@@ -179,63 +300,10 @@ std::vector<std::string> ScenarioCatalog::names()
 Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOptions &options) const
 {
     if (nameOrPath == "sim")
-    {
-        const auto values = parseOverrides(options, SIM_KEYS, "sim");
-        SimulationGenerator::Options o;
-        if (const auto it = values.find("obstacles"); it != values.end())
-        {
-            if (it->second != std::floor(it->second) || it->second < 0.0 || it->second > 1e9)
-                throw SettingError("obstacles",
-                                   "must be a whole number >= 0, got '" + options.overrides.at("obstacles") + "'");
-            o.obstacles = static_cast<int>(it->second);
-        }
-        o.speedMin = valueOr(values, "speed_min", o.speedMin);
-        o.speedMax = valueOr(values, "speed_max", o.speedMax);
-        o.safeDistance = valueOr(values, "safe_distance", o.safeDistance);
-        o.vMax = valueOr(values, "v_max", o.vMax);
-        o.size = valueOr(values, "size", o.size);
-        o.duration = valueOr(values, "duration", o.duration);
-        if (const auto it = values.find("world_per_trial"); it != values.end())
-        {
-            if (it->second != 0.0 && it->second != 1.0)
-                throw SettingError("world_per_trial",
-                                   "must be 1 (an obstacle process per trial) or 0 (one for all trials), got '" +
-                                       options.overrides.at("world_per_trial") + "'");
-            o.worldPerTrial = it->second == 1.0;
-        }
-        o.seed = options.seed;
-        return SimulationGenerator(o).generate();
-    }
-
+        return loadSimulation(options);
     for (const Sequence &s : SEQUENCES)
-    {
-        if (nameOrPath != s.name)
-            continue;
-        const auto values = parseOverrides(options, DATASET_KEYS, s.name);
-        EthUcyReader::Options o;
-        o.period = valueOr(values, "period", s.period);
-        o.sampleRate = DATASET_SAMPLE_RATE;
-        o.radius = valueOr(values, "safe_distance", DATASET_SAFE_DISTANCE);
-        const EthUcyReader reader(o);
-        const double vMax = checkedVMax(values, DATASET_V_MAX);
-        const std::string file =
-            (std::filesystem::path(dataDirectory_) / "eth_ucy" / (std::string(s.name) + ".txt")).string();
-
-        std::string periodText = number(o.period, "%.3g") + " s per annotation";
-        if (values.count("period") != 0)
-            periodText += std::string(" (period overridden") +
-                          (*s.periodNote != '\0'
-                               ? std::string("; the default ") + number(s.period, "%.3g") + " s is " + s.periodNote
-                               : std::string()) +
-                          ")";
-        else if (*s.periodNote != '\0')
-            periodText += std::string(" (") + s.periodNote + ")";
-        const Eigen::Vector2d center(s.centerX, s.centerY);
-        std::string description = std::string(s.name) + ", " + periodText + ", boundary circle centre " +
-                                  point(center) + " radius " + number(s.radius) + " m";
-        return datasetScenario(s.name, reader, reader.parse(file), file, center, s.radius, vMax,
-                               std::move(description));
-    }
+        if (nameOrPath == s.name)
+            return loadSequence(s, dataDirectory_, options);
 
     std::error_code error;
     if (!std::filesystem::exists(nameOrPath, error))
@@ -245,51 +313,8 @@ Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOpti
             known += (known.empty() ? "" : ", ") + n;
         throw InputError("--scenario " + nameOrPath + ": unknown scenario (known: " + known + ") and no such file");
     }
-
     if (endsWithYaml(nameOrPath))
-    {
-        const auto values = parseOverrides(options, YAML_KEYS, nameOrPath);
-        YamlScenarioReader::Options o;
-        if (const auto it = values.find("safe_distance"); it != values.end())
-            o.safeDistance = it->second;
-        if (const auto it = values.find("v_max"); it != values.end())
-            o.vMax = it->second;
-        return YamlScenarioReader(o).read(nameOrPath);
-    }
-
-    // A dataset file in the ETH/UCY layout, with a boundary circle fitted now.
-    const auto values = parseOverrides(options, DATASET_KEYS, nameOrPath);
-    EthUcyReader::Options o;
-    o.period = valueOr(values, "period", DEFAULT_PERIOD);
-    o.sampleRate = DATASET_SAMPLE_RATE;
-    o.radius = valueOr(values, "safe_distance", DATASET_SAFE_DISTANCE);
-    const EthUcyReader reader(o);
-    const double vMax = checkedVMax(values, DATASET_V_MAX);
-    const std::vector<EthUcyReader::Annotation> annotations = reader.parse(nameOrPath);
-
-    std::vector<double> xs;
-    std::vector<double> ys;
-    xs.reserve(annotations.size());
-    ys.reserve(annotations.size());
-    for (const EthUcyReader::Annotation &a : annotations)
-    {
-        xs.push_back(a.position.x());
-        ys.push_back(a.position.y());
-    }
-    const Eigen::Vector2d lower(percentile(xs, 0.02), percentile(ys, 0.02));
-    const Eigen::Vector2d upper(percentile(xs, 0.98), percentile(ys, 0.98));
-    const Eigen::Vector2d center = 0.5 * (lower + upper);
-    const double radius = 0.5 * (upper - lower).minCoeff();
-    if (!(radius > 0.0))
-        throw InputError(nameOrPath +
-                         ": cannot fit a boundary circle: the box of the 2nd-98th percentiles of the "
-                         "positions has an empty side");
-    std::string description = "dataset " + nameOrPath + ", " + number(o.period, "%.3g") +
-                              " s per annotation, boundary circle centre " + point(center) + " radius " +
-                              number(radius) +
-                              " m fitted at load time (centre of the 2nd-98th percentile box of the positions, "
-                              "radius half its smaller side)";
-    return datasetScenario(std::filesystem::path(nameOrPath).stem().string(), reader, annotations, nameOrPath, center,
-                           radius, vMax, std::move(description));
+        return loadYamlFile(nameOrPath, options);
+    return loadDatasetFile(nameOrPath, options);
 }
 }  // namespace stplan::scenarios

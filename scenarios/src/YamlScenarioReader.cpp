@@ -4,15 +4,13 @@
 
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <map>
-#include <sstream>
 #include <utility>
 #include <vector>
 
+#include "Text.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::scenarios
@@ -21,17 +19,8 @@ namespace
 {
 constexpr double DEFAULT_DURATION = 60.0;
 
-std::string formatNumber(double value)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof(buffer), "%g", value);
-    return buffer;
-}
-
-std::string point(const Eigen::Vector2d &p)
-{
-    return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")";
-}
+using detail::formatNumber;
+using detail::formatPoint;
 
 /** A value in a mapping, with the line of its key (used when the value itself has no useful mark, e.g. null). */
 struct Field
@@ -165,6 +154,8 @@ public:
         return field.value.Scalar();
     }
 
+    /** The scenario in the document root: the keys are read in the order of the file format's description, and
+        every check runs as soon as what it needs has been read. */
     Scenario read(const YAML::Node &root, const YamlScenarioReader::Options &overrides) const
     {
         if (!root.IsMap())
@@ -174,6 +165,42 @@ public:
             root, rootLine, "scenario",
             {"name", "boundary", "start", "goal", "limits", "duration", "trial_time", "obstacles", "static_obstacles"});
 
+        std::string name = readName(top);
+        const ext::WorkspaceBoundary boundary = readBoundary(require(top, "boundary", rootLine, "scenario"));
+        const Field &startField = require(top, "start", rootLine, "scenario");
+        const Field &goalField = require(top, "goal", rootLine, "scenario");
+        const Eigen::Vector2d start = pair(startField, "start");
+        const Eigen::Vector2d goal = pair(goalField, "goal");
+        if (!boundary.contains(start))
+            fail(lineOf(startField),
+                 "start " + formatPoint(start) + " is outside the boundary (" + boundary.describe() + ")");
+        if (!boundary.contains(goal))
+            fail(lineOf(goalField),
+                 "goal " + formatPoint(goal) + " is outside the boundary (" + boundary.describe() + ")");
+
+        const ext::RobotLimits limits = readLimits(top, overrides);
+        double duration = DEFAULT_DURATION;
+        if (const Field *f = find(top, "duration"))
+            duration = positive(*f, "duration");
+        const Eigen::Vector2d trial = readTrialTime(top);
+        const std::vector<ObstacleSpec> specs = readObstacles(top, limits.safeDistance, duration);
+        ext::StaticObstacles staticObstacles = readStaticObstacles(top);
+        checkClearOfStaticObstacles(staticObstacles, startField, start, goalField, goal);
+        checkClearOfObstacles(specs, trial[0], startField, start, goalField, goal);
+
+        std::string description = "YAML scenario " + path_ + ", " + std::to_string(specs.size()) + " obstacles";
+        if (!staticObstacles.empty())
+            description += ", " + std::to_string(staticObstacles.size()) + " static polygons";
+        ext::World world(boundary, movingObstacles(specs));
+        world.setStaticObstacles(std::move(staticObstacles));
+        return Scenario{std::move(name), std::move(world),       start, goal, limits, trial[0],
+                        trial[1],        std::move(description), {}};
+    }
+
+private:
+    /** name: the file's stem unless given; not empty. */
+    std::string readName(const std::map<std::string, Field> &top) const
+    {
         std::string name = std::filesystem::path(path_).stem().string();
         if (const Field *f = find(top, "name"))
         {
@@ -181,19 +208,21 @@ public:
             if (name.empty())
                 fail(lineOf(*f), "name must not be empty");
         }
+        return name;
+    }
 
-        // boundary
-        const Field &boundaryField = require(top, "boundary", rootLine, "scenario");
+    /** boundary: a rectangle with lower < upper on both axes, or a circle with a positive radius. */
+    ext::WorkspaceBoundary readBoundary(const Field &boundaryField) const
+    {
         const int boundaryLine = lineOf(boundaryField);
         if (!boundaryField.value.IsMap())
             fail(boundaryLine, "boundary must be a mapping");
-        const Field *shapeField = find(
-            mapping(boundaryField.value, boundaryLine, "boundary", {"shape", "lower", "upper", "center", "radius"}),
-            "shape");
+        const auto any =
+            mapping(boundaryField.value, boundaryLine, "boundary", {"shape", "lower", "upper", "center", "radius"});
+        const Field *shapeField = find(any, "shape");
         if (shapeField == nullptr)
             fail(boundaryLine, "boundary: missing required key 'shape'");
         const std::string shape = text(*shapeField, "boundary shape");
-        std::optional<ext::WorkspaceBoundary> boundary;
         if (shape == "rectangle")
         {
             const auto fields =
@@ -203,11 +232,11 @@ public:
             const Eigen::Vector2d upper =
                 pair(require(fields, "upper", boundaryLine, "rectangle boundary"), "boundary upper");
             if (!(upper.x() > lower.x() && upper.y() > lower.y()))
-                fail(boundaryLine,
-                     "boundary: upper " + point(upper) + " must exceed lower " + point(lower) + " on both axes");
-            boundary = ext::WorkspaceBoundary::rectangle(lower, upper);
+                fail(boundaryLine, "boundary: upper " + formatPoint(upper) + " must exceed lower " +
+                                       formatPoint(lower) + " on both axes");
+            return ext::WorkspaceBoundary::rectangle(lower, upper);
         }
-        else if (shape == "circle")
+        if (shape == "circle")
         {
             const auto fields =
                 mapping(boundaryField.value, boundaryLine, "circle boundary", {"shape", "center", "radius"});
@@ -215,23 +244,15 @@ public:
                 pair(require(fields, "center", boundaryLine, "circle boundary"), "boundary center");
             const double radius =
                 positive(require(fields, "radius", boundaryLine, "circle boundary"), "boundary radius");
-            boundary = ext::WorkspaceBoundary::circle(center, radius);
+            return ext::WorkspaceBoundary::circle(center, radius);
         }
-        else
-            fail(lineOf(*shapeField), "unknown boundary shape '" + shape + "' (expected rectangle or circle)");
+        fail(lineOf(*shapeField), "unknown boundary shape '" + shape + "' (expected rectangle or circle)");
+    }
 
-        // start and goal
-        const Field &startField = require(top, "start", rootLine, "scenario");
-        const Field &goalField = require(top, "goal", rootLine, "scenario");
-        const Eigen::Vector2d start = pair(startField, "start");
-        const Eigen::Vector2d goal = pair(goalField, "goal");
-        if (!boundary->contains(start))
-            fail(lineOf(startField),
-                 "start " + point(start) + " is outside the boundary (" + boundary->describe() + ")");
-        if (!boundary->contains(goal))
-            fail(lineOf(goalField), "goal " + point(goal) + " is outside the boundary (" + boundary->describe() + ")");
-
-        // limits, duration, trial window
+    /** limits: the file's v_max and safe_distance (positive), then the reader's overrides. */
+    ext::RobotLimits readLimits(const std::map<std::string, Field> &top,
+                                const YamlScenarioReader::Options &overrides) const
+    {
         ext::RobotLimits limits;
         if (const Field *f = find(top, "limits"))
         {
@@ -245,11 +266,12 @@ public:
             limits.vMax = *overrides.vMax;
         if (overrides.safeDistance)
             limits.safeDistance = *overrides.safeDistance;
+        return limits;
+    }
 
-        double duration = DEFAULT_DURATION;
-        if (const Field *f = find(top, "duration"))
-            duration = positive(*f, "duration");
-
+    /** trial_time: the window [begin, end] of trial start times, [0, 0] unless given. */
+    Eigen::Vector2d readTrialTime(const std::map<std::string, Field> &top) const
+    {
         Eigen::Vector2d trial(0.0, 0.0);
         if (const Field *f = find(top, "trial_time"))
         {
@@ -258,98 +280,116 @@ public:
                 fail(lineOf(*f), "trial_time [" + formatNumber(trial[0]) + ", " + formatNumber(trial[1]) +
                                      "] ends before it begins");
         }
+        return trial;
+    }
 
-        // obstacles
+    /** The items of the optional list under key: none when the key is missing or null. */
+    std::vector<YAML::Node> listItems(const std::map<std::string, Field> &top, const std::string &key) const
+    {
+        std::vector<YAML::Node> items;
+        const Field *f = find(top, key);
+        if (f == nullptr || f->value.IsNull())
+            return items;
+        if (!f->value.IsSequence())
+            fail(lineOf(*f), key + " must be a list");
+        for (std::size_t i = 0; i < f->value.size(); ++i)
+            items.push_back(f->value[i]);
+        return items;
+    }
+
+    /** obstacles: each with its life span [appear, disappear] (default [0, duration]) and its radius (default
+        defaultRadius, limits.safe_distance). */
+    std::vector<ObstacleSpec> readObstacles(const std::map<std::string, Field> &top, double defaultRadius,
+                                            double duration) const
+    {
         std::vector<ObstacleSpec> specs;
-        if (const Field *f = find(top, "obstacles"))
+        const std::vector<YAML::Node> items = listItems(top, "obstacles");
+        for (std::size_t i = 0; i < items.size(); ++i)
         {
-            if (!f->value.IsNull())
-            {
-                if (!f->value.IsSequence())
-                    fail(lineOf(*f), "obstacles must be a list");
-                for (std::size_t i = 0; i < f->value.size(); ++i)
-                {
-                    const YAML::Node item = f->value[i];
-                    const std::string what = "obstacle " + std::to_string(i + 1);
-                    const int line = lineOf(item);
-                    const auto fields =
-                        mapping(item, line, what, {"start", "velocity", "radius", "appear", "disappear"});
-                    ObstacleSpec spec;
-                    spec.line = line;
-                    spec.start = pair(require(fields, "start", line, what), what + " start");
-                    spec.velocity = pair(require(fields, "velocity", line, what), what + " velocity");
-                    spec.radius = limits.safeDistance;
-                    if (const Field *g = find(fields, "radius"))
-                        spec.radius = positive(*g, what + " radius");
-                    spec.appear = 0.0;
-                    if (const Field *g = find(fields, "appear"))
-                        spec.appear = numberOf(*g, what + " appear");
-                    spec.disappear = duration;
-                    if (const Field *g = find(fields, "disappear"))
-                        spec.disappear = numberOf(*g, what + " disappear");
-                    if (spec.disappear < spec.appear)
-                        fail(line, what + ": disappear (" + formatNumber(spec.disappear) + " s) is before appear (" +
-                                       formatNumber(spec.appear) + " s)");
-                    specs.push_back(spec);
-                }
-            }
+            const std::string what = "obstacle " + std::to_string(i + 1);
+            const int line = lineOf(items[i]);
+            const auto fields = mapping(items[i], line, what, {"start", "velocity", "radius", "appear", "disappear"});
+            ObstacleSpec spec;
+            spec.line = line;
+            spec.start = pair(require(fields, "start", line, what), what + " start");
+            spec.velocity = pair(require(fields, "velocity", line, what), what + " velocity");
+            spec.radius = defaultRadius;
+            if (const Field *g = find(fields, "radius"))
+                spec.radius = positive(*g, what + " radius");
+            spec.appear = 0.0;
+            if (const Field *g = find(fields, "appear"))
+                spec.appear = numberOf(*g, what + " appear");
+            spec.disappear = duration;
+            if (const Field *g = find(fields, "disappear"))
+                spec.disappear = numberOf(*g, what + " disappear");
+            if (spec.disappear < spec.appear)
+                fail(line, what + ": disappear (" + formatNumber(spec.disappear) + " s) is before appear (" +
+                               formatNumber(spec.appear) + " s)");
+            specs.push_back(spec);
         }
+        return specs;
+    }
 
-        // static obstacles: simple polygons with an optional margin
+    /** static_obstacles: simple polygons with an optional margin. */
+    ext::StaticObstacles readStaticObstacles(const std::map<std::string, Field> &top) const
+    {
         ext::StaticObstacles staticObstacles;
-        if (const Field *f = find(top, "static_obstacles"))
+        const std::vector<YAML::Node> items = listItems(top, "static_obstacles");
+        for (std::size_t i = 0; i < items.size(); ++i)
         {
-            if (!f->value.IsNull())
+            const std::string what = "static obstacle " + std::to_string(i + 1);
+            const int line = lineOf(items[i]);
+            const auto fields = mapping(items[i], line, what, {"polygon", "margin"});
+            const Field &polygonField = require(fields, "polygon", line, what);
+            if (!polygonField.value.IsSequence() || polygonField.value.size() < 3)
+                fail(lineOf(polygonField), what + " polygon must be a list of at least three [x, y] pairs");
+            std::vector<Eigen::Vector2d> vertices;
+            for (std::size_t k = 0; k < polygonField.value.size(); ++k)
+                vertices.push_back(
+                    pair(Field{polygonField.key, polygonField.value[k]}, what + " vertex " + std::to_string(k + 1)));
+            double margin = 0.0;
+            if (const Field *g = find(fields, "margin"))
             {
-                if (!f->value.IsSequence())
-                    fail(lineOf(*f), "static_obstacles must be a list");
-                for (std::size_t i = 0; i < f->value.size(); ++i)
-                {
-                    const YAML::Node item = f->value[i];
-                    const std::string what = "static obstacle " + std::to_string(i + 1);
-                    const int line = lineOf(item);
-                    const auto fields = mapping(item, line, what, {"polygon", "margin"});
-                    const Field &polygonField = require(fields, "polygon", line, what);
-                    if (!polygonField.value.IsSequence() || polygonField.value.size() < 3)
-                        fail(lineOf(polygonField), what + " polygon must be a list of at least three [x, y] pairs");
-                    std::vector<Eigen::Vector2d> vertices;
-                    for (std::size_t k = 0; k < polygonField.value.size(); ++k)
-                        vertices.push_back(pair(Field{polygonField.key, polygonField.value[k]},
-                                                what + " vertex " + std::to_string(k + 1)));
-                    double margin = 0.0;
-                    if (const Field *g = find(fields, "margin"))
-                    {
-                        margin = numberOf(*g, what + " margin");
-                        if (margin < 0.0)
-                            fail(lineOf(*g), what + " margin must not be negative, got " + formatNumber(margin));
-                    }
-                    try
-                    {
-                        staticObstacles.add(ext::StaticPolygon(std::move(vertices), margin));
-                    }
-                    catch (const Exception &e)
-                    {
-                        // "StaticPolygon: the polygon intersects itself" -> "static obstacle 2: ..."
-                        std::string reason = e.what();
-                        const std::string prefix = "StaticPolygon: ";
-                        if (reason.rfind(prefix, 0) == 0)
-                            reason = reason.substr(prefix.size());
-                        fail(lineOf(polygonField), what + ": " + reason);
-                    }
-                }
+                margin = numberOf(*g, what + " margin");
+                if (margin < 0.0)
+                    fail(lineOf(*g), what + " margin must not be negative, got " + formatNumber(margin));
+            }
+            try
+            {
+                staticObstacles.add(ext::StaticPolygon(std::move(vertices), margin));
+            }
+            catch (const Exception &e)
+            {
+                // "StaticPolygon: the polygon intersects itself" -> "static obstacle 2: ..."
+                std::string reason = e.what();
+                const std::string prefix = "StaticPolygon: ";
+                if (reason.rfind(prefix, 0) == 0)
+                    reason = reason.substr(prefix.size());
+                fail(lineOf(polygonField), what + ": " + reason);
             }
         }
+        return staticObstacles;
+    }
+
+    /** Start and goal must keep every static polygon's margin. */
+    void checkClearOfStaticObstacles(const ext::StaticObstacles &staticObstacles, const Field &startField,
+                                     const Eigen::Vector2d &start, const Field &goalField,
+                                     const Eigen::Vector2d &goal) const
+    {
         for (std::size_t i = 0; i < staticObstacles.size(); ++i)
         {
             const std::string obstacle = "static obstacle " + std::to_string(i + 1);
             if (staticObstacles.polygons()[i].clearance(start) < 0.0)
-                fail(lineOf(startField), "start " + point(start) + " is inside " + obstacle);
+                fail(lineOf(startField), "start " + formatPoint(start) + " is inside " + obstacle);
             if (staticObstacles.polygons()[i].clearance(goal) < 0.0)
-                fail(lineOf(goalField), "goal " + point(goal) + " is inside " + obstacle);
+                fail(lineOf(goalField), "goal " + formatPoint(goal) + " is inside " + obstacle);
         }
+    }
 
-        // start and goal must be free at the first trial start time
-        const double t0 = trial[0];
+    /** Start and goal must be outside every obstacle alive at the first trial start time t0. */
+    void checkClearOfObstacles(const std::vector<ObstacleSpec> &specs, double t0, const Field &startField,
+                               const Eigen::Vector2d &start, const Field &goalField, const Eigen::Vector2d &goal) const
+    {
         for (std::size_t i = 0; i < specs.size(); ++i)
         {
             const ObstacleSpec &s = specs[i];
@@ -357,15 +397,19 @@ public:
                 continue;
             const Eigen::Vector2d o = s.start + s.velocity * (t0 - s.appear);
             const std::string obstacle = "obstacle " + std::to_string(i + 1) + " (line " + std::to_string(s.line) +
-                                         ", at " + point(o) + " with radius " + formatNumber(s.radius) + ")";
+                                         ", at " + formatPoint(o) + " with radius " + formatNumber(s.radius) + ")";
             if ((start - o).norm() < s.radius)
                 fail(lineOf(startField),
-                     "start " + point(start) + " is inside " + obstacle + " at time " + formatNumber(t0) + " s");
+                     "start " + formatPoint(start) + " is inside " + obstacle + " at time " + formatNumber(t0) + " s");
             if ((goal - o).norm() < s.radius)
                 fail(lineOf(goalField),
-                     "goal " + point(goal) + " is inside " + obstacle + " at time " + formatNumber(t0) + " s");
+                     "goal " + formatPoint(goal) + " is inside " + obstacle + " at time " + formatNumber(t0) + " s");
         }
+    }
 
+    /** The tracks: an obstacle's track runs straight from its start at appear to its position at disappear. */
+    static ext::MovingObstacles movingObstacles(const std::vector<ObstacleSpec> &specs)
+    {
         ext::MovingObstacles obstacles;
         for (std::size_t i = 0; i < specs.size(); ++i)
         {
@@ -376,17 +420,9 @@ public:
                 track.addSample(s.disappear, s.start + s.velocity * (s.disappear - s.appear));
             obstacles.add(std::move(track));
         }
-
-        std::string description = "YAML scenario " + path_ + ", " + std::to_string(specs.size()) + " obstacles";
-        if (!staticObstacles.empty())
-            description += ", " + std::to_string(staticObstacles.size()) + " static polygons";
-        ext::World world(*boundary, std::move(obstacles));
-        world.setStaticObstacles(std::move(staticObstacles));
-        return Scenario{std::move(name), std::move(world),       start, goal, limits, trial[0],
-                        trial[1],        std::move(description), {}};
+        return obstacles;
     }
 
-private:
     std::string path_;
 };
 }  // namespace
@@ -402,21 +438,11 @@ YamlScenarioReader::YamlScenarioReader(const Options &options) : options_(option
 
 Scenario YamlScenarioReader::read(const std::string &path) const
 {
-    std::error_code error;
-    if (std::filesystem::is_directory(path, error))
-        throw InputError(path + ": cannot open (it is a directory)");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError(path + ": cannot open");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad())
-        throw InputError(path + ": cannot read");
-
+    const std::string text = detail::readFile(path);
     Parser parser(path);
     try
     {
-        return parser.read(YAML::Load(buffer.str()), options_);
+        return parser.read(YAML::Load(text), options_);
     }
     catch (const YAML::Exception &e)
     {

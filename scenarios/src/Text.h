@@ -1,0 +1,19 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace stplan::scenarios::detail
+{
+/** \brief The whole content of the file at path, bytes as they are. Throws stplan::InputError("PATH: cannot open")
+    for a file that cannot be opened, InputError("PATH: cannot open (it is a directory)") for a directory and
+    InputError("PATH: cannot read") when reading fails part way. */
+std::string readFile(const std::string &path);
+
+/** \brief value printed with the printf format (one double conversion), as the readers' messages and descriptions
+    write numbers. */
+std::string formatNumber(double value, const char *format = "%g");
+
+/** \brief "(x, y)" with both coordinates as formatNumber() writes them. */
+std::string formatPoint(const Eigen::Vector2d &p);
+}  // namespace stplan::scenarios::detail
