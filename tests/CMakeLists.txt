@@ -13,6 +13,7 @@ endfunction()
 
 # spaces
 stplan_add_test(StateTimeSpaceTest spaces/StateTimeSpaceTest.cpp LIBS stplan::spaces)
+stplan_add_test(StateTimeProjectionTest spaces/StateTimeProjectionTest.cpp LIBS stplan::spaces)
 
 # ompl_ext
 stplan_add_test(RelativeMotionTest ompl_ext/RelativeMotionTest.cpp LIBS stplan::ompl_ext)
@@ -63,6 +64,7 @@ stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS st
 stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
+stplan_add_test(EvalOptionTableTest benchmarks/EvalOptionTableTest.cpp LIBS stplan::benchmarks)
 
 # The fuzz harnesses' corpora, replayed through the harnesses with this build.
 add_subdirectory(fuzz)
