@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlanningQuery.h"
 
@@ -49,12 +50,12 @@ class PlanningQueryTest : public ::testing::Test
 protected:
     PlanningQueryTest()
     {
-        setup_.setQuery({1.0, 5.0}, {0.3, 0.0}, 2.0, {9.0, 5.0});
-        reader_->setProblemDefinition(setup_.getProblemDefinition());
+        setup_->setQuery({1.0, 5.0}, {0.3, 0.0}, 2.0, {9.0, 5.0});
+        reader_->setProblemDefinition(setup_->getProblemDefinition());
     }
 
-    ext::StateTimeSetup setup_{ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), ext::RobotLimits{1.8, 0.3}};
-    std::shared_ptr<QueryReader> reader_ = std::make_shared<QueryReader>(setup_.getSpaceInformation());
+    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(ext::MovingObstacles());
+    std::shared_ptr<QueryReader> reader_ = std::make_shared<QueryReader>(setup_->getSpaceInformation());
 };
 }  // namespace
 
@@ -63,15 +64,15 @@ TEST_F(PlanningQueryTest, ReadsTheGoalTheCheckerAndTheStart)
     ErrorLog log;
     const PlanningQuery query = reader_->read(PlanningQuery::Needs());
     EXPECT_EQ(query.status, ob::PlannerStatus::UNKNOWN);
-    EXPECT_EQ(query.goal, setup_.getProblemDefinition()->getGoal().get());
-    EXPECT_EQ(query.checker.get(), setup_.getSpaceInformation()->getStateValidityChecker().get());
-    EXPECT_EQ(query.start, setup_.getProblemDefinition()->getStartState(0));
+    EXPECT_EQ(query.goal, setup_->getProblemDefinition()->getGoal().get());
+    EXPECT_EQ(query.checker.get(), setup_->getSpaceInformation()->getStateValidityChecker().get());
+    EXPECT_EQ(query.start, setup_->getProblemDefinition()->getStartState(0));
     EXPECT_TRUE(log.errors.empty());
 }
 
 TEST_F(PlanningQueryTest, AGoalOfAnotherTypeIsUnrecognized)
 {
-    setup_.getProblemDefinition()->setGoal(std::make_shared<ob::GoalState>(setup_.getSpaceInformation()));
+    setup_->getProblemDefinition()->setGoal(std::make_shared<ob::GoalState>(setup_->getSpaceInformation()));
     ErrorLog log;
     const PlanningQuery query = reader_->read(PlanningQuery::Needs());
     EXPECT_EQ(query.status, ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
@@ -81,8 +82,8 @@ TEST_F(PlanningQueryTest, AGoalOfAnotherTypeIsUnrecognized)
 
 TEST_F(PlanningQueryTest, AMissingCheckerGivesThePlannersOwnStatusOrIsNotReadAtAll)
 {
-    setup_.getSpaceInformation()->setStateValidityChecker(
-        std::make_shared<ob::AllValidStateValidityChecker>(setup_.getSpaceInformation()));
+    setup_->getSpaceInformation()->setStateValidityChecker(
+        std::make_shared<ob::AllValidStateValidityChecker>(setup_->getSpaceInformation()));
     {
         ErrorLog log;
         EXPECT_EQ(reader_->read(PlanningQuery::Needs()).status, ob::PlannerStatus::CRASH);
@@ -94,7 +95,7 @@ TEST_F(PlanningQueryTest, AMissingCheckerGivesThePlannersOwnStatusOrIsNotReadAtA
     const PlanningQuery query = reader_->read({ob::PlannerStatus::UNKNOWN, false});
     EXPECT_EQ(query.status, ob::PlannerStatus::UNKNOWN);
     EXPECT_EQ(query.checker, nullptr);
-    EXPECT_EQ(query.start, setup_.getProblemDefinition()->getStartState(0));
+    EXPECT_EQ(query.start, setup_->getProblemDefinition()->getStartState(0));
     EXPECT_TRUE(log.errors.empty());
 }
 
@@ -113,10 +114,7 @@ TEST_F(PlanningQueryTest, EachReadTakesTheNextStartUnlessItStartsFromTheFirst)
 
 TEST_F(PlanningQueryTest, AStartInCollisionIsAnInvalidStart)
 {
-    ext::ObstacleTrack onTheStart(1, 0.5);
-    onTheStart.addSample(0.0, {1.0, 5.0});
-    onTheStart.setTailVelocity({0.0, 0.0});
-    setup_.setObstacles(ext::MovingObstacles({onTheStart}));
+    setup_->setObstacles(ext::MovingObstacles({stplan::test::movingDisc(1, {1.0, 5.0}, {0.0, 0.0}, 0.5)}));
     ErrorLog log;
     EXPECT_EQ(reader_->read({ob::PlannerStatus::ABORT, true}).status, ob::PlannerStatus::INVALID_START);
     EXPECT_EQ(log.errors, (std::vector<std::string>{"Reader: no valid start state"}));

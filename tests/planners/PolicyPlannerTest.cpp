@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PolicyPlanner.h"
 #include "stplan/spaces/Exception.h"
@@ -54,44 +55,43 @@ private:
     int policiesMade_{0};
 };
 
-/** A 10 m x 10 m room (time window 5 s after the start), the query from (1, 5) at t = 2 s to (6, 5). */
+/** The 10 m x 10 m square (time window 5 s after the start), the query from (1, 5) at t = 2 s to (6, 5). */
 class PolicyPlannerTest : public ::testing::Test
 {
 protected:
-    PolicyPlannerTest() { setup_.setQuery({1.0, 5.0}, {0.0, 0.0}, 2.0, {6.0, 5.0}); }
+    PolicyPlannerTest() { setup_->setQuery({1.0, 5.0}, {0.0, 0.0}, 2.0, {6.0, 5.0}); }
 
     std::shared_ptr<GoalSeekingPlanner> use(double speed)
     {
-        auto planner = std::make_shared<GoalSeekingPlanner>(setup_.getSpaceInformation(), speed);
-        setup_.setPlanner(planner);
+        auto planner = std::make_shared<GoalSeekingPlanner>(setup_->getSpaceInformation(), speed);
+        setup_->setPlanner(planner);
         return planner;
     }
 
-    const ompl::geometric::PathGeometric &solution() const { return setup_.getSolutionPath(); }
+    const ompl::geometric::PathGeometric &solution() const { return setup_->getSolutionPath(); }
 
     const StateTimeSpace::StateType &lastState() const
     {
         return *solution().getState(solution().getStateCount() - 1)->as<StateTimeSpace::StateType>();
     }
 
-    ext::StateTimeSetup setup_{ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), ext::RobotLimits{1.8, 0.3}};
+    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(ext::MovingObstacles());
 };
 }  // namespace
 
 TEST_F(PolicyPlannerTest, APolicyAloneSolvesExactlyThroughTheBase)
 {
     const auto planner = use(1.5);
-    ASSERT_EQ(setup_.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup_->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner->policiesMade(), 1);
-    EXPECT_TRUE(setup_.getProblemDefinition()->hasExactSolution());
+    EXPECT_TRUE(setup_->getProblemDefinition()->hasExactSolution());
     EXPECT_LT((lastState().position() - Eigen::Vector2d(6.0, 5.0)).norm(), 0.3);
     // One waypoint per control period (0.1 s by default) at 1.5 m/s from t = 2 s.
     const std::size_t n = solution().getStateCount();
     ASSERT_EQ(n, 33u);  // 0.15 m per period: after 32 periods the robot is 0.2 m from the goal
     for (std::size_t i = 0; i < n; ++i)
         EXPECT_NEAR(solution().getState(i)->as<StateTimeSpace::StateType>()->time(), 2.0 + 0.1 * i, 1e-9) << i;
-    for (std::size_t i = 0; i + 1 < n; ++i)
-        EXPECT_TRUE(setup_.getSpaceInformation()->checkMotion(solution().getState(i), solution().getState(i + 1)));
+    EXPECT_TRUE(stplan::test::everySegmentValid(*setup_));
     // The base keeps its own roll-out; the problem's solution is a copy of it.
     ASSERT_NE(planner->getLastRollout(), nullptr);
     EXPECT_EQ(planner->getLastRollout()->getStateCount(), n);
@@ -100,32 +100,29 @@ TEST_F(PolicyPlannerTest, APolicyAloneSolvesExactlyThroughTheBase)
 
 TEST_F(PolicyPlannerTest, IsApproximateWhenTheRollOutIsBlockedOrRunsOutOfTime)
 {
-    ext::ObstacleTrack standing(1, 0.5);
-    standing.addSample(0.0, {4.0, 5.0});
-    standing.setTailVelocity({0.0, 0.0});
-    setup_.setObstacles(ext::MovingObstacles({standing}));
+    setup_->setObstacles(ext::MovingObstacles({stplan::test::movingDisc(1, {4.0, 5.0}, {0.0, 0.0}, 0.5)}));
     use(1.5);
-    ASSERT_EQ(setup_.solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
-    EXPECT_TRUE(setup_.getProblemDefinition()->hasApproximateSolution());
+    ASSERT_EQ(setup_->solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_TRUE(setup_->getProblemDefinition()->hasApproximateSolution());
     EXPECT_LT(lastState().x(), 4.0 - 0.5);  // stopped before the obstacle
-    EXPECT_NEAR(setup_.getProblemDefinition()->getSolutionDifference(),
+    EXPECT_NEAR(setup_->getProblemDefinition()->getSolutionDifference(),
                 (lastState().position() - Eigen::Vector2d(6.0, 5.0)).norm(), 1e-12);
 
-    setup_.setObstacles(ext::MovingObstacles());
-    setup_.setQuery({1.0, 5.0}, {0.0, 0.0}, 2.0, {6.0, 5.0});
+    setup_->setObstacles(ext::MovingObstacles());
+    setup_->setQuery({1.0, 5.0}, {0.0, 0.0}, 2.0, {6.0, 5.0});
     use(0.5);  // 2.5 m in the 5 s window
-    ASSERT_EQ(setup_.solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    ASSERT_EQ(setup_->solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
     EXPECT_NEAR(lastState().time(), 7.0, 1e-9);
     EXPECT_NEAR(lastState().x(), 3.5, 1e-9);
-    EXPECT_NEAR(setup_.getProblemDefinition()->getSolutionDifference(), 2.5, 1e-9);
+    EXPECT_NEAR(setup_->getProblemDefinition()->getSolutionDifference(), 2.5, 1e-9);
 }
 
 TEST_F(PolicyPlannerTest, FillsPlannerDataWithTheRollOutAndClearForgetsIt)
 {
     const auto planner = use(1.5);
-    ASSERT_EQ(setup_.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup_->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     const unsigned int n = static_cast<unsigned int>(solution().getStateCount());
-    ob::PlannerData data(setup_.getSpaceInformation());
+    ob::PlannerData data(setup_->getSpaceInformation());
     planner->getPlannerData(data);
     EXPECT_EQ(data.numVertices(), n);
     EXPECT_EQ(data.numEdges(), n - 1);
@@ -134,7 +131,7 @@ TEST_F(PolicyPlannerTest, FillsPlannerDataWithTheRollOutAndClearForgetsIt)
 
     planner->clear();
     EXPECT_EQ(planner->getLastRollout(), nullptr);
-    ob::PlannerData cleared(setup_.getSpaceInformation());
+    ob::PlannerData cleared(setup_->getSpaceInformation());
     planner->getPlannerData(cleared);
     EXPECT_EQ(cleared.numVertices(), 0u);
 }
@@ -164,7 +161,7 @@ TEST_F(PolicyPlannerTest, DeclaresAndValidatesTheControlPeriod)
     EXPECT_THROW(planner->params().setParam("control_period", "2"), stplan::Exception);
     EXPECT_DOUBLE_EQ(planner->getControlPeriod(), 0.25);  // a rejected value changes nothing
 
-    ASSERT_EQ(setup_.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup_->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     for (std::size_t i = 0; i + 1 < solution().getStateCount(); ++i)
         EXPECT_NEAR(solution().getState(i + 1)->as<StateTimeSpace::StateType>()->time() -
                         solution().getState(i)->as<StateTimeSpace::StateType>()->time(),
@@ -186,8 +183,8 @@ TEST_F(PolicyPlannerTest, NeedsAStateTimeSpaceAndAStateTimeValidityChecker)
     }
 
     const auto planner = use(1.5);
-    setup_.getSpaceInformation()->setStateValidityChecker(
-        std::make_shared<ob::AllValidStateValidityChecker>(setup_.getSpaceInformation()));
-    EXPECT_EQ(setup_.solve(1.0), ob::PlannerStatus::CRASH);
+    setup_->getSpaceInformation()->setStateValidityChecker(
+        std::make_shared<ob::AllValidStateValidityChecker>(setup_->getSpaceInformation()));
+    EXPECT_EQ(setup_->solve(1.0), ob::PlannerStatus::CRASH);
     EXPECT_EQ(planner->policiesMade(), 0);
 }

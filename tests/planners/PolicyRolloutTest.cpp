@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "PolicyRollout.h"
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 
 using stplan::planners::detail::PolicyRollout;
@@ -27,12 +28,12 @@ struct PolicyCall
     double duration;
 };
 
-/** A 10 m x 10 m room, a robot with vMax 1.8 m/s, one query from (1, 5) at t = 0 to (9, 5) (tolerance 0.3 m,
+/** The 10 m x 10 m square, a robot with vMax 1.8 m/s, one query from (1, 5) at t = 0 to (9, 5) (tolerance 0.3 m,
     time window [0, 5] s), and the policy's calls recorded. */
 class PolicyRolloutTest : public ::testing::Test
 {
 protected:
-    PolicyRolloutTest() { setup_.setQuery({1.0, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0}); }
+    PolicyRolloutTest() { setup_->setQuery({1.0, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0}); }
 
     /** A policy that records its calls and then answers with velocity(call index). */
     PolicyRollout::Policy recorded(std::function<Eigen::Vector2d(std::size_t)> velocity)
@@ -47,8 +48,8 @@ protected:
     PolicyRollout::Result roll(const PolicyRollout::Policy &policy, double controlPeriod, double endTime,
                                const ob::PlannerTerminationCondition &ptc = ob::plannerNonTerminatingCondition())
     {
-        const auto &pdef = setup_.getProblemDefinition();
-        return PolicyRollout::run(setup_.getSpaceInformation(), pdef->getStartState(0),
+        const auto &pdef = setup_->getProblemDefinition();
+        return PolicyRollout::run(setup_->getSpaceInformation(), pdef->getStartState(0),
                                   *pdef->getGoal()->as<ext::StateTimeGoalRegion>(), policy, controlPeriod, endTime,
                                   ptc);
     }
@@ -58,15 +59,7 @@ protected:
         return *result.path->getState(i)->as<StateTimeSpace::StateType>();
     }
 
-    void expectEverySegmentValid(const PolicyRollout::Result &result) const
-    {
-        for (std::size_t i = 0; i + 1 < result.path->getStateCount(); ++i)
-            EXPECT_TRUE(
-                setup_.getSpaceInformation()->checkMotion(result.path->getState(i), result.path->getState(i + 1)))
-                << i;
-    }
-
-    ext::StateTimeSetup setup_{ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), ext::RobotLimits{1.8, 0.3}};
+    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(ext::MovingObstacles());
     std::vector<PolicyCall> calls_;
 };
 }  // namespace
@@ -94,7 +87,7 @@ TEST_F(PolicyRolloutTest, SegmentsLastOneControlPeriodUntilTheGoalIsReached)
         EXPECT_EQ(calls_[k].time, state(result, k).time()) << k;
         EXPECT_DOUBLE_EQ(calls_[k].duration, 0.25) << k;
     }
-    expectEverySegmentValid(result);
+    EXPECT_TRUE(stplan::test::everySegmentValid(*setup_, *result.path));
 }
 
 TEST_F(PolicyRolloutTest, TheLastSegmentIsCutAtTheEndTime)
@@ -112,10 +105,7 @@ TEST_F(PolicyRolloutTest, TheLastSegmentIsCutAtTheEndTime)
 
 TEST_F(PolicyRolloutTest, StopsBeforeTheFirstSegmentTheMotionValidatorRejects)
 {
-    ext::ObstacleTrack standing(1, 0.5);
-    standing.addSample(0.0, {5.0, 5.0});
-    standing.setTailVelocity({0.0, 0.0});
-    setup_.setObstacles(ext::MovingObstacles({standing}));
+    setup_->setObstacles(ext::MovingObstacles({stplan::test::movingDisc(1, {5.0, 5.0}, {0.0, 0.0}, 0.5)}));
     // A zig-zag straight at the obstacle, so that every segment's velocity differs from the one before.
     const auto zigzag = [](std::size_t k) { return Eigen::Vector2d(1.8, k % 2 == 0 ? 0.2 : -0.2); };
     const auto result = roll(recorded(zigzag), 0.1, 5.0);
@@ -123,19 +113,19 @@ TEST_F(PolicyRolloutTest, StopsBeforeTheFirstSegmentTheMotionValidatorRejects)
     EXPECT_FALSE(result.exact);
     const std::size_t n = result.path->getStateCount();
     ASSERT_GE(n, 2u);
-    expectEverySegmentValid(result);
+    EXPECT_TRUE(stplan::test::everySegmentValid(*setup_, *result.path));
     // The policy was asked once more than there are segments: that last segment is the rejected one.
     ASSERT_EQ(calls_.size(), n);
     const auto &last = state(result, n - 1);
     EXPECT_LT(last.x(), 5.0 - 0.5);
     EXPECT_EQ(last.velocity(), zigzag(n - 2));  // the arriving velocity, not the rejected one
-    ob::State *next = setup_.getSpaceInformation()->cloneState(&last);
-    ob::State *from = setup_.getSpaceInformation()->cloneState(&last);
+    ob::State *next = setup_->getSpaceInformation()->cloneState(&last);
+    ob::State *from = setup_->getSpaceInformation()->cloneState(&last);
     from->as<StateTimeSpace::StateType>()->setVelocity(zigzag(n - 1));
     next->as<StateTimeSpace::StateType>()->set(last.position() + zigzag(n - 1) * 0.1, zigzag(n - 1), last.time() + 0.1);
-    EXPECT_FALSE(setup_.getSpaceInformation()->checkMotion(from, next));
-    setup_.getSpaceInformation()->freeState(next);
-    setup_.getSpaceInformation()->freeState(from);
+    EXPECT_FALSE(setup_->getSpaceInformation()->checkMotion(from, next));
+    setup_->getSpaceInformation()->freeState(next);
+    setup_->getSpaceInformation()->freeState(from);
     EXPECT_NEAR(result.distanceToGoal, (last.position() - Eigen::Vector2d(9.0, 5.0)).norm(), 1e-12);
 }
 
@@ -156,7 +146,7 @@ TEST_F(PolicyRolloutTest, ClampsVelocitiesToTheSpeedBoxAndStopsOnNonFiniteOnes)
     EXPECT_EQ(state(result, 2).velocity(), Eigen::Vector2d(0.5, 0.5));
     EXPECT_TRUE(state(result, 1).position().isApprox(Eigen::Vector2d(1.9, 4.1)));
     EXPECT_EQ(state(result, 2).position(), state(result, 1).position());
-    expectEverySegmentValid(result);
+    EXPECT_TRUE(stplan::test::everySegmentValid(*setup_, *result.path));
 }
 
 TEST_F(PolicyRolloutTest, AFiredTerminationConditionOrAStartInTheGoalLeavesOnlyTheStart)
@@ -167,7 +157,7 @@ TEST_F(PolicyRolloutTest, AFiredTerminationConditionOrAStartInTheGoalLeavesOnlyT
     EXPECT_FALSE(stopped.exact);
     EXPECT_TRUE(calls_.empty());
 
-    setup_.setQuery({8.9, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0});
+    setup_->setQuery({8.9, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0});
     const auto arrived = roll(recorded([](std::size_t) { return Eigen::Vector2d(1.8, 0.0); }), 0.1, 5.0);
     EXPECT_EQ(arrived.path->getStateCount(), 1u);
     EXPECT_TRUE(arrived.exact);
@@ -176,7 +166,7 @@ TEST_F(PolicyRolloutTest, AFiredTerminationConditionOrAStartInTheGoalLeavesOnlyT
 
 TEST_F(PolicyRolloutTest, ReportAddsAnExactOrAnApproximateCopyOfThePath)
 {
-    const auto &pdef = setup_.getProblemDefinition();
+    const auto &pdef = setup_->getProblemDefinition();
     const auto exact = roll(recorded([](std::size_t) { return Eigen::Vector2d(1.8, 0.0); }), 0.25, 5.0);
     EXPECT_EQ(PolicyRollout::report(pdef, exact, "Rollout"), ob::PlannerStatus::EXACT_SOLUTION);
     ASSERT_TRUE(pdef->hasExactSolution());
@@ -198,7 +188,7 @@ TEST_F(PolicyRolloutTest, PlannerDataIsAChainFromTheStartToTheGoal)
     for (const double speed : {1.8, 0.5})
     {
         const auto result = roll(recorded([speed](std::size_t) { return Eigen::Vector2d(speed, 0.0); }), 0.5, 5.0);
-        ob::PlannerData data(setup_.getSpaceInformation());
+        ob::PlannerData data(setup_->getSpaceInformation());
         PolicyRollout::addToPlannerData(*result.path, result.exact, data);
         const unsigned int n = static_cast<unsigned int>(result.path->getStateCount());
         ASSERT_EQ(data.numVertices(), n) << speed;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "TimedTriangleGraph.h"
+#include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 
 using stplan::planners::detail::TimedTriangleGraph;
@@ -200,10 +201,7 @@ TEST(TimedTriangleGraph, SlicesAreBuiltOnFirstUseAtTheirOwnTimeAndCached)
     late.addSample(2.5, {8.0, 8.0});
     late.setTailVelocity({0.0, 0.0});
     obstacles.add(late);
-    ext::ObstacleTrack outside(9, 0.3);  // beyond the hull: never a vertex
-    outside.addSample(0.0, {20.0, 20.0});
-    outside.setTailVelocity({0.0, 0.0});
-    obstacles.add(outside);
+    obstacles.add(stplan::test::movingDisc(9, {20.0, 20.0}, {0.0, 0.0}));  // beyond the hull: never a vertex
 
     TimedTriangleGraph graph(obstacles, ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 1.0, 0.5, 7);
     EXPECT_EQ(graph.sliceCount(), 7);
@@ -237,12 +235,7 @@ TEST(TimedTriangleGraph, ContainsAtMovesAFaceToAnotherSlice)
 {
     ext::MovingObstacles obstacles;
     for (int i = 0; i < 3; ++i)
-    {
-        ext::ObstacleTrack track(i, 0.3);
-        track.addSample(0.0, Eigen::Vector2d(3.0 + 2.0 * i, i == 1 ? 7.0 : 3.0));
-        track.setTailVelocity({1.0, 0.0});
-        obstacles.add(track);
-    }
+        obstacles.add(stplan::test::movingDisc(i, Eigen::Vector2d(3.0 + 2.0 * i, i == 1 ? 7.0 : 3.0), {1.0, 0.0}));
     TimedTriangleGraph graph(obstacles, ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 0.0, 0.5, 5);
     const TriangleSlice &slice = graph.slice(0);
     // The face spanned by the three obstacles: (3, 3), (5, 7), (7, 3) at t = 0, shifted by 2 m at t = 2 s.

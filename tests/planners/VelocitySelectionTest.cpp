@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "VelocitySelection.h"
+#include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/DynamicEnvironment.h"
 #include "stplan/ompl_ext/RelativeMotion.h"
 
@@ -224,15 +225,9 @@ TEST(VelocitySelection, FallsBackToTheLeastPenalisedVelocityWhenNoneIsAdmissible
 TEST(VelocitySelection, CollectsNearbyObstaclesWithTheirVelocityAndMargin)
 {
     ext::MovingObstacles obstacles;
-    ext::ObstacleTrack near(1, 0.3);
-    near.addSample(0.0, {2.0, 1.0});
-    near.setTailVelocity({-0.5, 0.25});
-    obstacles.add(near);
-    ext::ObstacleTrack far(2, 0.3);  // cannot be met within the horizon
-    far.addSample(0.0, {30.0, 0.0});
-    far.setTailVelocity({0.0, 0.0});
-    obstacles.add(far);
-    ext::ObstacleTrack gone(3, 0.3);  // no longer present at t = 1 s
+    obstacles.add(stplan::test::movingDisc(1, {2.0, 1.0}, {-0.5, 0.25}));
+    obstacles.add(stplan::test::movingDisc(2, {30.0, 0.0}, {0.0, 0.0}));  // cannot be met within the horizon
+    ext::ObstacleTrack gone(3, 0.3);                                      // no longer present at t = 1 s
     gone.addSample(0.0, {1.0, 1.0});
     gone.addSample(0.5, {1.0, 1.5});
     obstacles.add(gone);
