@@ -55,7 +55,7 @@ struct PlanningCall
     ompl::base::PathPtr path;
 };
 
-/** One trial's closed loop (DESIGN.md Section 7): the robot's state, the plan it executes, and what the trial has
+/** One trial's closed loop (docs/DESIGN.md Section 7): the robot's state, the plan it executes, and what the trial has
     measured so far (written into the result). Each cycle observes, plans under the time limit, applies the deadline
     rule and executes one control period; ended() says when the trial is over. */
 class TrialLoop

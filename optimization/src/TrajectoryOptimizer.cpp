@@ -239,7 +239,7 @@ std::vector<double> motionDurations(const std::vector<double> &times)
     return durations;
 }
 
-/** The MAP problem of DESIGN.md Section 5 on the support states xi_i = (p_i, v_i), which Ceres optimizes in place:
+/** The MAP problem of docs/DESIGN.md Section 5 on the support states xi_i = (p_i, v_i), which Ceres optimizes in place:
     xi_0 fixed at the robot's state, the GP prior and the speed limits on every motion between consecutive states,
     the boundary and obstacle hinges on every free position, and the soft end point of a partial input. The blocks
     are added state by state in a fixed order, which fixes Ceres's ordering and so its arithmetic. */

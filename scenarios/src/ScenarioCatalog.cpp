@@ -56,7 +56,7 @@ const Sequence SEQUENCES[] = {
     {"biwi_hotel", DEFAULT_PERIOD, 1.06, -2.83, 2.2, ""},
 };
 
-/** The robot's limits on the pedestrian sequences (DESIGN.md Section 7). */
+/** The robot's limits on the pedestrian sequences (docs/DESIGN.md Section 7). */
 constexpr double DATASET_V_MAX = 1.5;
 constexpr double DATASET_SAFE_DISTANCE = 0.4;
 /** A trial on a sequence starts no later than this long before its last annotation, s. */

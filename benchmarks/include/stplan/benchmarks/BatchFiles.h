@@ -10,8 +10,8 @@ namespace stplan::benchmarks
 {
 /** \brief The files an eval or a sweep writes into its output folder, and their merge across shards.
 
-    - runs.csv, summary.csv: the command-line contract (DESIGN.md Section 8), led by the swept parameter's column in
-      a sweep;
+    - runs.csv, summary.csv: the command-line contract (docs/DESIGN.md Section 8), led by the swept parameter's column
+   in a sweep;
     - summary_full.csv: the summary with Wilson 95 % intervals, outcome counts, front/back-end times, deadline
       misses;
     - runs_detail.csv: every trial with each planning call's times and its position in the batch (what merge reads);

@@ -5,12 +5,12 @@
 
 #include "stplan/benchmarks/EvalOptions.h"
 #include "stplan/benchmarks/TrialResult.h"
-#include "stplan/scenarios/Scenario.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/Scenario.h"
 
 namespace stplan::benchmarks
 {
-/** \brief The paper's closed loop at 10 Hz (DESIGN.md Section 7): observe the obstacles present now, predict them
+/** \brief The paper's closed loop at 10 Hz (docs/DESIGN.md Section 7): observe the obstacles present now, predict them
     at constant velocity (or take the true future, with the oracle option), plan from the robot's current state
     under a wall-clock budget, execute one control period of the plan (holonomic, exact tracking; the robot holds
     its position after a plan ends), and score the executed motion against the ground truth with the exact
@@ -22,7 +22,8 @@ class ClosedLoopRunner
 {
 public:
     /** \brief Throws stplan::InputError for options out of range. */
-    ClosedLoopRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry, EvalOptions options);
+    ClosedLoopRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
+                     EvalOptions options);
 
     /** \brief The seed of trial `trial` of a run seeded with `seed`. */
     static std::uint64_t trialSeed(std::uint64_t seed, int trial);

@@ -5,7 +5,7 @@
 
 namespace stplan::benchmarks
 {
-/** \brief Settings of the closed-loop evaluation (DESIGN.md Section 7). Set from the command line with
+/** \brief Settings of the closed-loop evaluation (docs/DESIGN.md Section 7). Set from the command line with
     `--set key=value` (the key is given after each field); EvalOptionTable holds each field's key and range, and a
     new field needs a row there. */
 struct EvalOptions

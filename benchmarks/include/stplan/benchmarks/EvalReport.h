@@ -38,7 +38,7 @@ struct SummaryRow
     int plannerFailures{0};
 };
 
-/** \brief Writes and summarises closed-loop results in the command-line contract's formats (DESIGN.md Section 8).
+/** \brief Writes and summarises closed-loop results in the command-line contract's formats (docs/DESIGN.md Section 8).
     Numbers are written with fixed precision so that the same results give the same bytes. */
 class EvalReport
 {

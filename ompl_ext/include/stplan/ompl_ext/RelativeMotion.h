@@ -6,7 +6,7 @@ namespace stplan::ext
 {
 /** \brief Closed-form distance queries for two points in linear motion, written in relative coordinates: the
     offset between them is offset + rate * tau for tau in [0, duration]. These are the exact tests behind the motion
-    validator (DESIGN.md Section 3): the minimum of a clamped quadratic, and the first root of |d + w tau| = r. */
+    validator (docs/DESIGN.md Section 3): the minimum of a clamped quadratic, and the first root of |d + w tau| = r. */
 namespace relative_motion
 {
 /** \brief min over tau in [0, duration] of |offset + rate * tau|. duration >= 0. */

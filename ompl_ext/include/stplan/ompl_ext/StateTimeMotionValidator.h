@@ -17,7 +17,7 @@ OMPL_CLASS_FORWARD(StateTimeMotionValidator);
     linear obstacle motion overlapping [t1, t2] the closed-form minimum of |(p_r - o_i) + (v - v_i) tau| is at least
     the obstacle's radius, and the segment keeps clear of every static polygon (exact segment-polygon distance,
     StaticPolygon::minimumClearance). Nothing is sampled: this is the guard every reported path must pass
-    (DESIGN.md Section 3).
+    (docs/DESIGN.md Section 3).
 
     The overload with lastValid gives the exact first time of contact (or of leaving the workspace); the reported
     state is backed off by 1e-9 of the motion so that it is itself valid.

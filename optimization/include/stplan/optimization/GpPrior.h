@@ -5,7 +5,8 @@
 namespace stplan::optimization
 {
 /** \brief The constant-velocity Gaussian-process prior (white noise on acceleration) over support states
-    xi = (p, v) in R^4 (position in m, velocity in m/s), as DESIGN.md Section 5 and Zhu et al. Eq. (5)-(9) write it:
+    xi = (p, v) in R^4 (position in m, velocity in m/s), as docs/DESIGN.md Section 5 and Zhu et al. Eq. (5)-(9) write
+   it:
 
         Phi(dt) = [[I, dt I], [0, I]],
         Q(dt)   = [[dt^3/3 Qc, dt^2/2 Qc], [dt^2/2 Qc, dt Qc]],

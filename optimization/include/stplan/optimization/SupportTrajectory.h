@@ -8,7 +8,7 @@
 
 namespace stplan::optimization
 {
-/** \brief The support states xi_i = (p_i, v_i) at times t_i of the back end (DESIGN.md Section 5): the variables
+/** \brief The support states xi_i = (p_i, v_i) at times t_i of the back end (docs/DESIGN.md Section 5): the variables
     of the MAP problem, resampled from any state-time path and turned back into one.
 
     Times: t_i = t_0 + i dt for i < F, and t_F = the input's end time, where F is chosen so that the last interval

@@ -13,7 +13,7 @@
 
 namespace stplan::optimization
 {
-/** \brief The back end of Zhu et al. (Section V; DESIGN.md Section 5): the MAP trajectory over a constant-velocity
+/** \brief The back end of Zhu et al. (Section V; docs/DESIGN.md Section 5): the MAP trajectory over a constant-velocity
     GP prior and the Timed-ESDF obstacle likelihood, solved with Ceres, for the path of any state-time planner.
 
     optimize() resamples the input path into support states xi_i = (p_i, v_i) (SupportTrajectory), and minimises

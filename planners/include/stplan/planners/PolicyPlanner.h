@@ -34,7 +34,7 @@ OMPL_CLASS_FORWARD(PolicyPlanner);
     (UNRECOGNIZED_GOAL_TYPE). Each solve() takes the next input start state (INVALID_START when there is none).
 
     @par External documentation
-    DESIGN.md Section 6 (the baselines); OMPL's guide to new planners, doc/markdown/newPlanner.md. */
+    docs/DESIGN.md Section 6 (the baselines); OMPL's guide to new planners, doc/markdown/newPlanner.md. */
 class PolicyPlanner : public ompl::base::Planner
 {
 public:

@@ -11,7 +11,7 @@ namespace stplan::planners
 OMPL_CLASS_FORWARD(StateTimeAStar);
 
 /** \brief The paper's front end, registered as `ST-FE`: state-time A* over the timed triangle graph (Zhu et al.,
-    Section IV, Alg. 1; DESIGN.md Section 4).
+    Section IV, Alg. 1; docs/DESIGN.md Section 4).
 
     Time is cut into slices t_k = t0 + k d_t over the horizon. Each slice is the Delaunay triangulation of the
     obstacles' constant-velocity predictions plus fixed boundary vertices. A search node is a (face, slice) pair

@@ -28,7 +28,7 @@ OMPL_CLASS_FORWARD(WaitAndGoPlanner);
     Requires a StateTimeSpace, a StateTimeValidityChecker and a StateTimeGoalRegion.
 
     @par External documentation
-    DESIGN.md Section 6; the "wait-and-go" baseline of D. Zhu et al., "Online State-Time Trajectory Planning Using
+    docs/DESIGN.md Section 6; the "wait-and-go" baseline of D. Zhu et al., "Online State-Time Trajectory Planning Using
     Timed-ESDF in Highly Dynamic Environments" (the paper stplan implements). */
 class WaitAndGoPlanner : public PolicyPlanner
 {

@@ -8,7 +8,7 @@
 
 namespace stplan::scenarios
 {
-/** \brief The paper's simulated scenario (Sec. V-A, DESIGN.md Section 7): a square workspace [0, size]^2 with
+/** \brief The paper's simulated scenario (Sec. V-A, docs/DESIGN.md Section 7): a square workspace [0, size]^2 with
     moving disc obstacles that never leave it.
 
     Each obstacle starts at a uniformly random position in the square with a uniformly random heading and a speed
