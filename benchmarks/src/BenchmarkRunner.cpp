@@ -105,16 +105,35 @@ void addPathProperties(const ext::StateTimeSetup &setup, const ext::StateTimeMot
     run["arrival_time REAL"] = real(arrival);
 }
 
-/** Writes OMPL's log. Debian's OMPL writes "OMPL version " with an empty version: the real one goes in the first
-    line. */
-void writeLog(const ompl::tools::Benchmark &benchmark, std::ostream &log)
+/** OMPL's log text of an experiment. Debian's OMPL writes "OMPL version " with an empty version: the real one goes
+    in the first line. OMPL writes only its own recorded experiment, so a partial experiment is written through a
+    Benchmark that holds a copy of it. */
+class ExperimentLog : public ompl::tools::Benchmark
 {
-    std::ostringstream buffer;
-    if (!benchmark.saveResultsToStream(buffer))
-        throw Exception("bench: OMPL's Benchmark recorded no data");
-    const std::string text = buffer.str();
-    const std::size_t endOfLine = text.find('\n');
-    log << BenchmarkRunner::omplVersionLine() << text.substr(endOfLine == std::string::npos ? text.size() : endOfLine);
+public:
+    ExperimentLog(ompl::geometric::SimpleSetup &setup, const CompleteExperiment &experiment) : Benchmark(setup)
+    {
+        exp_ = experiment;
+    }
+
+    std::string text() const
+    {
+        std::ostringstream buffer;
+        if (!saveResultsToStream(buffer))
+            throw Exception("bench: OMPL's Benchmark recorded no data");
+        const std::string log = buffer.str();
+        const std::size_t endOfLine = log.find('\n');
+        return BenchmarkRunner::omplVersionLine() + log.substr(endOfLine == std::string::npos ? log.size() : endOfLine);
+    }
+};
+
+/** The log of the first `finished` planners of the benchmark's recorded experiment. */
+std::string partialLog(ompl::geometric::SimpleSetup &setup, const ompl::tools::Benchmark &benchmark,
+                       std::size_t finished)
+{
+    auto experiment = benchmark.getRecordedExperimentData();
+    experiment.planners.resize(std::min(finished, experiment.planners.size()));
+    return ExperimentLog(setup, experiment).text();
 }
 
 /** One planner's summary line from the runs that OMPL's Benchmark recorded. */
@@ -198,8 +217,8 @@ void BenchmarkRunner::check(const std::vector<std::string> &plannerNames) const
                                         detail::UndeclaredParameter::SKIP);
 }
 
-std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::string> &plannerNames,
-                                                      std::ostream &log) const
+std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::string> &plannerNames, std::ostream &log,
+                                                      const Checkpoint &checkpoint) const
 {
     check(plannerNames);
     ext::StateTimeSetup::Options setupOptions;
@@ -234,10 +253,14 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
         benchmark.addPlanner(planner);
 
     std::size_t runIndex = 0;
+    std::size_t plannersStarted = 0;
     std::string activePlanner;
     benchmark.setPlannerSwitchEvent(
         [&](const ompl::base::PlannerPtr &planner)
         {
+            if (plannersStarted > 0 && checkpoint)
+                checkpoint(partialLog(setup, benchmark, plannersStarted));
+            ++plannersStarted;
             runIndex = 0;
             activePlanner = planner->getName();
         });
@@ -267,7 +290,7 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
     benchmark.benchmark(request);
     std::cerr << '\n';
 
-    writeLog(benchmark, log);
+    log << ExperimentLog(setup, benchmark.getRecordedExperimentData()).text();
     std::vector<BenchmarkSummaryRow> rows;
     for (const auto &experiment : benchmark.getRecordedExperimentData().planners)
         rows.push_back(summarise(experiment));

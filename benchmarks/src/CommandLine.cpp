@@ -405,7 +405,17 @@ int commandBench(const std::vector<std::string> &args)
         throw InputError("--out " + out + ": cannot write the file");
     std::cerr << "bench: " << scenario.description << "\nbench: " << options.runs << " runs per planner over "
               << runner.snapshotTimes().size() << " snapshots, " << options.timeLimit << " s per run\n";
-    const auto rows = runner.run(plannerNames, log);
+    // Each finished planner's runs are on disk before the next planner starts (OMPL writes its log only at the
+    // end, and a planner that crashes the process would otherwise take every finished run with it).
+    const auto rows = runner.run(plannerNames, log,
+                                 [&](const std::string &logSoFar)
+                                 {
+                                     std::ofstream partial(out, std::ios::trunc);
+                                     partial << logSoFar;
+                                     partial.flush();
+                                     if (!partial)
+                                         throw InputError("--out " + out + ": cannot write the file");
+                                 });
     log.close();
     if (!log)
         throw InputError("--out " + out + ": cannot write the file");

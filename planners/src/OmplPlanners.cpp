@@ -71,8 +71,12 @@ std::vector<OmplPlanners::Entry> OmplPlanners::entries()
          [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
          {
              // OMPL's default BIT* is the k-nearest one, which renames itself (with a warning) unless so named.
-             return std::make_shared<ValidatedPlanner>(si, std::make_shared<ompl::geometric::BITstar>(si, "kBITstar"),
-                                                       "BITstar");
+             auto planner = std::make_shared<ValidatedPlanner>(
+                 si, std::make_shared<ompl::geometric::BITstar>(si, "kBITstar"), "BITstar");
+             // These two count BIT*'s vertex and sample containers, which it rebuilds while it prunes: read from
+             // OMPL Benchmark's progress thread they crashed `stplan bench` (SIGSEGV in 4 of 4 one-second runs).
+             planner->hideProgressProperties({"current free states INTEGER", "current graph vertices INTEGER"});
+             return planner;
          },
          "OMPL BIT* (k-nearest, its default), arrival-time objective", ""},
         {"KPIECE1", validated<ompl::geometric::KPIECE1>(), "OMPL KPIECE1 on the space's default projection", ""},

@@ -54,6 +54,13 @@ ValidatedPlanner::ValidatedPlanner(const ompl::base::SpaceInformationPtr &si, om
     plannerProgressProperties_ = inner_->getPlannerProgressProperties();
 }
 
+void ValidatedPlanner::hideProgressProperties(const std::vector<std::string> &names)
+{
+    for (const auto &name : names)
+        if (plannerProgressProperties_.erase(name) == 0)
+            throw Exception("ValidatedPlanner: " + getName() + " has no progress property '" + name + "'");
+}
+
 bool ValidatedPlanner::startsAtAStart(const ompl::base::State *state) const
 {
     for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)

@@ -133,6 +133,31 @@ TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerAren
               "5\n");
 }
 
+// Regression (issue 11): BIT* crashed OMPL's Benchmark (SIGSEGV in 4 of 4 one-second runs on sim) when its progress
+// thread read BIT*'s graph while BIT* pruned it; a finished planner's runs are checkpointed before the next starts.
+TEST(BenchmarkRunner, Issue11FiveOneSecondBITstarRunsCompleteAndFinishedPlannersAreCheckpointed)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    BenchmarkOptions options;
+    options.runs = 5;
+    options.timeLimit = 1.0;
+    const BenchmarkRunner runner(sim(), registry, options);
+    std::vector<std::string> checkpoints;
+    std::ostringstream log;
+    testing::internal::CaptureStderr();
+    const auto rows = runner.run({"WG", "BITstar"}, log, [&](const std::string &text) { checkpoints.push_back(text); });
+    testing::internal::GetCapturedStderr();
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[1].planner, "geometric_BITstar");
+    EXPECT_EQ(rows[1].runs, 5);
+    ASSERT_EQ(checkpoints.size(), 1u);  // after WG, before BIT* started
+    EXPECT_EQ(checkpoints[0].rfind("OMPL version 1.5.2\n", 0), 0u);
+    EXPECT_NE(checkpoints[0].find("geometric_WG"), std::string::npos);
+    EXPECT_EQ(checkpoints[0].find("geometric_BITstar"), std::string::npos);
+    EXPECT_NE(log.str().find("geometric_BITstar"), std::string::npos);
+}
+
 TEST(BenchmarkRunner, CommandLineRejectsAnUnknownPlannerWithExitCode2)
 {
     const auto log = scratch("cli") / "x.log";

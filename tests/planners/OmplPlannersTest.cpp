@@ -229,6 +229,22 @@ TEST(OmplPlanners, Issue5BITstarReturnsAfterFindingTheDirectPath)
     EXPECT_TRUE(everySegmentValid(*setup, *path));
 }
 
+// Regression (issue 11): OMPL's Benchmark reads progress properties from a thread of its own; BIT*'s vertex and
+// sample counts walk containers that BIT* rebuilds while it prunes, and `stplan bench` crashed on them.
+TEST(OmplPlanners, Issue11BITstarHidesTheProgressPropertiesThatRaceWithPruning)
+{
+    auto setup = makeSetup();
+    const auto planner = PlannerRegistry::withDefaults().create("BITstar", setup->getSpaceInformation());
+    const auto &properties = planner->getPlannerProgressProperties();
+    EXPECT_EQ(properties.count("current free states INTEGER"), 0u);
+    EXPECT_EQ(properties.count("current graph vertices INTEGER"), 0u);
+    EXPECT_EQ(properties.count("best cost DOUBLE"), 1u);  // the progress plot's cost curve stays
+    EXPECT_EQ(properties.count("state collision checks INTEGER"), 1u);
+
+    ValidatedPlanner rrt(setup->getSpaceInformation(), std::make_shared<og::RRT>(setup->getSpaceInformation()));
+    EXPECT_THROW(rrt.hideProgressProperties({"no such property INTEGER"}), stplan::Exception);
+}
+
 // Regression (issue 5): OMPL 1.5.2's FMT dereferenced a missing (or stale, after clear()) goal state when no valid
 // goal state could be sampled.
 TEST(OmplPlanners, Issue5FMTSurvivesAGoalItCannotSample)

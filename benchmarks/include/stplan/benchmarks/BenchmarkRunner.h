@@ -1,17 +1,18 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <string>
 #include <vector>
 
-#include "stplan/scenarios/Scenario.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/Scenario.h"
 
 namespace stplan::benchmarks
 {
-/** \brief Settings of `stplan bench` (DESIGN.md Section 8). */
+/** \brief Settings of `stplan bench` (docs/DESIGN.md Section 8). */
 struct BenchmarkOptions
 {
     /** Runs per planner; run j of every planner is the query on snapshot j modulo the number of snapshots. */
@@ -75,7 +76,8 @@ class BenchmarkRunner
 {
 public:
     /** \brief Throws stplan::InputError for options out of range. */
-    BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry, BenchmarkOptions options);
+    BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
+                    BenchmarkOptions options);
 
     /** \brief The snapshot times the runs cycle through, s. */
     const std::vector<double> &snapshotTimes() const { return snapshotTimes_; }
@@ -84,9 +86,15 @@ public:
         planner rejects: the checks run() makes before any run, for a caller that wants them before opening files. */
     void check(const std::vector<std::string> &plannerNames) const;
 
+    /** \brief Called with the whole log of the planners finished so far, each time one finishes (not after the
+        last: run() writes that log itself). A caller that saves it loses no finished planner's runs when a later
+        planner crashes the process. */
+    using Checkpoint = std::function<void(const std::string &logSoFar)>;
+
     /** \brief Benchmarks the named planners and writes the log. Throws stplan::InputError for an unknown planner
-        or parameter (before any run). */
-    std::vector<BenchmarkSummaryRow> run(const std::vector<std::string> &plannerNames, std::ostream &log) const;
+        or parameter (before any run). checkpoint, if given, receives the log after every planner but the last. */
+    std::vector<BenchmarkSummaryRow> run(const std::vector<std::string> &plannerNames, std::ostream &log,
+                                         const Checkpoint &checkpoint = Checkpoint()) const;
 
     /** \brief "OMPL version X.Y.Z" from OMPL's version macros. */
     static std::string omplVersionLine();

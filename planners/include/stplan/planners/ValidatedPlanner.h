@@ -57,6 +57,13 @@ public:
 
     const ompl::base::PlannerPtr &getInnerPlanner() const { return inner_; }
 
+    /** \brief Stops forwarding the named progress properties of the inner planner (e.g.
+        "current graph vertices INTEGER"). OMPL's Benchmark reads progress properties from a thread of its own while
+        solve() runs; a property that walks a container the planner rebuilds at the same time (BIT*'s vertex and
+        sample counts while it prunes, in OMPL 1.5.2) races and can crash the process. Throws stplan::Exception for
+        a name the inner planner does not have. */
+    void hideProgressProperties(const std::vector<std::string> &names);
+
     /** \brief Segments rejected (and cut off) in the last solve(). */
     std::size_t getTruncatedSegments() const { return truncatedSegments_; }
 
