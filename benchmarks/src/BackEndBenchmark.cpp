@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "stplan/benchmarks/ScenarioSnapshot.h"
-#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/TrajectoryOptimizer.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 
 #ifndef STPLAN_DATA_DIR
 #define STPLAN_DATA_DIR "data"

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "stplan/benchmarks/ScenarioSnapshot.h"
-#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 
 #ifndef STPLAN_DATA_DIR
 #define STPLAN_DATA_DIR "data"

@@ -5,7 +5,8 @@
 
 namespace stplan::benchmarks
 {
-std::vector<ScenarioSnapshot> drawSnapshots(const scenarios::Scenario &scenario, int count, std::uint64_t seed, bool oracle)
+std::vector<ScenarioSnapshot> drawSnapshots(const scenarios::Scenario &scenario, int count, std::uint64_t seed,
+                                            bool oracle)
 {
     const planners::PlannerRegistry registry;
     const ClosedLoopRunner runner(scenario, registry, EvalOptions());

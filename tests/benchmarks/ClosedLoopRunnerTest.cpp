@@ -4,8 +4,8 @@
 
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalReport.h"
-#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 

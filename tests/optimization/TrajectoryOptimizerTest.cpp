@@ -14,15 +14,15 @@
 #include <vector>
 
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
-#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
 #include "stplan/optimization/TrajectoryOptimizer.h"
 #include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
 using stplan::optimization::TrajectoryOptimizer;
@@ -197,7 +197,8 @@ TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)
 {
     // The straight motion passes 0.1 m below a wall (tests/resources/static_polygon.yaml): valid, but closer than the
     // back end's margin eps. Straight+TESDF must bend it out to eps, and keep it exactly valid.
-    const scenarios::Scenario scenario = scenarios::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/static_polygon.yaml");
+    const scenarios::Scenario scenario =
+        scenarios::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/static_polygon.yaml");
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
     setup.getEnvironment()->setStaticObstacles(scenario.world.staticObstacles());
     const auto &si = setup.getSpaceInformation();

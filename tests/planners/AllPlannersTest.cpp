@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
-#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
 using stplan::spaces::StateTimeSpace;

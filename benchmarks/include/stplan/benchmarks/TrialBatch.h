@@ -7,8 +7,8 @@
 
 #include "stplan/benchmarks/EvalOptions.h"
 #include "stplan/benchmarks/TrialResult.h"
-#include "stplan/scenarios/Scenario.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/Scenario.h"
 
 namespace stplan::benchmarks
 {
