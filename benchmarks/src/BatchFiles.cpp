@@ -1,10 +1,14 @@
 #include "stplan/benchmarks/BatchFiles.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 #include "TextValues.h"
@@ -15,16 +19,79 @@ namespace stplan::benchmarks
 {
 namespace
 {
-std::ofstream openForWriting(const std::string &directory, const std::string &file)
+/** An output folder written whole or not at all: the files go into a staging folder beside it (DIR.partial-PID),
+    each written and checked, and commit() moves them in once all are; a folder not committed is removed. */
+class StagedFolder
 {
-    std::error_code error;
-    std::filesystem::create_directories(directory, error);
-    const std::string path = (std::filesystem::path(directory) / file).string();
-    std::ofstream stream(path);
-    if (error || !stream)
-        throw InputError("--out " + directory + ": cannot write " + path);
-    return stream;
-}
+public:
+    /** Checks that `target` can become the output folder (creating its parent folders) and creates the staging
+        folder; throws stplan::InputError naming --out otherwise. */
+    explicit StagedFolder(std::string target)
+        : target_(std::move(target)), staging_(target_ + ".partial-" + std::to_string(::getpid()))
+    {
+        namespace fs = std::filesystem;
+        std::error_code error;
+        if (fs::exists(fs::symlink_status(target_, error)) && !fs::is_directory(target_, error))
+            throw InputError("--out " + target_ + ": exists and is not a folder");
+        const fs::path parent = fs::path(target_).parent_path();
+        if (!parent.empty() && (fs::create_directories(parent, error), error))
+            throw InputError("--out " + target_ + ": cannot create the folder " + parent.string());
+        fs::remove_all(staging_, error);
+        if (!fs::create_directory(staging_, error) || error)
+            throw InputError("--out " + target_ + ": cannot create the folder " + staging_.string());
+        if (fs::exists(target_, error) && ::access(target_.c_str(), W_OK | X_OK) != 0)
+            throw InputError("--out " + target_ + ": cannot write into the folder");
+    }
+
+    ~StagedFolder()
+    {
+        std::error_code error;
+        if (!committed_)
+            std::filesystem::remove_all(staging_, error);
+    }
+
+    StagedFolder(const StagedFolder &) = delete;
+    StagedFolder &operator=(const StagedFolder &) = delete;
+
+    void write(const std::string &file, const std::string &text)
+    {
+        detail::writeTextFile((staging_ / file).string(), text, "--out " + target_);
+        files_.push_back(file);
+    }
+
+    /** Moves the files into the output folder: the staging folder becomes it if it does not exist, else each file
+        replaces its namesake (after checking that none is a folder). */
+    void commit()
+    {
+        namespace fs = std::filesystem;
+        std::error_code error;
+        if (!fs::exists(target_, error))
+        {
+            fs::rename(staging_, target_, error);
+            if (error)
+                throw InputError("--out " + target_ + ": cannot rename " + staging_.string() + " to it");
+            committed_ = true;
+            return;
+        }
+        for (const auto &file : files_)
+            if (fs::is_directory(fs::symlink_status(fs::path(target_) / file, error)))
+                throw InputError("--out " + target_ + ": cannot replace " + file + ", a folder");
+        for (const auto &file : files_)
+        {
+            fs::rename(staging_ / file, fs::path(target_) / file, error);
+            if (error)
+                throw InputError("--out " + target_ + ": cannot move " + file + " into it");
+        }
+        fs::remove(staging_, error);
+        committed_ = true;
+    }
+
+private:
+    std::string target_;
+    std::filesystem::path staging_;
+    std::vector<std::string> files_;
+    bool committed_{false};
+};
 
 std::ifstream openForReading(const std::string &directory, const std::string &file)
 {
@@ -50,13 +117,16 @@ struct KeyedLine
     std::string text;
 };
 
-void writeSorted(std::ostream &out, std::vector<KeyedLine> lines)
+/** The header, then the lines in the order of their keys. */
+std::string sortedText(const char *header, std::vector<KeyedLine> lines)
 {
     std::stable_sort(lines.begin(), lines.end(),
                      [](const KeyedLine &a, const KeyedLine &b)
                      { return std::tie(a.rank, a.order) < std::tie(b.rank, b.order); });
+    std::string text = std::string(header) + '\n';
     for (const auto &line : lines)
-        out << line.text << '\n';
+        text += line.text + '\n';
+    return text;
 }
 
 const char *TRAJECTORY_HEADER = "sweep_value,planner,scenario,trial,t,x,y";
@@ -74,41 +144,118 @@ std::string joinFields(const std::vector<std::string> &fields, std::size_t count
     return key;
 }
 
-void writeOutputs(const std::string &directory, const std::string &parameter, const std::string &information,
+void writeOutputs(StagedFolder &folder, const std::string &parameter, const std::string &information,
                   const std::vector<TrialResult> &results,
                   const std::vector<std::pair<std::size_t, std::size_t>> &positions,
                   const std::vector<SummaryRow> &rows)
 {
-    auto runs = openForWriting(directory, "runs.csv");
+    std::ostringstream runs;
     EvalReport::writeRuns(runs, results, parameter);
-    auto summary = openForWriting(directory, "summary.csv");
+    folder.write("runs.csv", runs.str());
+    std::ostringstream summary;
     EvalReport::writeSummary(summary, rows, parameter);
-    auto full = openForWriting(directory, "summary_full.csv");
+    folder.write("summary.csv", summary.str());
+    std::ostringstream full;
     EvalReport::writeSummaryFull(full, rows, parameter);
-    auto detail = openForWriting(directory, "runs_detail.csv");
+    folder.write("summary_full.csv", full.str());
+    std::ostringstream detail;
     EvalReport::writeRunsDetail(detail, results, positions);
-    auto info = openForWriting(directory, "batch.info");
-    info << "parameter=" << parameter << '\n' << information;
+    folder.write("runs_detail.csv", detail.str());
+    folder.write("batch.info", "parameter=" + parameter + '\n' + information);
 }
 
-/** batch.info: the swept parameter's name, and the closed-loop settings that label a batch's results. */
+/** The lines of batch.info after the settings that say which batch it is: the seed, the trial count, the planners
+    and each setting's value and scenario (with what the scenario's --set keys made of it, its description). */
+std::string batchIdentity(const TrialBatch &batch)
+{
+    std::string lines = "batch.seed=" + std::to_string(batch.seed()) +
+                        "\nbatch.trials=" + std::to_string(batch.trials()) + "\nbatch.planners=";
+    for (std::size_t p = 0; p < batch.planners().size(); ++p)
+        lines += (p == 0 ? "" : ",") + batch.planners()[p];
+    lines += '\n';
+    for (std::size_t s = 0; s < batch.settings().size(); ++s)
+    {
+        const EvalSetting &setting = batch.settings()[s];
+        const std::string prefix = "batch.setting." + std::to_string(s);
+        lines += prefix + ".value=" + setting.value + '\n' + prefix + ".scenario=" + setting.scenario.name + '\n' +
+                 prefix + ".description=" + setting.scenario.description + '\n';
+    }
+    return lines;
+}
+
+/** batch.info: the swept parameter's name, the closed-loop settings that label a batch's results, and the batch's
+    identity (what merge checks the trials of every shard against). */
 struct BatchInformation
 {
     std::string parameter;
+    /** Every line after the first, as read. */
     std::string settings;
+    int trials{0};
+    std::vector<std::string> planners;
+    /** Each setting's value and scenario name. */
+    std::vector<std::pair<std::string, std::string>> values;
 };
+
+/** The identity lines of batch.info (after the "batch." prefix) into information; others are settings. */
+void readIdentityLine(const std::string &line, const std::string &where, BatchInformation &information)
+{
+    const std::string key = line.substr(0, line.find('='));
+    const std::string value = line.substr(std::min(line.size(), key.size() + 1));
+    if (key == "batch.trials")
+        information.trials =
+            static_cast<int>(detail::parseInteger(value, where + "batch.trials", 1, std::numeric_limits<int>::max()));
+    else if (key == "batch.planners")
+        information.planners = detail::splitFields(value, ',');
+    else if (key.rfind("batch.setting.", 0) == 0 && key.size() > 6 &&
+             (key.compare(key.size() - 6, 6, ".value") == 0 || key.compare(key.size() - 9, 9, ".scenario") == 0))
+    {
+        const bool isValue = key.compare(key.size() - 6, 6, ".value") == 0;
+        const std::string index = key.substr(14, key.size() - 14 - (isValue ? 6 : 9));
+        const auto s = static_cast<std::size_t>(
+            detail::parseInteger(index, where + "setting", 0, static_cast<long long>(information.values.size())));
+        if (s == information.values.size())
+            information.values.emplace_back();
+        (isValue ? information.values[s].first : information.values[s].second) = value;
+    }
+}
 
 BatchInformation readInformation(const std::string &shard)
 {
+    const std::string name = shard + "/batch.info";
     auto info = openForReading(shard, "batch.info");
     std::string line;
     std::getline(info, line);
     if (line.rfind("parameter=", 0) != 0)
-        throw InputError(shard + "/batch.info:1: expected parameter=NAME");
-    BatchInformation information{line.substr(10), ""};
-    while (std::getline(info, line))
+        throw InputError(name + ":1: expected parameter=NAME");
+    BatchInformation information;
+    information.parameter = line.substr(10);
+    for (int lineNumber = 2; std::getline(info, line); ++lineNumber)
+    {
+        if (line.rfind("batch.", 0) == 0)
+            readIdentityLine(line, name + ":" + std::to_string(lineNumber) + ": ", information);
         information.settings += line + '\n';
+    }
+    if (information.trials < 1 || information.planners.empty() || information.values.empty())
+        throw InputError(name +
+                         ": does not say which batch it is (batch.trials, batch.planners, "
+                         "batch.setting.N lines; written by a stplan before issue 11?)");
     return information;
+}
+
+/** Throws unless the shard's batch.info is the first shard's line by line: shards of one batch only. */
+void requireSameBatch(const std::string &first, const std::string &firstText, const std::string &shard,
+                      const std::string &text)
+{
+    const auto firstLines = detail::splitFields(firstText, '\n');
+    const auto lines = detail::splitFields(text, '\n');
+    for (std::size_t i = 0; i < std::max(firstLines.size(), lines.size()); ++i)
+    {
+        const std::string a = i < firstLines.size() ? firstLines[i] : "(no line)";
+        const std::string b = i < lines.size() ? lines[i] : "(no line)";
+        if (a != b)
+            throw InputError("merge: " + shard + "/batch.info:" + std::to_string(i + 2) + ": " + b + " where " + first +
+                             "/batch.info has " + a + " (not shards of one batch)");
+    }
 }
 
 /** A trial read back from a shard, with its position in the batch. */
@@ -119,17 +266,38 @@ struct PlacedTrial
     TrialResult result;
 };
 
+/** Throws unless the trial read from line `index` (0-based, after the header) of the shard's runs_detail.csv is
+    one of the batch's: its position, planner, scenario, value and trial number agree with batch.info. */
+void requireTrialOfBatch(const PlacedTrial &trial, const BatchInformation &information, const std::string &name,
+                         std::size_t index)
+{
+    const std::string where = name + ":" + std::to_string(index + 2) + ": ";
+    if (trial.setting >= information.values.size() || trial.planner >= information.planners.size())
+        throw InputError(where + "setting or planner index outside the batch");
+    const auto &[value, scenario] = information.values[trial.setting];
+    const TrialResult &r = trial.result;
+    if (r.planner != information.planners[trial.planner] || r.scenario != scenario || r.sweepValue != value)
+        throw InputError(where + "planner, scenario or sweep value is not the batch's at that position");
+    if (r.trial < 0 || r.trial >= information.trials)
+        throw InputError(where + "trial " + std::to_string(r.trial) + " outside the batch's " +
+                         std::to_string(information.trials) + " trials");
+}
+
 /** Every shard's trials in canonical order (by setting, planner, trial); throws if a trial is in two shards. */
-std::vector<PlacedTrial> readTrials(const std::vector<std::string> &shards)
+std::vector<PlacedTrial> readTrials(const std::vector<std::string> &shards, const BatchInformation &information)
 {
     std::vector<PlacedTrial> all;
     for (const auto &shard : shards)
     {
+        const std::string name = shard + "/runs_detail.csv";
         auto in = openForReading(shard, "runs_detail.csv");
         std::vector<std::pair<std::size_t, std::size_t>> positions;
-        auto trials = EvalReport::readRunsDetail(in, shard + "/runs_detail.csv", &positions);
+        auto trials = EvalReport::readRunsDetail(in, name, &positions);
         for (std::size_t i = 0; i < trials.size(); ++i)
+        {
             all.push_back({positions[i].first, positions[i].second, std::move(trials[i])});
+            requireTrialOfBatch(all.back(), information, name, i);
+        }
     }
     const auto key = [](const PlacedTrial &t) { return std::tie(t.setting, t.planner, t.result.trial); };
     std::sort(all.begin(), all.end(), [&key](const PlacedTrial &a, const PlacedTrial &b) { return key(a) < key(b); });
@@ -155,14 +323,16 @@ void readKeyedLines(const std::string &shard, bool scenes, const LineRanks &rank
     const std::string file = scenes ? "scenes.csv" : "trajectories.csv";
     auto in = openForReading(shard, file);
     std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line))
+    if (!std::getline(in, line) || line != (scenes ? SCENE_HEADER : TRAJECTORY_HEADER))
+        throw InputError(shard + "/" + file + ":1: unexpected header");
+    for (int lineNumber = 2; std::getline(in, line); ++lineNumber)
     {
         if (line.empty())
             continue;
         const auto fields = detail::splitFields(line, ',');
         if (fields.size() != 7)
-            throw InputError(shard + "/" + file + ": malformed line");
+            throw InputError(shard + "/" + file + ":" + std::to_string(lineNumber) + ": expected 7 fields, found " +
+                             std::to_string(fields.size()));
         const auto &rank = scenes ? ranks.scene : ranks.trajectory;
         const auto it = rank.find(joinFields(fields, scenes ? 3 : 4));
         lines.push_back({it == rank.end() ? 0 : it->second, order++, line});
@@ -170,7 +340,7 @@ void readKeyedLines(const std::string &shard, bool scenes, const LineRanks &rank
 }
 
 /** Trajectories and scenes of all shards, re-ordered as the single run writes them. */
-void writeMergedLines(const std::string &directory, const std::vector<std::string> &shards, const LineRanks &ranks)
+void writeMergedLines(StagedFolder &folder, const std::vector<std::string> &shards, const LineRanks &ranks)
 {
     std::vector<KeyedLine> trajectoryLines;
     std::vector<KeyedLine> sceneLines;
@@ -180,36 +350,28 @@ void writeMergedLines(const std::string &directory, const std::vector<std::strin
         readKeyedLines(shard, false, ranks, order, trajectoryLines);
         readKeyedLines(shard, true, ranks, order, sceneLines);
     }
-    auto trajectories = openForWriting(directory, "trajectories.csv");
-    trajectories << TRAJECTORY_HEADER << '\n';
-    writeSorted(trajectories, std::move(trajectoryLines));
-    auto scenes = openForWriting(directory, "scenes.csv");
-    scenes << SCENE_HEADER << '\n';
-    writeSorted(scenes, std::move(sceneLines));
+    folder.write("trajectories.csv", sortedText(TRAJECTORY_HEADER, std::move(trajectoryLines)));
+    folder.write("scenes.csv", sortedText(SCENE_HEADER, std::move(sceneLines)));
 }
-}  // namespace
 
-std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const std::string &parameter,
-                                          const TrialBatch &batch, const std::vector<TrialJob> &jobs,
-                                          const std::vector<TrialResult> &results)
+/** trajectories.csv: the executed path of every trial. */
+std::string trajectoriesText(const std::vector<TrialResult> &results)
 {
-    std::vector<std::pair<std::size_t, std::size_t>> positions;
-    for (const auto &job : jobs)
-        positions.emplace_back(job.setting, job.planner);
-    const auto rows = EvalReport::summarise(results);
-    writeOutputs(directory, parameter, EvalOptionTable::record(batch.settings().front().options), results, positions,
-                 rows);
-
-    auto trajectories = openForWriting(directory, "trajectories.csv");
+    std::ostringstream trajectories;
     trajectories << TRAJECTORY_HEADER << '\n';
     for (const auto &r : results)
         for (const auto &w : r.executed)
             trajectories << r.sweepValue << ',' << r.planner << ',' << r.scenario << ',' << r.trial << ','
                          << format(w.z()) << ',' << format(w.x()) << ',' << format(w.y()) << '\n';
+    return trajectories.str();
+}
 
-    // The true obstacles of the first SCENE_TRIALS trials of every setting, written by the job of the setting's
-    // first planner (so by exactly one shard).
-    auto scenes = openForWriting(directory, "scenes.csv");
+/** scenes.csv: the true obstacles of the first SCENE_TRIALS trials of every setting, every 0.2 s, written by the job
+    of the setting's first planner (so by exactly one shard). */
+std::string scenesText(const TrialBatch &batch, const std::vector<TrialJob> &jobs,
+                       const std::vector<TrialResult> &results)
+{
+    std::ostringstream scenes;
     scenes << SCENE_HEADER << '\n';
     for (std::size_t i = 0; i < jobs.size(); ++i)
     {
@@ -221,10 +383,10 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
         const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0);
         const double t0 = results[i].startTime;
         for (const auto &track : world.groundTruth().tracks())
-            for (int k = 0; k * 0.2 <= setting.options.maxTime + 1e-9; ++k)
+            for (long long k = 0; static_cast<double>(k) * 0.2 <= setting.options.maxTime + 1e-9; ++k)
             {
                 Eigen::Vector2d p;
-                const double t = t0 + 0.2 * k;
+                const double t = t0 + 0.2 * static_cast<double>(k);
                 if (!track.positionAt(t, &p))
                     continue;
                 if ((p.array() < (boundary.lowerCorner() - margin).array()).any() ||
@@ -234,6 +396,29 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
                        << ',' << format(t) << ',' << format(p.x()) << ',' << format(p.y()) << '\n';
             }
     }
+    return scenes.str();
+}
+}  // namespace
+
+void BatchFiles::checkOutput(const std::string &directory)
+{
+    const StagedFolder probe(directory);
+}
+
+std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const std::string &parameter,
+                                          const TrialBatch &batch, const std::vector<TrialJob> &jobs,
+                                          const std::vector<TrialResult> &results)
+{
+    StagedFolder folder(directory);
+    std::vector<std::pair<std::size_t, std::size_t>> positions;
+    for (const auto &job : jobs)
+        positions.emplace_back(job.setting, job.planner);
+    const auto rows = EvalReport::summarise(results);
+    writeOutputs(folder, parameter, EvalOptionTable::record(batch.settings().front().options) + batchIdentity(batch),
+                 results, positions, rows);
+    folder.write("trajectories.csv", trajectoriesText(results));
+    folder.write("scenes.csv", scenesText(batch, jobs, results));
+    folder.commit();
     return rows;
 }
 
@@ -241,8 +426,11 @@ std::vector<SummaryRow> BatchFiles::merge(const std::vector<std::string> &shards
 {
     if (shards.empty())
         throw InputError("merge: needs at least one shard folder");
+    StagedFolder folder(directory);
     const BatchInformation information = readInformation(shards.front());
-    std::vector<PlacedTrial> trials = readTrials(shards);
+    for (std::size_t i = 1; i < shards.size(); ++i)
+        requireSameBatch(shards.front(), information.settings, shards[i], readInformation(shards[i]).settings);
+    std::vector<PlacedTrial> trials = readTrials(shards, information);
     std::vector<TrialResult> results;
     std::vector<std::pair<std::size_t, std::size_t>> positions;
     LineRanks ranks;
@@ -256,8 +444,9 @@ std::vector<SummaryRow> BatchFiles::merge(const std::vector<std::string> &shards
         results.push_back(std::move(r));
     }
     const auto rows = EvalReport::summarise(results);
-    writeOutputs(directory, information.parameter, information.settings, results, positions, rows);
-    writeMergedLines(directory, shards, ranks);
+    writeOutputs(folder, information.parameter, information.settings, results, positions, rows);
+    writeMergedLines(folder, shards, ranks);
+    folder.commit();
     return rows;
 }
 }  // namespace stplan::benchmarks

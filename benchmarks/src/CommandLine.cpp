@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -34,7 +35,19 @@ namespace stplan::benchmarks
 namespace
 {
 using detail::parseInteger;
-using detail::parseNumber;
+using detail::parseNumberIn;
+
+/** The ranges of the integer options (DESIGN.md Section 8.1). */
+constexpr long long MAX_TRIALS = 1000000;
+constexpr long long MAX_SEED = std::numeric_limits<long long>::max();
+constexpr long long MAX_JOBS = 256;
+constexpr long long MAX_SHARDS = 1000000;
+constexpr long long MAX_RUNS = 100000;
+/** bench --time-limit: the range of --set time_limit. */
+constexpr double MIN_TIME_LIMIT = 1e-3;
+constexpr double MAX_TIME_LIMIT = 3600.0;
+/** bench --at: snapshot times, s. */
+constexpr double MAX_SNAPSHOT_TIME = 1e6;
 
 const char *COMMANDS =
     "usage: stplan planners [--describe]\n"
@@ -199,19 +212,19 @@ BatchArguments parseBatchArguments(const ParsedOptions &parsed)
     BatchArguments arguments;
     arguments.scenario = require(parsed, "--scenario");
     arguments.planners = splitList(require(parsed, "--planner"), "--planner");
-    arguments.trials = static_cast<int>(parseInteger(require(parsed, "--trials"), "--trials", 1));
-    arguments.seed = static_cast<std::uint64_t>(parseInteger(require(parsed, "--seed"), "--seed", 0));
+    arguments.trials = static_cast<int>(parseInteger(require(parsed, "--trials"), "--trials", 1, MAX_TRIALS));
+    arguments.seed = static_cast<std::uint64_t>(parseInteger(require(parsed, "--seed"), "--seed", 0, MAX_SEED));
     arguments.out = require(parsed, "--out");
     arguments.sets = parsed.sets;
     if (const auto *jobs = findOption(parsed, "--jobs"))
-        arguments.jobs = static_cast<int>(parseInteger(*jobs, "--jobs", 1));
+        arguments.jobs = static_cast<int>(parseInteger(*jobs, "--jobs", 1, MAX_JOBS));
     if (const auto *shard = findOption(parsed, "--shard"))
     {
         const auto slash = shard->find('/');
         if (slash == std::string::npos)
             throw InputError("--shard " + *shard + ": expected i/n, with 0 <= i < n");
-        arguments.shard.index = static_cast<int>(parseInteger(shard->substr(0, slash), "--shard", 0));
-        arguments.shard.count = static_cast<int>(parseInteger(shard->substr(slash + 1), "--shard", 1));
+        arguments.shard.count = static_cast<int>(parseInteger(shard->substr(slash + 1), "--shard", 1, MAX_SHARDS));
+        arguments.shard.index = static_cast<int>(parseInteger(shard->substr(0, slash), "--shard", 0, MAX_SHARDS));
         if (arguments.shard.index >= arguments.shard.count)
             throw InputError("--shard " + *shard + ": expected i/n, with 0 <= i < n");
     }
@@ -237,6 +250,7 @@ int runBatch(const BatchArguments &arguments, std::vector<EvalSetting> settings,
     requireKnownPlanners(registry, arguments.planners);
     const TrialBatch batch(std::move(settings), arguments.planners, arguments.trials, arguments.seed, registry);
     batch.check();
+    BatchFiles::checkOutput(arguments.out);
     for (const auto &setting : batch.settings())
         std::cerr << command << ": " << (setting.value.empty() ? "" : parameter + "=" + setting.value + ": ")
                   << setting.scenario.description << '\n';
@@ -329,7 +343,7 @@ BenchmarkOptions readBenchmarkOptions(const ParsedOptions &parsed, scenarios::Sc
             throw InputError(std::string("--set ") + row.key + ": a closed-loop setting, not used by stplan bench");
     BenchmarkOptions options;
     if (const auto *seed = findOption(parsed, "--seed"))
-        options.seed = static_cast<std::uint64_t>(parseInteger(*seed, "--seed", 0));
+        options.seed = static_cast<std::uint64_t>(parseInteger(*seed, "--seed", 0, MAX_SEED));
     // OMPL's planners draw from RNGs seeded from this (0 is not a seed OMPL accepts).
     if (options.seed > 0)
         ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed));
@@ -343,14 +357,14 @@ BenchmarkOptions readBenchmarkOptions(const ParsedOptions &parsed, scenarios::Sc
     if (hasSet(parsed.sets, "horizon"))
         options.horizon = eval.horizon;
     if (const auto *limit = findOption(parsed, "--time-limit"))
-        options.timeLimit = parseNumber(*limit, "--time-limit");
+        options.timeLimit = parseNumberIn(*limit, "--time-limit", MIN_TIME_LIMIT, MAX_TIME_LIMIT);
     else if (hasSet(parsed.sets, "time_limit"))
         options.timeLimit = eval.timeLimit;
     if (!(options.timeLimit > 0.0))
         throw InputError("--time-limit: must be a positive number of seconds");
     if (const auto *at = findOption(parsed, "--at"))
         for (const auto &time : splitList(*at, "--at"))
-            options.snapshotTimes.push_back(parseNumber(time, "--at"));
+            options.snapshotTimes.push_back(parseNumberIn(time, "--at", 0.0, MAX_SNAPSHOT_TIME));
     return options;
 }
 
@@ -374,6 +388,40 @@ void printBenchmarkTable(const std::vector<BenchmarkSummaryRow> &rows)
                   << std::setprecision(3) << row.meanTime << std::setw(15) << row.meanArrivalTime << '\n';
 }
 
+/** Runs the benchmark into OUT.tmp and renames it to OUT once it is complete and every write succeeded; the .tmp
+    file goes on any failure (so OUT is never half a log, nor left from a failed run). */
+std::vector<BenchmarkSummaryRow> writeBenchmarkLog(const BenchmarkRunner &runner,
+                                                   const std::vector<std::string> &plannerNames, const std::string &out)
+{
+    const std::string partial = out + ".tmp";
+    if (std::filesystem::is_directory(out))
+        throw InputError("--out " + out + ": is a folder, not a file");
+    std::ofstream log(partial, std::ios::trunc);
+    if (!log)
+        throw InputError("--out " + out + ": cannot write " + partial);
+    std::error_code ignored;
+    try
+    {
+        auto rows = runner.run(plannerNames, log);
+        log.flush();
+        const bool written = static_cast<bool>(log);
+        log.close();
+        if (!written || log.fail())
+            throw InputError("--out " + out + ": cannot write " + partial);
+        std::error_code error;
+        std::filesystem::rename(partial, out, error);
+        if (error)
+            throw InputError("--out " + out + ": cannot rename " + partial + " to it");
+        return rows;
+    }
+    catch (...)
+    {
+        log.close();
+        std::filesystem::remove(partial, ignored);
+        throw;
+    }
+}
+
 /** stplan bench: one-shot queries on scenario snapshots through OMPL's Benchmark (BenchmarkRunner). */
 int commandBench(const std::vector<std::string> &args)
 {
@@ -394,21 +442,15 @@ int commandBench(const std::vector<std::string> &args)
         options.horizon =
             std::max(5.0, 2.0 * (scenario.goal - scenario.start).cwiseAbs().maxCoeff() / scenario.limits.vMax);
     if (const auto *runs = findOption(parsed, "--runs"))
-        options.runs = static_cast<int>(parseInteger(*runs, "--runs", 1));
+        options.runs = static_cast<int>(parseInteger(*runs, "--runs", 1, MAX_RUNS));
     else
         options.runs = defaultRuns(options.timeLimit, plannerNames.size());
 
     const BenchmarkRunner runner(scenario, registry, options);
     runner.check(plannerNames);
-    std::ofstream log(out);
-    if (!log)
-        throw InputError("--out " + out + ": cannot write the file");
     std::cerr << "bench: " << scenario.description << "\nbench: " << options.runs << " runs per planner over "
               << runner.snapshotTimes().size() << " snapshots, " << options.timeLimit << " s per run\n";
-    const auto rows = runner.run(plannerNames, log);
-    log.close();
-    if (!log)
-        throw InputError("--out " + out + ": cannot write the file");
+    const auto rows = writeBenchmarkLog(runner, plannerNames, out);
     printBenchmarkTable(rows);
     std::cerr << "bench: wrote " << out << " (ompl_benchmark_statistics " << out << " -d FILE.db makes the Planner "
               << "Arena database)\n";

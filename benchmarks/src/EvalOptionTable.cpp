@@ -17,26 +17,27 @@ using FlagField = EvalOptionTable::FlagField;
 
 const std::string PLANNER_PREFIX = "planner.";
 
-void requireInRange(const char *key, double value, Range range)
+void requireInRange(const char *key, double value, const NumberField &field)
 {
-    if (range == Range::POSITIVE && (!std::isfinite(value) || value <= 0.0))
-        throw InputError(std::string("--set ") + key + ": must be a positive number");
-    if (range == Range::NON_NEGATIVE && (!std::isfinite(value) || value < 0.0))
-        throw InputError(std::string("--set ") + key + ": must be a non-negative number");
+    const double minimum = field.range == Range::POSITIVE ? field.minimum : 0.0;
+    if (std::isfinite(value) && value >= minimum && value <= field.maximum)
+        return;
+    throw InputError(std::string("--set ") + key + ": must be a number in [" + detail::numberText(minimum) + ", " +
+                     detail::numberText(field.maximum) + "] " + field.unit + ", got " + detail::numberText(value));
 }
 }  // namespace
 
 const std::vector<EvalOptionTable::Row> &EvalOptionTable::rows()
 {
     static const std::vector<Row> table = {
-        {"control_period", NumberField{&EvalOptions::controlPeriod, Range::POSITIVE}, false},
-        {"max_time", NumberField{&EvalOptions::maxTime, Range::POSITIVE}, true},
-        {"goal_tolerance", NumberField{&EvalOptions::goalTolerance, Range::NON_NEGATIVE}, false},
-        {"time_limit", NumberField{&EvalOptions::timeLimit, Range::POSITIVE}, false},
-        {"horizon", NumberField{&EvalOptions::horizon, Range::POSITIVE}, false},
+        {"control_period", NumberField{&EvalOptions::controlPeriod, Range::POSITIVE, 1e-3, 3600.0, "s"}, false},
+        {"max_time", NumberField{&EvalOptions::maxTime, Range::POSITIVE, 1e-3, 86400.0, "s"}, true},
+        {"goal_tolerance", NumberField{&EvalOptions::goalTolerance, Range::NON_NEGATIVE, 0.0, 1000.0, "m"}, false},
+        {"time_limit", NumberField{&EvalOptions::timeLimit, Range::POSITIVE, 1e-3, 3600.0, "s"}, false},
+        {"horizon", NumberField{&EvalOptions::horizon, Range::POSITIVE, 1e-3, 86400.0, "s"}, false},
         {"oracle", FlagField{&EvalOptions::oracle}, false},
         {"realtime", FlagField{&EvalOptions::realtime}, true},
-        {"safety_margin", NumberField{&EvalOptions::safetyMargin, Range::NON_NEGATIVE}, true},
+        {"safety_margin", NumberField{&EvalOptions::safetyMargin, Range::NON_NEGATIVE, 0.0, 100.0, "m"}, true},
     };
     return table;
 }
@@ -56,7 +57,11 @@ bool EvalOptionTable::set(const std::string &key, const std::string &value, Eval
         if (key != row.key)
             continue;
         if (const auto *number = std::get_if<NumberField>(&row.field))
-            options.*(number->member) = detail::parseNumber(value, option);
+        {
+            const double parsed = detail::parseNumber(value, option);
+            requireInRange(row.key, parsed, *number);
+            options.*(number->member) = parsed;
+        }
         else
             options.*(std::get<FlagField>(row.field).member) = detail::parseBool(value, option);
         return true;
@@ -69,14 +74,18 @@ void EvalOptionTable::check(const EvalOptions &options)
     for (const Range range : {Range::POSITIVE, Range::NON_NEGATIVE})
         for (const auto &row : rows())
             if (const auto *number = std::get_if<NumberField>(&row.field); number && number->range == range)
-                requireInRange(row.key, options.*(number->member), range);
+                requireInRange(row.key, options.*(number->member), *number);
+    const double periods = options.maxTime / options.controlPeriod;
+    if (periods > MAX_CONTROL_PERIODS)
+        throw InputError("--set max_time: max_time / control_period is " + detail::numberText(periods) +
+                         " control periods per trial, more than " + detail::numberText(MAX_CONTROL_PERIODS));
 }
 
 void EvalOptionTable::checkRange(const std::string &key, double value)
 {
     for (const auto &row : rows())
         if (const auto *number = std::get_if<NumberField>(&row.field); number && key == row.key)
-            return requireInRange(row.key, value, number->range);
+            return requireInRange(row.key, value, *number);
     throw Exception("EvalOptionTable: " + key + " is not a numeric setting");
 }
 

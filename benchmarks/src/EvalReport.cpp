@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -266,12 +267,15 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
         try
         {
             TrialResult r;
-            const std::size_t setting = std::stoul(fields[0]);
-            const std::size_t planner = std::stoul(fields[1]);
+            constexpr long long MAX_INDEX = std::numeric_limits<int>::max();
+            const auto setting =
+                static_cast<std::size_t>(detail::parseInteger(fields[0], where + "setting_index", 0, MAX_INDEX));
+            const auto planner =
+                static_cast<std::size_t>(detail::parseInteger(fields[1], where + "planner_index", 0, MAX_INDEX));
             r.sweepValue = fields[2];
             r.planner = fields[3];
             r.scenario = fields[4];
-            r.trial = std::stoi(fields[5]);
+            r.trial = static_cast<int>(detail::parseInteger(fields[5], where + "trial", 0, MAX_INDEX));
             r.seed = std::stoull(fields[6]);
             r.startTime = std::stod(fields[7]);
             r.success = fields[8] == "1";
@@ -290,7 +294,8 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
             r.pathLength = std::stod(fields[11]);
             r.minClearance = std::stod(fields[12]);
             r.meanSquaredAcceleration = std::stod(fields[13]);
-            r.deadlineMisses = std::stoi(fields[14]);
+            r.deadlineMisses =
+                static_cast<int>(detail::parseInteger(fields[14], where + "deadline_misses", 0, MAX_INDEX));
             const auto readList = [](const std::string &text)
             {
                 std::vector<double> values;

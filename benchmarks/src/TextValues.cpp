@@ -1,8 +1,11 @@
 #include "TextValues.h"
 
+#include <ompl/util/String.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "stplan/spaces/Exception.h"
@@ -19,7 +22,7 @@ double parseNumber(const std::string &text, const std::string &option)
     return value;
 }
 
-long long parseInteger(const std::string &text, const std::string &option, long long minimum)
+long long parseInteger(const std::string &text, const std::string &option, long long minimum, long long maximum)
 {
     char *end = nullptr;
     errno = 0;
@@ -28,7 +31,36 @@ long long parseInteger(const std::string &text, const std::string &option, long 
         throw InputError(option + " " + text + ": not a whole number");
     if (value < minimum)
         throw InputError(option + " " + text + ": must be at least " + std::to_string(minimum));
+    if (value > maximum)
+        throw InputError(option + " " + text + ": must be at most " + std::to_string(maximum));
     return value;
+}
+
+double parseNumberIn(const std::string &text, const std::string &option, double minimum, double maximum)
+{
+    const double value = parseNumber(text, option);
+    if (value < minimum || value > maximum)
+        throw InputError(option + " " + text + ": must be in [" + numberText(minimum) + ", " + numberText(maximum) +
+                         "]");
+    return value;
+}
+
+std::string numberText(double value)
+{
+    if (std::abs(value) < 1e15 && value == std::floor(value))
+        return std::to_string(static_cast<long long>(value));
+    return ompl::toString(value);
+}
+
+void writeTextFile(const std::string &path, const std::string &text, const std::string &option)
+{
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.flush();
+    const bool written = static_cast<bool>(out);
+    out.close();
+    if (!written || out.fail())
+        throw InputError(option + ": cannot write " + path);
 }
 
 bool parseBool(const std::string &text, const std::string &option)

@@ -17,6 +17,11 @@ TrialBatch::TrialBatch(std::vector<EvalSetting> settings, std::vector<std::strin
 {
     if (settings_.empty() || planners_.empty() || trials_ < 1)
         throw Exception("TrialBatch: needs at least one setting, one planner and one trial");
+    const double trialCount = static_cast<double>(settings_.size()) * static_cast<double>(planners_.size()) * trials_;
+    if (trialCount > MAX_TRIALS)
+        throw InputError("--trials " + std::to_string(trials_) + ": " + std::to_string(settings_.size()) +
+                         " settings x " + std::to_string(planners_.size()) + " planners x " + std::to_string(trials_) +
+                         " trials is more than " + std::to_string(MAX_TRIALS) + " trials in one batch");
 }
 
 std::vector<TrialJob> TrialBatch::jobs(const Shard &shard) const

@@ -123,3 +123,124 @@ TEST(EvalReport, WilsonIntervalMatchesTheFormula)
     EXPECT_DOUBLE_EQ(zeroLow, 0.0);
     EXPECT_NEAR(zeroHigh, 0.1135, 1e-4);
 }
+
+namespace
+{
+/** A one-trial eval of Straight on sim into directory, with these extra options. */
+test::ToolRun quickEval(const std::filesystem::path &directory, const std::vector<std::string> &extra = {})
+{
+    std::vector<std::string> arguments = {"eval",      "--scenario", "sim", "--planner", "Straight",         "--trials",
+                                          "2",         "--seed",     "4",   "--out",     directory.string(), "--set",
+                                          "max_time=5"};
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return test::runTool(arguments);
+}
+
+/** The entries beside path whose names start with its name and ".partial" (a staging folder left behind). */
+std::size_t stagingFoldersBeside(const std::filesystem::path &path)
+{
+    std::size_t count = 0;
+    for (const auto &entry : std::filesystem::directory_iterator(path.parent_path()))
+        if (entry.path().filename().string().rfind(path.filename().string() + ".partial", 0) == 0)
+            ++count;
+    return count;
+}
+}  // namespace
+
+// Issue 11, finding 5: runs.csv linked to /dev/full exited 0 with an empty runs.csv and printed "wrote". The files
+// are now written beside the folder and moved in, so the link is replaced by the whole file.
+TEST(BatchFiles, OutputReplacesWhatIsThereWithWholeFiles)
+{
+    const auto directory = scratch("devfull");
+    std::filesystem::create_directories(directory);
+    std::filesystem::create_symlink("/dev/full", directory / "runs.csv");
+    const auto run = quickEval(directory);
+    ASSERT_EQ(run.code, 0) << run.errors;
+    ASSERT_FALSE(std::filesystem::is_symlink(directory / "runs.csv"));
+    const std::string runs = readFile(directory / "runs.csv");
+    EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 3) << runs;
+    EXPECT_EQ(stagingFoldersBeside(directory), 0u);
+}
+
+// Issue 11, finding 5: a blocked summary.csv (a folder of that name) exited 2 but left runs.csv behind.
+TEST(BatchFiles, BlockedOutputLeavesNothingHalf)
+{
+    const auto directory = scratch("blocked");
+    std::filesystem::create_directories(directory / "summary.csv");
+    const auto run = quickEval(directory);
+    EXPECT_EQ(run.code, 2);
+    EXPECT_NE(run.errors.find("cannot replace summary.csv, a folder"), std::string::npos) << run.errors;
+    EXPECT_EQ(run.errors.find("wrote"), std::string::npos) << run.errors;
+    EXPECT_FALSE(std::filesystem::exists(directory / "runs.csv"));
+    EXPECT_EQ(stagingFoldersBeside(directory), 0u);
+}
+
+// Issue 11, finding 5: an --out that cannot be written was found only after the whole batch had run.
+TEST(BatchFiles, UnwritableOutIsFoundBeforeTheFirstTrial)
+{
+    const auto file = scratch("plain_file");
+    std::ofstream(file) << "not a folder\n";
+    for (const auto &out : {file, file / "sub"})
+    {
+        const auto run = quickEval(out);
+        EXPECT_EQ(run.code, 2) << out;
+        EXPECT_NE(run.errors.find("--out " + out.string()), std::string::npos) << run.errors;
+        EXPECT_EQ(run.errors.find("trials done"), std::string::npos) << run.errors;
+    }
+}
+
+// Issue 11, findings 5 and 7: merge named no line of a malformed file and left 5 files; it merged shards of
+// different batches (another seed, another scenario) and exited 0.
+TEST(BatchFiles, MergeNamesTheLineAndRejectsShardsOfAnotherBatch)
+{
+    const auto shard0 = scratch("m_shard0");
+    const auto shard1 = scratch("m_shard1");
+    ASSERT_EQ(quickEval(shard0, {"--shard", "0/2"}).code, 0);
+    ASSERT_EQ(quickEval(shard1, {"--shard", "1/2"}).code, 0);
+    const auto merged = scratch("m_merged");
+    ASSERT_EQ(run({"merge", "--out", merged.string(), shard0.string(), shard1.string()}), 0);
+    EXPECT_EQ(readFile(merged / "batch.info"), readFile(shard0 / "batch.info"));
+    std::filesystem::remove_all(merged);
+
+    const auto expectRejected = [&](const std::vector<std::string> &shards, const std::string &mention)
+    {
+        std::vector<std::string> merge = {"merge", "--out", merged.string()};
+        merge.insert(merge.end(), shards.begin(), shards.end());
+        const auto result = test::runTool(merge);
+        EXPECT_EQ(result.code, 2) << mention;
+        EXPECT_NE(result.errors.find(mention), std::string::npos) << result.errors;
+        EXPECT_EQ(std::count(result.errors.begin(), result.errors.end(), '\n'), 1) << result.errors;
+        EXPECT_FALSE(std::filesystem::exists(merged)) << mention;
+        EXPECT_EQ(stagingFoldersBeside(merged), 0u) << mention;
+    };
+    const auto otherSeed = scratch("m_seed");
+    ASSERT_EQ(test::runTool({"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "2", "--seed", "5",
+                             "--out", otherSeed.string(), "--set", "max_time=5", "--shard", "1/2"})
+                  .code,
+              0);
+    expectRejected({shard0.string(), otherSeed.string()}, otherSeed.string() + "/batch.info:10: batch.seed=5 where " +
+                                                              shard0.string() +
+                                                              "/batch.info has batch.seed=4 (not shards of one batch)");
+    const auto otherScenario = scratch("m_scenario");
+    ASSERT_EQ(
+        test::runTool({"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "2", "--seed", "4", "--out",
+                       otherScenario.string(), "--set", "max_time=5", "--set", "obstacles=3", "--shard", "1/2"})
+            .code,
+        0);
+    expectRejected(
+        {shard0.string(), otherScenario.string()},
+        otherScenario.string() + "/batch.info:15: batch.setting.0.description=simulation 10x10 m, 3 obstacles");
+
+    std::string trajectories = readFile(shard1 / "trajectories.csv");
+    std::ofstream(shard1 / "trajectories.csv") << trajectories << "1,2,3\n";
+    const std::size_t badLine =
+        static_cast<std::size_t>(std::count(trajectories.begin(), trajectories.end(), '\n')) + 1;
+    expectRejected({shard0.string(), shard1.string()},
+                   shard1.string() + "/trajectories.csv:" + std::to_string(badLine) + ": expected 7 fields, found 3");
+
+    std::string detail = readFile(shard1 / "runs_detail.csv");
+    std::ofstream(shard1 / "runs_detail.csv")
+        << detail.substr(0, detail.find('\n') + 1) << "0,7" << detail.substr(detail.find('\n') + 4);
+    expectRejected({shard0.string(), shard1.string()},
+                   shard1.string() + "/runs_detail.csv:2: setting or planner index outside the batch");
+}

@@ -113,3 +113,89 @@ TEST(CommandLine, BadInputExitsWithCodeTwoAndOneLine)
         EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
     }
 }
+
+// Issue 11, findings 3, 4, 6 and 8: a number out of its documented range is exit 2 and one line naming the option,
+// found before any trial runs; nothing is cut to fit (4294967297 trials were 1 trial, 2147483648 an internal
+// error), and nothing overflows later (max_time 5e8 hung in scenes.csv, time_limit 9e9 stopped every planning call
+// at once, control_period 1e-300 and bench --at 1e300 were internal errors).
+TEST(CommandLine, NumbersOutsideTheirRangeExitTwoNamingTheOption)
+{
+    const std::string out = scratch("range").string();
+    const std::vector<std::string> eval = {"eval",     "--scenario", "sim",    "--planner", "Straight",
+                                           "--trials", "1",          "--seed", "1"};
+    const auto with = [&](const std::vector<std::string> &extra, const std::string &trials = "1")
+    {
+        auto arguments = eval;
+        arguments[6] = trials;
+        arguments.insert(arguments.end(), {"--out", out});
+        arguments.insert(arguments.end(), extra.begin(), extra.end());
+        return arguments;
+    };
+    struct Case
+    {
+        std::vector<std::string> arguments;
+        std::string mention;
+    };
+    const std::string log = scratch("range.log").string();
+    const std::vector<Case> cases = {
+        {with({}, "2147483648"), "--trials 2147483648: must be at most 1000000"},
+        {with({}, "4294967297"), "--trials 4294967297: must be at most 1000000"},
+        {with({}, "1000001"), "--trials 1000001: must be at most 1000000"},
+        {with({"--jobs", "2147483648"}), "--jobs 2147483648: must be at most 256"},
+        {with({"--shard", "0/4294967297"}), "--shard 4294967297: must be at most 1000000"},
+        {with({"--set", "control_period=1e-300"}), "--set control_period: must be a number in [0.001, 3600] s"},
+        {with({"--set", "time_limit=9e9"}), "--set time_limit: must be a number in [0.001, 3600] s"},
+        {with({"--set", "max_time=5e8"}), "--set max_time: must be a number in [0.001, 86400] s"},
+        {with({"--set", "horizon=1e300"}), "--set horizon: must be a number in [0.001, 86400] s"},
+        {with({"--set", "goal_tolerance=1e9"}), "--set goal_tolerance: must be a number in [0, 1000] m"},
+        {with({"--set", "safety_margin=101"}), "--set safety_margin: must be a number in [0, 100] m"},
+        // What one input may expand to: control periods per trial, trials per batch.
+        {with({"--set", "max_time=86400", "--set", "control_period=0.01"}), "more than 1000000"},
+        {{"eval", "--scenario", "sim", "--planner", "Straight,VO", "--trials", "600000", "--seed", "1", "--out", out},
+         "more than 1000000 trials in one batch"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "1", "--at", "1e300", "--out", log},
+         "--at 1e300: must be in [0, 1000000]"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "100001", "--out", log},
+         "--runs 100001: must be at most 100000"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--time-limit", "9e9", "--out", log},
+         "--time-limit 9e9: must be in [0.001, 3600]"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--seed", "9223372036854775808", "--out", log}, "--seed"},
+    };
+    for (const auto &c : cases)
+    {
+        const auto run = runTool(c.arguments);
+        EXPECT_EQ(run.code, 2) << c.mention << ": " << run.errors;
+        EXPECT_NE(run.errors.find(c.mention), std::string::npos) << run.errors;
+        EXPECT_EQ(std::count(run.errors.begin(), run.errors.end(), '\n'), 1) << run.errors;
+        EXPECT_FALSE(std::filesystem::exists(out)) << c.mention;
+        EXPECT_FALSE(std::filesystem::exists(log)) << c.mention;
+    }
+    // The ends of the ranges are accepted.
+    const auto edge = runTool(with({"--set", "max_time=2", "--set", "control_period=3600", "--set", "time_limit=0.001",
+                                    "--set", "safety_margin=100", "--set", "goal_tolerance=1000"}));
+    EXPECT_EQ(edge.code, 0) << edge.errors;
+}
+
+// Issue 11, finding 4: a failed bench leaves no log (a 0-byte one was left), and a log that cannot be written (here
+// FILE.log.tmp is /dev/full) is exit 2, not "wrote".
+TEST(CommandLine, BenchLogIsWrittenWholeOrNotAtAll)
+{
+    const auto log = scratch("full.log");
+    const std::filesystem::path partial = log.string() + ".tmp";
+    std::filesystem::remove(partial);
+    std::filesystem::create_symlink("/dev/full", partial);
+    const auto run = runTool({"bench", "--scenario", "sim", "--planner", "VO", "--runs", "1", "--time-limit", "0.05",
+                              "--seed", "1", "--out", log.string()});
+    EXPECT_EQ(run.code, 2) << run.errors;
+    EXPECT_NE(run.errors.find("--out " + log.string() + ": cannot write " + partial.string()), std::string::npos)
+        << run.errors;
+    EXPECT_EQ(run.errors.find("wrote"), std::string::npos) << run.errors;
+    EXPECT_FALSE(std::filesystem::exists(log));
+    EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(partial)));
+
+    const auto good = runTool({"bench", "--scenario", "sim", "--planner", "VO", "--runs", "1", "--time-limit", "0.05",
+                               "--seed", "1", "--out", log.string()});
+    EXPECT_EQ(good.code, 0) << good.errors;
+    EXPECT_NE(readFile(log).find("OMPL version"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(partial));
+}

@@ -229,7 +229,11 @@ TEST(EvalOptionTable, BatchInfoRecordsEverySettingAndMergeKeepsIt)
     const std::string info = readFile(single / "batch.info");
     EXPECT_EQ(info,
               "parameter=\ncontrol_period=0.2\nmax_time=12\ngoal_tolerance=0.3\ntime_limit=0.1\nhorizon=5\n"
-              "oracle=true\nrealtime=false\nsafety_margin=0\nplanner.time_horizon=3\n");
+              "oracle=true\nrealtime=false\nsafety_margin=0\nplanner.time_horizon=3\n"
+              // The batch's identity, which merge compares across shards (issue 11).
+              "batch.seed=5\nbatch.trials=2\nbatch.planners=VO\nbatch.setting.0.value=\n"
+              "batch.setting.0.scenario=students003\nbatch.setting.0.description=students003, 0.4 s per annotation, "
+              "boundary circle centre (7.73, 7.05) radius 7.1 m\n");
 
     const auto merged = scratch("merged");
     std::vector<std::string> merge = {"merge", "--out", merged.string()};

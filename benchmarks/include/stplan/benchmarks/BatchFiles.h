@@ -19,18 +19,30 @@ namespace stplan::benchmarks
       setting, every 0.2 s (for the trajectory figures);
     - batch.info: `parameter=NAME` (the swept parameter, empty for an eval), then the closed-loop settings as
       EvalOptionTable::record writes them (key=value, every row of the table, then planner.NAME=VALUE). They are
-      those of the first setting: in a sweep over a closed-loop setting, the swept column holds each row's value. */
+      those of the first setting: in a sweep over a closed-loop setting, the swept column holds each row's value.
+      Then the batch's identity: batch.seed, batch.trials, batch.planners (comma-separated) and per setting N
+      batch.setting.N.value, .scenario (the name) and .description (as the tool prints it). */
 class BatchFiles
 {
 public:
-    /** \brief Writes all files for these results of these jobs; returns the summary rows. Throws InputError if the
-        folder cannot be written. */
+    /** \brief Throws stplan::InputError naming --out if `directory` cannot become an output folder (it is a file,
+        its parent cannot be created, nothing can be written beside it): what write() needs, checked before a long
+        run. Creates the parent folders. */
+    static void checkOutput(const std::string &directory);
+
+    /** \brief Writes all files for these results of these jobs; returns the summary rows. The files are written into
+        a staging folder beside `directory` (DIR.partial-PID), each one checked, and moved into `directory` when all
+        are written: on a failure (InputError naming --out) nothing of this batch is left, neither in `directory`
+        nor beside it. */
     static std::vector<SummaryRow> write(const std::string &directory, const std::string &parameter,
                                          const TrialBatch &batch, const std::vector<TrialJob> &jobs,
                                          const std::vector<TrialResult> &results);
 
     /** \brief Merges the folders written by the shards of one batch into `directory`: the files are exactly those
-        the unsharded run writes (up to the wall-clock timing columns, which are measured). Returns the summary. */
+        the unsharded run writes (up to the wall-clock timing columns, which are measured). Returns the summary.
+        Throws stplan::InputError naming the file and line for a malformed row, a shard whose batch.info differs
+        from the first's (another seed, scenario, planner list or setting) and a trial that is not one of the
+        batch's; written as write() writes, so that a failed merge leaves nothing. */
     static std::vector<SummaryRow> merge(const std::vector<std::string> &shards, const std::string &directory);
 };
 }  // namespace stplan::benchmarks

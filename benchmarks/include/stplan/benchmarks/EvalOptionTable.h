@@ -18,18 +18,27 @@ namespace stplan::benchmarks
 class EvalOptionTable
 {
 public:
-    /** \brief The values a numeric setting accepts (a finite number in any case). */
+    /** \brief The kind of lower bound of a numeric setting (a finite number in any case). */
     enum class Range
     {
+        /** At least NumberField::minimum, which is above 0. */
         POSITIVE,
+        /** At least 0. */
         NON_NEGATIVE
     };
 
-    /** \brief A numeric field and its range. */
+    /** \brief A numeric field and its range: [minimum, maximum] for a POSITIVE one, [0, maximum] for a
+        NON_NEGATIVE one (DESIGN.md Section 8.2 lists them). */
     struct NumberField
     {
         double EvalOptions::*member;
         Range range;
+        /** The smallest value of a POSITIVE setting (unused for a NON_NEGATIVE one). */
+        double minimum;
+        /** The largest value. */
+        double maximum;
+        /** The unit, for the messages: "s" or "m". */
+        const char *unit;
     };
 
     /** \brief A flag, written true, 1, yes or false, 0, no. */
@@ -52,13 +61,18 @@ public:
     static const std::vector<Row> &rows();
 
     /** \brief Sets `key` (a row's key or planner.NAME) to `value` in options and returns true; returns false for any
-        other key (a scenario's). Throws stplan::InputError naming `--set key` for a value that does not parse.
-        Ranges are checked by check(). */
+        other key (a scenario's). Throws stplan::InputError naming `--set key` for a value that does not parse or is
+        outside the row's range. */
     static bool set(const std::string &key, const std::string &value, EvalOptions &options);
 
-    /** \brief Throws stplan::InputError ("--set key: must be a positive number", ...) for the first setting out of
-        its range: the positive settings first, then the non-negative ones, each in the table's order. */
+    /** \brief Throws stplan::InputError ("--set key: must be a number in [0.001, 3600] s, got 0", ...) for the first
+        setting out of its range: the positive settings first, then the non-negative ones, each in the table's
+        order; then if max_time / control_period is more than MAX_CONTROL_PERIODS. */
     static void check(const EvalOptions &options);
+
+    /** \brief The most control periods one trial may have (max_time / control_period): what one trial may expand
+        to. */
+    static constexpr double MAX_CONTROL_PERIODS = 1e6;
 
     /** \brief Throws stplan::InputError as check() does if `value` is outside the range of the numeric setting
         `key` (for a runner whose options repeat an EvalOptions setting under another name). */

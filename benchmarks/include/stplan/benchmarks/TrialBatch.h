@@ -7,8 +7,8 @@
 
 #include "stplan/benchmarks/EvalOptions.h"
 #include "stplan/benchmarks/TrialResult.h"
-#include "stplan/scenarios/Scenario.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/Scenario.h"
 
 namespace stplan::benchmarks
 {
@@ -44,6 +44,10 @@ struct TrialJob
 class TrialBatch
 {
 public:
+    /** \brief The most trials (settings x planners x trials) one batch may expand to. */
+    static constexpr long long MAX_TRIALS = 1000000;
+
+    /** \brief Throws stplan::InputError if settings x planners x trials is more than MAX_TRIALS. */
     TrialBatch(std::vector<EvalSetting> settings, std::vector<std::string> planners, int trials, std::uint64_t seed,
                const planners::PlannerRegistry &registry);
 
@@ -57,6 +61,8 @@ public:
 
     const std::vector<EvalSetting> &settings() const { return settings_; }
     const std::vector<std::string> &planners() const { return planners_; }
+    int trials() const { return trials_; }
+    std::uint64_t seed() const { return seed_; }
 
     /** \brief Checks that every planner can be created with the settings' planner parameters (throws
         stplan::InputError otherwise): call before a long run. */
