@@ -4,7 +4,8 @@
 #   - otherwise (the normal build): <Name>FuzzReplay runs the corpus once through the same harness, as a ctest test.
 set(STPLAN_FUZZ_HARNESSES
     "EthUcyReader|eth_ucy|stplan::scenarios"
-    "YamlScenarioReader|yaml|stplan::scenarios")
+    "YamlScenarioReader|yaml|stplan::scenarios"
+    "Merge|merge|stplan::benchmarks")
 
 foreach(entry IN LISTS STPLAN_FUZZ_HARNESSES)
     string(REPLACE "|" ";" fields "${entry}")
