@@ -173,7 +173,10 @@ BenchmarkRunner::BenchmarkRunner(const scenarios::Scenario &scenario, const plan
             snapshotTimes_.push_back(trials.drawStartTime(ClosedLoopRunner::trialSeed(options_.seed, k)));
     }
     for (const double t : snapshotTimes_)
-        if (!std::isfinite(t) || scenario_.world.groundTruth().clearance(scenario_.start, t) < 0.0)
+        if (!(t >= 0.0 && t <= MAX_SNAPSHOT_TIME))
+            throw InputError("--at " + ompl::toString(t) + ": must be in [0, 1000000]");
+    for (const double t : snapshotTimes_)
+        if (scenario_.world.groundTruth().clearance(scenario_.start, t) < 0.0)
             throw InputError("--at " + ompl::toString(t) + ": not a time at which the start of scenario " +
                              scenario_.name + " is clear");
 }

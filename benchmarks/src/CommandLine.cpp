@@ -46,8 +46,6 @@ constexpr long long MAX_RUNS = 100000;
 /** bench --time-limit: the range of --set time_limit. */
 constexpr double MIN_TIME_LIMIT = 1e-3;
 constexpr double MAX_TIME_LIMIT = 3600.0;
-/** bench --at: snapshot times, s. */
-constexpr double MAX_SNAPSHOT_TIME = 1e6;
 
 const char *COMMANDS =
     "usage: stplan planners [--describe]\n"
@@ -364,7 +362,7 @@ BenchmarkOptions readBenchmarkOptions(const ParsedOptions &parsed, scenarios::Sc
         throw InputError("--time-limit: must be a positive number of seconds");
     if (const auto *at = findOption(parsed, "--at"))
         for (const auto &time : splitList(*at, "--at"))
-            options.snapshotTimes.push_back(parseNumberIn(time, "--at", 0.0, MAX_SNAPSHOT_TIME));
+            options.snapshotTimes.push_back(parseNumberIn(time, "--at", 0.0, BenchmarkRunner::MAX_SNAPSHOT_TIME));
     return options;
 }
 

@@ -82,6 +82,27 @@ TEST(BenchmarkRunner, DrawsTheSnapshotsOfTheEvalTrials)
     EXPECT_THROW(BenchmarkRunner(sim(), registry, options), stplan::InputError);
 }
 
+// Issue 11, finding 4: a snapshot time of 1e300 was an internal error (exit 1) in the clearance check.
+TEST(BenchmarkRunner, RejectsSnapshotTimesOutsideTheirRange)
+{
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    BenchmarkOptions options;
+    options.runs = 1;
+    for (const double t : {1e300, -1.0, BenchmarkRunner::MAX_SNAPSHOT_TIME * 1.5})
+    {
+        options.snapshotTimes = {t};
+        try
+        {
+            BenchmarkRunner(sim(), registry, options);
+            ADD_FAILURE() << t << " was accepted";
+        }
+        catch (const stplan::InputError &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("must be in [0, 1000000]"), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerArenaDatabase)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "stplan/scenarios/Scenario.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/Scenario.h"
 
 namespace stplan::benchmarks
 {
@@ -25,7 +25,8 @@ struct BenchmarkOptions
         scenario's shared world: for the simulation, the obstacle process of this seed, not the per-trial processes
         that `stplan eval` draws by default. */
     std::uint64_t seed{1};
-    /** The snapshot times, s. Empty: `runs` times drawn from the seed, as the start times of eval trials 0..runs-1. */
+    /** The snapshot times, s, each in [0, BenchmarkRunner::MAX_SNAPSHOT_TIME]. Empty: `runs` times drawn from the
+        seed, as the start times of eval trials 0..runs-1. */
     std::vector<double> snapshotTimes;
     /** A query is solved within this distance of the goal position, m. */
     double goalTolerance{0.3};
@@ -74,8 +75,12 @@ struct BenchmarkSummaryRow
 class BenchmarkRunner
 {
 public:
+    /** \brief The latest snapshot time (`--at`), s. */
+    static constexpr double MAX_SNAPSHOT_TIME = 1e6;
+
     /** \brief Throws stplan::InputError for options out of range. */
-    BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry, BenchmarkOptions options);
+    BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
+                    BenchmarkOptions options);
 
     /** \brief The snapshot times the runs cycle through, s. */
     const std::vector<double> &snapshotTimes() const { return snapshotTimes_; }
