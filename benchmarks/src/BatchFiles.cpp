@@ -19,6 +19,14 @@ namespace stplan::benchmarks
 {
 namespace
 {
+/** The path without the slashes that end it ("out/" is the folder out, whose staging folder is beside it). */
+std::string withoutTrailingSlashes(std::string path)
+{
+    while (path.size() > 1 && path.back() == '/')
+        path.pop_back();
+    return path;
+}
+
 /** An output folder written whole or not at all: the files go into a staging folder beside it (DIR.partial-PID),
     each written and checked, and commit() moves them in once all are; a folder not committed is removed. */
 class StagedFolder
@@ -27,13 +35,14 @@ public:
     /** Checks that `target` can become the output folder (creating its parent folders) and creates the staging
         folder; throws stplan::InputError naming --out otherwise. */
     explicit StagedFolder(std::string target)
-        : target_(std::move(target)), staging_(target_ + ".partial-" + std::to_string(::getpid()))
+        : target_(std::move(target)),
+          staging_(withoutTrailingSlashes(target_) + ".partial-" + std::to_string(::getpid()))
     {
         namespace fs = std::filesystem;
         std::error_code error;
         if (fs::exists(fs::symlink_status(target_, error)) && !fs::is_directory(target_, error))
             throw InputError("--out " + target_ + ": exists and is not a folder");
-        const fs::path parent = fs::path(target_).parent_path();
+        const fs::path parent = fs::path(withoutTrailingSlashes(target_)).parent_path();
         if (!parent.empty() && (fs::create_directories(parent, error), error))
             throw InputError("--out " + target_ + ": cannot create the folder " + parent.string());
         fs::remove_all(staging_, error);

@@ -154,8 +154,10 @@ TEST(BatchFiles, OutputReplacesWhatIsThereWithWholeFiles)
     const auto directory = scratch("devfull");
     std::filesystem::create_directories(directory);
     std::filesystem::create_symlink("/dev/full", directory / "runs.csv");
-    const auto run = quickEval(directory);
+    // With a slash after the name, the staging folder is still beside the folder, not in it.
+    const auto run = quickEval(directory.string() + "/");
     ASSERT_EQ(run.code, 0) << run.errors;
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(directory), std::filesystem::directory_iterator()), 7);
     ASSERT_FALSE(std::filesystem::is_symlink(directory / "runs.csv"));
     const std::string runs = readFile(directory / "runs.csv");
     EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 3) << runs;
