@@ -386,36 +386,39 @@ void printBenchmarkTable(const std::vector<BenchmarkSummaryRow> &rows)
                   << std::setprecision(3) << row.meanTime << std::setw(15) << row.meanArrivalTime << '\n';
 }
 
-/** Runs the benchmark into OUT.tmp and renames it to OUT once it is complete and every write succeeded; the .tmp
-    file goes on any failure (so OUT is never half a log, nor left from a failed run). */
+/** Runs the benchmark into OUT.tmp and renames it to OUT once the log is complete and every write succeeded.
+    After each planner but the last, the log so far is saved into OUT.tmp (so that a planner that crashes the
+    process takes no finished planner's runs with it). On a failure OUT.tmp goes, unless it holds such runs. */
 std::vector<BenchmarkSummaryRow> writeBenchmarkLog(const BenchmarkRunner &runner,
                                                    const std::vector<std::string> &plannerNames, const std::string &out)
 {
     const std::string partial = out + ".tmp";
+    const std::string option = "--out " + out;
     if (std::filesystem::is_directory(out))
-        throw InputError("--out " + out + ": is a folder, not a file");
-    std::ofstream log(partial, std::ios::trunc);
-    if (!log)
-        throw InputError("--out " + out + ": cannot write " + partial);
-    std::error_code ignored;
+        throw InputError(option + ": is a folder, not a file");
+    bool saved = false;
     try
     {
-        auto rows = runner.run(plannerNames, log);
-        log.flush();
-        const bool written = static_cast<bool>(log);
-        log.close();
-        if (!written || log.fail())
-            throw InputError("--out " + out + ": cannot write " + partial);
+        detail::writeTextFile(partial, "", option);
+        std::ostringstream log;
+        auto rows = runner.run(plannerNames, log,
+                               [&](const std::string &logSoFar)
+                               {
+                                   detail::writeTextFile(partial, logSoFar, option);
+                                   saved = true;
+                               });
+        detail::writeTextFile(partial, log.str(), option);
         std::error_code error;
         std::filesystem::rename(partial, out, error);
         if (error)
-            throw InputError("--out " + out + ": cannot rename " + partial + " to it");
+            throw InputError(option + ": cannot rename " + partial + " to it");
         return rows;
     }
     catch (...)
     {
-        log.close();
-        std::filesystem::remove(partial, ignored);
+        std::error_code ignored;
+        if (!saved)
+            std::filesystem::remove(partial, ignored);
         throw;
     }
 }
