@@ -26,7 +26,8 @@ struct BenchmarkOptions
         scenario's shared world: for the simulation, the obstacle process of this seed, not the per-trial processes
         that `stplan eval` draws by default. */
     std::uint64_t seed{1};
-    /** The snapshot times, s. Empty: `runs` times drawn from the seed, as the start times of eval trials 0..runs-1. */
+    /** The snapshot times, s, each in [0, BenchmarkRunner::MAX_SNAPSHOT_TIME]. Empty: `runs` times drawn from the
+        seed, as the start times of eval trials 0..runs-1. */
     std::vector<double> snapshotTimes;
     /** A query is solved within this distance of the goal position, m. */
     double goalTolerance{0.3};
@@ -75,6 +76,9 @@ struct BenchmarkSummaryRow
 class BenchmarkRunner
 {
 public:
+    /** \brief The latest snapshot time (`--at`), s. */
+    static constexpr double MAX_SNAPSHOT_TIME = 1e6;
+
     /** \brief Throws stplan::InputError for options out of range. */
     BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
                     BenchmarkOptions options);
