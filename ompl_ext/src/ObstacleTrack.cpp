@@ -26,6 +26,11 @@ void ObstacleTrack::addSample(double time, const Eigen::Vector2d &position)
         throw Exception("ObstacleTrack " + std::to_string(id_) + ": sample with a non-finite value");
     if (!times_.empty() && time < times_.back())
         throw Exception("ObstacleTrack " + std::to_string(id_) + ": sample times must not decrease");
+    // The velocity towards this sample (forEachMotion) and every interpolated position (positionAt) must be finite.
+    if (!times_.empty() && time > times_.back() &&
+        !((position - positions_.back()) / (time - times_.back())).allFinite())
+        throw Exception("ObstacleTrack " + std::to_string(id_) +
+                        ": the motion to this sample overflows (a step too long for the time it takes)");
     times_.push_back(time);
     positions_.push_back(position);
 }

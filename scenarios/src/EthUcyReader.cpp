@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "Text.h"
+#include "stplan/scenarios/InputLimits.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::scenarios
@@ -18,13 +19,15 @@ namespace
 {
 using detail::formatNumber;
 
-/** Guard against files whose frame numbers would make the resampled tracks absurdly long. */
-constexpr std::size_t MAX_SAMPLES = 20000000;
 /** Grid times closer than this (s) to a track's first or last annotation time are left out: the annotation time
     itself is a sample. */
 constexpr double TIME_EPSILON = 1e-9;
 
 const char *const FIELD_NAMES[4] = {"frame", "pedestrian id", "x", "y"};
+
+/** The largest |value| each field may have (the id's range is that of int). */
+const double FIELD_LIMITS[4] = {InputLimits::MAX_FRAME, 0.0, InputLimits::MAX_COORDINATE, InputLimits::MAX_COORDINATE};
+const char *const FIELD_UNITS[4] = {"", "", " m", " m"};
 
 bool isBlank(char c)
 {
@@ -62,11 +65,20 @@ EthUcyReader::EthUcyReader(const Options &options) : options_(options)
     if (!std::isfinite(options_.period) || options_.period <= 0.0)
         throw SettingError("period",
                            "must be a positive number (s per annotation), got " + formatNumber(options_.period));
+    if (options_.period < InputLimits::MIN_PERIOD || options_.period > InputLimits::MAX_PERIOD)
+        throw SettingError("period", "must be between " + formatNumber(InputLimits::MIN_PERIOD) + " and " +
+                                         formatNumber(InputLimits::MAX_PERIOD) + " (s per annotation), got " +
+                                         formatNumber(options_.period));
     if (!std::isfinite(options_.radius) || options_.radius <= 0.0)
         throw SettingError("safe_distance", "must be a positive number (m), got " + formatNumber(options_.radius));
-    if (!std::isfinite(options_.sampleRate) || options_.sampleRate <= 0.0)
-        throw Exception("EthUcyReader: the sample rate must be a positive number (Hz), got " +
-                        formatNumber(options_.sampleRate));
+    if (options_.radius < InputLimits::MIN_LENGTH || options_.radius > InputLimits::MAX_LENGTH)
+        throw SettingError("safe_distance", "must be between " + formatNumber(InputLimits::MIN_LENGTH) + " and " +
+                                                formatNumber(InputLimits::MAX_LENGTH) + " (m), got " +
+                                                formatNumber(options_.radius));
+    if (!std::isfinite(options_.sampleRate) || options_.sampleRate <= 0.0 ||
+        options_.sampleRate > InputLimits::MAX_SAMPLE_RATE)
+        throw Exception("EthUcyReader: the sample rate must be a positive number (Hz) up to " +
+                        formatNumber(InputLimits::MAX_SAMPLE_RATE) + ", got " + formatNumber(options_.sampleRate));
 }
 
 std::vector<EthUcyReader::Annotation> EthUcyReader::parse(const std::string &path) const
@@ -118,6 +130,9 @@ std::vector<EthUcyReader::Annotation> EthUcyReader::parse(const std::string &pat
                 throw InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is not a number");
             if (!finite)
                 throw InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is not a finite number");
+            if (k != 1 && std::abs(values[k]) > FIELD_LIMITS[k])
+                throw InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is out of range (|" +
+                                 FIELD_NAMES[k] + "| <= " + formatNumber(FIELD_LIMITS[k]) + FIELD_UNITS[k] + ")");
         }
         if (values[1] != std::floor(values[1]))
             throw InputError(where + "pedestrian id '" + std::string(fields[1]) + "' is not a whole number");
@@ -186,6 +201,10 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
     for (const Annotation &a : annotations)
         byId[a.id].push_back(&a);
 
+    if (byId.size() > InputLimits::MAX_TRACKS)
+        throw InputError(source + ": " + std::to_string(byId.size()) + " pedestrians, more than the limit of " +
+                         std::to_string(InputLimits::MAX_TRACKS) + " tracks for one input");
+
     const double rate = options_.sampleRate;
     std::size_t totalSamples = 0;
     ext::MovingObstacles obstacles;
@@ -203,10 +222,23 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
                 throw InputError(source + ":" + std::to_string(list[i]->line) + ": pedestrian " + std::to_string(id) +
                                  " already has a line for frame " + formatNumber(list[i]->frame) + " (line " +
                                  std::to_string(list[i - 1]->line) + ")");
+            const std::string where = source + ":" + std::to_string(list[i]->line) + ": ";
             const double t = (list[i]->frame - firstFrame) / step * options_.period;
-            if (!std::isfinite(t))
-                throw InputError(source + ":" + std::to_string(list[i]->line) + ": frame " +
-                                 formatNumber(list[i]->frame) + " gives a time that is not finite");
+            if (!(t <= InputLimits::MAX_TIME))
+                throw InputError(where + "frame " + formatNumber(list[i]->frame) + " gives the time " +
+                                 formatNumber(t) + " s, beyond the limit of " + formatNumber(InputLimits::MAX_TIME) +
+                                 " s (frame step " + formatNumber(step) + " from the first frame " +
+                                 formatNumber(firstFrame) + ")");
+            if (i > 0)
+            {
+                const double distance = (list[i]->position - positions.back()).norm();
+                const double duration = t - times.back();
+                if (distance > InputLimits::MAX_SPEED * duration)
+                    throw InputError(where + "pedestrian " + std::to_string(id) + " moves " + formatNumber(distance) +
+                                     " m in " + formatNumber(duration) + " s since line " +
+                                     std::to_string(list[i - 1]->line) + ", faster than the limit of " +
+                                     formatNumber(InputLimits::MAX_SPEED) + " m/s");
+            }
             times.push_back(t);
             positions.push_back(list[i]->position);
         }
@@ -214,9 +246,10 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
         const double t0 = times.front();
         const double t1 = times.back();
         const double span = (t1 - t0) * rate + 2.0;
-        if (span > static_cast<double>(MAX_SAMPLES - totalSamples))
+        if (span > static_cast<double>(InputLimits::MAX_SAMPLES - totalSamples))
             throw InputError(source + ": too long to resample at " + formatNumber(rate) + " Hz (pedestrian " +
-                             std::to_string(id) + " spans " + formatNumber(t1 - t0) + " s)");
+                             std::to_string(id) + " spans " + formatNumber(t1 - t0) + " s): more than the limit of " +
+                             std::to_string(InputLimits::MAX_SAMPLES) + " samples for one input");
 
         ext::ObstacleTrack track(id, options_.radius);
         track.addSample(t0, positions.front());

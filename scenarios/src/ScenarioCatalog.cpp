@@ -13,6 +13,7 @@
 
 #include "Text.h"
 #include "stplan/scenarios/EthUcyReader.h"
+#include "stplan/scenarios/InputLimits.h"
 #include "stplan/scenarios/SimulationGenerator.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/Exception.h"
@@ -153,6 +154,9 @@ double checkedVMax(const std::map<std::string, double> &values, double fallback)
     const double vMax = valueOr(values, "v_max", fallback);
     if (vMax <= 0.0)
         throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(vMax));
+    if (vMax < InputLimits::MIN_V_MAX || vMax > InputLimits::MAX_SPEED)
+        throw SettingError("v_max", "must be between " + formatNumber(InputLimits::MIN_V_MAX) + " and " +
+                                        formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " + formatNumber(vMax));
     return vMax;
 }
 

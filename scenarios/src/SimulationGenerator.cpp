@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Text.h"
+#include "stplan/scenarios/InputLimits.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::scenarios
@@ -162,17 +163,30 @@ SimulationGenerator::SimulationGenerator(const Options &options) : options_(opti
     if (!std::isfinite(o.speedMax) || o.speedMax < o.speedMin)
         throw SettingError("speed_max", "must be a finite number >= speed_min (" + formatNumber(o.speedMin) +
                                             " m/s), got " + formatNumber(o.speedMax));
+    if (o.speedMax > InputLimits::MAX_SPEED)
+        throw SettingError("speed_max", "must be at most " + formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " +
+                                            formatNumber(o.speedMax));
     if (!std::isfinite(o.size) || o.size < MIN_SIZE)
         throw SettingError("size",
                            "must be a number >= " + formatNumber(MIN_SIZE) + " (m), got " + formatNumber(o.size));
+    if (o.size > InputLimits::MAX_LENGTH)
+        throw SettingError(
+            "size", "must be at most " + formatNumber(InputLimits::MAX_LENGTH) + " (m), got " + formatNumber(o.size));
     if (!std::isfinite(o.duration) || o.duration < MIN_DURATION || o.duration > MAX_DURATION)
         throw SettingError("duration", "must be between " + formatNumber(MIN_DURATION) + " and " +
                                            formatNumber(MAX_DURATION) + " s (trials start up to duration - " +
                                            formatNumber(TRIAL_MARGIN) + " s), got " + formatNumber(o.duration));
     if (!std::isfinite(o.safeDistance) || o.safeDistance <= 0.0)
         throw SettingError("safe_distance", "must be a positive number (m), got " + formatNumber(o.safeDistance));
+    if (o.safeDistance < InputLimits::MIN_LENGTH || o.safeDistance > InputLimits::MAX_LENGTH)
+        throw SettingError("safe_distance", "must be between " + formatNumber(InputLimits::MIN_LENGTH) + " and " +
+                                                formatNumber(InputLimits::MAX_LENGTH) + " (m), got " +
+                                                formatNumber(o.safeDistance));
     if (!std::isfinite(o.vMax) || o.vMax <= 0.0)
         throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(o.vMax));
+    if (o.vMax < InputLimits::MIN_V_MAX || o.vMax > InputLimits::MAX_SPEED)
+        throw SettingError("v_max", "must be between " + formatNumber(InputLimits::MIN_V_MAX) + " and " +
+                                        formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " + formatNumber(o.vMax));
 }
 
 double SimulationGenerator::exitTime(const Eigen::Vector2d &position, const Eigen::Vector2d &velocity, double size)

@@ -3,9 +3,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <string>
 #include <system_error>
 
+#include "stplan/scenarios/InputLimits.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::scenarios::detail
@@ -18,11 +19,17 @@ std::string readFile(const std::string &path)
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw InputError(path + ": cannot open");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
+    // Read at most one byte more than the limit, so that a device or pipe without end (/dev/zero) stops too.
+    constexpr std::size_t LIMIT = InputLimits::MAX_FILE_BYTES;
+    std::string text;
+    char chunk[65536];
+    while (text.size() <= LIMIT && in.read(chunk, sizeof(chunk)).gcount() > 0)
+        text.append(chunk, static_cast<std::size_t>(in.gcount()));
     if (in.bad())
         throw InputError(path + ": cannot read");
-    return buffer.str();
+    if (text.size() > LIMIT)
+        throw InputError(path + ": larger than the limit of " + std::to_string(LIMIT >> 20) + " MiB for an input file");
+    return text;
 }
 
 std::string formatNumber(double value, const char *format)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "Text.h"
+#include "stplan/scenarios/InputLimits.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::scenarios
@@ -21,6 +22,31 @@ constexpr double DEFAULT_DURATION = 60.0;
 
 using detail::formatNumber;
 using detail::formatPoint;
+
+/** The range a number must lie in: [minimum, maximum] in unit (" m", " s", " m/s"). */
+struct Range
+{
+    double minimum;
+    double maximum;
+    const char *unit;
+};
+
+constexpr Range POSITION{-InputLimits::MAX_COORDINATE, InputLimits::MAX_COORDINATE, " m"};
+constexpr Range VELOCITY{-InputLimits::MAX_SPEED, InputLimits::MAX_SPEED, " m/s"};
+constexpr Range TIME{-InputLimits::MAX_TIME, InputLimits::MAX_TIME, " s"};
+constexpr Range DURATION{0.0, InputLimits::MAX_TIME, " s"};
+constexpr Range LENGTH{InputLimits::MIN_LENGTH, InputLimits::MAX_LENGTH, " m"};
+constexpr Range V_MAX{InputLimits::MIN_V_MAX, InputLimits::MAX_SPEED, " m/s"};
+
+/** "must be at least MIN UNIT" or "must be at most MAX UNIT", whichever value breaks, empty inside the range. */
+std::string outOfRange(double value, const Range &range)
+{
+    if (value < range.minimum)
+        return "must be at least " + formatNumber(range.minimum) + range.unit + ", got " + formatNumber(value);
+    if (value > range.maximum)
+        return "must be at most " + formatNumber(range.maximum) + range.unit + ", got " + formatNumber(value);
+    return "";
+}
 
 /** A value in a mapping, with the line of its key (used when the value itself has no useful mark, e.g. null). */
 struct Field
@@ -125,26 +151,41 @@ public:
         return value;
     }
 
-    double numberOf(const Field &field, const std::string &what) const
+    /** A number in range (its limit from InputLimits). */
+    double numberAt(const YAML::Node &node, int line, const std::string &what, const Range &range) const
     {
-        return numberAt(field.value, lineOf(field), what);
-    }
-
-    double positive(const Field &field, const std::string &what) const
-    {
-        const double value = numberOf(field, what);
-        if (value <= 0.0)
-            fail(lineOf(field), what + " must be positive, got " + formatNumber(value));
+        const double value = numberAt(node, line, what);
+        const std::string reason = outOfRange(value, range);
+        if (!reason.empty())
+            fail(line, what + " " + reason);
         return value;
     }
 
-    Eigen::Vector2d pair(const Field &field, const std::string &what) const
+    double numberOf(const Field &field, const std::string &what, const Range &range) const
+    {
+        return numberAt(field.value, lineOf(field), what, range);
+    }
+
+    /** A positive number in range. */
+    double positive(const Field &field, const std::string &what, const Range &range) const
+    {
+        const double value = numberAt(field.value, lineOf(field), what);
+        if (value <= 0.0)
+            fail(lineOf(field), what + " must be positive, got " + formatNumber(value));
+        const std::string reason = outOfRange(value, range);
+        if (!reason.empty())
+            fail(lineOf(field), what + " " + reason);
+        return value;
+    }
+
+    /** [x, y] with both in range. */
+    Eigen::Vector2d pair(const Field &field, const std::string &what, const Range &range) const
     {
         const int line = lineOf(field);
         if (!field.value.IsSequence() || field.value.size() != 2)
             fail(line, what + " must be a pair [x, y]");
-        return Eigen::Vector2d(numberAt(field.value[0], line, what + "[0]"),
-                               numberAt(field.value[1], line, what + "[1]"));
+        return Eigen::Vector2d(numberAt(field.value[0], line, what + "[0]", range),
+                               numberAt(field.value[1], line, what + "[1]", range));
     }
 
     std::string text(const Field &field, const std::string &what) const
@@ -169,8 +210,8 @@ public:
         const ext::WorkspaceBoundary boundary = readBoundary(require(top, "boundary", rootLine, "scenario"));
         const Field &startField = require(top, "start", rootLine, "scenario");
         const Field &goalField = require(top, "goal", rootLine, "scenario");
-        const Eigen::Vector2d start = pair(startField, "start");
-        const Eigen::Vector2d goal = pair(goalField, "goal");
+        const Eigen::Vector2d start = pair(startField, "start", POSITION);
+        const Eigen::Vector2d goal = pair(goalField, "goal", POSITION);
         if (!boundary.contains(start))
             fail(lineOf(startField),
                  "start " + formatPoint(start) + " is outside the boundary (" + boundary.describe() + ")");
@@ -181,7 +222,7 @@ public:
         const ext::RobotLimits limits = readLimits(top, overrides);
         double duration = DEFAULT_DURATION;
         if (const Field *f = find(top, "duration"))
-            duration = positive(*f, "duration");
+            duration = positive(*f, "duration", DURATION);
         const Eigen::Vector2d trial = readTrialTime(top);
         const std::vector<ObstacleSpec> specs = readObstacles(top, limits.safeDistance, duration);
         ext::StaticObstacles staticObstacles = readStaticObstacles(top);
@@ -228,9 +269,9 @@ private:
             const auto fields =
                 mapping(boundaryField.value, boundaryLine, "rectangle boundary", {"shape", "lower", "upper"});
             const Eigen::Vector2d lower =
-                pair(require(fields, "lower", boundaryLine, "rectangle boundary"), "boundary lower");
+                pair(require(fields, "lower", boundaryLine, "rectangle boundary"), "boundary lower", POSITION);
             const Eigen::Vector2d upper =
-                pair(require(fields, "upper", boundaryLine, "rectangle boundary"), "boundary upper");
+                pair(require(fields, "upper", boundaryLine, "rectangle boundary"), "boundary upper", POSITION);
             if (!(upper.x() > lower.x() && upper.y() > lower.y()))
                 fail(boundaryLine, "boundary: upper " + formatPoint(upper) + " must exceed lower " +
                                        formatPoint(lower) + " on both axes");
@@ -241,9 +282,9 @@ private:
             const auto fields =
                 mapping(boundaryField.value, boundaryLine, "circle boundary", {"shape", "center", "radius"});
             const Eigen::Vector2d center =
-                pair(require(fields, "center", boundaryLine, "circle boundary"), "boundary center");
+                pair(require(fields, "center", boundaryLine, "circle boundary"), "boundary center", POSITION);
             const double radius =
-                positive(require(fields, "radius", boundaryLine, "circle boundary"), "boundary radius");
+                positive(require(fields, "radius", boundaryLine, "circle boundary"), "boundary radius", LENGTH);
             return ext::WorkspaceBoundary::circle(center, radius);
         }
         fail(lineOf(*shapeField), "unknown boundary shape '" + shape + "' (expected rectangle or circle)");
@@ -258,9 +299,9 @@ private:
         {
             const auto fields = mapping(f->value, lineOf(*f), "limits", {"v_max", "safe_distance"});
             if (const Field *g = find(fields, "v_max"))
-                limits.vMax = positive(*g, "limits v_max");
+                limits.vMax = positive(*g, "limits v_max", V_MAX);
             if (const Field *g = find(fields, "safe_distance"))
-                limits.safeDistance = positive(*g, "limits safe_distance");
+                limits.safeDistance = positive(*g, "limits safe_distance", LENGTH);
         }
         if (overrides.vMax)
             limits.vMax = *overrides.vMax;
@@ -275,7 +316,7 @@ private:
         Eigen::Vector2d trial(0.0, 0.0);
         if (const Field *f = find(top, "trial_time"))
         {
-            trial = pair(*f, "trial_time");
+            trial = pair(*f, "trial_time", TIME);
             if (trial[1] < trial[0])
                 fail(lineOf(*f), "trial_time [" + formatNumber(trial[0]) + ", " + formatNumber(trial[1]) +
                                      "] ends before it begins");
@@ -304,6 +345,10 @@ private:
     {
         std::vector<ObstacleSpec> specs;
         const std::vector<YAML::Node> items = listItems(top, "obstacles");
+        if (items.size() > InputLimits::MAX_TRACKS)
+            fail(lineOf(items[InputLimits::MAX_TRACKS]),
+                 "obstacle " + std::to_string(InputLimits::MAX_TRACKS + 1) + ": more than the limit of " +
+                     std::to_string(InputLimits::MAX_TRACKS) + " obstacles for one input");
         for (std::size_t i = 0; i < items.size(); ++i)
         {
             const std::string what = "obstacle " + std::to_string(i + 1);
@@ -311,17 +356,17 @@ private:
             const auto fields = mapping(items[i], line, what, {"start", "velocity", "radius", "appear", "disappear"});
             ObstacleSpec spec;
             spec.line = line;
-            spec.start = pair(require(fields, "start", line, what), what + " start");
-            spec.velocity = pair(require(fields, "velocity", line, what), what + " velocity");
+            spec.start = pair(require(fields, "start", line, what), what + " start", POSITION);
+            spec.velocity = pair(require(fields, "velocity", line, what), what + " velocity", VELOCITY);
             spec.radius = defaultRadius;
             if (const Field *g = find(fields, "radius"))
-                spec.radius = positive(*g, what + " radius");
+                spec.radius = positive(*g, what + " radius", LENGTH);
             spec.appear = 0.0;
             if (const Field *g = find(fields, "appear"))
-                spec.appear = numberOf(*g, what + " appear");
+                spec.appear = numberOf(*g, what + " appear", TIME);
             spec.disappear = duration;
             if (const Field *g = find(fields, "disappear"))
-                spec.disappear = numberOf(*g, what + " disappear");
+                spec.disappear = numberOf(*g, what + " disappear", TIME);
             if (spec.disappear < spec.appear)
                 fail(line, what + ": disappear (" + formatNumber(spec.disappear) + " s) is before appear (" +
                                formatNumber(spec.appear) + " s)");
@@ -335,6 +380,7 @@ private:
     {
         ext::StaticObstacles staticObstacles;
         const std::vector<YAML::Node> items = listItems(top, "static_obstacles");
+        std::size_t vertexCount = 0;
         for (std::size_t i = 0; i < items.size(); ++i)
         {
             const std::string what = "static obstacle " + std::to_string(i + 1);
@@ -343,16 +389,23 @@ private:
             const Field &polygonField = require(fields, "polygon", line, what);
             if (!polygonField.value.IsSequence() || polygonField.value.size() < 3)
                 fail(lineOf(polygonField), what + " polygon must be a list of at least three [x, y] pairs");
+            vertexCount += polygonField.value.size();
+            if (vertexCount > InputLimits::MAX_POLYGON_VERTICES)
+                fail(lineOf(polygonField), what + ": the static polygons have more than the limit of " +
+                                               std::to_string(InputLimits::MAX_POLYGON_VERTICES) +
+                                               " vertices for one input");
             std::vector<Eigen::Vector2d> vertices;
             for (std::size_t k = 0; k < polygonField.value.size(); ++k)
-                vertices.push_back(
-                    pair(Field{polygonField.key, polygonField.value[k]}, what + " vertex " + std::to_string(k + 1)));
+                vertices.push_back(pair(Field{polygonField.key, polygonField.value[k]},
+                                        what + " vertex " + std::to_string(k + 1), POSITION));
             double margin = 0.0;
             if (const Field *g = find(fields, "margin"))
             {
-                margin = numberOf(*g, what + " margin");
+                margin = numberAt(g->value, lineOf(*g), what + " margin");
                 if (margin < 0.0)
                     fail(lineOf(*g), what + " margin must not be negative, got " + formatNumber(margin));
+                if (margin > InputLimits::MAX_LENGTH)
+                    fail(lineOf(*g), what + " margin " + outOfRange(margin, LENGTH));
             }
             try
             {
@@ -432,8 +485,12 @@ YamlScenarioReader::YamlScenarioReader(const Options &options) : options_(option
     if (options_.safeDistance && (!std::isfinite(*options_.safeDistance) || *options_.safeDistance <= 0.0))
         throw SettingError("safe_distance",
                            "must be a positive number (m), got " + formatNumber(*options_.safeDistance));
+    if (options_.safeDistance && !outOfRange(*options_.safeDistance, LENGTH).empty())
+        throw SettingError("safe_distance", outOfRange(*options_.safeDistance, LENGTH));
     if (options_.vMax && (!std::isfinite(*options_.vMax) || *options_.vMax <= 0.0))
         throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(*options_.vMax));
+    if (options_.vMax && !outOfRange(*options_.vMax, V_MAX).empty())
+        throw SettingError("v_max", outOfRange(*options_.vMax, V_MAX));
 }
 
 Scenario YamlScenarioReader::read(const std::string &path) const

@@ -1,9 +1,10 @@
 // libFuzzer harness for the ETH/UCY reader: any bytes either read into tracks or raise stplan::InputError.
 // Anything else (another exception, a crash, a sanitizer report, a hang, an allocation beyond the fuzzer's
-// limit) is a defect.
+// limit, a track whose motion is not finite) is a defect.
 #include <cstddef>
 #include <cstdint>
 
+#include "CheckTracks.h"
 #include "FuzzInput.h"
 #include "stplan/scenarios/EthUcyReader.h"
 #include "stplan/spaces/Exception.h"
@@ -14,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     try
     {
         const auto obstacles = stplan::scenarios::EthUcyReader().read(input.write(data, size));
-        (void)obstacles.size();
+        stplan::fuzz::checkTracks(obstacles);
     }
     catch (const stplan::InputError &)
     {

@@ -1,8 +1,10 @@
 // libFuzzer harness for the YAML scenario reader: any bytes either read into a Scenario or raise
-// stplan::InputError. Anything else (another exception, a crash, a sanitizer report, a hang) is a defect.
+// stplan::InputError. Anything else (another exception, a crash, a sanitizer report, a hang, a track whose
+// motion is not finite) is a defect.
 #include <cstddef>
 #include <cstdint>
 
+#include "CheckTracks.h"
 #include "FuzzInput.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/Exception.h"
@@ -13,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     try
     {
         const auto scenario = stplan::scenarios::YamlScenarioReader().read(input.write(data, size));
-        (void)scenario.world.groundTruth().size();
+        stplan::fuzz::checkTracks(scenario.world.groundTruth());
     }
     catch (const stplan::InputError &)
     {

@@ -110,6 +110,20 @@ TEST(ObstacleTrack, RejectsBadSamples)
     EXPECT_THROW(ObstacleTrack(2, -1.0), stplan::Exception);
 }
 
+/** Issue 11: a step whose difference of positions or velocity overflows made every later use of the track NaN. */
+TEST(ObstacleTrack, RejectsStepsWhoseMotionOverflows)
+{
+    ObstacleTrack wide(1, 0.3);
+    wide.addSample(0.0, {0.0, 1e308});
+    EXPECT_THROW(wide.addSample(1.0, {0.0, -1e308}), stplan::Exception);
+    ObstacleTrack fast(2, 0.3);
+    fast.addSample(0.0, {0.0, 0.0});
+    EXPECT_THROW(fast.addSample(1e-310, {1.0, 0.0}), stplan::Exception);
+    fast.addSample(0.0, {1e300, 0.0});  // a jump has no velocity
+    fast.addSample(1.0, {1e300, 1.0});
+    EXPECT_EQ(fast.sampleCount(), 3u);
+}
+
 TEST(ObstacleTrack, JumpsWithinFindsJumpsInAHalfOpenWindow)
 {
     ObstacleTrack track(1, 0.3);

@@ -1,18 +1,22 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "common/InputErrors.h"
 #include "stplan/scenarios/EthUcyReader.h"
+#include "stplan/scenarios/InputLimits.h"
 #include "stplan/spaces/Exception.h"
 
 using stplan::InputError;
 using stplan::ext::MovingObstacles;
 using stplan::ext::ObstacleTrack;
 using stplan::scenarios::EthUcyReader;
+using stplan::scenarios::InputLimits;
 
 namespace
 {
@@ -266,5 +270,89 @@ TEST(EthUcyReader, BadOptions)
     EthUcyReader::Options badRate;
     badRate.sampleRate = std::nan("");
     EXPECT_THROW(EthUcyReader{badRate}, stplan::Exception);
+    EthUcyReader::Options tinyPeriod;
+    tinyPeriod.period = 1e-300;
+    EXPECT_EQ(stplan::test::settingOf([&] { EthUcyReader{tinyPeriod}; }), "period");
+    EthUcyReader::Options hugeRadius;
+    hugeRadius.radius = 1e300;
+    EXPECT_EQ(stplan::test::settingOf([&] { EthUcyReader{hugeRadius}; }), "safe_distance");
+    EthUcyReader::Options hugeRate;
+    hugeRate.sampleRate = 1e300;
+    EXPECT_THROW(EthUcyReader{hugeRate}, stplan::Exception);
     EXPECT_THROW(reader().resample({}), InputError);
+}
+
+/** Issue 11: values that hung the resampling (a frame of 3e18 overflowed the cast of ceil(t0 * rate)) or overflowed
+    the interpolation are out of range, with their file and line. */
+TEST(EthUcyReader, ValuesOutOfRangeNameFileAndLine)
+{
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"crash-11-frame-overflow-hang.txt:3: ", "frame '3e18' is out of range (|frame| <= 1e+09)"},
+        {"crash-11-interpolation-overflow.txt:1: ", "y '1e308' is out of range (|y| <= 1e+06 m)"},
+        {"crash-11-coordinate-overflow.txt:1: ", "y '1e308' is out of range (|y| <= 1e+06 m)"},
+        {"crash-11-speed-overflow.txt:2: ",
+         "pedestrian 1 moves 7.07107 m in 4e-302 s since line 1, faster than "
+         "the limit of 10000 m/s"},
+    };
+    for (const auto &[where, reason] : cases)
+    {
+        const std::string file = where.substr(0, where.find(':'));
+        const std::string message = errorOf(RESOURCES + "/" + file);
+        EXPECT_EQ(message.rfind(RESOURCES + "/" + where, 0), 0u) << message;
+        EXPECT_NE(message.find(reason), std::string::npos) << message;
+    }
+}
+
+/** Issue 11: a line's time is limited too, not only its frame (a tiny frame step stretches the times). */
+TEST(EthUcyReader, TimesBeyondTheLimitNameTheLine)
+{
+    std::vector<EthUcyReader::Annotation> annotations(3);
+    annotations[1].frame = 1e-6;
+    annotations[1].line = 2;
+    annotations[2].frame = 100.0;
+    annotations[2].id = 2;
+    annotations[2].line = 3;
+    const std::string message = stplan::test::inputErrorOf([&] { reader().resample(annotations, "tiny_step"); });
+    EXPECT_EQ(message.rfind("tiny_step:3: frame 100 gives the time 4e+07 s, beyond the limit of 1e+07 s", 0), 0u)
+        << message;
+}
+
+/** Issue 11: a 30-byte file needed 16 million samples (0.93 GB); one input now expands to at most 2 million
+    samples, 10,000 tracks and 64 MiB, and /dev/zero ends. */
+TEST(EthUcyReader, ExpansionIsLimited)
+{
+    EXPECT_EQ(errorOf(RESOURCES + "/crash-11-sample-expansion.txt"),
+              RESOURCES +
+                  "/crash-11-sample-expansion.txt: too long to resample at 10 Hz (pedestrian 1 spans 1.6e+06 "
+                  "s): more than the limit of 2000000 samples for one input");
+    EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: larger than the limit of 64 MiB for an input file");
+
+    const std::string path = ::testing::TempDir() + "eth_ucy_tracks.txt";
+    const auto writePedestrians = [&](std::size_t count)
+    {
+        std::ofstream out(path);
+        for (std::size_t i = 0; i < count; ++i)
+            out << "0 " << i << " 1 2\n";
+    };
+    writePedestrians(InputLimits::MAX_TRACKS);
+    EXPECT_EQ(reader().read(path).size(), InputLimits::MAX_TRACKS);
+    writePedestrians(InputLimits::MAX_TRACKS + 1);
+    EXPECT_EQ(errorOf(path), path + ": 10001 pedestrians, more than the limit of 10000 tracks for one input");
+    std::remove(path.c_str());
+}
+
+/** Issue 11: the limits leave room of at least 20x around every shipped sequence. */
+TEST(EthUcyReader, ShippedSequencesAreFarInsideTheLimits)
+{
+    for (const char *name :
+         {"students001", "students003", "crowds_zara01", "crowds_zara02", "crowds_zara03", "biwi_eth", "biwi_hotel"})
+    {
+        const MovingObstacles obstacles =
+            reader(std::string(name) == "biwi_eth" ? 0.4 * 10.0 / 6.0 : 0.4).read(DATA + name + ".txt");
+        std::size_t samples = 0;
+        for (const ObstacleTrack &track : obstacles.tracks())
+            samples += track.sampleCount();
+        EXPECT_LE(20 * samples, InputLimits::MAX_SAMPLES) << name;
+        EXPECT_LE(20 * obstacles.size(), InputLimits::MAX_TRACKS) << name;
+    }
 }

@@ -137,6 +137,14 @@ TEST(ScenarioCatalog, BadSettingsThrowSettingErrorsNamingTheSetting)
         {sequenceFile, "v_max", "0", "v_max"},
         {yamlFile, "safe_distance", "0", "safe_distance"},
         {yamlFile, "period", "1", "period"},
+        // Issue 11: the ranges of InputLimits.
+        {"sim", "v_max", "1e-300", "v_max"},
+        {"sim", "speed_max", "1e300", "speed_max"},
+        {"students003", "period", "1e-300", "period"},
+        {"students003", "v_max", "1e300", "v_max"},
+        {sequenceFile, "safe_distance", "1e300", "safe_distance"},
+        {yamlFile, "v_max", "1e-300", "v_max"},
+        {yamlFile, "safe_distance", "1e300", "safe_distance"},
     };
     for (const auto &[scenario, key, value, named] : cases)
         EXPECT_EQ(stplan::test::settingOf(
@@ -334,4 +342,10 @@ TEST(ScenarioCatalog, YamlPathWithOverrides)
     EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"period", "0.4"}})), "period: not an option"));
     const std::string message = errorOf(RESOURCES + "/bad_unknown_key.yaml");
     EXPECT_TRUE(startsWith(message, RESOURCES + "/bad_unknown_key.yaml:8: ")) << message;
+}
+
+/** Issue 11: `--scenario /dev/zero` read without end; reading stops at the limit of an input file. */
+TEST(ScenarioCatalog, ReadingStopsAtTheFileSizeLimit)
+{
+    EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: larger than the limit of 64 MiB for an input file");
 }

@@ -304,6 +304,12 @@ TEST(SimulationGenerator, RejectsBadOptionsNamingTheKey)
         {"duration:", [](SimulationGenerator::Options &o) { o.duration = 1e9; }},
         {"safe_distance:", [](SimulationGenerator::Options &o) { o.safeDistance = 0.0; }},
         {"v_max:", [](SimulationGenerator::Options &o) { o.vMax = -1.8; }},
+        // Issue 11: the ranges of InputLimits.
+        {"speed_max: must be at most 10000", [](SimulationGenerator::Options &o) { o.speedMax = 1e5; }},
+        {"size: must be at most 1e+06", [](SimulationGenerator::Options &o) { o.size = 1e7; }},
+        {"safe_distance: must be between", [](SimulationGenerator::Options &o) { o.safeDistance = 1e-300; }},
+        {"v_max: must be between", [](SimulationGenerator::Options &o) { o.vMax = 1e-300; }},
+        {"v_max: must be between", [](SimulationGenerator::Options &o) { o.vMax = 1e5; }},
     };
     for (const auto &[expected, change] : cases)
     {
@@ -321,7 +327,7 @@ TEST(SimulationGenerator, RejectsBadOptionsNamingTheKey)
     SimulationGenerator::Options huge;
     huge.obstacles = 1;
     huge.size = 1.0;
-    huge.speedMax = 1e6;
+    huge.speedMax = 1e4;
     huge.duration = 86400.0;
     try
     {
@@ -330,7 +336,8 @@ TEST(SimulationGenerator, RejectsBadOptionsNamingTheKey)
     }
     catch (const InputError &e)
     {
-        EXPECT_EQ(std::string(e.what()).rfind("speed_max:", 0), 0u) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind("speed_max: the obstacles would re-enter the square too often", 0), 0u)
+            << e.what();
     }
 }
 

@@ -1,17 +1,22 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "common/InputErrors.h"
 #include "stplan/ompl_ext/StaticObstacles.h"
+#include "stplan/scenarios/InputLimits.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/Exception.h"
 
 using stplan::ext::ObstacleTrack;
 using stplan::ext::StaticObstacles;
 using stplan::ext::WorkspaceBoundary;
+using stplan::scenarios::InputLimits;
 using stplan::scenarios::Scenario;
 using stplan::scenarios::YamlScenarioReader;
 
@@ -22,6 +27,18 @@ const std::string RESOURCES = STPLAN_TEST_RESOURCES_DIR;
 std::string errorOf(const std::string &file)
 {
     return stplan::test::inputErrorOf([&] { YamlScenarioReader().read(RESOURCES + "/" + file); });
+}
+
+/** Each (file, 1-based line, part of the reason): reading the file throws "RESOURCES/FILE:LINE: ...reason...". */
+void expectErrorsAt(const std::vector<std::tuple<std::string, int, std::string>> &cases)
+{
+    for (const auto &[file, line, reason] : cases)
+    {
+        const std::string message = errorOf(file);
+        const std::string where = RESOURCES + "/" + file + ":" + std::to_string(line) + ": ";
+        EXPECT_EQ(message.rfind(where, 0), 0u) << "expected '" << where << "...', got '" << message << "'";
+        EXPECT_NE(message.find(reason), std::string::npos) << message;
+    }
 }
 }  // namespace
 
@@ -127,13 +144,7 @@ TEST(YamlScenarioReader, ErrorsNameFileAndLine)
         {"bad_life.yaml", 6, "disappear (30 s) is before appear (40 s)"},
         {"bad_circle_radius.yaml", 3, "missing required key 'radius'"},
     };
-    for (const auto &[file, line, reason] : cases)
-    {
-        const std::string message = errorOf(file);
-        const std::string where = RESOURCES + "/" + file + ":" + std::to_string(line) + ": ";
-        EXPECT_EQ(message.rfind(where, 0), 0u) << "expected '" << where << "...', got '" << message << "'";
-        EXPECT_NE(message.find(reason), std::string::npos) << message;
-    }
+    expectErrorsAt(cases);
     EXPECT_EQ(errorOf("no_such_file.yaml"), RESOURCES + "/no_such_file.yaml: cannot open");
 }
 
@@ -169,4 +180,70 @@ TEST(YamlScenarioReader, RejectsBadStaticPolygonsWithTheirLine)
     const std::string startInside = errorOf("bad_static_start.yaml");
     EXPECT_NE(startInside.find("bad_static_start.yaml:3: start (1, 5) is inside static obstacle 1"), std::string::npos)
         << startInside;
+}
+
+/** Issue 11: values whose products overflowed later ("internal error") are out of range, with their line. */
+TEST(YamlScenarioReader, ValuesOutOfRangeNameFileAndLine)
+{
+    const std::vector<std::tuple<std::string, int, std::string>> cases = {
+        {"crash-11-life-overflow.yaml", 5, "obstacle 1 appear must be at least -1e+07 s, got -1e+308"},
+        {"crash-11-v-max-underflow.yaml", 4, "limits v_max must be at least 0.001 m/s, got 1e-300"},
+        {"crash-11-coordinate-overflow.yaml", 1, "boundary upper[0] must be at most 1e+06 m, got 1e+308"},
+        {"crash-11-velocity-overflow.yaml", 5, "obstacle 1 velocity[0] must be at most 10000 m/s, got 1e+300"},
+    };
+    expectErrorsAt(cases);
+    YamlScenarioReader::Options slow;
+    slow.vMax = 1e-300;
+    EXPECT_EQ(stplan::test::settingOf([&] { YamlScenarioReader{slow}; }), "v_max");
+    YamlScenarioReader::Options huge;
+    huge.safeDistance = 1e300;
+    EXPECT_EQ(stplan::test::settingOf([&] { YamlScenarioReader{huge}; }), "safe_distance");
+}
+
+/** Issue 11: the values at the ends of every range are accepted. */
+TEST(YamlScenarioReader, ValuesAtTheEndsOfTheirRangesAreAccepted)
+{
+    const std::string path = ::testing::TempDir() + "yaml_range_ends.yaml";
+    {
+        std::ofstream out(path);
+        out << "boundary: {shape: rectangle, lower: [-1e6, -1e6], upper: [1e6, 1e6]}\n"
+               "start: [-1e6, 0]\ngoal: [1e6, 0]\nlimits: {v_max: 0.001, safe_distance: 1e-6}\n"
+               "duration: 1e7\ntrial_time: [-1e7, 1e7]\nobstacles:\n"
+               "  - {start: [0, 1e6], velocity: [1e4, -1e4], radius: 1e6, appear: -1e7, disappear: 1e7}\n"
+               "static_obstacles:\n  - {polygon: [[0, 0], [1, 0], [1, 1]], margin: 1e6}\n";
+    }
+    const std::string message = stplan::test::inputErrorOf([&] { YamlScenarioReader().read(path); });
+    // Only the geometric check of the start against the huge margin may fail, never a range.
+    EXPECT_EQ(message.find("must be at"), std::string::npos) << message;
+    std::remove(path.c_str());
+}
+
+/** Issue 11: one input may not expand without bound: obstacles and polygon vertices are counted. */
+TEST(YamlScenarioReader, CountsAreLimited)
+{
+    const std::string path = ::testing::TempDir() + "yaml_counts.yaml";
+    const auto write = [&](const std::string &list, std::size_t count, const std::string &item)
+    {
+        std::ofstream out(path);
+        out << "boundary: {shape: rectangle, lower: [0, 0], upper: [10, 10]}\nstart: [0, 5]\ngoal: [10, 5]\n"
+            << list << ":\n";
+        for (std::size_t i = 0; i < count; ++i)
+            out << item;
+    };
+    const auto errorOfCounts = [&] { return stplan::test::inputErrorOf([&] { YamlScenarioReader().read(path); }); };
+    write("obstacles", InputLimits::MAX_TRACKS, "  - {start: [5, 9], velocity: [0, 0]}\n");
+    EXPECT_EQ(errorOfCounts(), "(no error)");
+    write("obstacles", InputLimits::MAX_TRACKS + 1, "  - {start: [5, 9], velocity: [0, 0]}\n");
+    EXPECT_EQ(errorOfCounts(), path + ":10005: obstacle 10001: more than the limit of 10000 obstacles for one input");
+    write("static_obstacles", 1, "  - polygon:\n");
+    {
+        std::ofstream out(path, std::ios::app);
+        for (std::size_t i = 0; i <= InputLimits::MAX_POLYGON_VERTICES; ++i)
+            out << "    - [" << 5 + std::cos(0.0001 * i) << ", " << 5 + std::sin(0.0001 * i) << "]\n";
+    }
+    EXPECT_NE(
+        errorOfCounts().find("static obstacle 1: the static polygons have more than the limit of 100000 vertices"),
+        std::string::npos)
+        << errorOfCounts();
+    std::remove(path.c_str());
 }

@@ -29,7 +29,8 @@ public:
     void setRadius(double radius);
 
     /** \brief Appends a sample. Times must not decrease; an equal time is a jump. Throws stplan::Exception on a
-        non-finite value or a decreasing time. */
+        non-finite value, a decreasing time, or a step from the previous sample whose velocity (or difference of
+        positions) is not a finite double. */
     void addSample(double time, const Eigen::Vector2d &position);
     /** \brief Extrapolates the last sample forever at this velocity (m/s). */
     void setTailVelocity(const Eigen::Vector2d &velocity);

@@ -15,9 +15,14 @@ namespace stplan::scenarios
     A line is `frame pedestrian_id x y`, separated by tabs or spaces, positions in m; CR-LF or LF line ends; blank
     lines are skipped. A frame is an integer or a decimal (`780`, `10.0`); an id is a whole number, usually written
     as a decimal (`1.0`). Anything else (a wrong number of fields, a field that is not a finite number, an id that is
-    not a whole number, a second line for the same pedestrian and frame) throws stplan::InputError("FILE:LINE:
-    reason"); a file that cannot be opened throws InputError("FILE: cannot open") and a file without observations
-    InputError("FILE: no observations").
+    not a whole number, a second line for the same pedestrian and frame, a value out of its range below) throws
+    stplan::InputError("FILE:LINE: reason"); a file that cannot be opened throws InputError("FILE: cannot open") and
+    a file without observations InputError("FILE: no observations").
+
+    Ranges (InputLimits): |frame| <= 1e9; the id is an int; |x|, |y| <= 1e6 m; a line's time (below) <= 1e7 s; a
+    pedestrian's speed between two of its lines <= 1e4 m/s. Expansion: at most 10,000 pedestrians, 2 million
+    resampled samples and 64 MiB per file (InputError("FILE: ...") naming the limit; the shipped files need at most
+    434, 86,422 and 0.9 MB).
 
     Timing: the frame step is the most common positive difference between consecutive distinct frames (10 in every
     shipped file; larger steps are gaps), and a line's time is (frame - first frame) / frame step * period, in s.
@@ -32,11 +37,11 @@ public:
     struct Options
     {
         /** Time between consecutive annotations (one frame step), s; 0.4 for the 25 fps ETH/UCY videos, 0.667
-            for biwi_eth (see data/eth_ucy/README.md). Positive. */
+            for biwi_eth (see data/eth_ucy/README.md). In [1e-3, 1e3]. */
         double period{0.4};
-        /** Rate of the linear resampling, Hz. Positive. */
+        /** Rate of the linear resampling, Hz. Positive, at most 1e3. */
         double sampleRate{10.0};
-        /** Radius of every track: the centre-to-centre safe distance, m. Positive. */
+        /** Radius of every track: the centre-to-centre safe distance, m. In [1e-6, 1e6]. */
         double radius{0.4};
     };
 
@@ -68,8 +73,9 @@ public:
 
     /** \brief Turns annotations (as from parse()) into resampled tracks, ordered by pedestrian id. source names
         the file in error messages: InputError("SOURCE: no observations") for an empty list,
-        InputError("SOURCE:LINE: ...") for a second annotation of a pedestrian at the same frame, and
-        InputError("SOURCE: ...") when the tracks would need more than 20 million samples. */
+        InputError("SOURCE:LINE: ...") for a second annotation of a pedestrian at the same frame, a time beyond 1e7 s
+        or a speed beyond 1e4 m/s, and InputError("SOURCE: ...") for more than 10,000 pedestrians or when the tracks
+        would need more than 2 million samples. */
     ext::MovingObstacles resample(const std::vector<Annotation> &annotations,
                                   const std::string &source = "input") const;
 

@@ -37,16 +37,16 @@ public:
         int obstacles{40};
         /** Lowest obstacle speed, m/s, at least 0 (setting `speed_min`). */
         double speedMin{1.2};
-        /** Highest obstacle speed, m/s, at least speedMin (setting `speed_max`). */
+        /** Highest obstacle speed, m/s, at least speedMin and at most 1e4 (setting `speed_max`). */
         double speedMax{1.8};
-        /** Side of the square workspace, m, at least 1 (setting `size`). */
+        /** Side of the square workspace, m, at least 1 and at most 1e6 (setting `size`). */
         double size{10.0};
         /** Time span of the obstacle process, s, at least 60 and at most 86400 (setting `duration`). */
         double duration{600.0};
         /** Centre-to-centre safe distance C_s between the robot and every obstacle, m, positive; it is also every
-            obstacle's radius (setting `safe_distance`). */
+            obstacle's radius (setting `safe_distance`). In [1e-6, 1e6] (InputLimits). */
         double safeDistance{0.3};
-        /** Robot speed limit per axis, m/s, positive (setting `v_max`). */
+        /** Robot speed limit per axis, m/s, in [1e-3, 1e4] (setting `v_max`, InputLimits). */
         double vMax{1.8};
         /** Seed of the obstacle process (ScenarioOptions::seed). */
         std::uint64_t seed{1};

@@ -36,7 +36,14 @@ namespace stplan::scenarios
     unknown or repeated key, a value of the wrong type, a number that is not finite, a radius, duration or limit
     that is not positive, an empty rectangle, trial_time or an obstacle's life that ends before it begins, a start
     or goal outside the boundary, and a start or goal inside an obstacle at the first trial start time,
-    trial_time[0]. A file that cannot be read throws InputError("FILE: cannot open"). */
+    trial_time[0]. A file that cannot be read throws InputError("FILE: cannot open").
+
+    Ranges (InputLimits; a value outside throws InputError("FILE:LINE: WHAT must be at most/least ...")): every
+    coordinate (boundary lower, upper and center, start, goal, obstacle start, polygon vertices) within +-1e6 m; an
+    obstacle's velocity within +-1e4 m/s per axis; appear, disappear and trial_time within +-1e7 s; duration in (0,
+    1e7] s; limits.v_max in [1e-3, 1e4] m/s; limits.safe_distance, every radius and the boundary radius in [1e-6,
+    1e6] m; a margin in [0, 1e6] m. Expansion: at most 10,000 obstacles, 100,000 polygon vertices in all and 64 MiB
+    per file. */
 class YamlScenarioReader
 {
 public:
@@ -52,7 +59,7 @@ public:
     /** \brief A reader that takes every value from the file. */
     YamlScenarioReader() = default;
     /** \brief A reader with overrides; throws stplan::SettingError naming safe_distance or v_max unless they are
-        positive finite numbers. */
+        in the ranges of limits.safe_distance ([1e-6, 1e6] m) and limits.v_max ([1e-3, 1e4] m/s). */
     explicit YamlScenarioReader(const Options &options);
 
     /** \brief Reads and checks the file at path. */
