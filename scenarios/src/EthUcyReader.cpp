@@ -58,6 +58,48 @@ bool parseDouble(std::string_view text, double *value, bool *finite)
     *finite = std::isfinite(*value);
     return true;
 }
+
+/** A pedestrian's annotations as times (s) and positions (m). */
+struct TimedPositions
+{
+    std::vector<double> times;
+    std::vector<Eigen::Vector2d> positions;
+};
+
+/** The times and positions of one pedestrian's annotations (sorted by frame), each checked: no second line for a
+    frame, a time within InputLimits::MAX_TIME and a speed since the previous line within InputLimits::MAX_SPEED. */
+TimedPositions timedPositions(int id, const std::vector<const EthUcyReader::Annotation *> &list, double firstFrame,
+                              double step, double period, const std::string &source)
+{
+    TimedPositions timed;
+    timed.times.reserve(list.size());
+    timed.positions.reserve(list.size());
+    for (std::size_t i = 0; i < list.size(); ++i)
+    {
+        const std::string where = source + ":" + std::to_string(list[i]->line) + ": ";
+        if (i > 0 && list[i]->frame == list[i - 1]->frame)
+            throw InputError(where + "pedestrian " + std::to_string(id) + " already has a line for frame " +
+                             formatNumber(list[i]->frame) + " (line " + std::to_string(list[i - 1]->line) + ")");
+        const double t = (list[i]->frame - firstFrame) / step * period;
+        if (!(t <= InputLimits::MAX_TIME))
+            throw InputError(where + "frame " + formatNumber(list[i]->frame) + " gives the time " + formatNumber(t) +
+                             " s, beyond the limit of " + formatNumber(InputLimits::MAX_TIME) + " s (frame step " +
+                             formatNumber(step) + " from the first frame " + formatNumber(firstFrame) + ")");
+        if (i > 0)
+        {
+            const double distance = (list[i]->position - timed.positions.back()).norm();
+            const double duration = t - timed.times.back();
+            if (distance > InputLimits::MAX_SPEED * duration)
+                throw InputError(where + "pedestrian " + std::to_string(id) + " moves " + formatNumber(distance) +
+                                 " m in " + formatNumber(duration) + " s since line " +
+                                 std::to_string(list[i - 1]->line) + ", faster than the limit of " +
+                                 formatNumber(InputLimits::MAX_SPEED) + " m/s");
+        }
+        timed.times.push_back(t);
+        timed.positions.push_back(list[i]->position);
+    }
+    return timed;
+}
 }  // namespace
 
 EthUcyReader::EthUcyReader(const Options &options) : options_(options)
@@ -212,36 +254,9 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
     {
         std::stable_sort(list.begin(), list.end(),
                          [](const Annotation *a, const Annotation *b) { return a->frame < b->frame; });
-        std::vector<double> times;
-        std::vector<Eigen::Vector2d> positions;
-        times.reserve(list.size());
-        positions.reserve(list.size());
-        for (std::size_t i = 0; i < list.size(); ++i)
-        {
-            if (i > 0 && list[i]->frame == list[i - 1]->frame)
-                throw InputError(source + ":" + std::to_string(list[i]->line) + ": pedestrian " + std::to_string(id) +
-                                 " already has a line for frame " + formatNumber(list[i]->frame) + " (line " +
-                                 std::to_string(list[i - 1]->line) + ")");
-            const std::string where = source + ":" + std::to_string(list[i]->line) + ": ";
-            const double t = (list[i]->frame - firstFrame) / step * options_.period;
-            if (!(t <= InputLimits::MAX_TIME))
-                throw InputError(where + "frame " + formatNumber(list[i]->frame) + " gives the time " +
-                                 formatNumber(t) + " s, beyond the limit of " + formatNumber(InputLimits::MAX_TIME) +
-                                 " s (frame step " + formatNumber(step) + " from the first frame " +
-                                 formatNumber(firstFrame) + ")");
-            if (i > 0)
-            {
-                const double distance = (list[i]->position - positions.back()).norm();
-                const double duration = t - times.back();
-                if (distance > InputLimits::MAX_SPEED * duration)
-                    throw InputError(where + "pedestrian " + std::to_string(id) + " moves " + formatNumber(distance) +
-                                     " m in " + formatNumber(duration) + " s since line " +
-                                     std::to_string(list[i - 1]->line) + ", faster than the limit of " +
-                                     formatNumber(InputLimits::MAX_SPEED) + " m/s");
-            }
-            times.push_back(t);
-            positions.push_back(list[i]->position);
-        }
+        const TimedPositions timed = timedPositions(id, list, firstFrame, step, options_.period, source);
+        const std::vector<double> &times = timed.times;
+        const std::vector<Eigen::Vector2d> &positions = timed.positions;
 
         const double t0 = times.front();
         const double t1 = times.back();
