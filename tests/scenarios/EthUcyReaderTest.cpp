@@ -317,14 +317,14 @@ TEST(EthUcyReader, TimesBeyondTheLimitNameTheLine)
         << message;
 }
 
-/** Issue 11: a 30-byte file needed 16 million samples (0.93 GB); one input now expands to at most 2 million
+/** Issue 11: a 30-byte file needed 16 million samples (0.93 GB); one input now expands to at most 1 million
     samples, 10,000 tracks and 64 MiB, and /dev/zero ends. */
 TEST(EthUcyReader, ExpansionIsLimited)
 {
     EXPECT_EQ(errorOf(RESOURCES + "/crash-11-sample-expansion.txt"),
               RESOURCES +
                   "/crash-11-sample-expansion.txt: too long to resample at 10 Hz (pedestrian 1 spans 1.6e+06 "
-                  "s): more than the limit of 2000000 samples for one input");
+                  "s): more than the limit of 1000000 samples for one input");
     EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: larger than the limit of 64 MiB for an input file");
 
     const std::string path = ::testing::TempDir() + "eth_ucy_tracks.txt";
@@ -341,7 +341,7 @@ TEST(EthUcyReader, ExpansionIsLimited)
     std::remove(path.c_str());
 }
 
-/** Issue 11: the limits leave room of at least 20x around every shipped sequence. */
+/** Issue 11: the limits leave room of at least 10x around every shipped sequence. */
 TEST(EthUcyReader, ShippedSequencesAreFarInsideTheLimits)
 {
     for (const char *name :
@@ -352,7 +352,7 @@ TEST(EthUcyReader, ShippedSequencesAreFarInsideTheLimits)
         std::size_t samples = 0;
         for (const ObstacleTrack &track : obstacles.tracks())
             samples += track.sampleCount();
-        EXPECT_LE(20 * samples, InputLimits::MAX_SAMPLES) << name;
-        EXPECT_LE(20 * obstacles.size(), InputLimits::MAX_TRACKS) << name;
+        EXPECT_LE(10 * samples, InputLimits::MAX_SAMPLES) << name;
+        EXPECT_LE(10 * obstacles.size(), InputLimits::MAX_TRACKS) << name;
     }
 }

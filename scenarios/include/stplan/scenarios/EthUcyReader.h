@@ -20,7 +20,7 @@ namespace stplan::scenarios
     a file without observations InputError("FILE: no observations").
 
     Ranges (InputLimits): |frame| <= 1e9; the id is an int; |x|, |y| <= 1e6 m; a line's time (below) <= 1e7 s; a
-    pedestrian's speed between two of its lines <= 1e4 m/s. Expansion: at most 10,000 pedestrians, 2 million
+    pedestrian's speed between two of its lines <= 1e4 m/s. Expansion: at most 10,000 pedestrians, 1 million
     resampled samples and 64 MiB per file (InputError("FILE: ...") naming the limit; the shipped files need at most
     434, 86,422 and 0.9 MB).
 
@@ -75,7 +75,7 @@ public:
         the file in error messages: InputError("SOURCE: no observations") for an empty list,
         InputError("SOURCE:LINE: ...") for a second annotation of a pedestrian at the same frame, a time beyond 1e7 s
         or a speed beyond 1e4 m/s, and InputError("SOURCE: ...") for more than 10,000 pedestrians or when the tracks
-        would need more than 2 million samples. */
+        would need more than 1 million samples. */
     ext::MovingObstacles resample(const std::vector<Annotation> &annotations,
                                   const std::string &source = "input") const;
 
