@@ -54,6 +54,9 @@ stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS st
 stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
+# stplan_path_check's segment check (a header beside the tool)
+stplan_add_test(IndependentSegmentCheckTest benchmarks/IndependentSegmentCheckTest.cpp LIBS stplan::ompl_ext)
+target_include_directories(IndependentSegmentCheckTest PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/src)
 
 # The fuzz harnesses' corpora, replayed through the harnesses with this build.
 add_subdirectory(fuzz)
