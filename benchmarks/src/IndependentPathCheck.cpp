@@ -325,6 +325,10 @@ struct Tally
     long long reasons[Check::REASON_COUNT]{};
     /** Segments within the distance tolerance below the radius (touching), not rejected. */
     long long touching{0};
+    /** Segments whose exact clearance (discs and polygons) is below 1 mm: how often the check's verdict was tight. */
+    long long close{0};
+    /** The least exact clearance over all checked segments, m. */
+    double leastClearance{std::numeric_limits<double>::infinity()};
     /** Segments the exact motion validator (si->checkMotion) rejects, for comparison. */
     long long validatorRejects{0};
     long long notAtStart{0};
@@ -484,6 +488,10 @@ void checkPath(const CheckContext &context, const std::string &planner, const st
             ++tally->validatorRejects;
         if (!verdict.rejected[Check::DISC_EXACT] && verdict.discExact.value < 0.0)
             ++tally->touching;
+        const double clearance = std::min(verdict.discExact.value, verdict.polygonExact.value);
+        tally->leastClearance = std::min(tally->leastClearance, clearance);
+        if (clearance < 1e-3)
+            ++tally->close;
         if (!verdict.any())
             continue;
         ++tally->rejected;
@@ -572,7 +580,8 @@ void runQuery(const Query &query, ext::StateTimeSetup &setup, const ToolOptions 
 const char *CSV_HEADER =
     "planner,mode,scenario,seed,first_query,time_limit,queries,exact,approximate,no_path,errors,paths,segments,"
     "rejected,rejected_time,rejected_speed,rejected_workspace,rejected_disc_exact,rejected_disc_dense,"
-    "rejected_polygon_exact,rejected_polygon_dense,touching,validator_rejects,not_at_start,exact_off_goal,guard_cut,"
+    "rejected_polygon_exact,rejected_polygon_dense,touching,close,least_clearance,validator_rejects,not_at_start,exact_"
+    "off_goal,guard_cut,"
     "plan_seconds,check_seconds";
 
 void writeTallyRow(std::ostream &out, const PlannerUnderTest &entry, const std::string &mode, const Tally &t,
@@ -583,26 +592,29 @@ void writeTallyRow(std::ostream &out, const PlannerUnderTest &entry, const std::
         << t.errors << ',' << t.paths << ',' << t.segments << ',' << t.rejected;
     for (const long long count : t.reasons)
         out << ',' << count;
-    out << ',' << t.touching << ',' << t.validatorRejects << ',' << t.notAtStart << ',' << t.exactOffGoal << ','
-        << t.guardCut << ',' << t.planSeconds << ',' << t.checkSeconds << '\n';
+    out << ',' << t.touching << ',' << t.close << ',' << number(t.leastClearance) << ',' << t.validatorRejects << ','
+        << t.notAtStart << ',' << t.exactOffGoal << ',' << t.guardCut << ',' << t.planSeconds << ',' << t.checkSeconds
+        << '\n';
 }
 
 void printTable(std::ostream &out, const std::vector<PlannerUnderTest> &planners)
 {
     char line[400];
-    std::snprintf(line, sizeof line, "%-22s %-7s %7s %7s %7s %6s %9s %8s %5s %5s %5s %6s %6s %6s %6s %7s %7s %9s\n",
-                  "planner", "mode", "queries", "exact", "approx", "errors", "segments", "REJECTED", "time", "speed",
-                  "space", "d_exct", "d_dens", "p_exct", "p_dens", "valid_r", "cut", "seconds");
+    std::snprintf(line, sizeof line,
+                  "%-22s %-7s %7s %7s %7s %6s %9s %8s %5s %5s %5s %6s %6s %6s %6s %7s %7s %7s %10s %9s\n", "planner",
+                  "mode", "queries", "exact", "approx", "errors", "segments", "REJECTED", "time", "speed", "space",
+                  "d_exct", "d_dens", "p_exct", "p_dens", "valid_r", "cut", "close", "least_m", "seconds");
     out << line;
     const auto row = [&](const PlannerUnderTest &entry, const char *mode, const Tally &t)
     {
         std::snprintf(line, sizeof line,
                       "%-22s %-7s %7lld %7lld %7lld %6lld %9lld %8lld %5lld %5lld %5lld %6lld %6lld %6lld %6lld %7lld "
-                      "%7lld %9.1f\n",
+                      "%7lld %7lld %10.3g %9.1f\n",
                       entry.name.c_str(), mode, t.queries, t.exact, t.approximate, t.errors, t.segments, t.rejected,
                       t.reasons[Check::TIME], t.reasons[Check::SPEED], t.reasons[Check::WORKSPACE],
                       t.reasons[Check::DISC_EXACT], t.reasons[Check::DISC_DENSE], t.reasons[Check::POLYGON_EXACT],
-                      t.reasons[Check::POLYGON_DENSE], t.validatorRejects, t.guardCut, t.planSeconds + t.checkSeconds);
+                      t.reasons[Check::POLYGON_DENSE], t.validatorRejects, t.guardCut, t.close, t.leastClearance,
+                      t.planSeconds + t.checkSeconds);
         out << line;
     };
     for (const auto &entry : planners)
