@@ -13,6 +13,7 @@ endfunction()
 
 # spaces
 stplan_add_test(StateTimeSpaceTest spaces/StateTimeSpaceTest.cpp LIBS stplan::spaces)
+stplan_add_test(StateTimeProjectionTest spaces/StateTimeProjectionTest.cpp LIBS stplan::spaces)
 
 # ompl_ext
 stplan_add_test(RelativeMotionTest ompl_ext/RelativeMotionTest.cpp LIBS stplan::ompl_ext)
@@ -38,6 +39,15 @@ stplan_add_test(WaitAndGoTest planners/WaitAndGoTest.cpp LIBS stplan::planners)
 stplan_add_test(VelocityObstacleTest planners/VelocityObstacleTest.cpp LIBS stplan::planners)
 stplan_add_test(DynamicChannelTest planners/DynamicChannelTest.cpp LIBS stplan::planners)
 stplan_add_test(OmplPlannersTest planners/OmplPlannersTest.cpp LIBS stplan::planners)
+stplan_add_test(PlanningQueryTest planners/PlanningQueryTest.cpp LIBS stplan::planners)
+stplan_add_test(PolicyPlannerTest planners/PolicyPlannerTest.cpp LIBS stplan::planners)
+# the planners' private building blocks, reached in planners/src/ (the triangle graph's header names CGAL types)
+stplan_add_test(TimedTriangleGraphTest planners/TimedTriangleGraphTest.cpp LIBS stplan::planners CGAL::CGAL)
+target_include_directories(TimedTriangleGraphTest PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+stplan_add_test(VelocitySelectionTest planners/VelocitySelectionTest.cpp LIBS stplan::planners)
+target_include_directories(VelocitySelectionTest PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+stplan_add_test(PolicyRolloutTest planners/PolicyRolloutTest.cpp LIBS stplan::planners)
+target_include_directories(PolicyRolloutTest PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
 # every registered planner, one ctest test each (at least 50 queries, every returned segment checked)
 stplan_add_test(AllPlannersTest planners/AllPlannersTest.cpp LIBS stplan::planners stplan::scenarios)
 
@@ -54,6 +64,7 @@ stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS st
 stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
+stplan_add_test(EvalOptionTableTest benchmarks/EvalOptionTableTest.cpp LIBS stplan::benchmarks)
 # stplan_path_check's segment check (a header beside the tool)
 stplan_add_test(IndependentSegmentCheckTest benchmarks/IndependentSegmentCheckTest.cpp LIBS stplan::ompl_ext)
 target_include_directories(IndependentSegmentCheckTest PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/src)

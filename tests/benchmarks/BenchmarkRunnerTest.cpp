@@ -9,14 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "ToolRun.h"
 #include "stplan/benchmarks/BenchmarkRunner.h"
 #include "stplan/benchmarks/CommandLine.h"
-#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 
 using stplan::benchmarks::BenchmarkOptions;
 using stplan::benchmarks::BenchmarkRunner;
+using stplan::benchmarks::test::readFile;
+using stplan::benchmarks::test::runTool;
 
 namespace
 {
@@ -28,14 +31,6 @@ std::filesystem::path scratch(const std::string &name)
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
     return path;
-}
-
-std::string readFile(const std::filesystem::path &path)
-{
-    std::ifstream in(path);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
 }
 
 /** Runs a shell command and returns its standard output. */
@@ -138,41 +133,56 @@ TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerAren
               "5\n");
 }
 
+// Regression (issue 11): BIT* crashed OMPL's Benchmark (SIGSEGV in 4 of 4 one-second runs on sim) when its progress
+// thread read BIT*'s graph while BIT* pruned it; a finished planner's runs are checkpointed before the next starts.
+TEST(BenchmarkRunner, Issue11FiveOneSecondBITstarRunsCompleteAndFinishedPlannersAreCheckpointed)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    BenchmarkOptions options;
+    options.runs = 5;
+    options.timeLimit = 1.0;
+    const BenchmarkRunner runner(sim(), registry, options);
+    std::vector<std::string> checkpoints;
+    std::ostringstream log;
+    testing::internal::CaptureStderr();
+    const auto rows = runner.run({"WG", "BITstar"}, log, [&](const std::string &text) { checkpoints.push_back(text); });
+    testing::internal::GetCapturedStderr();
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[1].planner, "geometric_BITstar");
+    EXPECT_EQ(rows[1].runs, 5);
+    ASSERT_EQ(checkpoints.size(), 1u);  // after WG, before BIT* started
+    EXPECT_EQ(checkpoints[0].rfind("OMPL version 1.5.2\n", 0), 0u);
+    EXPECT_NE(checkpoints[0].find("geometric_WG"), std::string::npos);
+    EXPECT_EQ(checkpoints[0].find("geometric_BITstar"), std::string::npos);
+    EXPECT_NE(log.str().find("geometric_BITstar"), std::string::npos);
+}
+
 TEST(BenchmarkRunner, CommandLineRejectsAnUnknownPlannerWithExitCode2)
 {
-    const auto dir = scratch("cli");
-    testing::internal::CaptureStderr();
-    const int code = stplan::benchmarks::runCommandLine(
-        {"bench", "--scenario", "sim", "--planner", "NoSuchPlanner", "--out", (dir / "x.log").string()});
-    const std::string errors = testing::internal::GetCapturedStderr();
-    EXPECT_EQ(code, 2);
-    EXPECT_NE(errors.find("--planner NoSuchPlanner"), std::string::npos) << errors;
-    EXPECT_FALSE(std::filesystem::exists(dir / "x.log"));
+    const auto log = scratch("cli") / "x.log";
+    const auto run = runTool({"bench", "--scenario", "sim", "--planner", "NoSuchPlanner", "--out", log.string()});
+    EXPECT_EQ(run.code, 2);
+    EXPECT_NE(run.errors.find("--planner NoSuchPlanner"), std::string::npos) << run.errors;
+    EXPECT_FALSE(std::filesystem::exists(log));
 }
 
 TEST(BenchmarkRunner, CommandLineRejectsAParameterNoPlannerHasBeforeWritingAnything)
 {
-    const auto dir = scratch("cli_param");
-    testing::internal::CaptureStderr();
-    const int code = stplan::benchmarks::runCommandLine({"bench", "--scenario", "sim", "--planner", "VO,WG", "--set",
-                                                         "planner.range=1", "--out", (dir / "x.log").string()});
-    const std::string errors = testing::internal::GetCapturedStderr();
-    EXPECT_EQ(code, 2);
-    EXPECT_NE(errors.find("planner.range=1: none of the planners"), std::string::npos) << errors;
-    EXPECT_FALSE(std::filesystem::exists(dir / "x.log"));
+    const auto log = scratch("cli_param") / "x.log";
+    const auto run = runTool(
+        {"bench", "--scenario", "sim", "--planner", "VO,WG", "--set", "planner.range=1", "--out", log.string()});
+    EXPECT_EQ(run.code, 2);
+    EXPECT_NE(run.errors.find("planner.range=1: none of the planners"), std::string::npos) << run.errors;
+    EXPECT_FALSE(std::filesystem::exists(log));
 }
 
 TEST(BenchmarkRunner, CommandLineWritesTheLog)
 {
     const auto dir = scratch("cli_log");
     const auto log = dir / "stu3.log";
-    testing::internal::CaptureStderr();
-    testing::internal::CaptureStdout();
-    const int code =
-        stplan::benchmarks::runCommandLine({"bench", "--scenario", "students003", "--planner", "VO,WG", "--runs", "2",
-                                            "--time-limit", "0.1", "--seed", "4", "--out", log.string()});
-    const std::string errors = testing::internal::GetCapturedStderr();
-    const std::string table = testing::internal::GetCapturedStdout();
+    const auto [code, table, errors] = runTool({"bench", "--scenario", "students003", "--planner", "VO,WG", "--runs",
+                                                "2", "--time-limit", "0.1", "--seed", "4", "--out", log.string()});
     ASSERT_EQ(code, 0) << errors;
     EXPECT_NE(table.find("geometric_VO"), std::string::npos) << table;
     const std::string text = readFile(log);

@@ -10,14 +10,16 @@ namespace stplan::benchmarks
 {
 /** \brief The files an eval or a sweep writes into its output folder, and their merge across shards.
 
-    - runs.csv, summary.csv: the command-line contract (DESIGN.md Section 8), led by the swept parameter's column in
-      a sweep;
+    - runs.csv, summary.csv: the command-line contract (docs/DESIGN.md Section 8), led by the swept parameter's column
+   in a sweep;
     - summary_full.csv: the summary with Wilson 95 % intervals, outcome counts, front/back-end times, deadline
       misses;
     - runs_detail.csv: every trial with each planning call's times and its position in the batch (what merge reads);
     - trajectories.csv: the executed robot paths; scenes.csv: the true obstacle positions during trials 0-2 of every
       setting, every 0.2 s (for the trajectory figures);
-    - batch.info: the swept parameter's name, and the oracle, realtime and time_limit settings. */
+    - batch.info: `parameter=NAME` (the swept parameter, empty for an eval), then the closed-loop settings as
+      EvalOptionTable::record writes them (key=value, every row of the table, then planner.NAME=VALUE). They are
+      those of the first setting: in a sweep over a closed-loop setting, the swept column holds each row's value. */
 class BatchFiles
 {
 public:

@@ -36,7 +36,7 @@ OMPL_CLASS_FORWARD(ValidatedPlanner);
     none, before the inner planner's setup() reads it.
 
     The decorator takes the inner planner's name, specs (with approximate solutions), parameters (setting one sets
-    the inner planner's) and progress properties, so OMPL's Benchmark and `--set planner.NAME=value` see the inner
+    the inner planner's) and progress properties, so OMPL's Benchmark and the tools' planner settings see the inner
     planner. getPlannerData() adds the property `truncated_segments INTEGER`: how many solution segments the last
     solve() had to cut. */
 class ValidatedPlanner : public ompl::base::Planner
@@ -56,6 +56,13 @@ public:
     void getPlannerData(ompl::base::PlannerData &data) const override;
 
     const ompl::base::PlannerPtr &getInnerPlanner() const { return inner_; }
+
+    /** \brief Stops forwarding the named progress properties of the inner planner (e.g.
+        "current graph vertices INTEGER"). OMPL's Benchmark reads progress properties from a thread of its own while
+        solve() runs; a property that walks a container the planner rebuilds at the same time (BIT*'s vertex and
+        sample counts while it prunes, in OMPL 1.5.2) races and can crash the process. Throws stplan::Exception for
+        a name the inner planner does not have. */
+    void hideProgressProperties(const std::vector<std::string> &names);
 
     /** \brief Segments rejected (and cut off) in the last solve(). */
     std::size_t getTruncatedSegments() const { return truncatedSegments_; }
