@@ -16,6 +16,8 @@ if(STPLAN_SANITIZE)
     # the wrong address (ASan: "attempting free on address which was not malloc()-ed"). Telling Eigen that malloc
     # is aligned, as it is on this platform and as libceres was compiled, keeps both sides on malloc/free.
     add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+    # Tests that repeat one check many times (tests/common/SanitizerScale.h) run fewer repetitions in this build.
+    add_compile_definitions(STPLAN_SANITIZE=1)
     # The runtimes' default options and the third-party leak suppressions, linked into every executable.
     add_library(stplan_sanitizer_defaults OBJECT ${PROJECT_SOURCE_DIR}/tests/sanitizers/SanitizerDefaults.cpp)
 endif()

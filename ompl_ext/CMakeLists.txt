@@ -13,6 +13,7 @@ add_library(stplan_ompl_ext
     src/StateTimeValidityChecker.cpp
     src/StateTimeMotionValidator.cpp
     src/StateTimeGoalRegion.cpp
+    src/ValidatedPlanner.cpp
     src/StateTimeSetup.cpp
     src/ArrivalTimeObjective.cpp
 )

@@ -11,7 +11,6 @@ add_library(stplan_planners
     src/WaitAndGoPlanner.cpp
     src/VelocityObstaclePlanner.cpp
     src/DynamicChannelPlanner.cpp
-    src/ValidatedPlanner.cpp
     src/OmplPlanners.cpp
 )
 add_library(stplan::planners ALIAS stplan_planners)

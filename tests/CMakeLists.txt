@@ -24,6 +24,8 @@ stplan_add_test(StateTimeMotionValidatorTest ompl_ext/StateTimeMotionValidatorTe
 stplan_add_test(StateTimeValidityCheckerTest ompl_ext/StateTimeValidityCheckerTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StaticObstaclesTest ompl_ext/StaticObstaclesTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(ArrivalTimeObjectiveTest ompl_ext/ArrivalTimeObjectiveTest.cpp LIBS stplan::ompl_ext)
+# StateTimeSetup's guard: checked with OMPL's planners and with stplan's own (which it leaves alone)
+stplan_add_test(StateTimeSetupTest ompl_ext/StateTimeSetupTest.cpp LIBS stplan::planners)
 
 # scenarios (the simulation generator and the dataset readers)
 stplan_add_test(SimulationGeneratorTest scenarios/SimulationGeneratorTest.cpp LIBS stplan::scenarios)

@@ -32,9 +32,9 @@
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/ompl_ext/ValidatedPlanner.h"
 #include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/planners/ValidatedPlanner.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
@@ -347,7 +347,7 @@ struct PlannerUnderTest
     ob::PlannerPtr planner;
     /** The raw OMPL planner inside a ValidatedPlanner (null for the others, and with --no-raw). */
     ob::PlannerPtr raw;
-    const planners::ValidatedPlanner *guard{nullptr};
+    const ext::ValidatedPlanner *guard{nullptr};
     double timeLimit{0.0};
     Tally wrapped;
     Tally rawTally;
@@ -356,11 +356,11 @@ struct PlannerUnderTest
 /** Whether the planner is an OMPL sampling planner (a ValidatedPlanner) or an X+TESDF around one. */
 bool isSampling(const ob::PlannerPtr &planner)
 {
-    if (dynamic_cast<const planners::ValidatedPlanner *>(planner.get()) != nullptr)
+    if (dynamic_cast<const ext::ValidatedPlanner *>(planner.get()) != nullptr)
         return true;
     const auto *optimizing = dynamic_cast<const planners::OptimizingPlanner *>(planner.get());
     return optimizing != nullptr &&
-           dynamic_cast<const planners::ValidatedPlanner *>(optimizing->getInnerPlanner().get()) != nullptr;
+           dynamic_cast<const ext::ValidatedPlanner *>(optimizing->getInnerPlanner().get()) != nullptr;
 }
 
 std::vector<PlannerUnderTest> makePlanners(const planners::PlannerRegistry &registry, const ToolOptions &options,
@@ -373,7 +373,7 @@ std::vector<PlannerUnderTest> makePlanners(const planners::PlannerRegistry &regi
         PlannerUnderTest entry;
         entry.name = name;
         entry.planner = registry.create(name, si);
-        entry.guard = dynamic_cast<const planners::ValidatedPlanner *>(entry.planner.get());
+        entry.guard = dynamic_cast<const ext::ValidatedPlanner *>(entry.planner.get());
         if (entry.guard != nullptr && options.raw)
             entry.raw = entry.guard->getInnerPlanner();
         entry.timeLimit = isSampling(entry.planner) ? options.samplingTimeLimit : options.timeLimit;

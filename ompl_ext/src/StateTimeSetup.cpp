@@ -1,11 +1,13 @@
 #include "stplan/ompl_ext/StateTimeSetup.h"
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/tools/config/SelfConfig.h>
 
 #include <cmath>
 
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
+#include "stplan/ompl_ext/ValidatedPlanner.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::ext
@@ -41,6 +43,24 @@ StateTimeSetup::StateTimeSetup(const WorkspaceBoundary &boundary, const RobotLim
     // Planners that step by the longest valid segment (RRT's range) get 1 % of the workspace's extent.
     si_->setStateValidityCheckingResolution(0.01);
     si_->setup();
+}
+
+void StateTimeSetup::setup()
+{
+    if (options_.validatePlanners)
+    {
+        // The planner SimpleSetup::setup() would otherwise make, made here so that it can be wrapped first.
+        if (!planner_ && pa_)
+            planner_ = pa_(si_);
+        if (!planner_)
+            planner_ = ompl::tools::SelfConfig::getDefaultPlanner(getGoal());
+        if (!isSelfValidating(planner_))
+        {
+            planner_ = std::make_shared<ValidatedPlanner>(si_, planner_);
+            configured_ = false;
+        }
+    }
+    ompl::geometric::SimpleSetup::setup();
 }
 
 void StateTimeSetup::setObstacles(MovingObstacles obstacles)

@@ -16,7 +16,7 @@
 
 #include <memory>
 
-#include "stplan/planners/ValidatedPlanner.h"
+#include "stplan/ompl_ext/ValidatedPlanner.h"
 
 namespace stplan::planners
 {
@@ -26,7 +26,7 @@ template <class P>
 PlannerRegistry::Allocator validated()
 {
     return [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
-    { return std::make_shared<ValidatedPlanner>(si, std::make_shared<P>(si)); };
+    { return std::make_shared<ext::ValidatedPlanner>(si, std::make_shared<P>(si)); };
 }
 
 /** OMPL 1.5.2's FMT keeps goalState_ across clear() (it then points into freed memory) and leaves it unset when no
@@ -71,7 +71,7 @@ std::vector<OmplPlanners::Entry> OmplPlanners::entries()
          [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
          {
              // OMPL's default BIT* is the k-nearest one, which renames itself (with a warning) unless so named.
-             auto planner = std::make_shared<ValidatedPlanner>(
+             auto planner = std::make_shared<ext::ValidatedPlanner>(
                  si, std::make_shared<ompl::geometric::BITstar>(si, "kBITstar"), "BITstar");
              // These two count BIT*'s vertex and sample containers, which it rebuilds while it prunes: read from
              // OMPL Benchmark's progress thread they crashed `stplan bench` (SIGSEGV in 4 of 4 one-second runs).

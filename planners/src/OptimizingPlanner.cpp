@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
+#include "stplan/ompl_ext/ValidatedPlanner.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -37,6 +38,9 @@ OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, 
         throw Exception(name + ": the inner planner must use the same SpaceInformation");
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
         throw Exception(name + ": the state space must be a stplan::spaces::StateTimeSpace");
+    // The back end falls back to the inner path when its own result is not valid, so that path must be valid.
+    if (!ext::isSelfValidating(inner_))
+        inner_ = std::make_shared<ext::ValidatedPlanner>(si, inner_);
     specs_ = inner_->getSpecs();
     // The inner planner's parameters under their own names, then the back end's.
     params().include(inner_->params());

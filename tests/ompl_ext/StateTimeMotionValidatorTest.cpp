@@ -6,6 +6,7 @@
 
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
+#include "common/SanitizerScale.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 
@@ -48,13 +49,14 @@ TEST(StateTimeMotionValidator, NeverAcceptsWhatDenseSamplingFindsInCollision)
     std::uniform_real_distribution<double> time(0.0, 5.0);
     std::uniform_real_distribution<double> duration(0.02, 0.6);
 
+    const int total = repetitions(100000);
     int segments = 0;
     int validCount = 0;
     int invalidCount = 0;
     int acceptedButSampledCollision = 0;
     int rejectedButSampledFree = 0;
     double worstRejectedClearance = 0.0;
-    while (segments < 100000)
+    while (segments < total)
     {
         // A fresh world every 1000 segments, so the test covers many obstacle layouts.
         const MovingObstacles obstacles = stplan::test::randomObstacles(engine, 16, 0.7);
@@ -96,8 +98,8 @@ TEST(StateTimeMotionValidator, NeverAcceptsWhatDenseSamplingFindsInCollision)
     EXPECT_GT(worstRejectedClearance, -std::sqrt(2.0) * 3.3e-3);
     EXPECT_LT(rejectedButSampledFree, segments / 100);
     // Both outcomes are well represented.
-    EXPECT_GT(validCount, 20000);
-    EXPECT_GT(invalidCount, 5000);
+    EXPECT_GT(validCount, total / 5);
+    EXPECT_GT(invalidCount, total / 20);
     RecordProperty("valid", validCount);
     RecordProperty("invalid", invalidCount);
     RecordProperty("rejected_but_sampled_free", rejectedButSampledFree);

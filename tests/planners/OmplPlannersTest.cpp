@@ -12,16 +12,16 @@
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/ArrivalTimeObjective.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/ompl_ext/ValidatedPlanner.h"
 #include "stplan/planners/OmplPlanners.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/planners/ValidatedPlanner.h"
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::ext;
 using namespace stplan::test;
+using stplan::ext::ValidatedPlanner;
 using stplan::planners::OmplPlanners;
 using stplan::planners::PlannerRegistry;
-using stplan::planners::ValidatedPlanner;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -15,6 +15,13 @@ OMPL_CLASS_FORWARD(StateTimeSetup);
     workspace and the robot's limits, and installs the exact StateTimeValidityChecker and StateTimeMotionValidator
     over one shared DynamicEnvironment. A closed-loop user calls setObstacles() and setQuery() every cycle.
 
+    OMPL's own planners assume that a motion valid one way is valid the other, which forward-only time breaks:
+    BKPIECE1, BiEST, SBL, RRTConnect and the PRMs report paths that run back in time. So setup() (which solve()
+    calls) puts every planner that does not check its own paths (see SelfValidatingPlanner) inside a
+    ValidatedPlanner, which cuts each reported path at its first segment the exact motion validator rejects. After
+    setup(), getPlanner() is that guard and its getInnerPlanner() the planner that was set. Options::validatePlanners
+    = false turns this off (for a planner known to check its paths, or to study what OMPL returns unguarded).
+
     \code
     stplan::ext::StateTimeSetup setup(boundary, {1.8, 0.3});
     setup.setObstacles(prediction);
@@ -31,6 +38,8 @@ public:
         double goalTolerance{0.3};
         /** Length of the time sampling window after the start, s (sampling planners draw times from it). */
         double horizon{5.0};
+        /** Wrap planners that do not check their own paths in a ValidatedPlanner at setup(). */
+        bool validatePlanners{true};
     };
 
     StateTimeSetup(const WorkspaceBoundary &boundary, const RobotLimits &limits, const Options &options);
@@ -43,6 +52,11 @@ public:
     const DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
     const RobotLimits &getLimits() const { return limits_; }
     const Options &getOptions() const { return options_; }
+
+    /** \brief SimpleSetup::setup(), after putting a planner that is not a SelfValidatingPlanner (also the one from
+        the planner allocator, or OMPL's default) inside a ValidatedPlanner, unless Options::validatePlanners is
+        false. */
+    void setup() override;
 
     /** \brief Replaces the obstacles that validity is checked against. */
     void setObstacles(MovingObstacles obstacles);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "stplan/ompl_ext/DynamicEnvironment.h"
+#include "stplan/ompl_ext/SelfValidatingPlanner.h"
 #include "stplan/optimization/TrajectoryOptimizer.h"
 
 namespace stplan::planners
@@ -32,7 +33,7 @@ OMPL_CLASS_FORWARD(OptimizingPlanner);
 
     @par External documentation
     H. Zhu, et al., Online State-Time Trajectory Planning Using Timed-ESDF in Highly Dynamic Environments, Section V. */
-class OptimizingPlanner : public ompl::base::Planner
+class OptimizingPlanner : public ompl::base::Planner, public ext::SelfValidatingPlanner
 {
 public:
     /** \brief Wraps inner (which must use the same SpaceInformation); name is the registered name, e.g. "RRT+TESDF".

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "stplan/ompl_ext/SelfValidatingPlanner.h"
 #include "stplan/planners/PlanningQuery.h"
 
 namespace stplan::planners
@@ -35,7 +36,7 @@ OMPL_CLASS_FORWARD(PolicyPlanner);
 
     @par External documentation
     docs/DESIGN.md Section 6 (the baselines); OMPL's guide to new planners, doc/markdown/newPlanner.md. */
-class PolicyPlanner : public ompl::base::Planner
+class PolicyPlanner : public ompl::base::Planner, public ext::SelfValidatingPlanner
 {
 public:
     /** \brief The velocity (m/s) to drive during [time, time + duration] (s) from position (m). The roll-out sets

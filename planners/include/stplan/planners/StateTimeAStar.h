@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "stplan/ompl_ext/SelfValidatingPlanner.h"
+
 namespace stplan::planners
 {
 OMPL_CLASS_FORWARD(StateTimeAStar);
@@ -36,7 +38,7 @@ OMPL_CLASS_FORWARD(StateTimeAStar);
 
     @par External documentation
     H. Zhu, et al., Online State-Time Trajectory Planning Using Timed-ESDF in Highly Dynamic Environments. */
-class StateTimeAStar : public ompl::base::Planner
+class StateTimeAStar : public ompl::base::Planner, public ext::SelfValidatingPlanner
 {
 public:
     /** \brief How g accumulates. */

@@ -2,6 +2,8 @@
 
 #include <ompl/base/Planner.h>
 
+#include "stplan/ompl_ext/SelfValidatingPlanner.h"
+
 namespace stplan::planners
 {
 OMPL_CLASS_FORWARD(StraightLinePlanner);
@@ -14,7 +16,7 @@ OMPL_CLASS_FORWARD(StraightLinePlanner);
     in the obstacle's way.)
 
     Requires a StateTimeSpace and a goal that is a StateTimeGoalRegion. */
-class StraightLinePlanner : public ompl::base::Planner
+class StraightLinePlanner : public ompl::base::Planner, public ext::SelfValidatingPlanner
 {
 public:
     explicit StraightLinePlanner(const ompl::base::SpaceInformationPtr &si);

@@ -1,4 +1,4 @@
-#include "stplan/planners/ValidatedPlanner.h"
+#include "stplan/ompl_ext/ValidatedPlanner.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -16,7 +16,7 @@
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
-namespace stplan::planners
+namespace stplan::ext
 {
 using spaces::StateTimeSpace;
 
@@ -76,7 +76,7 @@ bool ValidatedPlanner::startsAtAStart(const ompl::base::State *state) const
 void ValidatedPlanner::ensureObjective()
 {
     if (pdef_ && !pdef_->hasOptimizationObjective())
-        pdef_->setOptimizationObjective(std::make_shared<ext::ArrivalTimeObjective>(si_));
+        pdef_->setOptimizationObjective(std::make_shared<ArrivalTimeObjective>(si_));
 }
 
 void ValidatedPlanner::setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef)
@@ -270,4 +270,4 @@ void ValidatedPlanner::getPlannerData(ompl::base::PlannerData &data) const
     inner_->getPlannerData(data);
     data.properties["truncated_segments INTEGER"] = std::to_string(truncatedSegments_);
 }
-}  // namespace stplan::planners
+}  // namespace stplan::ext
