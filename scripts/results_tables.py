@@ -3,9 +3,12 @@
 
 Usage: /usr/bin/python3 scripts/results_tables.py RESULT_DIR [RESULT_DIR ...] > tables.md
 Folders that swept the same parameter are combined into one table (planners as columns); planners run with the
-oracle are named NAME-oracle.
+oracle are named NAME-oracle. Each parameter's tables end with a paired comparison of ST against every other
+planner on the same trials: per point and pooled, the trials ST reached the goal in and the other did not, the
+reverse, and the two-sided exact sign (McNemar) test's p-value.
 """
 import csv
+import math
 import os
 import sys
 from collections import OrderedDict
@@ -37,6 +40,62 @@ def early_collisions(directory, info):
     return counts
 
 
+REFERENCE = "ST"  # the planner the paired comparison is about
+
+
+def sign_test_p(b, c):
+    """Two-sided exact sign test (McNemar's test on the discordant pairs): the probability, if either planner is as
+    likely as the other to be the one that succeeds in a discordant pair, of a split at least as uneven as b : c."""
+    n = b + c
+    if n == 0:
+        return 1.0
+    tail = sum(math.comb(n, i) for i in range(min(b, c) + 1)) / 2 ** n
+    return min(1.0, 2.0 * tail)
+
+
+def trial_successes(directory, info):
+    """{(point, trial): {planner: success}} from a folder's runs.csv, the point being the swept value (the
+    scenario for a sequence sweep); planners of an oracle batch are named NAME-oracle."""
+    parameter = info.get("parameter", "")
+    key = parameter if parameter and parameter != "scenario" else "scenario"
+    suffix = "-oracle" if info.get("oracle") == "true" else ""
+    outcomes = {}
+    for r in read_csv(os.path.join(directory, "runs.csv")):
+        outcomes.setdefault((r[key], int(r["trial"])), {})[r["planner"] + suffix] = r["success"] == "1"
+    return outcomes
+
+
+def paired_counts(outcomes, points, other):
+    """(ST succeeded where other failed, the reverse, pairs) over the trials of points that both ran."""
+    b = c = n = 0
+    for (point, _trial), by_planner in outcomes.items():
+        if point not in points or REFERENCE not in by_planner or other not in by_planner:
+            continue
+        n += 1
+        b += by_planner[REFERENCE] and not by_planner[other]
+        c += by_planner[other] and not by_planner[REFERENCE]
+    return b, c, n
+
+
+def print_paired(parameter, outcomes, planners, values):
+    """The paired comparison table of ST against each other planner, per point and pooled."""
+    others = [p for p in planners if p != REFERENCE]
+    if REFERENCE not in planners or not others:
+        return
+    print(f"Paired on the same trials: {REFERENCE} reached the goal where the other did not / the reverse "
+          "(two-sided exact sign test p; pairs):\n")
+    print("| " + (LABELS.get(parameter, parameter) or "scenario") + " | " +
+          " | ".join(f"vs {p}" for p in others) + " |")
+    print("|---" * (len(others) + 1) + "|")
+    for label, points in [(SHORT.get(v, v), {v}) for v in values] + [("pooled", set(values))]:
+        cells = []
+        for p in others:
+            b, c, n = paired_counts(outcomes, points, p)
+            cells.append(f"{b} / {c} (p {sign_test_p(b, c):.2g}; {n})" if n else "")
+        print(f"| {label} | " + " | ".join(cells) + " |")
+    print()
+
+
 def cell(r):
     rate = 100 * float(r["success_rate"])
     low = 100 * float(r["success_low"])
@@ -49,11 +108,15 @@ def main():
         sys.exit("usage: results_tables.py RESULT_DIR [RESULT_DIR ...]")
     by_parameter = OrderedDict()
     early_by_parameter = {}
+    outcomes_by_parameter = {}
     for directory in sys.argv[1:]:
         parameter, rows = load(directory)
         by_parameter.setdefault(parameter, []).extend(rows)
         info = batch_info(directory)
         early_by_parameter.setdefault(parameter, {}).update(early_collisions(directory, info))
+        outcomes = outcomes_by_parameter.setdefault(parameter, {})
+        for point, by_planner in trial_successes(directory, info).items():
+            outcomes.setdefault(point, {}).update(by_planner)
     for parameter, rows in by_parameter.items():
         planners = list(OrderedDict((r["planner"], True) for r in rows))
         key = "scenario" if parameter == "scenario" else parameter
@@ -97,6 +160,7 @@ def main():
             print(f"| {p} | {total['trials']} | {total['goals']} | {total['collisions']} | {early.get(p, 0)} | "
                   f"{total['timeouts']} | {total['planner_failures']} |")
         print()
+        print_paired(parameter, outcomes_by_parameter.get(parameter, {}), planners, values)
 
 
 if __name__ == "__main__":
