@@ -51,6 +51,21 @@ public:
     }
 };
 
+/** OMPL 1.5.2's LazyPRM has a defaulted destructor: its roadmap's states are freed by clear() alone, so a LazyPRM
+    destroyed after a solve() leaks them (LeakSanitizer: 1,392 states over AllPlannersTest's 50 queries; the closed
+    loop makes one planner per trial). Free them when it is destroyed. Its solve() also leaks its one work state
+    whenever it throws "Could not find solution path"; that is out of reach here and is the suppression in
+    tests/sanitizers/SanitizerDefaults.cpp. */
+class RoadmapFreeingLazyPRM : public ompl::geometric::LazyPRM
+{
+public:
+    explicit RoadmapFreeingLazyPRM(const ompl::base::SpaceInformationPtr &si) : ompl::geometric::LazyPRM(si) {}
+    ~RoadmapFreeingLazyPRM() override { freeMemory(); }
+
+    RoadmapFreeingLazyPRM(const RoadmapFreeingLazyPRM &) = delete;
+    RoadmapFreeingLazyPRM &operator=(const RoadmapFreeingLazyPRM &) = delete;
+};
+
 const char *BACKWARD_GOAL_TREE =
     "checks goal-tree motions away from the goal root, the opposite of the path's direction, so goal-side "
     "segments run back in time and are cut off";
@@ -90,7 +105,7 @@ std::vector<OmplPlanners::Entry> OmplPlanners::entries()
         {"PRM", validated<ompl::geometric::PRM>(), "OMPL PRM (multi-query roadmap)",
          "undirected roadmap: an edge checked forwards in time is also walked backwards; such segments are cut "
          "off"},
-        {"LazyPRM", validated<ompl::geometric::LazyPRM>(), "OMPL LazyPRM",
+        {"LazyPRM", validated<RoadmapFreeingLazyPRM>(), "OMPL LazyPRM",
          "undirected roadmap with cached edge validity: an edge validated forwards can be reused backwards (such "
          "segments are cut off); edges that run back in time cost +inf both ways yet join roadmap components, and "
          "LazyPRM then throws 'Could not find solution path', so it rarely returns a path"},

@@ -64,9 +64,11 @@ TEST(BatchFiles, MergedShardsEqualTheSingleRun)
 {
     const auto singleDirectory = scratch("single");
     const auto mergedDirectory = scratch("merged");
+    // A budget ST-FE never uses up (0.1 s by default): the comparison must not depend on how fast the machine is
+    // (the sanitizer build is ten times slower).
     const std::vector<std::string> sweep = {"sweep",     "--param",        "obstacles=10,30", "--scenario", "sim",
                                             "--planner", "ST-FE,Straight", "--trials",        "4",          "--seed",
-                                            "3"};
+                                            "3",         "--set",          "time_limit=5"};
     auto single = sweep;
     single.insert(single.end(), {"--out", singleDirectory.string(), "--jobs", "2"});
     ASSERT_EQ(run(single), 0);

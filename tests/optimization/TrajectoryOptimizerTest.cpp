@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/SanitizerScale.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/PathMetrics.h"
@@ -76,7 +77,11 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
     const TrajectoryOptimizer optimizer;
     const ext::ConstantVelocityPredictor predictor;
     const std::vector<std::pair<std::string, int>> scenarios = {
-        {"sim", 300}, {"students001", 250}, {"students003", 250}, {"crowds_zara01", 100}, {"biwi_hotel", 100}};
+        {"sim", stplan::test::repetitions(300)},
+        {"students001", stplan::test::repetitions(250)},
+        {"students003", stplan::test::repetitions(250)},
+        {"crowds_zara01", stplan::test::repetitions(100)},
+        {"biwi_hotel", stplan::test::repetitions(100)}};
     std::mt19937_64 engine(2024);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     Tally total;
@@ -168,7 +173,7 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
         total.reductions.insert(total.reductions.end(), tally.reductions.begin(), tally.reductions.end());
         total.solveMs.insert(total.solveMs.end(), tally.solveMs.begin(), tally.solveMs.end());
     }
-    ASSERT_GE(total.inputs, 1000);
+    ASSERT_GE(total.inputs, stplan::test::repetitions(1000));
     EXPECT_GE(total.validOutputs, total.validInputs);
     EXPECT_LT(total.outputAcceleration, total.inputAcceleration);
     const double medianReduction = median(total.reductions);

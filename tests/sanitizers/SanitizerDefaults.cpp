@@ -18,8 +18,14 @@ extern "C"
     }
 
     // Leaks in third-party libraries, each one checked to be a defect there and not in stplan.
+    // - OMPL 1.5.2's LazyPRM::solve() allocates a work state, and frees it only on its normal return: when
+    //   constructSolution() throws "Could not find solution path" (start and goal in one roadmap component that
+    //   only infinite-cost, backward-in-time edges join; ValidatedPlanner catches it as a failed query), the state
+    //   leaks, 16 bytes and its components per throw (48 throws in AllPlannersTest's LazyPRM case). The roadmap's
+    //   own states, which its defaulted destructor also leaked, are freed by stplan's RoadmapFreeingLazyPRM
+    //   (planners/src/OmplPlanners.cpp), so they are not suppressed.
     const char *__lsan_default_suppressions()
     {
-        return "";
+        return "leak:ompl::geometric::LazyPRM::solve\n";
     }
 }
