@@ -23,7 +23,11 @@ using spaces::StateTimeSpace;
 namespace
 {
 constexpr double INF = std::numeric_limits<double>::infinity();
+/** With goal_reach = disc, GoalReached may aim for the disc of this fraction of the goal tolerance around the goal
+    (well inside the tolerance, so that the closed loop's own goal test is met with room to spare). */
+constexpr double GOAL_REACH_FRACTION = 0.5;
 using CostMode = StateTimeAStar::CostMode;
+using PlacementScore = StateTimeAStar::PlacementScore;
 
 /** One motion primitive of PlaceNode: a velocity held for a duration. */
 struct Primitive
@@ -51,11 +55,11 @@ struct Node
     bool closed;
 };
 
-/** The motion primitives of PlaceNode: P headings at full speed (vMax on the longer axis) times Q durations up to
-    maxDuration, then Q waits when allowed. Without waits, only the headings that make progress along the query's
-    start-goal line are kept. */
-std::vector<Primitive> motionPrimitives(int headings, int durations, double maxDuration, bool allowWait, double vMax,
-                                        const Eigen::Vector2d &startToGoal)
+/** The motion primitives of PlaceNode: P headings, each at `speeds` speeds (full speed, vMax on the longer axis,
+    times k / speeds, k = speeds..1), times Q durations up to maxDuration, then Q waits when allowed. Without waits,
+    only the headings that make progress along the query's start-goal line are kept. */
+std::vector<Primitive> motionPrimitives(int headings, int speeds, int durations, double maxDuration, bool allowWait,
+                                        double vMax, const Eigen::Vector2d &startToGoal)
 {
     std::vector<Primitive> primitives;
     const double pi = std::acos(-1.0);
@@ -63,12 +67,14 @@ std::vector<Primitive> motionPrimitives(int headings, int durations, double maxD
     {
         const double angle = 2.0 * pi * j / headings;
         const Eigen::Vector2d heading(std::cos(angle), std::sin(angle));
-        const double speed = vMax / std::max(std::abs(heading.x()), std::abs(heading.y()));
+        const double fullSpeed = vMax / std::max(std::abs(heading.x()), std::abs(heading.y()));
         const bool progresses = startToGoal.dot(heading) > 1e-12;
         if (!progresses && !allowWait)
             continue;
-        for (int q = 1; q <= durations; ++q)
-            primitives.push_back({heading * speed, maxDuration * q / durations, heading, progresses});
+        for (int k = speeds; k >= 1; --k)
+            for (int q = 1; q <= durations; ++q)
+                primitives.push_back(
+                    {heading * (fullSpeed * k / speeds), maxDuration * q / durations, heading, progresses});
     }
     if (allowWait)
         for (int q = 1; q <= durations; ++q)
@@ -112,6 +118,10 @@ struct SearchSettings
     double timeStep;
     int sliceCount;
     CostMode costMode;
+    PlacementScore placementScore;
+    /** Radius of the disc around the goal that GoalReached may aim for when the goal point itself is blocked, m
+        (0: the goal point only). */
+    double goalReachRadius;
 };
 
 /** One planning call's A* over the timed triangle graph (Alg. 1), from the start node (slice 0) until GoalReached,
@@ -126,6 +136,8 @@ public:
         int reached{-1};
         /** When the direct motion from reached arrives at the goal, s. */
         double goalArrival{0.0};
+        /** Where it arrives: the goal, or a point of the goal-reach disc. */
+        Eigen::Vector2d goalPoint{0.0, 0.0};
         /** The first node popped at the horizon, or -1. */
         int horizonNode{-1};
         /** The node nearest the goal. */
@@ -186,7 +198,7 @@ public:
             nodes_[n].closed = true;
             const Node node = nodes_[n];  // copy: nodes may grow below
             fromState()->set(node.position, node.velocity, node.time);
-            if (goalReached(node, &outcome.goalArrival))
+            if (goalReached(node, &outcome.goalArrival, &outcome.goalPoint))
             {
                 outcome.reached = n;
                 break;
@@ -236,20 +248,47 @@ private:
     }
 
     /** GoalReached: a straight motion from the node (held in from_) to the goal at full admissible speed, checked
-        exactly. *arrival is when it arrives, s. */
-    bool goalReached(const Node &node, double *arrival)
+        exactly; when that is blocked and a goal-reach radius is set, the same to the nearest point of that disc
+        around the goal. *arrival is when it arrives, s, and *point where. */
+    bool goalReached(const Node &node, double *arrival, Eigen::Vector2d *point)
     {
+        if (reaches(node, goal_, arrival))
+        {
+            *point = goal_;
+            return true;
+        }
         const Eigen::Vector2d toGoal = goal_ - node.position;
-        const double goalDuration = toGoal.cwiseAbs().maxCoeff() / settings_.vMax;
-        if (goalDuration <= 1e-12)
+        const double distance = toGoal.norm();
+        if (settings_.goalReachRadius <= 0.0)
+            return false;
+        if (distance <= settings_.goalReachRadius)
+        {
+            *arrival = node.time;
+            *point = node.position;
+            return true;
+        }
+        const Eigen::Vector2d edge = goal_ - toGoal * (settings_.goalReachRadius / distance);
+        if (!reaches(node, edge, arrival))
+            return false;
+        *point = edge;
+        return true;
+    }
+
+    /** Whether the straight motion from the node (held in from_) to target at full admissible speed passes the
+        exact validator; *arrival is when it arrives, s. */
+    bool reaches(const Node &node, const Eigen::Vector2d &target, double *arrival)
+    {
+        const Eigen::Vector2d step = target - node.position;
+        const double duration = step.cwiseAbs().maxCoeff() / settings_.vMax;
+        if (duration <= 1e-12)
         {
             *arrival = node.time;
             return true;
         }
-        toState()->set(goal_, toGoal / goalDuration, node.time + goalDuration);
+        toState()->set(target, step / duration, node.time + duration);
         if (!si_->checkMotion(from_, to_))
             return false;
-        *arrival = node.time + goalDuration;
+        *arrival = node.time + duration;
         return true;
     }
 
@@ -281,15 +320,21 @@ private:
         return targets;
     }
 
-    /** The primitives by decreasing score cos(v', p_rg) + |v'| tau, into order_. */
+    /** The primitives by decreasing score, into order_: the paper's cos(v', p_rg) + |v'| tau, or the distance to
+        the goal the motion gains, m (ties: the shorter motion first). */
     void rankPrimitives(const Node &node)
     {
-        const Eigen::Vector2d toGoalUnit = (goal_ - node.position).normalized();
+        const Eigen::Vector2d toGoal = goal_ - node.position;
+        const Eigen::Vector2d toGoalUnit = toGoal.normalized();
+        const double distance = toGoal.norm();
         order_.clear();
         for (std::size_t c = 0; c < primitives_.size(); ++c)
         {
             const auto &primitive = primitives_[c];
-            const double score = toGoalUnit.dot(primitive.heading) + primitive.velocity.norm() * primitive.duration;
+            const Eigen::Vector2d motion = primitive.velocity * primitive.duration;
+            const double score = settings_.placementScore == PlacementScore::PAPER
+                                     ? toGoalUnit.dot(primitive.heading) + motion.norm()
+                                     : distance - (toGoal - motion).norm() - 1e-9 * primitive.duration;
             order_.emplace_back(-score, static_cast<int>(c));
         }
         std::sort(order_.begin(), order_.end());
@@ -392,7 +437,7 @@ private:
 std::shared_ptr<ompl::geometric::PathGeometric> backtrack(const ompl::base::SpaceInformationPtr &si,
                                                           const std::vector<Node> &nodes, int last, int reached,
                                                           double goalArrival, const ompl::base::State *startState,
-                                                          const Eigen::Vector2d &goal)
+                                                          const Eigen::Vector2d &goalPoint)
 {
     std::vector<int> chain;
     for (int n = last; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent)
@@ -412,8 +457,8 @@ std::shared_ptr<ompl::geometric::PathGeometric> backtrack(const ompl::base::Spac
     if (reached >= 0 && goalArrival > nodes[static_cast<std::size_t>(reached)].time)
     {
         const auto &node = nodes[static_cast<std::size_t>(reached)];
-        const Eigen::Vector2d velocity = (goal - node.position) / (goalArrival - node.time);
-        state->as<StateTimeSpace::StateType>()->set(goal, velocity, goalArrival);
+        const Eigen::Vector2d velocity = (goalPoint - node.position) / (goalArrival - node.time);
+        state->as<StateTimeSpace::StateType>()->set(goalPoint, velocity, goalArrival);
         path->append(state);
     }
     si->freeState(state);
@@ -456,6 +501,11 @@ StateTimeAStar::StateTimeAStar(const ompl::base::SpaceInformationPtr &si) : ompl
     declareParam<std::string>("cost_mode", this, &StateTimeAStar::setCostMode, &StateTimeAStar::getCostMode,
                               "navi_gate,navi_distance,time");
     declareParam<bool>("allow_wait", this, &StateTimeAStar::setAllowWait, &StateTimeAStar::getAllowWait, "0,1");
+    declareParam<std::string>("placement_score", this, &StateTimeAStar::setPlacementScore,
+                              &StateTimeAStar::getPlacementScore, "paper,progress");
+    declareParam<int>("speeds", this, &StateTimeAStar::setSpeeds, &StateTimeAStar::getSpeeds, "1:1:10");
+    declareParam<std::string>("goal_reach", this, &StateTimeAStar::setGoalReach, &StateTimeAStar::getGoalReach,
+                              "point,disc");
 }
 
 StateTimeAStar::~StateTimeAStar() = default;
@@ -526,6 +576,40 @@ void StateTimeAStar::setAllowWait(bool allow)
     allowWait_ = allow;
 }
 
+void StateTimeAStar::setPlacementScore(const std::string &score)
+{
+    if (score == "paper")
+        placementScore_ = PlacementScore::PAPER;
+    else if (score == "progress")
+        placementScore_ = PlacementScore::PROGRESS;
+    else
+        throw Exception("ST-FE: placement_score must be paper or progress, not " + score);
+}
+
+std::string StateTimeAStar::getPlacementScore() const
+{
+    return placementScore_ == PlacementScore::PAPER ? "paper" : "progress";
+}
+
+void StateTimeAStar::setSpeeds(int speeds)
+{
+    if (speeds < 1 || speeds > 10)
+        throw Exception("ST-FE: speeds must be in [1, 10]");
+    speeds_ = speeds;
+}
+
+void StateTimeAStar::setGoalReach(const std::string &reach)
+{
+    if (reach != "point" && reach != "disc")
+        throw Exception("ST-FE: goal_reach must be point or disc, not " + reach);
+    goalReachDisc_ = reach == "disc";
+}
+
+std::string StateTimeAStar::getGoalReach() const
+{
+    return goalReachDisc_ ? "disc" : "point";
+}
+
 std::size_t StateTimeAStar::getNodeCount() const
 {
     return search_ ? search_->nodes.size() : 0;
@@ -562,14 +646,18 @@ ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTermina
 
     // The progress rule of the motion primitives is along the query's start-goal line.
     TimedGraphAStar astar(
-        si_, *query.checker->getEnvironment(), {vMax, timeStep_, sliceCount, costMode_}, *start, goal,
-        motionPrimitives(headings_, durations_, maxDuration_, allowWait_, vMax, goal - start->position()),
+        si_, *query.checker->getEnvironment(),
+        {vMax, timeStep_, sliceCount, costMode_, placementScore_,
+         goalReachDisc_ ? GOAL_REACH_FRACTION * query.goal->getThreshold() : 0.0},
+        *start, goal,
+        motionPrimitives(headings_, speeds_, durations_, maxDuration_, allowWait_, vMax, goal - start->position()),
         &search_->nodes);
     const TimedGraphAStar::Outcome outcome = astar.run(ptc);
     search_->goalArrival = outcome.goalArrival;
     search_->goalNode = outcome.reached;
     const int last = outcome.last();
-    const auto path = backtrack(si_, search_->nodes, last, outcome.reached, outcome.goalArrival, query.start, goal);
+    const auto path =
+        backtrack(si_, search_->nodes, last, outcome.reached, outcome.goalArrival, query.start, outcome.goalPoint);
 
     if (outcome.reached >= 0)
     {

@@ -5,7 +5,11 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
@@ -283,4 +287,89 @@ TEST(StateTimeAStar, IsRegisteredAsStFe)
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
     const auto setup = squareSetup(MovingObstacles());
     EXPECT_EQ(registry.create("ST-FE", setup->getSpaceInformation())->getName(), "ST-FE");
+}
+
+namespace
+{
+/** ST-FE on the square among obstacles, from start to goal (both at rest at t = 0), with the given parameters. */
+std::shared_ptr<StateTimeSetup> solvedWith(const MovingObstacles &obstacles, const Eigen::Vector2d &start,
+                                           const Eigen::Vector2d &goal,
+                                           const std::vector<std::pair<std::string, std::string>> &parameters,
+                                           ob::PlannerStatus *status)
+{
+    auto setup = squareSetup(obstacles);
+    for (const auto &[name, value] : parameters)
+        EXPECT_TRUE(setup->getPlanner()->params().setParam(name, value)) << name << " = " << value;
+    setup->setQuery(start, {0.0, 0.0}, 0.0, goal);
+    *status = setup->solve(5.0);
+    return setup;
+}
+
+/** The fraction of the first segment's length that brings the path closer to the goal. */
+double firstSegmentProgress(const og::PathGeometric &path, const Eigen::Vector2d &goal)
+{
+    const Eigen::Vector2d a = stateAt(path, 0)->position();
+    const Eigen::Vector2d b = stateAt(path, 1)->position();
+    return ((goal - a).norm() - (goal - b).norm()) / (b - a).norm();
+}
+}  // namespace
+
+// Issue 12: the paper's placement score adds a unitless cosine to the metres moved in any direction, so from the
+// start the diagonal (sqrt(2) vMax) beats the straight motion towards the goal; the progress score ranks motions by
+// the distance to the goal they gain.
+TEST(StateTimeAStar, ProgressPlacementLeavesTheStartEdgeTowardsTheGoal)
+{
+    // A disc that crosses the straight line where the robot would be at full speed, so the search must expand.
+    const MovingObstacles obstacles({movingDisc(1, {6.0, 9.0}, {0.0, -1.2}, 0.5)});
+    const Eigen::Vector2d start(0.0, 5.0);
+    const Eigen::Vector2d goal(10.0, 5.0);
+    ob::PlannerStatus status;
+    const auto progress = solvedWith(obstacles, start, goal, {{"placement_score", "progress"}}, &status);
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(everySegmentValid(*progress));
+    EXPECT_GT(firstSegmentProgress(progress->getSolutionPath(), goal), 0.95);
+
+    const auto paper = solvedWith(obstacles, start, goal, {{"placement_score", "paper"}}, &status);
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_LT(firstSegmentProgress(paper->getSolutionPath(), goal), 0.8);  // the diagonal
+    EXPECT_THROW(progress->getPlanner()->as<StateTimeAStar>()->setPlacementScore("cosine"), stplan::Exception);
+}
+
+// Issue 12: more than one speed per heading. With speeds = 2 the half-speed primitives are there and every segment
+// stays within the per-axis limit.
+TEST(StateTimeAStar, SlowerSpeedsAreOfferedAndStayWithinTheLimit)
+{
+    auto setup = squareSetup(MovingObstacles({movingDisc(1, {5.0, 5.0}, {0.0, 0.0}, 0.5)}));
+    auto *planner = setup->getPlanner()->as<StateTimeAStar>();
+    planner->setSpeeds(2);
+    EXPECT_EQ(planner->getSpeeds(), 2);
+    EXPECT_THROW(planner->setSpeeds(0), stplan::Exception);
+    setup->setQuery({1.0, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0});
+    ASSERT_EQ(setup->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(everySegmentValid(*setup));
+    const auto &path = setup->getSolutionPath();
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    {
+        const Eigen::Vector2d step = stateAt(path, i + 1)->position() - stateAt(path, i)->position();
+        EXPECT_LE(step.cwiseAbs().maxCoeff() / (stateAt(path, i + 1)->time() - stateAt(path, i)->time()),
+                  1.8 * (1.0 + 1e-9));
+    }
+}
+
+// Issue 12: GoalReached needed a clear straight motion to the goal point itself; with goal_reach = disc, a point of
+// the disc of half the tolerance around it is enough, so a goal point a parked obstacle grazes is still reached.
+TEST(StateTimeAStar, GoalDiscIsReachedWhereTheGoalPointIsBlocked)
+{
+    const MovingObstacles obstacles({movingDisc(1, {9.2, 5.0}, {0.0, 0.0})});  // 0.2 m from the goal: inside it
+    const Eigen::Vector2d goal(9.0, 5.0);
+    ob::PlannerStatus status;
+    const auto point = solvedWith(obstacles, {1.0, 5.0}, goal, {{"goal_reach", "point"}}, &status);
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    const auto disc = solvedWith(obstacles, {1.0, 5.0}, goal, {{"goal_reach", "disc"}}, &status);
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(everySegmentValid(*disc));
+    const auto &path = disc->getSolutionPath();
+    const Eigen::Vector2d end = stateAt(path, path.getStateCount() - 1)->position();
+    EXPECT_LE((end - goal).norm(), 0.15 + 1e-9);
+    EXPECT_TRUE(disc->getProblemDefinition()->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
 }

@@ -19,9 +19,10 @@ OMPL_CLASS_FORWARD(StateTimeAStar);
     obstacles' constant-velocity predictions plus fixed boundary vertices. A search node is a (face, slice) pair
     holding a state (p, v, t): at most one node per face per slice, which keeps the dual graph sparse. Expanding a
     node in face F places one node for F itself and for each face across an edge of F (PlaceNode): among P headings
-    at full speed (vMax on the longer axis) and Q durations up to max_duration, plus waits when allowed, the
-    candidate with the best score cos(v', p_rg) + |v'| tau whose motion passes the exact motion validator and ends
-    inside that face, moved to its own time. The edge cost is NaviCost (or elapsed time), the heuristic the
+    at full speed (vMax on the longer axis; optionally slower speeds too) and Q durations up to max_duration, plus
+    waits when allowed, the candidate with the best score (the paper's cos(v', p_rg) + |v'| tau, or the distance to
+    the goal gained) whose motion passes the exact motion validator and ends inside that face, moved to its own
+    time. The edge cost is NaviCost (or elapsed time), the heuristic the
     distance to the goal. A node from which a straight, exactly checked motion reaches the goal ends the search
     with an exact solution. When a node beyond the horizon is popped, or OPEN runs out, the path to it (or to the
     node nearest the goal) is returned as an approximate solution.
@@ -50,6 +51,15 @@ public:
         NAVI_DISTANCE,
         /** Elapsed time, with the shortest admissible travel time as heuristic. */
         TIME
+    };
+
+    /** \brief How PlaceNode ranks the motion primitives. */
+    enum class PlacementScore
+    {
+        /** The paper's cos(v', p_rg) + |v'| tau: a unitless cosine plus the metres moved in any direction. */
+        PAPER,
+        /** The distance to the goal the motion gains, m; of equal gains the shorter motion first. */
+        PROGRESS
     };
 
     explicit StateTimeAStar(const ompl::base::SpaceInformationPtr &si);
@@ -84,6 +94,17 @@ public:
     void setAllowWait(bool allow);
     bool getAllowWait() const { return allowWait_; }
 
+    /** \brief "paper" (default) or "progress" (placement_score): how the primitives are ranked. */
+    void setPlacementScore(const std::string &score);
+    std::string getPlacementScore() const;
+    /** \brief Speeds per heading, 1..10 (speeds): full speed times k / speeds, k = speeds..1; 1 is full speed only. */
+    void setSpeeds(int speeds);
+    int getSpeeds() const { return speeds_; }
+    /** \brief "point" (default): GoalReached needs a clear straight motion to the goal itself; "disc": when that is
+        blocked, one to the disc of half the goal tolerance around the goal is enough (goal_reach). */
+    void setGoalReach(const std::string &reach);
+    std::string getGoalReach() const;
+
     /** \brief Nodes created by the last solve (for benchmarks and tests). */
     std::size_t getNodeCount() const;
 
@@ -98,5 +119,8 @@ private:
     double maxDuration_{1.0};
     CostMode costMode_{CostMode::NAVI_GATE};
     bool allowWait_{true};
+    PlacementScore placementScore_{PlacementScore::PAPER};
+    int speeds_{1};
+    bool goalReachDisc_{false};
 };
 }  // namespace stplan::planners
