@@ -119,6 +119,8 @@ struct SearchSettings
     int sliceCount;
     CostMode costMode;
     PlacementScore placementScore;
+    /** Cost of every second a step takes, added to the step cost in the NaviCost modes, m/s (0: the paper's). */
+    double timeWeight;
     /** Radius of the disc around the goal that GoalReached may aim for when the goal point itself is blocked, m
         (0: the goal point only). */
     double goalReachRadius;
@@ -240,7 +242,11 @@ private:
     StateTimeSpace::StateType *toState() { return to_->as<StateTimeSpace::StateType>(); }
     double heuristicAt(const Eigen::Vector2d &p) const
     {
-        return heuristic(settings_.costMode, goal_, p, settings_.vMax);
+        // The time term's part: the shortest admissible travel time, weighted (0 in TIME mode, which is all time).
+        const double time = settings_.costMode == CostMode::TIME
+                                ? 0.0
+                                : settings_.timeWeight * (goal_ - p).cwiseAbs().maxCoeff() / settings_.vMax;
+        return heuristic(settings_.costMode, goal_, p, settings_.vMax) + time;
     }
     double radiusOf(int label) const
     {
@@ -389,7 +395,9 @@ private:
     {
         const int endFace = graph_.slice(landing.slice).locate(landing.position);
         const double step = primitive.velocity.norm() * primitive.duration;
-        const double g = node.g + stepCost(settings_.costMode, step, primitive.duration, target.width, target.radius);
+        const double timeCost = settings_.costMode == CostMode::TIME ? 0.0 : settings_.timeWeight * primitive.duration;
+        const double g =
+            node.g + stepCost(settings_.costMode, step, primitive.duration, target.width, target.radius) + timeCost;
         const auto found = index_.find(key(landing.slice, endFace));
         if (found != index_.end() && nodes_[static_cast<std::size_t>(found->second)].g <= g)
             return false;
@@ -503,6 +511,8 @@ StateTimeAStar::StateTimeAStar(const ompl::base::SpaceInformationPtr &si) : ompl
     declareParam<bool>("allow_wait", this, &StateTimeAStar::setAllowWait, &StateTimeAStar::getAllowWait, "0,1");
     declareParam<std::string>("placement_score", this, &StateTimeAStar::setPlacementScore,
                               &StateTimeAStar::getPlacementScore, "paper,progress");
+    declareParam<double>("time_weight", this, &StateTimeAStar::setTimeWeight, &StateTimeAStar::getTimeWeight,
+                         "0.:0.1:10.");
     declareParam<int>("speeds", this, &StateTimeAStar::setSpeeds, &StateTimeAStar::getSpeeds, "1:1:10");
     declareParam<std::string>("goal_reach", this, &StateTimeAStar::setGoalReach, &StateTimeAStar::getGoalReach,
                               "point,disc");
@@ -591,6 +601,13 @@ std::string StateTimeAStar::getPlacementScore() const
     return placementScore_ == PlacementScore::PAPER ? "paper" : "progress";
 }
 
+void StateTimeAStar::setTimeWeight(double weight)
+{
+    if (!(weight >= 0.0 && weight <= 100.0))
+        throw Exception("ST-FE: time_weight must be in [0, 100] m/s");
+    timeWeight_ = weight;
+}
+
 void StateTimeAStar::setSpeeds(int speeds)
 {
     if (speeds < 1 || speeds > 10)
@@ -647,7 +664,7 @@ ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTermina
     // The progress rule of the motion primitives is along the query's start-goal line.
     TimedGraphAStar astar(
         si_, *query.checker->getEnvironment(),
-        {vMax, timeStep_, sliceCount, costMode_, placementScore_,
+        {vMax, timeStep_, sliceCount, costMode_, placementScore_, timeWeight_,
          goalReachDisc_ ? GOAL_REACH_FRACTION * query.goal->getThreshold() : 0.0},
         *start, goal,
         motionPrimitives(headings_, speeds_, durations_, maxDuration_, allowWait_, vMax, goal - start->position()),

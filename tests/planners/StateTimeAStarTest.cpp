@@ -373,3 +373,24 @@ TEST(StateTimeAStar, GoalDiscIsReachedWhereTheGoalPointIsBlocked)
     EXPECT_LE((end - goal).norm(), 0.15 + 1e-9);
     EXPECT_TRUE(disc->getProblemDefinition()->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
 }
+
+// Issue 12: under NaviCost a wait costs nothing, so with the progress score a search whose way a parked obstacle
+// blocks drives up to it and fills the slices with free waits there until the horizon ends it with a partial path.
+// A cost per second (time_weight) makes idling cost what it costs the robot, and the detour is found.
+TEST(StateTimeAStar, TimeWeightKeepsTheSearchFromIdlingInFrontOfAParkedObstacle)
+{
+    const MovingObstacles obstacles({movingDisc(1, {5.0, 5.0}, {0.0, 0.0}, 0.5)});
+    const Eigen::Vector2d goal(10.0, 5.0);
+    ob::PlannerStatus status;
+    const auto idle =
+        solvedWith(obstacles, {0.0, 5.0}, goal, {{"placement_score", "progress"}, {"time_weight", "0"}}, &status);
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    const auto weighted =
+        solvedWith(obstacles, {0.0, 5.0}, goal, {{"placement_score", "progress"}, {"time_weight", "1.8"}}, &status);
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(everySegmentValid(*weighted));
+    const auto &path = weighted->getSolutionPath();
+    // No longer than the straight line at full speed plus a second.
+    EXPECT_LT(stateAt(path, path.getStateCount() - 1)->time(), 10.0 / 1.8 + 1.0);
+    EXPECT_THROW(weighted->getPlanner()->as<StateTimeAStar>()->setTimeWeight(-1.0), stplan::Exception);
+}

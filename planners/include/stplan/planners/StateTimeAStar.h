@@ -97,6 +97,11 @@ public:
     /** \brief "paper" (default) or "progress" (placement_score): how the primitives are ranked. */
     void setPlacementScore(const std::string &score);
     std::string getPlacementScore() const;
+    /** \brief Cost per second of every step, m/s, in [0, 100] (time_weight), added to NaviCost (not to the TIME
+        mode); the heuristic adds it times the shortest admissible travel time. 0 (default) is the paper's cost, under
+        which a wait is free. */
+    void setTimeWeight(double weight);
+    double getTimeWeight() const { return timeWeight_; }
     /** \brief Speeds per heading, 1..10 (speeds): full speed times k / speeds, k = speeds..1; 1 is full speed only. */
     void setSpeeds(int speeds);
     int getSpeeds() const { return speeds_; }
@@ -121,6 +126,7 @@ private:
     bool allowWait_{true};
     PlacementScore placementScore_{PlacementScore::PAPER};
     int speeds_{1};
+    double timeWeight_{0.0};
     bool goalReachDisc_{false};
 };
 }  // namespace stplan::planners
