@@ -338,9 +338,10 @@ private:
         {
             const auto &primitive = primitives_[c];
             const Eigen::Vector2d motion = primitive.velocity * primitive.duration;
-            const double score = settings_.placementScore == PlacementScore::PAPER
-                                     ? toGoalUnit.dot(primitive.heading) + motion.norm()
-                                     : distance - (toGoal - motion).norm() - 1e-9 * primitive.duration;
+            const double score =
+                settings_.placementScore == PlacementScore::PAPER
+                    ? toGoalUnit.dot(primitive.heading) + primitive.velocity.norm() * primitive.duration
+                    : distance - (toGoal - motion).norm() - 1e-9 * primitive.duration;
             order_.emplace_back(-score, static_cast<int>(c));
         }
         std::sort(order_.begin(), order_.end());
