@@ -19,10 +19,16 @@ from plot_results import LABELS, SHORT, batch_info, load, read_csv, seconds  # n
 EARLY = 0.5  # s: a collision this soon after the start is counted as one at the start
 
 
-def early_collisions(directory, info):
+def point_of(r, parameter):
+    """The sweep point of a summary or runs row: its value of the swept setting, or its scenario (a sequence sweep,
+    or a plain eval)."""
+    return r[parameter] if parameter and parameter in r else r["scenario"]
+
+
+def early_collisions(directory, info, runs):
     """Collisions within EARLY s of the trial's start, per planner (NAME-oracle for oracle batches): the robot
     was still at the start, on the square's edge, where re-entering obstacles appear unannounced. A trial's end
-    is the last sample of its executed path; info is the folder's batch_info."""
+    is the last sample of its executed path; info is the folder's batch_info, runs its runs.csv rows."""
     parameter = info.get("parameter", "")
     last = {}
     with open(os.path.join(directory, "trajectories.csv"), newline="") as f:
@@ -30,7 +36,7 @@ def early_collisions(directory, info):
             last[(r["sweep_value"], r["planner"], r["trial"])] = float(r["t"])
     suffix = "-oracle" if info.get("oracle") == "true" else ""
     counts = {}
-    for r in read_csv(os.path.join(directory, "runs.csv")):
+    for r in runs:
         if r["outcome"] != "collision":
             continue
         end = last.get((r[parameter] if parameter else "", r["planner"], r["trial"]))
@@ -53,15 +59,14 @@ def sign_test_p(b, c):
     return min(1.0, 2.0 * tail)
 
 
-def trial_successes(directory, info):
-    """{(point, trial): {planner: success}} from a folder's runs.csv, the point being the swept value (the
-    scenario for a sequence sweep); planners of an oracle batch are named NAME-oracle."""
+def trial_successes(info, runs):
+    """{(point, trial): {planner: success}} from a folder's runs.csv rows (point_of); planners of an oracle batch
+    are named NAME-oracle."""
     parameter = info.get("parameter", "")
-    key = parameter if parameter and parameter != "scenario" else "scenario"
     suffix = "-oracle" if info.get("oracle") == "true" else ""
     outcomes = {}
-    for r in read_csv(os.path.join(directory, "runs.csv")):
-        outcomes.setdefault((r[key], int(r["trial"])), {})[r["planner"] + suffix] = r["success"] == "1"
+    for r in runs:
+        outcomes.setdefault((point_of(r, parameter), int(r["trial"])), {})[r["planner"] + suffix] = r["success"] == "1"
     return outcomes
 
 
@@ -113,14 +118,14 @@ def main():
         parameter, rows = load(directory)
         by_parameter.setdefault(parameter, []).extend(rows)
         info = batch_info(directory)
-        early_by_parameter.setdefault(parameter, {}).update(early_collisions(directory, info))
+        runs = read_csv(os.path.join(directory, "runs.csv"))
+        early_by_parameter.setdefault(parameter, {}).update(early_collisions(directory, info, runs))
         outcomes = outcomes_by_parameter.setdefault(parameter, {})
-        for point, by_planner in trial_successes(directory, info).items():
+        for point, by_planner in trial_successes(info, runs).items():
             outcomes.setdefault(point, {}).update(by_planner)
     for parameter, rows in by_parameter.items():
         planners = list(OrderedDict((r["planner"], True) for r in rows))
-        key = "scenario" if parameter == "scenario" else parameter
-        values = list(OrderedDict((r[key] if key in r else r["scenario"], True) for r in rows))
+        values = list(OrderedDict((point_of(r, parameter), True) for r in rows))
         print(f"### {LABELS.get(parameter, parameter or 'evaluation')}\n")
         print(f"Each cell: success rate [Wilson 95 % interval]; mean time cost (a failure counts "
               f"{seconds(rows, 'max_time')}). "
@@ -131,7 +136,7 @@ def main():
         for v in values:
             cells = []
             for p in planners:
-                match = [r for r in rows if r["planner"] == p and (r.get(key, r["scenario"]) == v)]
+                match = [r for r in rows if r["planner"] == p and point_of(r, parameter) == v]
                 cells.append(cell(match[0]) if match else "")
             print(f"| {SHORT.get(v, v)} | " + " | ".join(cells) + " |")
         print()

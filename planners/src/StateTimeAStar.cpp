@@ -4,11 +4,14 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <queue>
+#include <string>
 #include <unordered_map>
+#include <utility>
 
 #include "TimedTriangleGraph.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
@@ -83,32 +86,77 @@ std::vector<Primitive> motionPrimitives(int headings, int speeds, int durations,
     return primitives;
 }
 
-/** h: the distance to the goal, or with the time cost the shortest admissible travel time. */
-double heuristic(CostMode mode, const Eigen::Vector2d &goal, const Eigen::Vector2d &p, double vMax)
+/** h: with the time cost the shortest admissible travel time; otherwise the distance to the goal plus timeWeight
+    (m/s) times that travel time. */
+double heuristic(CostMode mode, const Eigen::Vector2d &goal, const Eigen::Vector2d &p, double vMax, double timeWeight)
 {
     const Eigen::Vector2d d = goal - p;
-    return mode == CostMode::TIME ? d.cwiseAbs().maxCoeff() / vMax : d.norm();
+    const double travelTime = d.cwiseAbs().maxCoeff() / vMax;
+    return mode == CostMode::TIME ? travelTime : d.norm() + timeWeight * travelTime;
 }
 
 /** The edge cost of a step of length d (m) and duration (s) through a gate of width w (m) between two vertices of
-    the larger safe distance radius (m): NaviCost with d0 = 2 radius, on the gate width or on the step length, or
-    the elapsed time. */
-double stepCost(CostMode mode, double d, double duration, double width, double radius)
+    the larger safe distance radius (m): the elapsed time, or NaviCost with d0 = 2 radius, on the gate width or on
+    the step length, plus timeWeight (m/s) times the duration. */
+double stepCost(CostMode mode, double d, double duration, double width, double radius, double timeWeight)
 {
-    switch (mode)
-    {
-        case CostMode::TIME:
-            return duration;
-        case CostMode::NAVI_DISTANCE:
-        {
-            const double d0 = 2.0 * radius;
-            return d > d0 || d0 <= 0.0 ? d : d * (2.0 - d / d0);
-        }
-        case CostMode::NAVI_GATE:
-            break;
-    }
+    if (mode == CostMode::TIME)
+        return duration;
     const double d0 = 2.0 * radius;
-    return d0 > 0.0 && std::isfinite(width) ? d * std::max(1.0, 2.0 - width / d0) : d;
+    double navi = d;
+    if (mode == CostMode::NAVI_DISTANCE)
+        navi = d > d0 || d0 <= 0.0 ? d : d * (2.0 - d / d0);
+    else if (d0 > 0.0 && std::isfinite(width))
+        navi = d * std::max(1.0, 2.0 - width / d0);
+    return navi + timeWeight * duration;
+}
+
+/** The paper's PlaceNode score: cos(v', p_rg) + |v'| tau, a unitless cosine plus the metres moved. */
+double paperScore(const Eigen::Vector2d &toGoalUnit, const Primitive &primitive)
+{
+    return toGoalUnit.dot(primitive.heading) + primitive.velocity.norm() * primitive.duration;
+}
+
+/** The distance to the goal the primitive's motion gains, m, from distance (m) away along toGoal; of equal gains
+    the shorter motion scores higher. */
+double progressScore(const Eigen::Vector2d &toGoal, double distance, const Primitive &primitive)
+{
+    return distance - (toGoal - primitive.velocity * primitive.duration).norm() - 1e-9 * primitive.duration;
+}
+
+/** The values of a string parameter and what each stands for. */
+template <typename T, std::size_t N>
+using Choices = std::array<std::pair<const char *, T>, N>;
+
+const Choices<CostMode, 3> COST_MODES{
+    {{"navi_gate", CostMode::NAVI_GATE}, {"navi_distance", CostMode::NAVI_DISTANCE}, {"time", CostMode::TIME}}};
+const Choices<PlacementScore, 2> PLACEMENT_SCORES{
+    {{"paper", PlacementScore::PAPER}, {"progress", PlacementScore::PROGRESS}}};
+/** goal_reach: whether GoalReached may aim at the goal disc. */
+const Choices<bool, 2> GOAL_REACHES{{{"point", false}, {"disc", true}}};
+
+/** The value text names among choices; throws stplan::Exception "ST-FE: PARAMETER must be A, B or C, not TEXT". */
+template <typename T, std::size_t N>
+T parseChoice(const char *parameter, const std::string &text, const Choices<T, N> &choices)
+{
+    std::string names;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        if (text == choices[i].first)
+            return choices[i].second;
+        names += (i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + std::string(choices[i].first);
+    }
+    throw Exception(std::string("ST-FE: ") + parameter + " must be " + names + ", not " + text);
+}
+
+/** The name of value among choices. */
+template <typename T, std::size_t N>
+std::string choiceName(T value, const Choices<T, N> &choices)
+{
+    for (const auto &[name, v] : choices)
+        if (v == value)
+            return name;
+    return choices[0].first;
 }
 
 /** The settings of one search. */
@@ -242,11 +290,7 @@ private:
     StateTimeSpace::StateType *toState() { return to_->as<StateTimeSpace::StateType>(); }
     double heuristicAt(const Eigen::Vector2d &p) const
     {
-        // The time term's part: the shortest admissible travel time, weighted (0 in TIME mode, which is all time).
-        const double time = settings_.costMode == CostMode::TIME
-                                ? 0.0
-                                : settings_.timeWeight * (goal_ - p).cwiseAbs().maxCoeff() / settings_.vMax;
-        return heuristic(settings_.costMode, goal_, p, settings_.vMax) + time;
+        return heuristic(settings_.costMode, goal_, p, settings_.vMax, settings_.timeWeight);
     }
     double radiusOf(int label) const
     {
@@ -263,10 +307,10 @@ private:
             *point = goal_;
             return true;
         }
-        const Eigen::Vector2d toGoal = goal_ - node.position;
-        const double distance = toGoal.norm();
         if (settings_.goalReachRadius <= 0.0)
             return false;
+        const Eigen::Vector2d toGoal = goal_ - node.position;
+        const double distance = toGoal.norm();
         if (distance <= settings_.goalReachRadius)
         {
             *arrival = node.time;
@@ -333,15 +377,12 @@ private:
         const Eigen::Vector2d toGoal = goal_ - node.position;
         const Eigen::Vector2d toGoalUnit = toGoal.normalized();
         const double distance = toGoal.norm();
+        const bool paper = settings_.placementScore == PlacementScore::PAPER;
         order_.clear();
         for (std::size_t c = 0; c < primitives_.size(); ++c)
         {
             const auto &primitive = primitives_[c];
-            const Eigen::Vector2d motion = primitive.velocity * primitive.duration;
-            const double score =
-                settings_.placementScore == PlacementScore::PAPER
-                    ? toGoalUnit.dot(primitive.heading) + primitive.velocity.norm() * primitive.duration
-                    : distance - (toGoal - motion).norm() - 1e-9 * primitive.duration;
+            const double score = paper ? paperScore(toGoalUnit, primitive) : progressScore(toGoal, distance, primitive);
             order_.emplace_back(-score, static_cast<int>(c));
         }
         std::sort(order_.begin(), order_.end());
@@ -396,9 +437,8 @@ private:
     {
         const int endFace = graph_.slice(landing.slice).locate(landing.position);
         const double step = primitive.velocity.norm() * primitive.duration;
-        const double timeCost = settings_.costMode == CostMode::TIME ? 0.0 : settings_.timeWeight * primitive.duration;
-        const double g =
-            node.g + stepCost(settings_.costMode, step, primitive.duration, target.width, target.radius) + timeCost;
+        const double g = node.g + stepCost(settings_.costMode, step, primitive.duration, target.width, target.radius,
+                                           settings_.timeWeight);
         const auto found = index_.find(key(landing.slice, endFace));
         if (found != index_.end() && nodes_[static_cast<std::size_t>(found->second)].g <= g)
             return false;
@@ -558,28 +598,12 @@ void StateTimeAStar::setMaxDuration(double maxDuration)
 
 void StateTimeAStar::setCostMode(const std::string &mode)
 {
-    if (mode == "navi_gate")
-        costMode_ = CostMode::NAVI_GATE;
-    else if (mode == "navi_distance")
-        costMode_ = CostMode::NAVI_DISTANCE;
-    else if (mode == "time")
-        costMode_ = CostMode::TIME;
-    else
-        throw Exception("ST-FE: cost_mode must be navi_gate, navi_distance or time, not " + mode);
+    costMode_ = parseChoice("cost_mode", mode, COST_MODES);
 }
 
 std::string StateTimeAStar::getCostMode() const
 {
-    switch (costMode_)
-    {
-        case CostMode::NAVI_GATE:
-            return "navi_gate";
-        case CostMode::NAVI_DISTANCE:
-            return "navi_distance";
-        case CostMode::TIME:
-            return "time";
-    }
-    return "navi_gate";
+    return choiceName(costMode_, COST_MODES);
 }
 
 void StateTimeAStar::setAllowWait(bool allow)
@@ -589,17 +613,12 @@ void StateTimeAStar::setAllowWait(bool allow)
 
 void StateTimeAStar::setPlacementScore(const std::string &score)
 {
-    if (score == "paper")
-        placementScore_ = PlacementScore::PAPER;
-    else if (score == "progress")
-        placementScore_ = PlacementScore::PROGRESS;
-    else
-        throw Exception("ST-FE: placement_score must be paper or progress, not " + score);
+    placementScore_ = parseChoice("placement_score", score, PLACEMENT_SCORES);
 }
 
 std::string StateTimeAStar::getPlacementScore() const
 {
-    return placementScore_ == PlacementScore::PAPER ? "paper" : "progress";
+    return choiceName(placementScore_, PLACEMENT_SCORES);
 }
 
 void StateTimeAStar::setTimeWeight(double weight)
@@ -618,14 +637,12 @@ void StateTimeAStar::setSpeeds(int speeds)
 
 void StateTimeAStar::setGoalReach(const std::string &reach)
 {
-    if (reach != "point" && reach != "disc")
-        throw Exception("ST-FE: goal_reach must be point or disc, not " + reach);
-    goalReachDisc_ = reach == "disc";
+    goalReachDisc_ = parseChoice("goal_reach", reach, GOAL_REACHES);
 }
 
 std::string StateTimeAStar::getGoalReach() const
 {
-    return goalReachDisc_ ? "disc" : "point";
+    return choiceName(goalReachDisc_, GOAL_REACHES);
 }
 
 std::size_t StateTimeAStar::getNodeCount() const
