@@ -10,6 +10,7 @@ add_library(stplan_optimization
     src/factors/GpPriorFactor.cpp
     src/factors/PointObstacleFactor.cpp
     src/factors/SweptObstacleFactor.cpp
+    src/factors/ChordObstacleFactor.cpp
     src/factors/VelocityLimitFactor.cpp
     src/factors/SegmentSpeedFactor.cpp
     src/factors/BoundaryFactor.cpp

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "factors/BoundaryFactor.h"
+#include "factors/ChordObstacleFactor.h"
 #include "factors/EndPointFactor.h"
 #include "factors/GpPriorFactor.h"
 #include "factors/PointObstacleFactor.h"
@@ -270,6 +271,8 @@ public:
             if (positionFree(i))
                 addStateFactors(i);
         }
+        if (options_.sweptFactors && options_.sweptChord)
+            addChordFactors();
         if (!holdExactly_)
             problem_.AddResidualBlock(EndPointFactor::create(endTarget, options_.sigmaEnd), nullptr, p_[n_ - 1].data());
     }
@@ -328,10 +331,20 @@ private:
             problem_.AddResidualBlock(
                 PointObstacleFactor::create(&field_, times_[i], options_.epsilon, options_.sigmaObstacle), nullptr,
                 p_[i].data());
-        if (options_.sweptFactors && i + 1 < n_)
+        if (options_.sweptFactors && !options_.sweptChord && i + 1 < n_)
             problem_.AddResidualBlock(SweptObstacleFactor::create(&field_, times_[i], times_[i + 1] - times_[i],
                                                                   options_.epsilon, options_.sigmaObstacle),
                                       nullptr, p_[i].data(), v_[i].data());
+    }
+
+    /** The swept term of every chord p_i -> p_{i+1} with a free end, the first one included. */
+    void addChordFactors()
+    {
+        for (std::size_t i = 0; i + 1 < n_; ++i)
+            if (positionFree(i) || positionFree(i + 1))
+                problem_.AddResidualBlock(ChordObstacleFactor::create(&field_, times_[i], times_[i + 1] - times_[i],
+                                                                      options_.epsilon, options_.sigmaObstacle),
+                                          nullptr, p_[i].data(), p_[i + 1].data());
     }
 
     bool positionFree(std::size_t i) const { return i > 0 && !(holdExactly_ && i == n_ - 1); }

@@ -59,6 +59,8 @@ OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, 
                          &OptimizingPlanner::getSlackAcceleration, "0.1:0.1:20.");
     declareParam<std::string>("tesdf_swept", this, &OptimizingPlanner::setSweptQuery, &OptimizingPlanner::getSweptQuery,
                               "segment,synchronized");
+    declareParam<std::string>("tesdf_swept_motion", this, &OptimizingPlanner::setSweptMotion,
+                              &OptimizingPlanner::getSweptMotion, "velocity,chord");
     declareParam<std::string>("tesdf_field", this, &OptimizingPlanner::setField, &OptimizingPlanner::getField,
                               "analytic,grid");
 }
@@ -103,6 +105,18 @@ void OptimizingPlanner::setSweptQuery(const std::string &query)
 std::string OptimizingPlanner::getSweptQuery() const
 {
     return getOptimizerOptions().sweptSegment ? "segment" : "synchronized";
+}
+
+void OptimizingPlanner::setSweptMotion(const std::string &motion)
+{
+    if (motion != "velocity" && motion != "chord")
+        throw Exception(getName() + ": tesdf_swept_motion must be velocity or chord, got '" + motion + "'");
+    updateOptions([&](TrajectoryOptimizer::Options &o) { o.sweptChord = motion == "chord"; });
+}
+
+std::string OptimizingPlanner::getSweptMotion() const
+{
+    return getOptimizerOptions().sweptChord ? "chord" : "velocity";
 }
 
 void OptimizingPlanner::setField(const std::string &field)

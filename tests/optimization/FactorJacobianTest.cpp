@@ -12,6 +12,7 @@
 
 #include "common/RandomObstacles.h"
 #include "factors/BoundaryFactor.h"
+#include "factors/ChordObstacleFactor.h"
 #include "factors/EndPointFactor.h"
 #include "factors/GpPriorFactor.h"
 #include "factors/PointObstacleFactor.h"
@@ -111,6 +112,35 @@ bool jacobiansAgree(const ceres::CostFunction &cost, const std::vector<std::vect
     const double central = centralDifferenceError(cost, parameters);
     EXPECT_LT(central, RELATIVE_PRECISION);
     return results.return_value && ridders < RELATIVE_PRECISION && central < RELATIVE_PRECISION;
+}
+
+/** Whether the one-sided slopes of a residual over a step of 10 um differ by more than 1 % in any coordinate: a kink
+    within about a step, where the difference quotients of jacobiansAgree() do not converge. */
+bool nearKink(const ceres::CostFunction &cost, std::vector<std::vector<double>> parameters)
+{
+    const double h = 1e-5;
+    std::vector<const double *> pointers;
+    for (const auto &block : parameters)
+        pointers.push_back(block.data());
+    double centre = 0.0;
+    cost.Evaluate(pointers.data(), &centre, nullptr);
+    for (auto &block : parameters)
+        for (double &x : block)
+        {
+            const double original = x;
+            double plus = 0.0;
+            double minus = 0.0;
+            x = original + h;
+            cost.Evaluate(pointers.data(), &plus, nullptr);
+            x = original - h;
+            cost.Evaluate(pointers.data(), &minus, nullptr);
+            x = original;
+            const double forward = (plus - centre) / h;
+            const double backward = (centre - minus) / h;
+            if (std::abs(forward - backward) > 1e-2 * std::max({std::abs(forward), std::abs(backward), 1e-6}))
+                return true;
+        }
+    return false;
 }
 
 std::vector<double> vec2(const Eigen::Vector2d &v)
@@ -224,6 +254,77 @@ TEST(SweptObstacleFactor, JacobiansMatchCentralDifferencesForBothQueries)
             ASSERT_TRUE(jacobiansAgree(*cost, {vec2(p), vec2(v)})) << "trial " << trial;
         }
     }
+}
+
+TEST(ChordObstacleFactor, JacobiansMatchCentralDifferencesForBothQueries)
+{
+    std::mt19937_64 engine(13);
+    std::uniform_real_distribution<double> position(0.0, 10.0);
+    std::uniform_real_distribution<double> step(-0.18, 0.18);
+    std::uniform_real_distribution<double> time(0.0, 5.5);
+    std::uniform_real_distribution<double> duration(0.05, 0.5);
+    int active = 0;
+    int checked = 0;
+    int kinks = 0;
+    for (const auto query : {AnalyticTimedEsdf::SweptQuery::SEGMENT, AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED})
+    {
+        AnalyticTimedEsdf::Options options;
+        options.sweptQuery = query;
+        for (int trial = 0; trial < 200; ++trial)
+        {
+            const AnalyticTimedEsdf field(stplan::test::randomObstacles(engine, 8, 0.4), randomPolygons(engine),
+                                          options);
+            const Eigen::Vector2d a(position(engine), position(engine));
+            const double t = time(engine);
+            const double d = duration(engine);
+            const Eigen::Vector2d b = a + Eigen::Vector2d(step(engine), step(engine)) * (d / 0.1);
+            const double distance = field.sweptDistance(a, (b - a) / d, t, d, nullptr, nullptr);
+            if (distance < -0.3)
+                continue;  // crossing segments have no gradient, as for SweptObstacleFactor
+            active += distance < 5.0 ? 1 : 0;
+            const std::unique_ptr<ceres::CostFunction> cost(ChordObstacleFactor::create(&field, t, d, 5.0, 0.05));
+            // Where the chord's end b is its closest point, d does not depend on a: that block is rounding residue
+            // (g_p = g_v / dt), which no relative comparison can judge. Next to a kink (the nearest obstacle
+            // or polygon edge changes, or the closest points meet) the one-sided slopes differ and no difference
+            // quotient converges.
+            Eigen::Vector2d gp;
+            Eigen::Vector2d gv;
+            field.sweptDistance(a, (b - a) / d, t, d, &gp, &gv);
+            if ((gp - gv / d).norm() < 1e-9 * gp.norm())
+                continue;
+            if (nearKink(*cost, {vec2(a), vec2(b)}))
+            {
+                ++kinks;
+                continue;
+            }
+            ++checked;
+            ASSERT_TRUE(jacobiansAgree(*cost, {vec2(a), vec2(b)})) << "trial " << trial;
+        }
+    }
+    EXPECT_GT(active, 200);
+    EXPECT_GT(checked, 150);
+    EXPECT_LT(kinks, checked / 10);
+}
+
+TEST(ChordObstacleFactor, IsTheSweptTermOfTheChordVelocity)
+{
+    std::mt19937_64 engine(14);
+    const AnalyticTimedEsdf field(stplan::test::randomObstacles(engine, 8, 0.4), randomPolygons(engine));
+    const Eigen::Vector2d a(4.0, 5.0);
+    const Eigen::Vector2d b(4.12, 4.95);
+    const double t = 1.3;
+    const double d = 0.1;
+    const std::unique_ptr<ceres::CostFunction> chord(ChordObstacleFactor::create(&field, t, d, 5.0, 0.05));
+    const std::unique_ptr<ceres::CostFunction> swept(SweptObstacleFactor::create(&field, t, d, 5.0, 0.05));
+    const Eigen::Vector2d v = (b - a) / d;
+    const double *chordParameters[] = {a.data(), b.data()};
+    const double *sweptParameters[] = {a.data(), v.data()};
+    double chordResidual = 0.0;
+    double sweptResidual = 0.0;
+    ASSERT_TRUE(chord->Evaluate(chordParameters, &chordResidual, nullptr));
+    ASSERT_TRUE(swept->Evaluate(sweptParameters, &sweptResidual, nullptr));
+    EXPECT_GT(chordResidual, 0.0);
+    EXPECT_DOUBLE_EQ(chordResidual, sweptResidual);
 }
 
 TEST(PointObstacleFactor, JacobiansMatchCentralDifferencesOnTheGridField)

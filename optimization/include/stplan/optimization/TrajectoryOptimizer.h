@@ -100,6 +100,10 @@ public:
         /** Which swept query the analytic field uses (see AnalyticTimedEsdf::SweptQuery): true for the
             paper's segment-against-segment distance, false for the time-synchronised one. */
         bool sweptSegment{true};
+        /** Which motion the swept term follows: false for the paper's p_i + v_i s from every free state, true for
+            the chord p_i -> p_{i+1} between consecutive states, which is what the closed loop executes and the
+            exact motion validator checks, and which gives the first motion (from the fixed xi_0) a term too. */
+        bool sweptChord{false};
         /** Margin the support states keep from the workspace border, m, >= 0 (small: start and goal may lie on it). */
         double boundaryEpsilon{0.02};
         /** Standard deviation of the boundary term, m, positive (stiff: leaving the workspace is invalid). */

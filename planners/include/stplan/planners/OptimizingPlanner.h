@@ -26,7 +26,8 @@ OMPL_CLASS_FORWARD(OptimizingPlanner);
 
     Parameters: the inner planner's, forwarded under their own names, plus the back end's under the prefix
     `tesdf_` (tesdf_qc, tesdf_epsilon, tesdf_sigma, tesdf_time_step, tesdf_iterations, tesdf_end_slack,
-    tesdf_slack_acceleration, tesdf_swept, tesdf_field), so that a planner parameter set by name reaches both.
+    tesdf_slack_acceleration, tesdf_swept, tesdf_swept_motion, tesdf_field), so that a planner parameter set by name
+   reaches both.
 
     Requires a stplan::ext::StateTimeValidityChecker (the back end reads the predicted obstacles, the static
     polygons and the boundary from its environment), like the front end does.
@@ -82,6 +83,10 @@ public:
     /** \brief "segment" (the paper's extended velocity obstacle) or "synchronized" (tesdf_swept). */
     void setSweptQuery(const std::string &query);
     std::string getSweptQuery() const;
+    /** \brief "velocity" (the paper's swept term along p_i + v_i s) or "chord" (along the straight motion to the
+        next support state, the first motion included; tesdf_swept_motion). */
+    void setSweptMotion(const std::string &motion);
+    std::string getSweptMotion() const;
     /** \brief "analytic" (exact, default) or "grid" (per-slice distance transforms) (tesdf_field). */
     void setField(const std::string &field);
     std::string getField() const;
