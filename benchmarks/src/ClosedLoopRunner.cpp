@@ -168,6 +168,8 @@ public:
                 break;
         }
         recordCycleAcceleration(cycleStart, cycleBegin);
+        if (options_.plannedVelocity && !finished_)
+            handOffPlannedVelocity();
     }
 
     /** \brief The trial's time cost (the maximum time for a failure) and mean squared acceleration. */
@@ -255,6 +257,22 @@ private:
         velocity_ = v;
         t_ = end;
         result_.executed.emplace_back(position_.x(), position_.y(), t_);
+    }
+
+    /** The planned_velocity option: when the period ended on one of the plan's states, the next call starts from
+        that state's velocity (advance() left the executed piece's). */
+    void handOffPlannedVelocity()
+    {
+        const PathGeometric &path = *currentPlan_;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const auto *state = path.getState(i)->as<StateTimeSpace::StateType>();
+            if (std::abs(state->time() - t_) <= 1e-9 * std::max(1.0, std::abs(t_)))
+            {
+                velocity_ = state->velocity();
+                return;
+            }
+        }
     }
 
     /** The cycle's mean velocity, and its change since the previous cycle. */

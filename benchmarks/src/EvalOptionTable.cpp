@@ -38,6 +38,7 @@ const std::vector<EvalOptionTable::Row> &EvalOptionTable::rows()
         {"oracle", FlagField{&EvalOptions::oracle}, false},
         {"realtime", FlagField{&EvalOptions::realtime}, true},
         {"safety_margin", NumberField{&EvalOptions::safetyMargin, Range::NON_NEGATIVE, 0.0, 100.0, "m"}, true},
+        {"planned_velocity", FlagField{&EvalOptions::plannedVelocity}, true},
     };
     return table;
 }

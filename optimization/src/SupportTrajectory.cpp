@@ -71,14 +71,11 @@ ompl::geometric::PathGeometric SupportTrajectory::toPath(const ompl::base::Space
 {
     ompl::geometric::PathGeometric path(si);
     const std::size_t m = times_.size();
+    const double vMax = si->getStateSpace()->as<StateTimeSpace>()->getVMax();
     ompl::base::State *state = si->allocState();
     for (std::size_t i = 0; i < m; ++i)
     {
-        Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
-        if (i + 1 < m)
-            velocity = (positions_[i + 1] - positions_[i]) / (times_[i + 1] - times_[i]);
-        else if (m > 1)
-            velocity = (positions_[i] - positions_[i - 1]) / (times_[i] - times_[i - 1]);
+        const Eigen::Vector2d velocity = velocities_[i].cwiseMax(-vMax).cwiseMin(vMax);
         state->as<StateTimeSpace::StateType>()->set(positions_[i], velocity, times_[i]);
         path.append(state);
     }

@@ -222,7 +222,7 @@ TEST(BatchFiles, MergeNamesTheLineAndRejectsShardsOfAnotherBatch)
                              "--out", otherSeed.string(), "--set", "max_time=5", "--shard", "1/2"})
                   .code,
               0);
-    expectRejected({shard0.string(), otherSeed.string()}, otherSeed.string() + "/batch.info:10: batch.seed=5 where " +
+    expectRejected({shard0.string(), otherSeed.string()}, otherSeed.string() + "/batch.info:11: batch.seed=5 where " +
                                                               shard0.string() +
                                                               "/batch.info has batch.seed=4 (not shards of one batch)");
     const auto otherScenario = scratch("m_scenario");
@@ -233,7 +233,7 @@ TEST(BatchFiles, MergeNamesTheLineAndRejectsShardsOfAnotherBatch)
         0);
     expectRejected(
         {shard0.string(), otherScenario.string()},
-        otherScenario.string() + "/batch.info:15: batch.setting.0.description=simulation 10x10 m, 3 obstacles");
+        otherScenario.string() + "/batch.info:16: batch.setting.0.description=simulation 10x10 m, 3 obstacles");
 
     std::string trajectories = readFile(shard1 / "trajectories.csv");
     std::ofstream(shard1 / "trajectories.csv") << trajectories << "1,2,3\n";

@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <sstream>
 
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalReport.h"
+#include "stplan/ompl_ext/SelfValidatingPlanner.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
@@ -130,6 +133,68 @@ TEST(ClosedLoopRunner, OracleGivesThePlannerTheTrueFuture)
     EXPECT_NEAR((seen[0] - Eigen::Vector2d(2.5, 8.0 + 0.5 * 1.5 / 4.5)).norm(), 0.0, 1e-9);  // the truth at 1 s
     EXPECT_NEAR((seen[1] - Eigen::Vector2d(3.0, 8.0)).norm(), 0.0, 1e-9);  // constant velocity from 0 s
     EXPECT_EQ(predicted.planMs.size(), 1u);
+}
+
+namespace
+{
+/** A planner that records the start velocity of every call and plans 1 m/s to the right in steps of 0.1 s, each
+    state annotated with 1.5 m/s: a smooth trajectory's velocity that differs from its chords'. */
+class HandOffPlanner : public ompl::base::Planner, public ext::SelfValidatingPlanner
+{
+public:
+    HandOffPlanner(const ompl::base::SpaceInformationPtr &si, std::vector<Eigen::Vector2d> *starts)
+        : ompl::base::Planner(si, "HandOff"), starts_(starts)
+    {
+    }
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &) override
+    {
+        const auto *start = pdef_->getStartState(0)->as<spaces::StateTimeSpace::StateType>();
+        starts_->push_back(start->velocity());
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        ompl::base::ScopedState<spaces::StateTimeSpace> s(si_->getStateSpace());
+        for (int k = 0; k <= 5; ++k)
+        {
+            s->set(start->position() + Eigen::Vector2d(0.1 * k, 0.0), {1.5, 0.0}, start->time() + 0.1 * k);
+            path->append(s.get());
+        }
+        for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+            if (!si_->checkMotion(path->getState(i), path->getState(i + 1)))
+                return ompl::base::PlannerStatus::ABORT;
+        pdef_->addSolutionPath(path, true, 1.0, getName());
+        return ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+    }
+
+private:
+    std::vector<Eigen::Vector2d> *starts_;
+};
+}  // namespace
+
+TEST(ClosedLoopRunner, PlannedVelocityHandsOffThePlansVelocityAtTheEndOfThePeriod)
+{
+    const scenarios::Scenario scenario = emptySquare();
+    std::vector<Eigen::Vector2d> starts;
+    auto registry = planners::PlannerRegistry::withDefaults();
+    registry.add(
+        "HandOff",
+        [&](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<HandOffPlanner>(si, &starts); },
+        "test spy");
+    EvalOptions options;
+    options.maxTime = 0.35;
+    for (const bool planned : {false, true})
+    {
+        starts.clear();
+        options.plannedVelocity = planned;
+        const auto result = ClosedLoopRunner(scenario, registry, options).runTrial("HandOff", 0, 1);
+        EXPECT_EQ(result.outcome, Outcome::TIMEOUT);
+        // The robot executes the chords either way: 1 m/s to the right.
+        EXPECT_NEAR(result.pathLength, 0.35, 1e-9);
+        ASSERT_EQ(starts.size(), 4u);
+        EXPECT_TRUE(starts[0].isZero());  // at rest
+        // Each period ends on a plan state: its velocity, or the executed chord's.
+        const Eigen::Vector2d expected = planned ? Eigen::Vector2d(1.5, 0.0) : Eigen::Vector2d(1.0, 0.0);
+        for (std::size_t k = 1; k < starts.size(); ++k)
+            EXPECT_TRUE(starts[k].isApprox(expected, 1e-9)) << "call " << k << ", planned " << planned;
+    }
 }
 
 TEST(ClosedLoopRunner, ATrialPlaysInTheWorldItsScenarioDrawsForIt)

@@ -61,6 +61,20 @@ TEST(SupportTrajectory, ItsPathIsTheInputMotionWhenTheCornersLieOnTheGrid)
     EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(resampled)));
 }
 
+TEST(SupportTrajectory, ItsPathCarriesTheSupportVelocitiesWithinTheBounds)
+{
+    // What the back end optimized, not the chords: the closed loop's planned_velocity hand-off reads it.
+    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    SupportTrajectory support = SupportTrajectory::fromPath(cornerPath(setup), 0.1, 0);
+    support.velocities()[7] = Eigen::Vector2d(0.8, 0.3);
+    support.velocities()[8] = Eigen::Vector2d(2.5, -2.0);
+    const og::PathGeometric path = support.toPath(setup.getSpaceInformation());
+    ASSERT_EQ(path.getStateCount(), support.size());
+    EXPECT_TRUE(path.getState(7)->as<StateTimeSpace::StateType>()->velocity().isApprox(Eigen::Vector2d(0.8, 0.3)));
+    EXPECT_TRUE(path.getState(8)->as<StateTimeSpace::StateType>()->velocity().isApprox(Eigen::Vector2d(1.8, -1.8)));
+    EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(path)));
+}
+
 TEST(PathMetrics, MeanSquaredAccelerationCountsTheCornerAndTheStart)
 {
     const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});

@@ -29,6 +29,12 @@ struct EvalOptions
         A margin absorbs prediction error at the price of narrower gaps; an obstacle nearer than C_s + margin now gets
         only the margin that keeps the robot outside its disc. 0 plans with C_s itself, as the paper. */
     double safetyMargin{0.0};
+    /** planned_velocity: the velocity the next planning call starts from, when a control period ends on a state of
+        the plan it executed: that state's velocity as the plan gives it (for a Timed-ESDF plan the optimized v_i of
+        the smooth trajectory the robot tracks) instead of the velocity of the straight piece just executed. Off,
+        and always when the period ends between two states: the executed piece's velocity. Only planners that read
+        the start velocity (the back end) can tell the difference. */
+    bool plannedVelocity{false};
     /** planner.NAME: planner parameters, set by name through the planner's declareParam table. */
     std::map<std::string, std::string> plannerParameters;
 };

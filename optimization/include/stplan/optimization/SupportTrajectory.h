@@ -44,9 +44,11 @@ public:
     /** \brief Index of the state at the input's end time (size() - 1 - slack steps). */
     std::size_t inputEndIndex() const { return inputEndIndex_; }
 
-    /** \brief The path of the support states: one waypoint per state at time t_i and position p_i, annotated (as a
-        state-time path is) with the velocity of the straight motion that leaves it; the last waypoint repeats the
-        velocity of the motion that reaches it. */
+    /** \brief The path of the support states: one waypoint per state at time t_i and position p_i, annotated with
+        its velocity v_i (clamped to the space's per-axis bound): the velocity of the smooth trajectory the GP prior
+        models through the states, which the robot tracks, while the path's motions are the straight chords between
+        them (what the motion validator checks and the closed loop executes). For the initial guess of fromPath()
+        v_i is the velocity of the chord that leaves state i. */
     ompl::geometric::PathGeometric toPath(const ompl::base::SpaceInformationPtr &si) const;
 
 private:
