@@ -96,8 +96,9 @@ double heuristic(CostMode mode, const Eigen::Vector2d &goal, const Eigen::Vector
 }
 
 /** The edge cost of a step of length d (m) and duration (s) through a gate of width w (m) between two vertices of
-    the larger safe distance radius (m): the elapsed time, or NaviCost with d0 = 2 radius, on the gate width or on
-    the step length, plus timeWeight (m/s) times the duration. */
+    the larger safe distance radius (m), or (NAVI_CLEARANCE) with least clearance w (m) to obstacles of safe distance
+    up to radius: the elapsed time, or NaviCost with d0 = 2 radius, on the gate width, the clearance or the step
+    length, plus timeWeight (m/s) times the duration. */
 double stepCost(CostMode mode, double d, double duration, double width, double radius, double timeWeight)
 {
     if (mode == CostMode::TIME)
@@ -107,7 +108,7 @@ double stepCost(CostMode mode, double d, double duration, double width, double r
     if (mode == CostMode::NAVI_DISTANCE)
         navi = d > d0 || d0 <= 0.0 ? d : d * (2.0 - d / d0);
     else if (d0 > 0.0 && std::isfinite(width))
-        navi = d * std::max(1.0, 2.0 - width / d0);
+        navi = d * std::max(1.0, 2.0 - std::max(0.0, width) / d0);  // a gate's width, or a motion's clearance
     return navi + timeWeight * duration;
 }
 
@@ -128,8 +129,10 @@ double progressScore(const Eigen::Vector2d &toGoal, double distance, const Primi
 template <typename T, std::size_t N>
 using Choices = std::array<std::pair<const char *, T>, N>;
 
-const Choices<CostMode, 3> COST_MODES{
-    {{"navi_gate", CostMode::NAVI_GATE}, {"navi_distance", CostMode::NAVI_DISTANCE}, {"time", CostMode::TIME}}};
+const Choices<CostMode, 4> COST_MODES{{{"navi_gate", CostMode::NAVI_GATE},
+                                       {"navi_distance", CostMode::NAVI_DISTANCE},
+                                       {"navi_clearance", CostMode::NAVI_CLEARANCE},
+                                       {"time", CostMode::TIME}}};
 const Choices<PlacementScore, 2> PLACEMENT_SCORES{
     {{"paper", PlacementScore::PAPER}, {"progress", PlacementScore::PROGRESS}}};
 /** goal_reach: whether GoalReached may aim at the goal disc. */
@@ -220,6 +223,8 @@ public:
         open_.push({nodes_[0].f, 0});
         nearestDistance_ = (goal_ - start.position()).norm();
         order_.reserve(primitives_.size());
+        for (const auto &track : environment.obstacles().tracks())
+            maxRadius_ = std::max(maxRadius_, track.radius());
     }
 
     ~TimedGraphAStar()
@@ -243,6 +248,15 @@ public:
             }
             const auto [f, n] = open_.top();
             open_.pop();
+            if (n < 0)
+            {
+                // The cheapest way left is a node's direct motion to the goal.
+                const GoalCandidate &candidate = candidates_[static_cast<std::size_t>(-n - 1)];
+                outcome.reached = candidate.node;
+                outcome.goalArrival = candidate.arrival;
+                outcome.goalPoint = candidate.point;
+                break;
+            }
             if (nodes_[n].closed || f > nodes_[n].f)
                 continue;
             nodes_[n].closed = true;
@@ -250,8 +264,20 @@ public:
             fromState()->set(node.position, node.velocity, node.time);
             if (goalReached(node, &outcome.goalArrival, &outcome.goalPoint))
             {
-                outcome.reached = n;
-                break;
+                // Under the clearance cost the direct motion may cost more than h: it waits in OPEN at its true
+                // cost, and the search goes on. Otherwise f is the whole path's cost, and no open node is cheaper.
+                if (settings_.costMode != CostMode::NAVI_CLEARANCE)
+                {
+                    outcome.reached = n;
+                    break;
+                }
+                const double g =
+                    node.g + stepCost(settings_.costMode, (outcome.goalPoint - node.position).norm(),
+                                      outcome.goalArrival - node.time,
+                                      clearance(node.position, node.time, outcome.goalPoint, outcome.goalArrival),
+                                      maxRadius_, settings_.timeWeight);
+                candidates_.push_back({n, outcome.goalArrival, outcome.goalPoint, g});
+                open_.push({g, -static_cast<int>(candidates_.size())});
             }
             if (node.slice >= settings_.sliceCount - 1)
             {
@@ -260,6 +286,17 @@ public:
             }
             if (node.face >= 0)
                 expand(n, node);
+        }
+        // Stopped before a complete path was the cheapest entry (time, horizon, OPEN empty): an exact path found
+        // on the way still beats a partial one.
+        if (outcome.reached < 0 && !candidates_.empty())
+        {
+            const auto best =
+                std::min_element(candidates_.begin(), candidates_.end(),
+                                 [](const GoalCandidate &a, const GoalCandidate &b) { return a.cost < b.cost; });
+            outcome.reached = best->node;
+            outcome.goalArrival = best->arrival;
+            outcome.goalPoint = best->point;
         }
         outcome.nearest = nearest_;
         return outcome;
@@ -292,6 +329,13 @@ private:
     {
         return heuristic(settings_.costMode, goal_, p, settings_.vMax, settings_.timeWeight);
     }
+    /** The least clearance of the straight motion (p0, t0) -> (p1, t1) to the moving discs and static polygons, m. */
+    double clearance(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const
+    {
+        return std::min(environment_.obstacles().minimumClearance(p0, t0, p1, t1),
+                        environment_.staticObstacles().minimumClearance(p0, p1));
+    }
+
     double radiusOf(int label) const
     {
         return label >= 0 ? environment_.obstacles().tracks()[static_cast<std::size_t>(label)].radius() : 0.0;
@@ -437,8 +481,12 @@ private:
     {
         const int endFace = graph_.slice(landing.slice).locate(landing.position);
         const double step = primitive.velocity.norm() * primitive.duration;
-        const double g = node.g + stepCost(settings_.costMode, step, primitive.duration, target.width, target.radius,
-                                           settings_.timeWeight);
+        const bool byClearance = settings_.costMode == CostMode::NAVI_CLEARANCE;
+        const double g =
+            node.g +
+            stepCost(settings_.costMode, step, primitive.duration,
+                     byClearance ? clearance(node.position, node.time, landing.position, landing.time) : target.width,
+                     byClearance ? maxRadius_ : target.radius, settings_.timeWeight);
         const auto found = index_.find(key(landing.slice, endFace));
         if (found != index_.end() && nodes_[static_cast<std::size_t>(found->second)].g <= g)
             return false;
@@ -470,7 +518,18 @@ private:
     const std::vector<Primitive> primitives_;
     std::vector<Node> &nodes_;
     detail::TimedTriangleGraph graph_;
-    using Entry = std::pair<double, int>;  // (f, node)
+    /** A node's exact direct motion to the goal, waiting in OPEN (as -1 - its index) at the path's full cost. */
+    struct GoalCandidate
+    {
+        int node;
+        double arrival;
+        Eigen::Vector2d point;
+        double cost;
+    };
+    std::vector<GoalCandidate> candidates_;
+    /** The largest safe distance of the obstacles, m: the clearance cost's d0 is twice it. */
+    double maxRadius_{0.0};
+    using Entry = std::pair<double, int>;  // (f, node), or (g, -1 - candidate)
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
     std::unordered_map<std::uint64_t, int> index_;
     ompl::base::State *from_;
@@ -548,7 +607,7 @@ StateTimeAStar::StateTimeAStar(const ompl::base::SpaceInformationPtr &si) : ompl
     declareParam<double>("max_duration", this, &StateTimeAStar::setMaxDuration, &StateTimeAStar::getMaxDuration,
                          "0.1:0.1:5.0");
     declareParam<std::string>("cost_mode", this, &StateTimeAStar::setCostMode, &StateTimeAStar::getCostMode,
-                              "navi_gate,navi_distance,time");
+                              "navi_gate,navi_distance,navi_clearance,time");
     declareParam<bool>("allow_wait", this, &StateTimeAStar::setAllowWait, &StateTimeAStar::getAllowWait, "0,1");
     declareParam<std::string>("placement_score", this, &StateTimeAStar::setPlacementScore,
                               &StateTimeAStar::getPlacementScore, "paper,progress");

@@ -394,3 +394,56 @@ TEST(StateTimeAStar, TimeWeightKeepsTheSearchFromIdlingInFrontOfAParkedObstacle)
     EXPECT_LT(stateAt(path, path.getStateCount() - 1)->time(), 10.0 / 1.8 + 1.0);
     EXPECT_THROW(weighted->getPlanner()->as<StateTimeAStar>()->setTimeWeight(-1.0), stplan::Exception);
 }
+
+namespace
+{
+/** Where the path crosses x (first crossing, piecewise linear): its y, or NaN. */
+double yAtX(const og::PathGeometric &path, double x)
+{
+    const double t = timeAtX(path, x);
+    return std::isnan(t) ? t : positionAt(path, t).y();
+}
+}  // namespace
+
+// Issue 12: navi_gate compares a gate's centre-to-centre width with d0 = 2 C_s, which every passable gate exceeds,
+// and the search ends at the first node with a clear line to the goal, whose last motion pays no gate at all: the
+// front end had no preference for clearance. navi_clearance charges every motion, the last one included, by its
+// exact least clearance, and ends when a complete path is the cheapest entry in OPEN.
+TEST(StateTimeAStar, ClearanceCostPrefersTheWiderOfTwoPassableGates)
+{
+    // Three standing pedestrians in a column at x = 5 (C_s = 0.5 m), with a gate of free width 0.7 m on one side
+    // of the middle one and of 1.9 m on the other. The robot's line y = 5 passes the middle one 0.1 m off centre,
+    // on the narrow gate's side, so that side is the shorter way.
+    for (const bool narrowBelow : {true, false})
+    {
+        const double middle = narrowBelow ? 5.1 : 4.9;
+        const double below = narrowBelow ? middle - 1.7 : middle - 2.9;
+        const double above = narrowBelow ? middle + 2.9 : middle + 1.7;
+        const MovingObstacles obstacles({movingDisc(1, {5.0, below}, {0.0, 0.0}, 0.5),
+                                         movingDisc(2, {5.0, middle}, {0.0, 0.0}, 0.5),
+                                         movingDisc(3, {5.0, above}, {0.0, 0.0}, 0.5)});
+        const Eigen::Vector2d start(2.0, 5.0);
+        const Eigen::Vector2d goal(8.0, 5.0);
+        // Which side of the middle pedestrian the path passes it on: +1 above, -1 below.
+        const auto side = [&](const og::PathGeometric &path) { return yAtX(path, 5.0) > middle ? 1 : -1; };
+        const int narrowSide = narrowBelow ? -1 : 1;
+        ob::PlannerStatus status;
+        const auto gate = solvedWith(obstacles, start, goal, {{"cost_mode", "navi_gate"}}, &status);
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(everySegmentValid(*gate));
+        // Below, the gate cost takes the narrow gate; in the mirror image the 16 headings happen to make the wide
+        // side as short. The clearance cost takes the wide gate in both.
+        if (narrowBelow)
+        {
+            EXPECT_EQ(side(gate->getSolutionPath()), narrowSide);
+        }
+        const auto clearance = solvedWith(obstacles, start, goal, {{"cost_mode", "navi_clearance"}}, &status);
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(everySegmentValid(*clearance));
+        EXPECT_EQ(side(clearance->getSolutionPath()), -narrowSide) << "narrow below: " << narrowBelow;
+        // In the wide gate, well clear of both its pedestrians.
+        const double y = yAtX(clearance->getSolutionPath(), 5.0);
+        const double far = narrowBelow ? above : below;
+        EXPECT_GT(std::min(std::abs(y - middle), std::abs(y - far)), 0.5 + 0.5);
+    }
+}

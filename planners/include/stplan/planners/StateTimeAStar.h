@@ -49,6 +49,11 @@ public:
         NAVI_GATE,
         /** The paper's literal NaviCost on the step length d: d if d > d0, else d (2 - d / d0). */
         NAVI_DISTANCE,
+        /** NaviCost from a motion's exact least clearance c to the obstacles: d max(1, 2 - c / d0), d0 = 2 C_s (the
+            largest safe distance), for every step and for the final direct motion to the goal too; the search ends
+            when the cheapest entry in OPEN is a complete path. Prefers clearance wherever it costs less than the
+            detour. */
+        NAVI_CLEARANCE,
         /** Elapsed time, with the shortest admissible travel time as heuristic. */
         TIME
     };
@@ -85,7 +90,7 @@ public:
     /** \brief The longest motion of one placement, s, positive. */
     void setMaxDuration(double maxDuration);
     double getMaxDuration() const { return maxDuration_; }
-    /** \brief "navi_gate" (default), "navi_distance" or "time". */
+    /** \brief "navi_gate" (default), "navi_distance", "navi_clearance" or "time". */
     void setCostMode(const std::string &mode);
     std::string getCostMode() const;
     CostMode getCostModeValue() const { return costMode_; }
