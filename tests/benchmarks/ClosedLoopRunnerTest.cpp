@@ -9,6 +9,7 @@
 #include "stplan/ompl_ext/SelfValidatingPlanner.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
+#include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -194,6 +195,28 @@ TEST(ClosedLoopRunner, PlannedVelocityHandsOffThePlansVelocityAtTheEndOfThePerio
         const Eigen::Vector2d expected = planned ? Eigen::Vector2d(1.5, 0.0) : Eigen::Vector2d(1.0, 0.0);
         for (std::size_t k = 1; k < starts.size(); ++k)
             EXPECT_TRUE(starts[k].isApprox(expected, 1e-9)) << "call " << k << ", planned " << planned;
+    }
+}
+
+// Issue 12, item 7: crowds_zara02's pocket (tests/resources/zara02_pocket.yaml). Four pedestrians stand round the
+// robot, open only away from the goal. To a search under which waiting is free, waiting in place is always as cheap
+// as anything at the horizon, so it waits until the trial times out; a cost per second (time_weight) prices the
+// wait, and backing out and going round becomes the cheaper way.
+TEST(ClosedLoopRunner, ATimeWeightLeavesAPocketOfStandingPedestrians)
+{
+    const scenarios::Scenario scenario =
+        scenarios::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/zara02_pocket.yaml");
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    for (const char *planner : {"ST-FE", "ST"})
+    {
+        EvalOptions options;
+        const auto free = ClosedLoopRunner(scenario, registry, options).runTrial(planner, 0, 1);
+        EXPECT_EQ(free.outcome, Outcome::TIMEOUT) << planner;
+        EXPECT_LT(free.pathLength, 1.0) << planner;  // it never left
+        options.plannerParameters["time_weight"] = "1.8";
+        const auto priced = ClosedLoopRunner(scenario, registry, options).runTrial(planner, 0, 1);
+        EXPECT_EQ(priced.outcome, Outcome::GOAL) << planner;
+        EXPECT_LT(priced.timeCost, 10.0) << planner;
     }
 }
 
