@@ -210,10 +210,11 @@ TEST(ClosedLoopRunner, ATimeWeightLeavesAPocketOfStandingPedestrians)
     for (const char *planner : {"ST-FE", "ST"})
     {
         EvalOptions options;
+        options.plannerParameters["time_weight"] = "0";  // the paper's cost
         const auto free = ClosedLoopRunner(scenario, registry, options).runTrial(planner, 0, 1);
         EXPECT_EQ(free.outcome, Outcome::TIMEOUT) << planner;
         EXPECT_LT(free.pathLength, 1.0) << planner;  // it never left
-        options.plannerParameters["time_weight"] = "1.8";
+        options.plannerParameters["time_weight"] = "1.8";  // the default
         const auto priced = ClosedLoopRunner(scenario, registry, options).runTrial(planner, 0, 1);
         EXPECT_EQ(priced.outcome, Outcome::GOAL) << planner;
         EXPECT_LT(priced.timeCost, 10.0) << planner;

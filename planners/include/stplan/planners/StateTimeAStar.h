@@ -99,12 +99,12 @@ public:
     void setAllowWait(bool allow);
     bool getAllowWait() const { return allowWait_; }
 
-    /** \brief "paper" (default) or "progress" (placement_score): how the primitives are ranked. */
+    /** \brief "progress" (default) or "paper" (placement_score): how the primitives are ranked. */
     void setPlacementScore(const std::string &score);
     std::string getPlacementScore() const;
     /** \brief Cost per second of every step, m/s, in [0, 100] (time_weight), added to NaviCost (not to the TIME
-        mode); the heuristic adds it times the shortest admissible travel time. 0 (default) is the paper's cost, under
-        which a wait is free. */
+        mode); the heuristic adds it times the shortest admissible travel time. The default is 1.8; 0 is the paper's
+        cost, under which a wait is free. */
     void setTimeWeight(double weight);
     double getTimeWeight() const { return timeWeight_; }
     /** \brief Speeds per heading, 1..10 (speeds): full speed times k / speeds, k = speeds..1; 1 is full speed only. */
@@ -129,9 +129,9 @@ private:
     double maxDuration_{1.0};
     CostMode costMode_{CostMode::NAVI_GATE};
     bool allowWait_{true};
-    PlacementScore placementScore_{PlacementScore::PAPER};
+    PlacementScore placementScore_{PlacementScore::PROGRESS};
     int speeds_{1};
-    double timeWeight_{0.0};
+    double timeWeight_{1.8};
     bool goalReachDisc_{false};
 };
 }  // namespace stplan::planners
