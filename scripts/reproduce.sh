@@ -4,8 +4,9 @@
 # SAMPLING_BUDGET overrides),
 # and ST with the ground-truth future (oracle), all with the realtime deadline rule; then the figures and tables.
 #
-#   bash scripts/reproduce.sh [--quick] [--jobs N] [--out DIR] [--figures DIR]
+#   bash scripts/reproduce.sh [--quick] [--jobs N] [--seed S] [--out DIR] [--figures DIR]
 #
+# --seed: the trials' seed, 1 (the reproduction's) unless given; another seed is a fresh set of situations.
 # --quick: 4 trials (2 for sampling planners) and two values per sweep: the CI check of the whole pipeline.
 # Needs a built tool (build/benchmarks/stplan; STPLAN=path overrides) and /usr/bin/python3 with matplotlib.
 set -euo pipefail
@@ -13,12 +14,14 @@ cd "$(dirname "$0")/.."
 
 QUICK=0
 JOBS=2
+SEED=1
 OUT=results/repro
 FIGURES=""
 while [ $# -gt 0 ]; do
     case "$1" in
         --quick) QUICK=1 ;;
         --jobs) JOBS="$2"; shift ;;
+        --seed) SEED="$2"; shift ;;
         --out) OUT="$2"; shift ;;
         --figures) FIGURES="$2"; shift ;;
         *) echo "reproduce.sh: unknown argument $1" >&2; exit 2 ;;
@@ -31,7 +34,6 @@ STPLAN=${STPLAN:-build/benchmarks/stplan}
 
 DETERMINISTIC=${DETERMINISTIC:-ST,ST-FE,WG,VO,DC}
 SAMPLING=${SAMPLING:-RRTConnect,RRTstar}
-SEED=1
 SAMPLING_BUDGET=${SAMPLING_BUDGET:-0.02}
 if [ "$QUICK" = 1 ]; then
     TRIALS=4; SAMPLING_TRIALS=2
