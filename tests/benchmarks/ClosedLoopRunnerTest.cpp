@@ -210,6 +210,7 @@ TEST(ClosedLoopRunner, ATimeWeightLeavesAPocketOfStandingPedestrians)
     for (const char *planner : {"ST-FE", "ST"})
     {
         EvalOptions options;
+        options.maxTime = 12.0;  // the priced search is out within 10 s
         options.plannerParameters["time_weight"] = "0";  // the paper's cost
         const auto free = ClosedLoopRunner(scenario, registry, options).runTrial(planner, 0, 1);
         EXPECT_EQ(free.outcome, Outcome::TIMEOUT) << planner;
