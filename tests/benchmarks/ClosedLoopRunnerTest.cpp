@@ -211,6 +211,9 @@ TEST(ClosedLoopRunner, ATimeWeightLeavesAPocketOfStandingPedestrians)
     {
         EvalOptions options;
         options.maxTime = 12.0;  // the priced search is out within 10 s
+        // No wall-clock cut: the search ends on its own, so the outcome does not depend on the machine's speed (under
+        // the sanitizers a 0.1 s budget cut the priced search short and the robot stayed).
+        options.timeLimit = 30.0;
         options.plannerParameters["time_weight"] = "0";  // the paper's cost
         const auto free = ClosedLoopRunner(scenario, registry, options).runTrial(planner, 0, 1);
         EXPECT_EQ(free.outcome, Outcome::TIMEOUT) << planner;
