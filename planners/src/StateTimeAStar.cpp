@@ -251,10 +251,7 @@ public:
             if (n < 0)
             {
                 // The cheapest way left is a node's direct motion to the goal.
-                const GoalCandidate &candidate = candidates_[static_cast<std::size_t>(-n - 1)];
-                outcome.reached = candidate.node;
-                outcome.goalArrival = candidate.arrival;
-                outcome.goalPoint = candidate.point;
+                reachVia(candidates_[static_cast<std::size_t>(-n - 1)], &outcome);
                 break;
             }
             if (nodes_[n].closed || f > nodes_[n].f)
@@ -262,22 +259,22 @@ public:
             nodes_[n].closed = true;
             const Node node = nodes_[n];  // copy: nodes may grow below
             fromState()->set(node.position, node.velocity, node.time);
-            if (goalReached(node, &outcome.goalArrival, &outcome.goalPoint))
+            GoalCandidate direct{n, 0.0, goal_, 0.0};
+            if (goalReached(node, &direct.arrival, &direct.point))
             {
                 // Under the clearance cost the direct motion may cost more than h: it waits in OPEN at its true
                 // cost, and the search goes on. Otherwise f is the whole path's cost, and no open node is cheaper.
                 if (settings_.costMode != CostMode::NAVI_CLEARANCE)
                 {
-                    outcome.reached = n;
+                    reachVia(direct, &outcome);
                     break;
                 }
-                const double g =
-                    node.g + stepCost(settings_.costMode, (outcome.goalPoint - node.position).norm(),
-                                      outcome.goalArrival - node.time,
-                                      clearance(node.position, node.time, outcome.goalPoint, outcome.goalArrival),
-                                      maxRadius_, settings_.timeWeight);
-                candidates_.push_back({n, outcome.goalArrival, outcome.goalPoint, g});
-                open_.push({g, -static_cast<int>(candidates_.size())});
+                direct.cost = node.g + stepCost(settings_.costMode, (direct.point - node.position).norm(),
+                                                direct.arrival - node.time,
+                                                clearance(node.position, node.time, direct.point, direct.arrival),
+                                                maxRadius_, settings_.timeWeight);
+                candidates_.push_back(direct);
+                open_.push({direct.cost, -static_cast<int>(candidates_.size())});
             }
             if (node.slice >= settings_.sliceCount - 1)
             {
@@ -291,12 +288,9 @@ public:
         // on the way still beats a partial one.
         if (outcome.reached < 0 && !candidates_.empty())
         {
-            const auto best =
-                std::min_element(candidates_.begin(), candidates_.end(),
-                                 [](const GoalCandidate &a, const GoalCandidate &b) { return a.cost < b.cost; });
-            outcome.reached = best->node;
-            outcome.goalArrival = best->arrival;
-            outcome.goalPoint = best->point;
+            reachVia(*std::min_element(candidates_.begin(), candidates_.end(),
+                                       [](const GoalCandidate &a, const GoalCandidate &b) { return a.cost < b.cost; }),
+                     &outcome);
         }
         outcome.nearest = nearest_;
         return outcome;
@@ -526,6 +520,13 @@ private:
         Eigen::Vector2d point;
         double cost;
     };
+    /** Ends the search with candidate's path: its node, then its direct motion to the goal. */
+    static void reachVia(const GoalCandidate &candidate, Outcome *outcome)
+    {
+        outcome->reached = candidate.node;
+        outcome->goalArrival = candidate.arrival;
+        outcome->goalPoint = candidate.point;
+    }
     std::vector<GoalCandidate> candidates_;
     /** The largest safe distance of the obstacles, m: the clearance cost's d0 is twice it. */
     double maxRadius_{0.0};

@@ -217,7 +217,7 @@ TEST(ClosedLoopRunner, ATimeWeightLeavesAPocketOfStandingPedestrians)
         options.plannerParameters["time_weight"] = "0";  // the paper's cost
         const auto free = ClosedLoopRunner(scenario, registry, options).runTrial(planner, 0, 1);
         EXPECT_EQ(free.outcome, Outcome::TIMEOUT) << planner;
-        EXPECT_LT(free.pathLength, 1.0) << planner;  // it never left
+        EXPECT_LT(free.pathLength, 1.0) << planner;        // it never left
         options.plannerParameters["time_weight"] = "1.8";  // the default
         const auto priced = ClosedLoopRunner(scenario, registry, options).runTrial(planner, 0, 1);
         EXPECT_EQ(priced.outcome, Outcome::GOAL) << planner;
