@@ -97,7 +97,14 @@ void AnalyticTimedEsdf::collectPieces(double t, double duration, std::vector<Pie
 
 double AnalyticTimedEsdf::distance(const Eigen::Vector2d &p, double t, Eigen::Vector2d *gradient) const
 {
+    return distanceBelow(p, t, INF, gradient);
+}
+
+double AnalyticTimedEsdf::distanceBelow(const Eigen::Vector2d &p, double t, double bound,
+                                        Eigen::Vector2d *gradient) const
+{
     Minimum best;
+    best.value = bound;
     const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
     auto visit = [&](const Eigen::Vector2d &o, double radius)
     {
@@ -142,9 +149,11 @@ double AnalyticTimedEsdf::staticSwept(const Eigen::Vector2d &p, const Eigen::Vec
     const Eigen::Vector2d high = p.cwiseMax(end);
     for (const auto &polygon : staticObstacles_.polygons())
     {
-        // Exact pruning by the bounding boxes: their gap bounds the distance from below.
+        // Exact pruning by the bounding boxes: a positive gap bounds the distance from below. Boxes that overlap
+        // bound nothing (the segment may enter the polygon, and its value then goes below -margin).
         const Eigen::Vector2d gap = (polygon.lowerCorner() - high).cwiseMax(low - polygon.upperCorner()).cwiseMax(0.0);
-        if (gap.norm() - polygon.margin() >= best.value)
+        const double gapNorm = gap.norm();
+        if (gapNorm > 0.0 && gapNorm - polygon.margin() >= best.value)
             continue;
         const auto &vertices = polygon.vertices();
         const std::size_t n = vertices.size();
@@ -187,7 +196,15 @@ double AnalyticTimedEsdf::staticSwept(const Eigen::Vector2d &p, const Eigen::Vec
 double AnalyticTimedEsdf::sweptDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t, double duration,
                                         Eigen::Vector2d *gradientPosition, Eigen::Vector2d *gradientVelocity) const
 {
+    return sweptDistanceBelow(p, v, t, duration, INF, gradientPosition, gradientVelocity);
+}
+
+double AnalyticTimedEsdf::sweptDistanceBelow(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t,
+                                             double duration, double bound, Eigen::Vector2d *gradientPosition,
+                                             Eigen::Vector2d *gradientVelocity) const
+{
     Minimum best;
+    best.value = bound;
     const bool segment = options_.sweptQuery == SweptQuery::SEGMENT;
     const Eigen::Vector2d robotEnd = p + v * duration;
     const Eigen::Vector2d robotMiddle = 0.5 * (p + robotEnd);

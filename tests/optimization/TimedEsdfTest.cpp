@@ -132,3 +132,66 @@ TEST(GridTimedEsdf, InterpolatesLinearlyBetweenSlices)
     EXPECT_EQ(grid.distance(p, -3.0, nullptr), d0);  // held before the first slice
     EXPECT_EQ(grid.distance(p, 7.0, nullptr), d1);   // and after the last
 }
+
+TEST(AnalyticTimedEsdf, BoundedQueriesAgreeBelowTheBoundAndStayAtOrAboveItElsewhere)
+{
+    std::mt19937_64 engine(7);
+    std::uniform_real_distribution<double> position(0.0, 10.0);
+    std::uniform_real_distribution<double> velocity(-1.8, 1.8);
+    std::uniform_real_distribution<double> time(0.0, 5.0);
+    std::uniform_real_distribution<double> bound(-0.2, 1.0);
+    const ext::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 20, 0.4);
+    for (const auto query : {AnalyticTimedEsdf::SweptQuery::SEGMENT, AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED})
+    {
+        AnalyticTimedEsdf::Options options;
+        options.sweptQuery = query;
+        AnalyticTimedEsdf field(obstacles, onePillar(), options);
+        field.setSlices({0.0, 0.1, 0.2}, {0.1, 0.1, 0.0});
+        int below = 0;
+        int above = 0;
+        for (int trial = 0; trial < 2000; ++trial)
+        {
+            const Eigen::Vector2d p(position(engine), position(engine));
+            const Eigen::Vector2d v(velocity(engine), velocity(engine));
+            const double t = trial % 3 == 0 ? 0.1 * (trial % 9 / 3) : time(engine);
+            const double d = trial % 3 == 0 ? (t < 0.15 ? 0.1 : 0.0) : 0.1 + 0.3 * (trial % 4) / 3.0;
+            const double b = bound(engine);
+            Eigen::Vector2d g;
+            Eigen::Vector2d gb;
+            const double exact = field.distance(p, t, &g);
+            const double bounded = field.distanceBelow(p, t, b, &gb);
+            Eigen::Vector2d gp;
+            Eigen::Vector2d gv;
+            Eigen::Vector2d gpb;
+            Eigen::Vector2d gvb;
+            const double swept = field.sweptDistance(p, v, t, d, &gp, &gv);
+            const double sweptBounded = field.sweptDistanceBelow(p, v, t, d, b, &gpb, &gvb);
+            if (exact < b)
+            {
+                ++below;
+                EXPECT_EQ(bounded, exact) << trial;
+                EXPECT_EQ(gb, g) << trial;
+            }
+            else
+            {
+                ++above;
+                EXPECT_GE(bounded, b) << trial;
+                EXPECT_EQ(gb, Eigen::Vector2d::Zero()) << trial;
+            }
+            if (swept < b)
+            {
+                EXPECT_EQ(sweptBounded, swept) << trial;
+                EXPECT_EQ(gpb, gp) << trial;
+                EXPECT_EQ(gvb, gv) << trial;
+            }
+            else
+            {
+                EXPECT_GE(sweptBounded, b) << trial;
+                EXPECT_EQ(gpb, Eigen::Vector2d::Zero()) << trial;
+                EXPECT_EQ(gvb, Eigen::Vector2d::Zero()) << trial;
+            }
+        }
+        EXPECT_GT(below, 100);
+        EXPECT_GT(above, 100);
+    }
+}

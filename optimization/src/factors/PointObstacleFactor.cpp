@@ -22,7 +22,7 @@ bool PointObstacleFactor::Evaluate(double const *const *parameters, double *resi
     if (!p.allFinite())
         return false;
     Eigen::Vector2d gradient;
-    const double d = field_->distance(p, t_, &gradient);
+    const double d = field_->distanceBelow(p, t_, eps_, &gradient);
     const bool active = d < eps_;
     residuals[0] = active ? (eps_ - d) / sigma_ : 0.0;
     if (jacobians != nullptr && jacobians[0] != nullptr)

@@ -25,7 +25,7 @@ bool SweptObstacleFactor::Evaluate(double const *const *parameters, double *resi
         return false;
     Eigen::Vector2d gp;
     Eigen::Vector2d gv;
-    const double d = field_->sweptDistance(p, v, t_, duration_, &gp, &gv);
+    const double d = field_->sweptDistanceBelow(p, v, t_, duration_, eps_, &gp, &gv);
     const bool active = d < eps_;
     residuals[0] = active ? (eps_ - d) / sigma_ : 0.0;
     if (jacobians != nullptr)

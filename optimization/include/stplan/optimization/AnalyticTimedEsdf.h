@@ -63,6 +63,12 @@ public:
     double distance(const Eigen::Vector2d &p, double t, Eigen::Vector2d *gradient) const override;
     double sweptDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t, double duration,
                          Eigen::Vector2d *gradientPosition, Eigen::Vector2d *gradientVelocity) const override;
+    /** Prunes every obstacle whose bounding circle stays bound away: an exact closest-point test only for the few
+        within reach of the back end's hinge. */
+    double distanceBelow(const Eigen::Vector2d &p, double t, double bound, Eigen::Vector2d *gradient) const override;
+    double sweptDistanceBelow(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t, double duration,
+                              double bound, Eigen::Vector2d *gradientPosition,
+                              Eigen::Vector2d *gradientVelocity) const override;
 
     const ext::MovingObstacles &obstacles() const { return obstacles_; }
     const ext::StaticObstacles &staticObstacles() const { return staticObstacles_; }

@@ -29,5 +29,24 @@ public:
         the non-null pointers. */
     virtual double sweptDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t, double duration,
                                  Eigen::Vector2d *gradientPosition, Eigen::Vector2d *gradientVelocity) const = 0;
+
+    /** \brief distance(p, t) where it is below bound; elsewhere any value >= bound, with zero gradient. A hinge at
+        bound needs nothing more, and a field may then skip every obstacle that cannot come closer than bound. This
+        default answers exactly. */
+    virtual double distanceBelow(const Eigen::Vector2d &p, double t, double bound, Eigen::Vector2d *gradient) const
+    {
+        (void)bound;
+        return distance(p, t, gradient);
+    }
+
+    /** \brief sweptDistance() where it is below bound; elsewhere any value >= bound, with zero gradients. This default
+        answers exactly. */
+    virtual double sweptDistanceBelow(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t, double duration,
+                                      double bound, Eigen::Vector2d *gradientPosition,
+                                      Eigen::Vector2d *gradientVelocity) const
+    {
+        (void)bound;
+        return sweptDistance(p, v, t, duration, gradientPosition, gradientVelocity);
+    }
 };
 }  // namespace stplan::optimization
