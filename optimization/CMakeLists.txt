@@ -15,6 +15,7 @@ add_library(stplan_optimization
     src/factors/SegmentSpeedFactor.cpp
     src/factors/BoundaryFactor.cpp
     src/factors/EndPointFactor.cpp
+    src/factors/StackedFactor.cpp
     # the MAP problem
     src/TrajectoryOptimizer.cpp
 )

@@ -3,8 +3,10 @@
 // pedestrians), and of the simulation. The snapshots are the front-end benchmark's: the robot at rest at the start at
 // the first trial start times of seed 1. The front end runs once per snapshot outside the timed region; each
 // iteration then optimizes one snapshot's path, cycling through them. The counter median_ms is the median over all
-// solves of the wall-clock time of one solve; the argument selects the sparse linear solver (0 Eigen, 1 SuiteSparse,
-// 2 CXSparse). The paper reports 15 ms on average for its back end on these two sequences. Build in Release.
+// solves of the wall-clock time of one solve (build_ms, solve_ms, validate_ms, linear_solve_ms: means of its parts;
+// iterations, jacobian_evaluations, residual_blocks: means per solve); the argument selects the sparse linear solver (0
+// Eigen, 1 SuiteSparse, 2 CXSparse). The paper reports 15 ms on average for its back end on these two sequences. Build
+// in Release.
 #include <benchmark/benchmark.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -74,6 +76,12 @@ void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName,
     std::size_t fallbacks = 0;
     std::size_t states = 0;
     double iterations = 0.0;
+    double buildMs = 0.0;
+    double solveMs = 0.0;
+    double validateMs = 0.0;
+    double residualBlocks = 0.0;
+    double jacobianEvaluations = 0.0;
+    double linearSolveMs = 0.0;
     ompl::geometric::PathGeometric output(setup.getSpaceInformation());
     for (auto _ : state)
     {
@@ -95,6 +103,12 @@ void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName,
         fallbacks += summary.fellBack ? 1 : 0;
         states += summary.supportStates;
         iterations += summary.iterations;
+        buildMs += summary.buildMs;
+        solveMs += summary.solveMs;
+        validateMs += summary.validateMs;
+        residualBlocks += static_cast<double>(summary.residualBlocks);
+        jacobianEvaluations += summary.jacobianEvaluations;
+        linearSolveMs += summary.linearSolveMs;
     }
     std::sort(ms.begin(), ms.end());
     const double n = static_cast<double>(ms.size());
@@ -103,6 +117,12 @@ void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName,
     state.counters["fallback_fraction"] = ms.empty() ? 0.0 : static_cast<double>(fallbacks) / n;
     state.counters["states"] = ms.empty() ? 0.0 : static_cast<double>(states) / n;
     state.counters["iterations"] = ms.empty() ? 0.0 : iterations / n;
+    state.counters["build_ms"] = ms.empty() ? 0.0 : buildMs / n;
+    state.counters["solve_ms"] = ms.empty() ? 0.0 : solveMs / n;
+    state.counters["validate_ms"] = ms.empty() ? 0.0 : validateMs / n;
+    state.counters["residual_blocks"] = ms.empty() ? 0.0 : residualBlocks / n;
+    state.counters["jacobian_evaluations"] = ms.empty() ? 0.0 : jacobianEvaluations / n;
+    state.counters["linear_solve_ms"] = ms.empty() ? 0.0 : linearSolveMs / n;
 }
 
 TrajectoryOptimizer::Options gridField()

@@ -1,6 +1,7 @@
 #include "stplan/optimization/TrajectoryOptimizer.h"
 
 #include <ceres/iteration_callback.h>
+#include <ceres/manifold.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
@@ -21,6 +22,7 @@
 #include "factors/GpPriorFactor.h"
 #include "factors/PointObstacleFactor.h"
 #include "factors/SegmentSpeedFactor.h"
+#include "factors/StackedFactor.h"
 #include "factors/SweptObstacleFactor.h"
 #include "factors/VelocityLimitFactor.h"
 #include "stplan/optimization/AnalyticTimedEsdf.h"
@@ -240,111 +242,121 @@ std::vector<double> motionDurations(const std::vector<double> &times)
     return durations;
 }
 
-/** The MAP problem of docs/DESIGN.md Section 5 on the support states xi_i = (p_i, v_i), which Ceres optimizes in place:
-    xi_0 fixed at the robot's state, the GP prior and the speed limits on every motion between consecutive states,
-    the boundary and obstacle hinges on every free position, and the soft end point of a partial input. The blocks
-    are added state by state in a fixed order, which fixes Ceres's ordering and so its arithmetic. */
+/** The MAP problem of docs/DESIGN.md Section 5 on the support states xi_i = (p_i, v_i), which Ceres optimizes: xi_0
+    fixed at the robot's state, the GP prior and the speed limits on every motion between consecutive states, the
+    boundary and obstacle hinges on every free position, and the soft end point of a partial input. Each xi_i is one
+    4-vector parameter block (p at offset 0, v at 2), and the factors are stacked into two residual blocks per
+    state, one for the motion that arrives at it and one for the state itself (StackedFactor): the same cost as one
+    block per factor, with a third of Ceres's per-block work. The blocks are added state by state in a fixed order,
+    which fixes Ceres's ordering and so its arithmetic. writeBack() copies the optimized states into the support. */
 class MapProblem
 {
 public:
     MapProblem(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query, double speedLimit,
-               const TimedEsdf &field, const ext::WorkspaceBoundary &boundary, SupportTrajectory *support)
+               const TimedEsdf &field, const ext::WorkspaceBoundary &boundary, const SupportTrajectory &support)
         : options_(options),
           holdExactly_(query.endCondition == TrajectoryOptimizer::EndCondition::HOLD_EXACTLY),
           speedLimit_(speedLimit),
           field_(field),
           boundary_(boundary),
-          times_(support->times()),
-          p_(support->positions()),
-          v_(support->velocities()),
-          n_(support->size()),
-          prior_(options.qc)
+          times_(support.times()),
+          n_(support.size()),
+          prior_(options.qc),
+          xi_(n_)
     {
-        v_[0] = query.startVelocity;
-        const Eigen::Vector2d endTarget = p_[n_ - 1];
+        for (std::size_t i = 0; i < n_; ++i)
+            xi_[i] << support.positions()[i], support.velocities()[i];
+        xi_[0].tail<2>() = query.startVelocity;
+        const Eigen::Vector2d endTarget = support.positions()[n_ - 1];
         addSupportStates();
         if (options_.boundVelocities)
             boundVelocities();
         for (std::size_t i = 1; i < n_; ++i)
         {
-            addMotionFactors(i);
+            addMotion(i);
             if (positionFree(i))
-                addStateFactors(i);
+                addState(i, endTarget);
         }
-        if (options_.sweptFactors && options_.sweptChord)
-            addChordFactors();
-        if (!holdExactly_)
-            problem_.AddResidualBlock(EndPointFactor::create(endTarget, options_.sigmaEnd), nullptr, p_[n_ - 1].data());
     }
 
     ceres::Problem &ceresProblem() { return problem_; }
 
-private:
-    /** The parameter blocks p_i, v_i, with xi_0 and (for an exact input) the last position held constant. */
-    void addSupportStates()
+    /** Copies the optimized positions and velocities into *support (the states it was built from). */
+    void writeBack(SupportTrajectory *support) const
     {
         for (std::size_t i = 0; i < n_; ++i)
         {
-            problem_.AddParameterBlock(p_[i].data(), 2);
-            problem_.AddParameterBlock(v_[i].data(), 2);
+            support->positions()[i] = xi_[i].head<2>();
+            support->velocities()[i] = xi_[i].tail<2>();
         }
-        problem_.SetParameterBlockConstant(p_[0].data());
-        problem_.SetParameterBlockConstant(v_[0].data());
-        if (holdExactly_)
-            problem_.SetParameterBlockConstant(p_[n_ - 1].data());
+    }
+
+private:
+    using Input = StackedFactor::Input;
+    /** A factor's p and v inputs in a one-state block and in the earlier and later state of a two-state block. */
+    static constexpr Input P{0, 0};
+    static constexpr Input V{0, 2};
+    static constexpr Input P_LATER{1, 0};
+    static constexpr Input V_LATER{1, 2};
+
+    /** The parameter blocks xi_i, with xi_0 held constant and, for an exact input, the last position. */
+    void addSupportStates()
+    {
+        for (std::size_t i = 0; i < n_; ++i)
+            problem_.AddParameterBlock(xi_[i].data(), 4);
+        problem_.SetParameterBlockConstant(xi_[0].data());
+        if (holdExactly_ && n_ > 1)
+            problem_.SetManifold(xi_[n_ - 1].data(), new ceres::SubsetManifold(4, {0, 1}));
     }
 
     /** The per-axis speed limit is a box: hard bounds on every free velocity (the initial guess clamped into it). */
     void boundVelocities()
     {
         for (std::size_t i = 1; i < n_; ++i)
-            for (int k = 0; k < 2; ++k)
+            for (int k = 2; k < 4; ++k)
             {
-                v_[i][k] = std::clamp(v_[i][k], -speedLimit_, speedLimit_);
-                problem_.SetParameterLowerBound(v_[i].data(), k, -speedLimit_);
-                problem_.SetParameterUpperBound(v_[i].data(), k, speedLimit_);
+                xi_[i][k] = std::clamp(xi_[i][k], -speedLimit_, speedLimit_);
+                problem_.SetParameterLowerBound(xi_[i].data(), k, -speedLimit_);
+                problem_.SetParameterUpperBound(xi_[i].data(), k, speedLimit_);
             }
     }
 
-    /** The motion from xi_{i-1} to xi_i: the GP prior, the velocity hinge (unless the velocities are bounded) and
-        the speed of the straight motion between the positions (unless both are fixed). */
-    void addMotionFactors(std::size_t i)
+    /** The motion from xi_{i-1} to xi_i: the GP prior, the velocity hinge (unless the velocities are bounded), and,
+        unless both positions are fixed, the speed of the straight motion between them and (with sweptChord) its
+        swept obstacle term. */
+    void addMotion(std::size_t i)
     {
         const double dt = times_[i] - times_[i - 1];
-        problem_.AddResidualBlock(GpPriorFactor::create(prior_, dt), nullptr, p_[i - 1].data(), v_[i - 1].data(),
-                                  p_[i].data(), v_[i].data());
+        auto *motion = new StackedFactor({4, 4});
+        motion->add(GpPriorFactor::create(prior_, dt), {P, V, P_LATER, V_LATER});
         if (!options_.boundVelocities)
-            problem_.AddResidualBlock(VelocityLimitFactor::create(speedLimit_, options_.sigmaVelocity), nullptr,
-                                      v_[i].data());
+            motion->add(VelocityLimitFactor::create(speedLimit_, options_.sigmaVelocity), {V_LATER});
         if (positionFree(i - 1) || positionFree(i))
-            problem_.AddResidualBlock(SegmentSpeedFactor::create(dt, speedLimit_, options_.sigmaVelocity), nullptr,
-                                      p_[i - 1].data(), p_[i].data());
+        {
+            motion->add(SegmentSpeedFactor::create(dt, speedLimit_, options_.sigmaVelocity), {P, P_LATER});
+            if (options_.sweptFactors && options_.sweptChord)
+                motion->add(
+                    ChordObstacleFactor::create(&field_, times_[i - 1], dt, options_.epsilon, options_.sigmaObstacle),
+                    {P, P_LATER});
+        }
+        problem_.AddResidualBlock(motion, nullptr, xi_[i - 1].data(), xi_[i].data());
     }
 
-    /** The free state xi_i: the workspace boundary, the Timed-ESDF at (p_i, t_i) and the swept distance of the
-        motion that leaves it. */
-    void addStateFactors(std::size_t i)
+    /** The free state xi_i: the workspace boundary, the Timed-ESDF at (p_i, t_i), the swept distance of the motion
+        that leaves it, and at the end of a partial input the soft end point. */
+    void addState(std::size_t i, const Eigen::Vector2d &endTarget)
     {
-        problem_.AddResidualBlock(BoundaryFactor::create(boundary_, options_.boundaryEpsilon, options_.sigmaBoundary),
-                                  nullptr, p_[i].data());
+        auto *state = new StackedFactor({4});
+        state->add(BoundaryFactor::create(boundary_, options_.boundaryEpsilon, options_.sigmaBoundary), {P});
         if (options_.pointFactors)
-            problem_.AddResidualBlock(
-                PointObstacleFactor::create(&field_, times_[i], options_.epsilon, options_.sigmaObstacle), nullptr,
-                p_[i].data());
+            state->add(PointObstacleFactor::create(&field_, times_[i], options_.epsilon, options_.sigmaObstacle), {P});
         if (options_.sweptFactors && !options_.sweptChord && i + 1 < n_)
-            problem_.AddResidualBlock(SweptObstacleFactor::create(&field_, times_[i], times_[i + 1] - times_[i],
-                                                                  options_.epsilon, options_.sigmaObstacle),
-                                      nullptr, p_[i].data(), v_[i].data());
-    }
-
-    /** The swept term of every chord p_i -> p_{i+1} with a free end, the first one included. */
-    void addChordFactors()
-    {
-        for (std::size_t i = 0; i + 1 < n_; ++i)
-            if (positionFree(i) || positionFree(i + 1))
-                problem_.AddResidualBlock(ChordObstacleFactor::create(&field_, times_[i], times_[i + 1] - times_[i],
-                                                                      options_.epsilon, options_.sigmaObstacle),
-                                          nullptr, p_[i].data(), p_[i + 1].data());
+            state->add(SweptObstacleFactor::create(&field_, times_[i], times_[i + 1] - times_[i], options_.epsilon,
+                                                   options_.sigmaObstacle),
+                       {P, V});
+        if (!holdExactly_ && i == n_ - 1)
+            state->add(EndPointFactor::create(endTarget, options_.sigmaEnd), {P});
+        problem_.AddResidualBlock(state, nullptr, xi_[i].data());
     }
 
     bool positionFree(std::size_t i) const { return i > 0 && !(holdExactly_ && i == n_ - 1); }
@@ -355,10 +367,9 @@ private:
     const TimedEsdf &field_;
     const ext::WorkspaceBoundary &boundary_;
     const std::vector<double> &times_;
-    std::vector<Eigen::Vector2d> &p_;
-    std::vector<Eigen::Vector2d> &v_;
     const std::size_t n_;
     const GpPrior prior_;
+    std::vector<Eigen::Vector4d> xi_;
     ceres::Problem problem_;
 };
 
@@ -407,6 +418,9 @@ void solve(const ceres::Solver::Options &solverOptions, ceres::Problem *problem,
     summary->finalCost = ceresSummary.final_cost;
     summary->termination = terminationOf(ceresSummary.termination_type);
     summary->message = ceresSummary.message;
+    summary->residualEvaluations = ceresSummary.num_residual_evaluations;
+    summary->jacobianEvaluations = ceresSummary.num_jacobian_evaluations;
+    summary->linearSolveMs = 1e3 * ceresSummary.linear_solver_time_in_seconds;
 }
 
 /** Unpacks the optimized support states into *output (up to the goal, if the query has one) and re-validates them
@@ -453,7 +467,7 @@ Summary optimizeSupport(const TrajectoryOptimizer::Options &options, const Traje
     summary.supportStates = support.size();
     const auto *space = query.path->getSpaceInformation()->getStateSpace()->as<spaces::StateTimeSpace>();
     const double speedLimit = space->getVMax() * (1.0 - options.velocityMargin);
-    MapProblem problem(options, query, speedLimit, field, boundary, &support);
+    MapProblem problem(options, query, speedLimit, field, boundary, support);
     summary.residualBlocks = static_cast<std::size_t>(problem.ceresProblem().NumResidualBlocks());
 
     TerminationCallback callback(ptc);
@@ -469,6 +483,7 @@ Summary optimizeSupport(const TrajectoryOptimizer::Options &options, const Traje
     }
     summary.buildMs = msSince(begin);
     solve(solverOptions, &problem.ceresProblem(), &summary);
+    problem.writeBack(&support);
 
     const auto validateBegin = Clock::now();
     unpackAndValidate(options, query, support, &summary, output);

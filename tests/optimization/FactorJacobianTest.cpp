@@ -17,11 +17,13 @@
 #include "factors/GpPriorFactor.h"
 #include "factors/PointObstacleFactor.h"
 #include "factors/SegmentSpeedFactor.h"
+#include "factors/StackedFactor.h"
 #include "factors/SweptObstacleFactor.h"
 #include "factors/VelocityLimitFactor.h"
 #include "stplan/optimization/AnalyticTimedEsdf.h"
 #include "stplan/optimization/GpPrior.h"
 #include "stplan/optimization/GridTimedEsdf.h"
+#include "stplan/spaces/Exception.h"
 
 using namespace stplan::optimization;
 namespace ext = stplan::ext;
@@ -119,26 +121,30 @@ bool jacobiansAgree(const ceres::CostFunction &cost, const std::vector<std::vect
 bool nearKink(const ceres::CostFunction &cost, std::vector<std::vector<double>> parameters)
 {
     const double h = 1e-5;
+    const auto m = static_cast<std::size_t>(cost.num_residuals());
     std::vector<const double *> pointers;
     for (const auto &block : parameters)
         pointers.push_back(block.data());
-    double centre = 0.0;
-    cost.Evaluate(pointers.data(), &centre, nullptr);
+    std::vector<double> centre(m, 0.0);
+    std::vector<double> plus(m, 0.0);
+    std::vector<double> minus(m, 0.0);
+    cost.Evaluate(pointers.data(), centre.data(), nullptr);
     for (auto &block : parameters)
         for (double &x : block)
         {
             const double original = x;
-            double plus = 0.0;
-            double minus = 0.0;
             x = original + h;
-            cost.Evaluate(pointers.data(), &plus, nullptr);
+            cost.Evaluate(pointers.data(), plus.data(), nullptr);
             x = original - h;
-            cost.Evaluate(pointers.data(), &minus, nullptr);
+            cost.Evaluate(pointers.data(), minus.data(), nullptr);
             x = original;
-            const double forward = (plus - centre) / h;
-            const double backward = (centre - minus) / h;
-            if (std::abs(forward - backward) > 1e-2 * std::max({std::abs(forward), std::abs(backward), 1e-6}))
-                return true;
+            for (std::size_t r = 0; r < m; ++r)
+            {
+                const double forward = (plus[r] - centre[r]) / h;
+                const double backward = (centre[r] - minus[r]) / h;
+                if (std::abs(forward - backward) > 1e-2 * std::max({std::abs(forward), std::abs(backward), 1e-6}))
+                    return true;
+            }
         }
     return false;
 }
@@ -450,4 +456,149 @@ TEST(EndPointFactor, JacobiansMatchCentralDifferencesOnRandomInputs)
             EndPointFactor::create({position(engine), position(engine)}, 0.1));
         ASSERT_TRUE(jacobiansAgree(*cost, {{position(engine), position(engine)}})) << "trial " << trial;
     }
+}
+
+namespace
+{
+/** One part of a stacked factor and where its parameter blocks sit: (stacked block, offset) per block. */
+struct PartLayout
+{
+    std::unique_ptr<ceres::CostFunction> factor;
+    std::vector<StackedFactor::Input> inputs;
+};
+
+/** Checks that stacked's residuals and Jacobians are exactly the parts', each at its rows and columns, with zeros
+    elsewhere, at the stacked parameters xi. */
+void expectStackedIsItsParts(const StackedFactor &stacked, const std::vector<PartLayout> &parts,
+                             const std::vector<std::vector<double>> &xi)
+{
+    const int m = stacked.num_residuals();
+    const auto &sizes = stacked.parameter_block_sizes();
+    std::vector<const double *> pointers;
+    for (const auto &block : xi)
+        pointers.push_back(block.data());
+    std::vector<double> r(m);
+    std::vector<std::vector<double>> jacobians;
+    std::vector<double *> jacobianPointers;
+    for (const int size : sizes)
+        jacobians.emplace_back(static_cast<std::size_t>(m * size), -1.0);
+    for (auto &j : jacobians)
+        jacobianPointers.push_back(j.data());
+    ASSERT_TRUE(stacked.Evaluate(pointers.data(), r.data(), jacobianPointers.data()));
+    std::vector<std::vector<bool>> covered;
+    for (const int size : sizes)
+        covered.emplace_back(static_cast<std::size_t>(m * size), false);
+    int row = 0;
+    for (const PartLayout &part : parts)
+    {
+        const int rows = part.factor->num_residuals();
+        const auto &partSizes = part.factor->parameter_block_sizes();
+        std::vector<const double *> partPointers;
+        std::vector<std::vector<double>> partJacobians;
+        std::vector<double *> partJacobianPointers;
+        for (std::size_t j = 0; j < part.inputs.size(); ++j)
+        {
+            partPointers.push_back(xi[part.inputs[j].block].data() + part.inputs[j].offset);
+            partJacobians.emplace_back(static_cast<std::size_t>(rows * partSizes[j]));
+        }
+        for (auto &j : partJacobians)
+            partJacobianPointers.push_back(j.data());
+        std::vector<double> partResiduals(rows);
+        ASSERT_TRUE(part.factor->Evaluate(partPointers.data(), partResiduals.data(), partJacobianPointers.data()));
+        for (int k = 0; k < rows; ++k)
+            EXPECT_EQ(r[row + k], partResiduals[k]);
+        for (std::size_t j = 0; j < part.inputs.size(); ++j)
+        {
+            const int b = part.inputs[j].block;
+            for (int k = 0; k < rows; ++k)
+                for (int c = 0; c < partSizes[j]; ++c)
+                {
+                    const std::size_t at = static_cast<std::size_t>((row + k) * sizes[b] + part.inputs[j].offset + c);
+                    EXPECT_EQ(jacobians[b][at], partJacobians[j][k * partSizes[j] + c]);
+                    covered[b][at] = true;
+                }
+        }
+        row += rows;
+    }
+    EXPECT_EQ(row, m);
+    for (std::size_t b = 0; b < sizes.size(); ++b)
+        for (std::size_t at = 0; at < covered[b].size(); ++at)
+        {
+            if (!covered[b][at])
+            {
+                EXPECT_EQ(jacobians[b][at], 0.0) << "block " << b << " entry " << at;
+            }
+        }
+}
+}  // namespace
+
+TEST(StackedFactor, IsItsPartsSideBySideOnTheTwoStateBlocks)
+{
+    std::mt19937_64 engine(11);
+    std::uniform_real_distribution<double> position(0.0, 10.0);
+    std::uniform_real_distribution<double> velocity(-1.8, 1.8);
+    const AnalyticTimedEsdf field(stplan::test::randomObstacles(engine, 8, 0.4), randomPolygons(engine));
+    const GpPrior prior(3.0);
+    const double dt = 0.1;
+    int active = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const Eigen::Vector2d p0(position(engine), position(engine));
+        const Eigen::Vector2d v0(velocity(engine), velocity(engine));
+        const Eigen::Vector2d p1 = p0 + dt * Eigen::Vector2d(velocity(engine), velocity(engine));
+        const Eigen::Vector2d v1(velocity(engine), velocity(engine));
+        const double eps = trial % 2 == 0 ? 0.2 : 5.0;
+        // The back end's layout: xi = (p, v), a motion block on (xi_0, xi_1) and a state block on xi_1.
+        std::vector<PartLayout> motionParts;
+        motionParts.push_back(
+            {std::unique_ptr<ceres::CostFunction>(GpPriorFactor::create(prior, dt)), {{0, 0}, {0, 2}, {1, 0}, {1, 2}}});
+        motionParts.push_back(
+            {std::unique_ptr<ceres::CostFunction>(SegmentSpeedFactor::create(dt, 1.5, 0.003)), {{0, 0}, {1, 0}}});
+        motionParts.push_back(
+            {std::unique_ptr<ceres::CostFunction>(ChordObstacleFactor::create(&field, 0.5, dt, eps, 0.05)),
+             {{0, 0}, {1, 0}}});
+        std::vector<PartLayout> stateParts;
+        stateParts.push_back(
+            {std::unique_ptr<ceres::CostFunction>(PointObstacleFactor::create(&field, 0.6, eps, 0.05)), {{0, 0}}});
+        stateParts.push_back(
+            {std::unique_ptr<ceres::CostFunction>(SweptObstacleFactor::create(&field, 0.6, dt, eps, 0.05)),
+             {{0, 0}, {0, 2}}});
+        StackedFactor motion({4, 4});
+        motion.add(GpPriorFactor::create(prior, dt), motionParts[0].inputs);
+        motion.add(SegmentSpeedFactor::create(dt, 1.5, 0.003), motionParts[1].inputs);
+        motion.add(ChordObstacleFactor::create(&field, 0.5, dt, eps, 0.05), motionParts[2].inputs);
+        StackedFactor state({4});
+        state.add(PointObstacleFactor::create(&field, 0.6, eps, 0.05), stateParts[0].inputs);
+        state.add(SweptObstacleFactor::create(&field, 0.6, dt, eps, 0.05), stateParts[1].inputs);
+        ASSERT_EQ(motion.num_residuals(), 7);
+        ASSERT_EQ(state.num_residuals(), 2);
+        ASSERT_EQ(motion.size(), 3U);
+        const std::vector<double> xi0{p0.x(), p0.y(), v0.x(), v0.y()};
+        const std::vector<double> xi1{p1.x(), p1.y(), v1.x(), v1.y()};
+        expectStackedIsItsParts(motion, motionParts, {xi0, xi1});
+        expectStackedIsItsParts(state, stateParts, {xi1});
+        if (HasFailure())
+            FAIL() << "trial " << trial;
+        const double *one[1] = {xi1.data()};
+        double r[2];
+        ASSERT_TRUE(state.Evaluate(one, r, nullptr));
+        active += r[0] > 0.0 ? 1 : 0;
+    }
+    EXPECT_GT(active, 50);
+    EXPECT_LT(active, 200);
+
+    // The smooth part of a motion block against finite differences, through the stacked layout.
+    StackedFactor prior2({4, 4});
+    prior2.add(GpPriorFactor::create(prior, dt), {{0, 0}, {0, 2}, {1, 0}, {1, 2}});
+    EXPECT_TRUE(jacobiansAgree(prior2, {{1.0, 2.0, 0.3, -0.4}, {1.05, 1.9, 0.5, -0.2}}));
+}
+
+TEST(StackedFactor, RejectsAnInputThatDoesNotFitItsBlock)
+{
+    StackedFactor factor({4});
+    EXPECT_THROW(factor.add(SegmentSpeedFactor::create(0.1, 1.5, 0.003), {{0, 3}, {0, 0}}), stplan::Exception);
+    EXPECT_THROW(factor.add(EndPointFactor::create(Eigen::Vector2d::Zero(), 0.1), {{1, 0}}), stplan::Exception);
+    EXPECT_THROW(factor.add(EndPointFactor::create(Eigen::Vector2d::Zero(), 0.1), {}), stplan::Exception);
+    EXPECT_EQ(factor.size(), 0U);
+    EXPECT_EQ(factor.num_residuals(), 0);
 }

@@ -172,6 +172,11 @@ public:
         std::string message;
         /** Levenberg-Marquardt iterations (successful and unsuccessful). */
         int iterations{0};
+        /** Evaluations of the residuals alone and of the residuals with their Jacobian (the projected line search
+            that the velocity bounds bring evaluates Jacobians too), and the time spent in the linear solves, ms. */
+        int residualEvaluations{0};
+        int jacobianEvaluations{0};
+        double linearSolveMs{0.0};
         /** MAP cost of the initial guess and of the solver's result (1/2 sum of squared residuals). */
         double initialCost{0.0};
         double finalCost{0.0};

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <ceres/cost_function.h>
+
+#include <memory>
+#include <vector>
+
+namespace stplan::optimization
+{
+/** \brief Several factors evaluated as one Ceres residual block: their residuals stacked in the order they were
+    added, on parameter blocks that each hold one or more of the factors' own blocks side by side.
+
+    The back end's support state xi_i = (p_i, v_i) is one 4-vector; a factor on p_i reads it at offset 0 and one on
+    v_i at offset 2. Stacking every factor on xi_i (and every factor of the motion xi_{i-1} -> xi_i) into one block
+    leaves the cost and its derivatives unchanged and cuts Ceres's per-block bookkeeping, which dominated the solve
+    with one block per factor and per 2-vector. */
+class StackedFactor final : public ceres::CostFunction
+{
+public:
+    /** \brief Where one of a factor's parameter blocks lives: in which stacked block, from which coordinate. */
+    struct Input
+    {
+        int block;
+        int offset;
+    };
+
+    /** \brief A stacked factor on parameter blocks of these sizes, without residuals yet. */
+    explicit StackedFactor(const std::vector<int> &blockSizes);
+    ~StackedFactor() override;
+
+    /** \brief Appends factor's residuals (the stacked factor owns it); inputs[j] places its j-th parameter block,
+        which must fit inside the named block. Throws stplan::Exception on a misplaced input. */
+    void add(ceres::CostFunction *factor, const std::vector<Input> &inputs);
+
+    /** \brief The number of factors stacked so far. */
+    std::size_t size() const { return parts_.size(); }
+
+    bool Evaluate(double const *const *parameters, double *residuals, double **jacobians) const override;
+
+private:
+    struct Part
+    {
+        std::unique_ptr<ceres::CostFunction> factor;
+        std::vector<Input> inputs;
+        int row;
+    };
+    std::vector<Part> parts_;
+};
+}  // namespace stplan::optimization
