@@ -1,6 +1,5 @@
 add_library(stplan_ompl_ext
     # geometry of moving obstacles
-    src/RelativeMotion.cpp
     src/ObstacleTrack.cpp
     src/MovingObstacles.cpp
     src/WorkspaceBoundary.cpp
