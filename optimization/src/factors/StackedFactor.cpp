@@ -41,9 +41,58 @@ void StackedFactor::add(ceres::CostFunction *factor, const std::vector<Input> &i
     }
     parts_.push_back({std::move(owned), inputs, num_residuals()});
     set_num_residuals(num_residuals() + factor->num_residuals());
+    memo_ = Memo();
 }
 
 bool StackedFactor::Evaluate(double const *const *parameters, double *residuals, double **jacobians) const
+{
+    const auto &blocks = parameter_block_sizes();
+    const auto m = static_cast<std::size_t>(num_residuals());
+    if (memo_.parameters.empty())
+    {
+        std::size_t total = 0;
+        for (const int size : blocks)
+            total += static_cast<std::size_t>(size);
+        memo_.parameters.resize(total);
+        memo_.residuals.resize(m);
+        memo_.jacobians.resize(blocks.size());
+        memo_.hasJacobian.assign(blocks.size(), false);
+    }
+    // The same point again? Compare the parameters bit for bit (a cached point is always finite).
+    bool same = memo_.valid;
+    for (std::size_t b = 0, k = 0; same && b < blocks.size(); ++b)
+        for (int c = 0; same && c < blocks[b]; ++c, ++k)
+            same = memo_.parameters[k] == parameters[b][c];
+    if (same && jacobians != nullptr)
+        for (std::size_t b = 0; same && b < blocks.size(); ++b)
+            same = jacobians[b] == nullptr || memo_.hasJacobian[b];
+    if (same)
+    {
+        std::copy(memo_.residuals.begin(), memo_.residuals.end(), residuals);
+        if (jacobians != nullptr)
+            for (std::size_t b = 0; b < blocks.size(); ++b)
+                if (jacobians[b] != nullptr)
+                    std::copy(memo_.jacobians[b].begin(), memo_.jacobians[b].end(), jacobians[b]);
+        return true;
+    }
+    memo_.valid = false;
+    if (!evaluateParts(parameters, residuals, jacobians))
+        return false;
+    for (std::size_t b = 0, k = 0; b < blocks.size(); ++b)
+        for (int c = 0; c < blocks[b]; ++c, ++k)
+            memo_.parameters[k] = parameters[b][c];
+    std::copy(residuals, residuals + m, memo_.residuals.begin());
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+        memo_.hasJacobian[b] = jacobians != nullptr && jacobians[b] != nullptr;
+        if (memo_.hasJacobian[b])
+            memo_.jacobians[b].assign(jacobians[b], jacobians[b] + m * static_cast<std::size_t>(blocks[b]));
+    }
+    memo_.valid = true;
+    return true;
+}
+
+bool StackedFactor::evaluateParts(double const *const *parameters, double *residuals, double **jacobians) const
 {
     const auto &blocks = parameter_block_sizes();
     if (jacobians != nullptr)

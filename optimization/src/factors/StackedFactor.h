@@ -13,7 +13,13 @@ namespace stplan::optimization
     The back end's support state xi_i = (p_i, v_i) is one 4-vector; a factor on p_i reads it at offset 0 and one on
     v_i at offset 2. Stacking every factor on xi_i (and every factor of the motion xi_{i-1} -> xi_i) into one block
     leaves the cost and its derivatives unchanged and cuts Ceres's per-block bookkeeping, which dominated the solve
-    with one block per factor and per 2-vector. */
+    with one block per factor and per 2-vector.
+
+    It remembers its last evaluation: Ceres's trust-region minimizer with parameter bounds evaluates each accepted
+    point three times (the projected line search's trial at step 1, the candidate's cost, then its Jacobian), and
+    the repeats are answered from memory when the parameters are bit for bit the same. Ceres never evaluates one
+    residual block from two threads at once, which is all this needs; a caller that does must not share the
+    object between threads. */
 class StackedFactor final : public ceres::CostFunction
 {
 public:
@@ -38,6 +44,19 @@ public:
     bool Evaluate(double const *const *parameters, double *residuals, double **jacobians) const override;
 
 private:
+    /** The last successful evaluation: its parameters (all blocks, in order), residuals, and the Jacobian blocks
+        that were asked for. */
+    struct Memo
+    {
+        bool valid{false};
+        std::vector<double> parameters;
+        std::vector<double> residuals;
+        std::vector<std::vector<double>> jacobians;
+        std::vector<bool> hasJacobian;
+    };
+
+    bool evaluateParts(double const *const *parameters, double *residuals, double **jacobians) const;
+
     struct Part
     {
         std::unique_ptr<ceres::CostFunction> factor;
@@ -45,5 +64,6 @@ private:
         int row;
     };
     std::vector<Part> parts_;
+    mutable Memo memo_;
 };
 }  // namespace stplan::optimization
