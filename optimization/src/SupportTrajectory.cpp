@@ -10,12 +10,16 @@ namespace stplan::optimization
 {
 using spaces::StateTimeSpace;
 
-Eigen::Vector2d SupportTrajectory::positionAt(const ompl::geometric::PathGeometric &path, double t)
+namespace
+{
+/** A state-time path's states' field(state) at time t: linear between states, held beyond the path's ends. */
+template <class Field>
+Eigen::Vector2d interpolateAt(const ompl::geometric::PathGeometric &path, double t, Field field)
 {
     const std::size_t n = path.getStateCount();
     const auto *first = path.getState(0)->as<StateTimeSpace::StateType>();
     if (t <= first->time())
-        return first->position();
+        return field(*first);
     for (std::size_t i = 0; i + 1 < n; ++i)
     {
         const auto *a = path.getState(i)->as<StateTimeSpace::StateType>();
@@ -24,10 +28,21 @@ Eigen::Vector2d SupportTrajectory::positionAt(const ompl::geometric::PathGeometr
         {
             const double dt = b->time() - a->time();
             const double s = dt > 0.0 ? (t - a->time()) / dt : 1.0;
-            return a->position() + s * (b->position() - a->position());
+            return field(*a) + s * (field(*b) - field(*a));
         }
     }
-    return path.getState(n - 1)->as<StateTimeSpace::StateType>()->position();
+    return field(*path.getState(n - 1)->as<StateTimeSpace::StateType>());
+}
+}  // namespace
+
+Eigen::Vector2d SupportTrajectory::positionAt(const ompl::geometric::PathGeometric &path, double t)
+{
+    return interpolateAt(path, t, [](const StateTimeSpace::StateType &s) { return s.position(); });
+}
+
+Eigen::Vector2d SupportTrajectory::annotatedVelocityAt(const ompl::geometric::PathGeometric &path, double t)
+{
+    return interpolateAt(path, t, [](const StateTimeSpace::StateType &s) { return s.velocity(); });
 }
 
 SupportTrajectory SupportTrajectory::fromPath(const ompl::geometric::PathGeometric &path, double timeStep,

@@ -156,8 +156,11 @@ bool resampleSupportStates(const TrajectoryOptimizer::Options &options, const Tr
     }
     if (input.getStateCount() >= 2 && !ptc())
     {
-        *support = SupportTrajectory::fromPath(input, options.timeStep,
-                                               slackSteps(options, input, query.startVelocity, space->getVMax()));
+        const int slack = query.warmStart ? 0 : slackSteps(options, input, query.startVelocity, space->getVMax());
+        *support = SupportTrajectory::fromPath(input, options.timeStep, slack);
+        if (query.warmStart)
+            for (std::size_t i = 1; i < support->size(); ++i)
+                support->velocities()[i] = SupportTrajectory::annotatedVelocityAt(input, support->times()[i]);
         if (support->size() >= 2)
             return true;
         summary->message = "the path does not move forward in time";
@@ -539,6 +542,13 @@ std::string TrajectoryOptimizer::Summary::briefReport() const
                   optimizedValid ? "valid" : "invalid", fellBack ? ", fell back to the input" : "",
                   inputMeanSquaredAcceleration, outputMeanSquaredAcceleration);
     return buffer;
+}
+
+double TrajectoryOptimizer::endSlack(const ompl::geometric::PathGeometric &path,
+                                     const Eigen::Vector2d &startVelocity) const
+{
+    const auto *space = path.getSpaceInformation()->getStateSpace()->as<spaces::StateTimeSpace>();
+    return options_.timeStep * slackSteps(options_, path, startVelocity, space->getVMax());
 }
 
 const char *TrajectoryOptimizer::terminationName(Summary::Termination termination)

@@ -4,11 +4,14 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <sstream>
 
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/ompl_ext/ValidatedPlanner.h"
+#include "stplan/optimization/PathMetrics.h"
+#include "stplan/optimization/SupportTrajectory.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -25,6 +28,33 @@ std::string number(double value)
     out.precision(17);
     out << value;
     return out.str();
+}
+
+/** How far the query's start may lie from the previous trajectory for a warm start, m. */
+constexpr double ON_TRAJECTORY = 1e-6;
+
+double timeOf(const ompl::geometric::PathGeometric &path, std::size_t i)
+{
+    return path.getState(i)->as<StateTimeSpace::StateType>()->time();
+}
+
+/** The rest of previous from start on (start, then previous's states after start's time), if start continues it:
+    its time strictly inside previous and its position on previous within ON_TRAJECTORY; null otherwise. */
+std::shared_ptr<ompl::geometric::PathGeometric> continuation(const ompl::geometric::PathGeometric &previous,
+                                                             const ompl::base::State *start)
+{
+    const std::size_t n = previous.getStateCount();
+    const auto *s = start->as<StateTimeSpace::StateType>();
+    const double t0 = s->time();
+    if (n < 2 || !(t0 > timeOf(previous, 0) + 1e-9) || !(t0 < timeOf(previous, n - 1) - 1e-9))
+        return nullptr;
+    if ((optimization::SupportTrajectory::positionAt(previous, t0) - s->position()).norm() > ON_TRAJECTORY)
+        return nullptr;
+    auto rest = std::make_shared<ompl::geometric::PathGeometric>(previous.getSpaceInformation(), start);
+    for (std::size_t i = 0; i < n; ++i)
+        if (timeOf(previous, i) > t0 + 1e-9)
+            rest->append(previous.getState(i));
+    return rest;
 }
 }  // namespace
 
@@ -63,6 +93,8 @@ OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, 
                               &OptimizingPlanner::getSweptMotion, "velocity,chord");
     declareParam<std::string>("tesdf_field", this, &OptimizingPlanner::setField, &OptimizingPlanner::getField,
                               "analytic,grid");
+    declareParam<bool>("tesdf_warm_start", this, &OptimizingPlanner::setWarmStart, &OptimizingPlanner::getWarmStart,
+                       "0,1");
 }
 
 OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner,
@@ -133,6 +165,13 @@ std::string OptimizingPlanner::getField() const
     return getOptimizerOptions().field == TrajectoryOptimizer::Field::GRID ? "grid" : "analytic";
 }
 
+void OptimizingPlanner::setWarmStart(bool warmStart)
+{
+    warmStart_ = warmStart;
+    if (!warmStart_)
+        previous_.reset();
+}
+
 void OptimizingPlanner::setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef)
 {
     ompl::base::Planner::setProblemDefinition(pdef);
@@ -178,35 +217,64 @@ ompl::base::PlannerStatus OptimizingPlanner::solve(const ompl::base::PlannerTerm
         inner_->setProblemDefinition(pdef_);
     lastSummary_ = TrajectoryOptimizer::Summary();
     lastBackEndMs_ = 0.0;
-
+    lastWarmStarted_ = false;
     const auto frontBegin = Clock::now();
     const ompl::base::PlannerStatus status = inner_->solve(ptc);
     lastFrontEndMs_ = std::chrono::duration<double, std::milli>(Clock::now() - frontBegin).count();
+    const auto backBegin = Clock::now();
     const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-    if ((!exact && status != ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) || !pdef_->hasSolution())
+    std::shared_ptr<ompl::geometric::PathGeometric> path;
+    if ((exact || status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) && pdef_->hasSolution())
+        path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef_->getSolutionPath());
+    if (path && path->getStateCount() == 0)
+        path.reset();
+    if (pdef_->getStartStateCount() == 0)
         return status;
-    const auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef_->getSolutionPath());
-    if (!path || path->getStateCount() == 0 || pdef_->getStartStateCount() == 0)
+    const ompl::base::State *start = pdef_->getStartState(0);
+    const Eigen::Vector2d startVelocity = start->as<StateTimeSpace::StateType>()->velocity();
+
+    // The previous trajectory's rest, if this query continues it, it is still valid and it is not slower than the
+    // inner planner's exact path would be once optimized.
+    std::shared_ptr<ompl::geometric::PathGeometric> warm;
+    if (warmStart_ && previous_)
+    {
+        warm = continuation(*previous_, start);
+        if (warm && (!std::isinf(optimization::firstInvalidTime(*warm)) ||
+                     !pdef_->getGoal()->isSatisfied(warm->getState(warm->getStateCount() - 1))))
+            warm.reset();
+        if (warm && exact && path->getStateCount() >= 2 &&
+            timeOf(*warm, warm->getStateCount() - 1) >
+                timeOf(*path, path->getStateCount() - 1) + optimizer_.endSlack(*path, startVelocity) + 1e-9)
+            warm.reset();
+    }
+    previous_.reset();
+    if (!warm && !path)
         return status;
 
-    const auto backBegin = Clock::now();
-    const Eigen::Vector2d startVelocity = pdef_->getStartState(0)->as<StateTimeSpace::StateType>()->velocity();
     auto optimized = std::make_shared<ompl::geometric::PathGeometric>(si_);
     TrajectoryOptimizer::Query query;
-    query.path = path.get();
+    query.path = warm ? warm.get() : path.get();
     query.startVelocity = startVelocity;
-    query.endCondition =
-        exact ? TrajectoryOptimizer::EndCondition::HOLD_EXACTLY : TrajectoryOptimizer::EndCondition::HOLD_SOFTLY;
+    query.endCondition = warm || exact ? TrajectoryOptimizer::EndCondition::HOLD_EXACTLY
+                                       : TrajectoryOptimizer::EndCondition::HOLD_SOFTLY;
     query.goal = pdef_->getGoal().get();
+    query.warmStart = warm != nullptr;
     lastSummary_ = optimizer_.optimize(query, *environment_, ptc, optimized.get());
+    lastWarmStarted_ = query.warmStart;
     ++optimizedCount_;
     if (lastSummary_.fellBack)
         ++fallbackCount_;
+    if (lastWarmStarted_)
+        ++warmStartCount_;
     double difference = 0.0;
     const bool satisfied =
         pdef_->getGoal()->isSatisfied(optimized->getState(optimized->getStateCount() - 1), &difference);
     pdef_->clearSolutionPaths();
     pdef_->addSolutionPath(optimized, !satisfied, satisfied ? 0.0 : difference, getName());
+    // Only a trajectory with the back end's velocity annotations is worth continuing: an optimized one, or the warm
+    // input it fell back to.
+    if (warmStart_ && satisfied && (!lastSummary_.fellBack || lastWarmStarted_))
+        previous_ = std::make_shared<ompl::geometric::PathGeometric>(*optimized);
     lastBackEndMs_ = std::chrono::duration<double, std::milli>(Clock::now() - backBegin).count();
     // A partial input whose optimized path reaches the goal (it is validated) is an exact solution now; an exact one
     // keeps its end point fixed, so it stays exact.

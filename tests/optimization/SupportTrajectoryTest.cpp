@@ -75,6 +75,19 @@ TEST(SupportTrajectory, ItsPathCarriesTheSupportVelocitiesWithinTheBounds)
     EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(path)));
 }
 
+TEST(SupportTrajectory, AnnotatedVelocityInterpolatesTheStatesVelocitiesAndHoldsThemBeyondTheEnds)
+{
+    // What a warm start begins from: the velocities the path's states carry, not its chords'.
+    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const og::PathGeometric path = cornerPath(setup);  // annotated (1, 0), (0, 1), (0, 1)
+    EXPECT_TRUE(SupportTrajectory::annotatedVelocityAt(path, 0.5).isApprox(Eigen::Vector2d(1.0, 0.0)));
+    EXPECT_TRUE(SupportTrajectory::annotatedVelocityAt(path, 1.75).isApprox(Eigen::Vector2d(0.5, 0.5)));
+    EXPECT_TRUE(SupportTrajectory::annotatedVelocityAt(path, 3.0).isApprox(Eigen::Vector2d(0.0, 1.0)));
+    EXPECT_TRUE(SupportTrajectory::annotatedVelocityAt(path, 9.0).isApprox(Eigen::Vector2d(0.0, 1.0)));
+    // Positions interpolate the waypoints, in the same way.
+    EXPECT_TRUE(SupportTrajectory::positionAt(path, 1.75).isApprox(Eigen::Vector2d(0.75, 5.0)));
+}
+
 TEST(PathMetrics, MeanSquaredAccelerationCountsTheCornerAndTheStart)
 {
     const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});

@@ -192,3 +192,103 @@ TEST(OptimizingPlanner, AddsBackEndPropertiesToOmplBenchmarkRuns)
     // Other planners' runs are left alone.
     EXPECT_EQ(experiment.planners[1].runs.at(0).count("back_end_time REAL"), 0u);
 }
+
+namespace
+{
+/** One closed-loop style call: a fresh query on the setup, then planner.solve(). */
+ob::PlannerStatus solveFrom(ext::StateTimeSetup &setup, OptimizingPlanner &planner, const Eigen::Vector2d &position,
+                            const Eigen::Vector2d &velocity, double time)
+{
+    setup.setQuery(position, velocity, time, {10.0, 5.0});
+    planner.clear();
+    planner.setProblemDefinition(setup.getProblemDefinition());
+    return planner.solve(ob::timedPlannerTerminationCondition(1.0));
+}
+
+og::PathGeometric solutionOf(const ext::StateTimeSetup &setup)
+{
+    return *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+}
+}  // namespace
+
+TEST(OptimizingPlanner, AWarmStartContinuesThePreviousTrajectoryInFewerIterations)
+{
+    // Two discs the straight line meets: the back end has work to do, and the previous optimum is a good guess.
+    auto setup = makeSquareSetup(
+        ext::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0}), movingDisc(2, {7.0, 2.0}, {0.0, 1.0})}));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    const PlannerRegistry registry = PlannerRegistry::withDefaults();
+    const auto &si = setup->getSpaceInformation();
+    const auto warm = std::dynamic_pointer_cast<OptimizingPlanner>(registry.create("ST", si));
+    const auto cold = std::dynamic_pointer_cast<OptimizingPlanner>(registry.create("ST", si));
+    ASSERT_TRUE(warm && cold);
+    EXPECT_FALSE(warm->getWarmStart());  // off by default
+    EXPECT_TRUE(warm->params().setParam("tesdf_warm_start", "1"));
+    EXPECT_TRUE(warm->getWarmStart());
+
+    ASSERT_EQ(solveFrom(*setup, *warm, {0.0, 5.0}, {0.0, 0.0}, 0.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(warm->getLastWarmStarted());  // nothing to continue yet
+    const og::PathGeometric first = solutionOf(*setup);
+    ASSERT_GT(first.getStateCount(), 3u);
+
+    // The robot has executed the first support step: the next query starts on the trajectory.
+    using State = stplan::spaces::StateTimeSpace::StateType;
+    const auto *a = first.getState(0)->as<State>();
+    const auto *b = first.getState(1)->as<State>();
+    const Eigen::Vector2d chordVelocity = (b->position() - a->position()) / (b->time() - a->time());
+    ASSERT_EQ(solveFrom(*setup, *warm, b->position(), chordVelocity, b->time()), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(warm->getLastWarmStarted());
+    EXPECT_EQ(warm->getWarmStartCount(), 1u);
+    const og::PathGeometric continued = solutionOf(*setup);
+    EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(continued)));
+    EXPECT_TRUE(
+        setup->getProblemDefinition()->getGoal()->isSatisfied(continued.getState(continued.getStateCount() - 1)));
+    const int warmIterations = warm->getLastSummary().iterations;
+
+    ASSERT_EQ(solveFrom(*setup, *cold, b->position(), chordVelocity, b->time()), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(cold->getLastWarmStarted());
+    EXPECT_LT(warmIterations, cold->getLastSummary().iterations)
+        << "warm " << warm->getLastSummary().briefReport() << "\ncold " << cold->getLastSummary().briefReport();
+    // The continued trajectory does not arrive later than the one it continues.
+    EXPECT_LE(continued.getState(continued.getStateCount() - 1)->as<State>()->time(),
+              first.getState(first.getStateCount() - 1)->as<State>()->time() + 1e-9);
+}
+
+TEST(OptimizingPlanner, AQueryThatDoesNotContinueTheTrajectoryStartsCold)
+{
+    auto setup = makeSquareSetup(ext::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0})}));
+    const PlannerRegistry registry = PlannerRegistry::withDefaults();
+    const auto planner =
+        std::dynamic_pointer_cast<OptimizingPlanner>(registry.create("ST", setup->getSpaceInformation()));
+    ASSERT_TRUE(planner);
+    planner->setWarmStart(true);
+    ASSERT_EQ(solveFrom(*setup, *planner, {0.0, 5.0}, {0.0, 0.0}, 0.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const og::PathGeometric first = solutionOf(*setup);
+    const auto *b = first.getState(1)->as<stplan::spaces::StateTimeSpace::StateType>();
+    // The same query again (an OMPL benchmark's repeated run): its start time is the trajectory's own start.
+    ASSERT_EQ(solveFrom(*setup, *planner, {0.0, 5.0}, {0.0, 0.0}, 0.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(planner->getLastWarmStarted());
+    // A start 1 cm off the trajectory.
+    ASSERT_EQ(solveFrom(*setup, *planner, b->position() + Eigen::Vector2d(0.0, 0.01), {0.0, 0.0}, b->time()),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(planner->getLastWarmStarted());
+    // Continuing the trajectory it has now warm-starts; an obstacle that then stands on the rest of it makes the
+    // front end's new path the input again.
+    using State = stplan::spaces::StateTimeSpace::StateType;
+    const og::PathGeometric second = solutionOf(*setup);
+    const auto *c = second.getState(1)->as<State>();
+    ASSERT_EQ(solveFrom(*setup, *planner, c->position(), {0.0, 0.0}, c->time()), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(planner->getLastWarmStarted());
+    const og::PathGeometric third = solutionOf(*setup);
+    const auto *d = third.getState(1)->as<State>();
+    const auto *later = third.getState(third.getStateCount() / 2)->as<State>();
+    setup->setObstacles(
+        ext::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0}), movingDisc(2, later->position(), {0.0, 0.0})}));
+    const auto status = solveFrom(*setup, *planner, d->position(), {0.0, 0.0}, d->time());
+    EXPECT_NE(status, ob::PlannerStatus::ABORT);
+    EXPECT_FALSE(planner->getLastWarmStarted());
+    EXPECT_EQ(planner->getWarmStartCount(), 1u);
+    // Turning it off forgets the trajectory.
+    planner->setWarmStart(false);
+    EXPECT_FALSE(planner->getWarmStart());
+}

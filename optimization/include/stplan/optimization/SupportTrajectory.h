@@ -32,6 +32,10 @@ public:
     /** \brief The position a state-time path prescribes at time t (linear between states, held beyond its ends). */
     static Eigen::Vector2d positionAt(const ompl::geometric::PathGeometric &path, double t);
 
+    /** \brief The velocity annotation of a state-time path at time t: its states' velocities, linear between
+        states, held beyond its ends (for a path of toPath(), the smooth trajectory's velocity there). */
+    static Eigen::Vector2d annotatedVelocityAt(const ompl::geometric::PathGeometric &path, double t);
+
     std::size_t size() const { return times_.size(); }
     /** \brief Support times, s. */
     const std::vector<double> &times() const { return times_; }

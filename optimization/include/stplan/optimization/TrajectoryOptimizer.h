@@ -217,6 +217,10 @@ public:
         /** If not null, the returned path ends at the first support state that satisfies this goal: what follows
             the arrival does not matter to the task, so it is neither returned nor validated. */
         const ompl::base::Goal *goal{nullptr};
+        /** Whether path is the rest of a trajectory this back end returned earlier (a warm start): it keeps the
+            end slack it has (none is added), and each support velocity starts from the path's velocity annotations
+            (the earlier optimum's v_i) instead of the chord's. */
+        bool warmStart{false};
     };
 
     /** \brief Throws stplan::Exception if the options are not valid. */
@@ -236,6 +240,10 @@ public:
         workspace boundary; the validation still uses the path's SpaceInformation. */
     Summary optimize(const Query &query, const TimedEsdf &field, const ext::WorkspaceBoundary &boundary,
                      const ompl::base::PlannerTerminationCondition &ptc, ompl::geometric::PathGeometric *output) const;
+
+    /** \brief The extra time after path's end that optimize() gives a (cold) query on it from startVelocity, s
+        (Options::endTimeSlack and its companions, in whole support steps). path must have two states or more. */
+    double endSlack(const ompl::geometric::PathGeometric &path, const Eigen::Vector2d &startVelocity) const;
 
     /** \brief "converged", "no_convergence", "stopped", "failure" or "skipped". */
     static const char *terminationName(Summary::Termination termination);

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "stplan/ompl_ext/DynamicEnvironment.h"
@@ -24,10 +26,19 @@ OMPL_CLASS_FORWARD(OptimizingPlanner);
     inner planner's. The first support state is the problem's start state, with its velocity (the robot's current
     one), so the back end smooths the change from the robot's motion to the plan.
 
+    Warm start (tesdf_warm_start): in a receding-horizon loop the previous solve's optimized trajectory, from the
+    robot's state on, is close to this solve's optimum. When the query starts on that trajectory (its start time
+    strictly inside it, its start position on it within 1 um), and the rest of it still passes the exact motion
+    validator against the current obstacles and reaches the goal, it is optimized instead of the inner planner's
+    path, from its own velocities and without new end slack, unless the inner planner found an exact path that,
+    with the slack the back end would give it, arrives earlier (a new, faster way: the homotopy changed). The
+    inner planner runs either way. A query that does not continue the last trajectory (a new trial, or an OMPL
+    benchmark repeating one query) starts cold.
+
     Parameters: the inner planner's, forwarded under their own names, plus the back end's under the prefix
     `tesdf_` (tesdf_qc, tesdf_epsilon, tesdf_sigma, tesdf_time_step, tesdf_iterations, tesdf_end_slack,
-    tesdf_slack_acceleration, tesdf_swept, tesdf_swept_motion, tesdf_field), so that a planner parameter set by name
-   reaches both.
+    tesdf_slack_acceleration, tesdf_swept, tesdf_swept_motion, tesdf_field, tesdf_warm_start), so that a planner
+    parameter set by name reaches both.
 
     Requires a stplan::ext::StateTimeValidityChecker (the back end reads the predicted obstacles, the static
     polygons and the boundary from its environment), like the front end does.
@@ -91,6 +102,14 @@ public:
     void setField(const std::string &field);
     std::string getField() const;
 
+    /** \brief Whether a solve that continues the previous solve's trajectory optimizes that trajectory instead of
+        the inner planner's path (tesdf_warm_start; see the class comment). Turning it off forgets the trajectory. */
+    void setWarmStart(bool warmStart);
+    bool getWarmStart() const { return warmStart_; }
+    /** \brief Whether the last solve was warm-started, and how many solves were since construction. */
+    bool getLastWarmStarted() const { return lastWarmStarted_; }
+    std::size_t getWarmStartCount() const { return warmStartCount_; }
+
     /** \brief Wall-clock time of the last solve's inner planner and back end, ms (0 before the first solve). */
     double getLastFrontEndMs() const { return lastFrontEndMs_; }
     double getLastBackEndMs() const { return lastBackEndMs_; }
@@ -118,6 +137,11 @@ private:
     optimization::TrajectoryOptimizer::Summary lastSummary_;
     std::size_t optimizedCount_{0};
     std::size_t fallbackCount_{0};
+    bool warmStart_{false};
+    bool lastWarmStarted_{false};
+    std::size_t warmStartCount_{0};
+    /** The last solve's returned trajectory if it reached the goal (kept across clear(): see the class comment). */
+    std::shared_ptr<ompl::geometric::PathGeometric> previous_;
 
     using Options = optimization::TrajectoryOptimizer::Options;
 
