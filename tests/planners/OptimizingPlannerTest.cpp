@@ -98,8 +98,9 @@ TEST(OptimizingPlanner, ForwardsTheInnerParametersAndDeclaresItsOwn)
         plain->params().getParamNames(innerNames);
         for (const std::string &name : innerNames)
             EXPECT_TRUE(optimized->params().hasParam(name)) << inner << ": " << name;
-        for (const char *name : {"tesdf_qc", "tesdf_epsilon", "tesdf_sigma", "tesdf_time_step", "tesdf_iterations",
-                                 "tesdf_end_slack", "tesdf_slack_acceleration", "tesdf_swept", "tesdf_field"})
+        for (const char *name :
+             {"tesdf_qc", "tesdf_epsilon", "tesdf_sigma", "tesdf_time_step", "tesdf_iterations", "tesdf_end_slack",
+              "tesdf_slack_acceleration", "tesdf_swept", "tesdf_field", "tesdf_warm_start"})
             EXPECT_TRUE(optimized->params().hasParam(name)) << name;
         EXPECT_TRUE(optimized->params().setParam("tesdf_epsilon", "0.35"));
         EXPECT_EQ(dynamic_cast<OptimizingPlanner &>(*optimized).getEpsilon(), 0.35);
@@ -222,9 +223,9 @@ TEST(OptimizingPlanner, AWarmStartContinuesThePreviousTrajectoryInFewerIteration
     const auto warm = std::dynamic_pointer_cast<OptimizingPlanner>(registry.create("ST", si));
     const auto cold = std::dynamic_pointer_cast<OptimizingPlanner>(registry.create("ST", si));
     ASSERT_TRUE(warm && cold);
-    EXPECT_FALSE(warm->getWarmStart());  // off by default
-    EXPECT_TRUE(warm->params().setParam("tesdf_warm_start", "1"));
-    EXPECT_TRUE(warm->getWarmStart());
+    EXPECT_TRUE(warm->getWarmStart());  // on by default
+    EXPECT_TRUE(cold->params().setParam("tesdf_warm_start", "0"));
+    EXPECT_FALSE(cold->getWarmStart());
 
     ASSERT_EQ(solveFrom(*setup, *warm, {0.0, 5.0}, {0.0, 0.0}, 0.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_FALSE(warm->getLastWarmStarted());  // nothing to continue yet

@@ -103,7 +103,8 @@ public:
     std::string getField() const;
 
     /** \brief Whether a solve that continues the previous solve's trajectory optimizes that trajectory instead of
-        the inner planner's path (tesdf_warm_start; see the class comment). Turning it off forgets the trajectory. */
+        the inner planner's path (tesdf_warm_start, on by default; see the class comment). Turning it off forgets
+        the trajectory. */
     void setWarmStart(bool warmStart);
     bool getWarmStart() const { return warmStart_; }
     /** \brief Whether the last solve was warm-started, and how many solves were since construction. */
@@ -137,7 +138,7 @@ private:
     optimization::TrajectoryOptimizer::Summary lastSummary_;
     std::size_t optimizedCount_{0};
     std::size_t fallbackCount_{0};
-    bool warmStart_{false};
+    bool warmStart_{true};
     bool lastWarmStarted_{false};
     std::size_t warmStartCount_{0};
     /** The last solve's returned trajectory if it reached the goal (kept across clear(): see the class comment). */
