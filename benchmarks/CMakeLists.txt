@@ -33,6 +33,10 @@ add_executable(stplan_backend_benchmark src/BackEndBenchmark.cpp)
 target_link_libraries(stplan_backend_benchmark PRIVATE stplan_benchmarks benchmark::benchmark stplan_warnings)
 target_compile_definitions(stplan_backend_benchmark PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
 stplan_link_sanitizer_defaults(stplan_backend_benchmark)
+add_executable(stplan_scaling_benchmark src/ScalingBenchmark.cpp)
+target_link_libraries(stplan_scaling_benchmark PRIVATE stplan_benchmarks benchmark::benchmark stplan_warnings)
+target_compile_definitions(stplan_scaling_benchmark PRIVATE STPLAN_DATA_DIR="${STPLAN_DATA_DIR}")
+stplan_link_sanitizer_defaults(stplan_scaling_benchmark)
 
 # stplan_path_check: every registered planner's output checked, segment by segment, by a test written apart from the
 # exact motion validator (a tool for long runs, not a CI test; `stplan_path_check --help` lists its options).
