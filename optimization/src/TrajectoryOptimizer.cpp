@@ -434,7 +434,8 @@ void unpackAndValidate(const TrajectoryOptimizer::Options &options, const Trajec
 {
     const ompl::geometric::PathGeometric &input = *query.path;
     const double inputEnd = input.getState(input.getStateCount() - 1)->as<spaces::StateTimeSpace::StateType>()->time();
-    const double inputInvalid = firstInvalidTime(input);
+    const double inputInvalid =
+        query.inputKnownValid ? std::numeric_limits<double>::infinity() : firstInvalidTime(input);
     summary->inputValid = std::isinf(inputInvalid);
     summary->inputMeanSquaredAcceleration = meanSquaredAcceleration(input, query.startVelocity, options.timeStep);
     if (summary->termination == Summary::Termination::FAILURE)

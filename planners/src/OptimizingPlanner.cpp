@@ -259,6 +259,8 @@ ompl::base::PlannerStatus OptimizingPlanner::solve(const ompl::base::PlannerTerm
                                        : TrajectoryOptimizer::EndCondition::HOLD_SOFTLY;
     query.goal = pdef_->getGoal().get();
     query.warmStart = warm != nullptr;
+    // The inner planner is self-validating (the constructor wraps it otherwise) and the warm input was just checked.
+    query.inputKnownValid = true;
     lastSummary_ = optimizer_.optimize(query, *environment_, ptc, optimized.get());
     lastWarmStarted_ = query.warmStart;
     ++optimizedCount_;

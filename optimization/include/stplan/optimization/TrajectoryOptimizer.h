@@ -221,6 +221,10 @@ public:
             end slack it has (none is added), and each support velocity starts from the path's velocity annotations
             (the earlier optimum's v_i) instead of the chord's. */
         bool warmStart{false};
+        /** Whether the caller knows that path passes the exact motion validator everywhere (the output of a
+            self-validating planner, or a path it has just checked), so that optimize() need not check it again
+            before comparing the optimized path with it. */
+        bool inputKnownValid{false};
     };
 
     /** \brief Throws stplan::Exception if the options are not valid. */
