@@ -60,6 +60,29 @@ double MovingObstacles::minimumClearance(const Eigen::Vector2d &p0, double t0, c
     return best;
 }
 
+bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const
+{
+    const double duration = t1 - t0;
+    const Eigen::Vector2d robotVelocity =
+        duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
+    bool clear = true;
+    for (const auto &track : tracks_)
+    {
+        track.forEachMotion(t0, t1,
+                            [&](const LinearMotion &motion)
+                            {
+                                const Eigen::Vector2d robot = p0 + robotVelocity * (motion.timeBegin - t0);
+                                const double d = relative_motion::minimumDistance(robot - motion.position,
+                                                                                  robotVelocity - motion.velocity,
+                                                                                  motion.timeEnd - motion.timeBegin);
+                                clear = clear && d - track.radius() >= 0.0;
+                            });
+        if (!clear)
+            return false;
+    }
+    return true;
+}
+
 double MovingObstacles::firstContactTime(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
                                          double t1) const
 {

@@ -163,3 +163,30 @@ TEST(StateTimeMotionValidator, WaitingLetsACrossingObstaclePass)
     b->set({6.0, 5.0}, {0.0, 0.0}, 7.5);
     EXPECT_TRUE(si->checkMotion(a.get(), b.get()));  // after it has passed
 }
+
+TEST(MovingObstacles, IsMotionClearIsTheSignOfTheMinimumClearance)
+{
+    // The validator's early-exit question against the full minimum it replaced, on random motions of both kinds.
+    std::mt19937_64 engine(31);
+    std::uniform_real_distribution<double> position(0.0, 10.0);
+    std::uniform_real_distribution<double> time(0.0, 8.0);
+    std::uniform_real_distribution<double> duration(0.0, 1.5);
+    int clear = 0;
+    int blocked = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.5);
+        for (int k = 0; k < 50; ++k)
+        {
+            const Eigen::Vector2d p0(position(engine), position(engine));
+            const Eigen::Vector2d p1(position(engine), position(engine));
+            const double t0 = time(engine);
+            const double t1 = t0 + duration(engine);
+            const bool expected = obstacles.minimumClearance(p0, t0, p1, t1) >= 0.0;
+            ASSERT_EQ(obstacles.isMotionClear(p0, t0, p1, t1), expected) << trial << " " << k;
+            (expected ? clear : blocked) += 1;
+        }
+    }
+    EXPECT_GT(clear, 1000);
+    EXPECT_GT(blocked, 1000);
+}

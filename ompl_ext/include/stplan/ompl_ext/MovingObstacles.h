@@ -34,6 +34,9 @@ public:
         obstacle is present during [t0, t1]. Requires t1 >= t0. */
     double minimumClearance(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
 
+    /** \brief Whether minimumClearance(p0, t0, p1, t1) >= 0, decided the same way but stopping at the first
+        obstacle that the motion enters (the motion validator's question). */
+    bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
     /** \brief The earliest time in [t0, t1] at which the straight robot motion from (p0, t0) to (p1, t1) is strictly
         inside some obstacle's disc, or +inf if it never is. Exact for linear motion. */
     double firstContactTime(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
