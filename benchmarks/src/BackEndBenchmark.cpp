@@ -21,7 +21,6 @@
 #include "stplan/benchmarks/ScenarioSnapshot.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/TrajectoryOptimizer.h"
-#include "stplan/planners/PlannerRegistry.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 
 #ifndef STPLAN_DATA_DIR
@@ -33,14 +32,6 @@ namespace
 using namespace stplan;
 using optimization::TrajectoryOptimizer;
 
-/** A snapshot with the front end's path for it. */
-struct Input
-{
-    benchmarks::ScenarioSnapshot snapshot;
-    std::shared_ptr<ompl::geometric::PathGeometric> path;
-    bool exact{false};
-};
-
 void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName, TrajectoryOptimizer::Options options)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -48,23 +39,7 @@ void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName,
     const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
     const scenarios::Scenario scenario = catalog.load(scenarioName);
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
-    const auto registry = planners::PlannerRegistry::withDefaults();
-    const std::string frontEnd = registry.contains("ST-FE") ? "ST-FE" : "Straight";
-    std::vector<Input> inputs;
-    for (auto &snapshot : benchmarks::drawSnapshots(scenario, 50, 1))
-    {
-        setup.setObstacles(snapshot.obstacles);
-        setup.setQuery(snapshot.start, {0.0, 0.0}, snapshot.time, snapshot.goal);
-        const auto planner = registry.create(frontEnd, setup.getSpaceInformation());
-        planner->setProblemDefinition(setup.getProblemDefinition());
-        const auto status = planner->solve(ompl::base::timedPlannerTerminationCondition(1.0));
-        if (status != ompl::base::PlannerStatus::EXACT_SOLUTION &&
-            status != ompl::base::PlannerStatus::APPROXIMATE_SOLUTION)
-            continue;
-        const auto *path = setup.getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        inputs.push_back({snapshot, std::make_shared<ompl::geometric::PathGeometric>(*path),
-                          status == ompl::base::PlannerStatus::EXACT_SOLUTION});
-    }
+    const auto inputs = benchmarks::planSnapshots(setup, benchmarks::drawSnapshots(scenario, 50, 1), "ST-FE", 1.0);
     if (inputs.empty())
     {
         state.SkipWithError("the front end found no path on any snapshot");
@@ -85,7 +60,7 @@ void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName,
     ompl::geometric::PathGeometric output(setup.getSpaceInformation());
     for (auto _ : state)
     {
-        const Input &input = inputs[i++ % inputs.size()];
+        const benchmarks::PlannedSnapshot &input = inputs[i++ % inputs.size()];
         state.PauseTiming();
         setup.setObstacles(input.snapshot.obstacles);  // what the re-validation checks against
         setup.setQuery(input.snapshot.start, {0.0, 0.0}, input.snapshot.time, input.snapshot.goal);

@@ -112,28 +112,8 @@ void optimizeAtScale(benchmark::State &state)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const scenarios::Scenario scenario = simulationWith(static_cast<int>(state.range(0)));
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
-    const auto frontEnd = planners::PlannerRegistry::withDefaults().create("ST-FE", setup.getSpaceInformation());
-    struct Input
-    {
-        benchmarks::ScenarioSnapshot snapshot;
-        std::shared_ptr<ompl::geometric::PathGeometric> path;
-        bool exact;
-    };
-    std::vector<Input> inputs;
-    for (auto &snapshot : benchmarks::drawSnapshots(scenario, SNAPSHOTS, 1))
-    {
-        setup.setObstacles(snapshot.obstacles);
-        setup.setQuery(snapshot.start, {0.0, 0.0}, snapshot.time, snapshot.goal);
-        frontEnd->clear();
-        frontEnd->setProblemDefinition(setup.getProblemDefinition());
-        const auto status = frontEnd->solve(ompl::base::timedPlannerTerminationCondition(BUDGET_S));
-        if (status != ompl::base::PlannerStatus::EXACT_SOLUTION &&
-            status != ompl::base::PlannerStatus::APPROXIMATE_SOLUTION)
-            continue;
-        const auto *path = setup.getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        inputs.push_back({snapshot, std::make_shared<ompl::geometric::PathGeometric>(*path),
-                          status == ompl::base::PlannerStatus::EXACT_SOLUTION});
-    }
+    const auto inputs =
+        benchmarks::planSnapshots(setup, benchmarks::drawSnapshots(scenario, SNAPSHOTS, 1), "ST-FE", BUDGET_S);
     if (inputs.empty())
     {
         state.SkipWithError("the front end found no path on any snapshot");
@@ -145,7 +125,7 @@ void optimizeAtScale(benchmark::State &state)
     std::size_t i = 0;
     for (auto _ : state)
     {
-        const Input &input = inputs[i++ % inputs.size()];
+        const benchmarks::PlannedSnapshot &input = inputs[i++ % inputs.size()];
         state.PauseTiming();
         setup.setObstacles(input.snapshot.obstacles);
         setup.setQuery(input.snapshot.start, {0.0, 0.0}, input.snapshot.time, input.snapshot.goal);

@@ -2,6 +2,7 @@
 
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
+#include "stplan/planners/PlannerRegistry.h"
 
 namespace stplan::benchmarks
 {
@@ -24,5 +25,27 @@ std::vector<ScenarioSnapshot> drawSnapshots(const scenarios::Scenario &scenario,
         snapshots.push_back(std::move(snapshot));
     }
     return snapshots;
+}
+
+std::vector<PlannedSnapshot> planSnapshots(ext::StateTimeSetup &setup, const std::vector<ScenarioSnapshot> &snapshots,
+                                           const std::string &plannerName, double budget)
+{
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    std::vector<PlannedSnapshot> planned;
+    for (const auto &snapshot : snapshots)
+    {
+        setup.setObstacles(snapshot.obstacles);
+        setup.setQuery(snapshot.start, {0.0, 0.0}, snapshot.time, snapshot.goal);
+        const auto planner = registry.create(plannerName, setup.getSpaceInformation());
+        planner->setProblemDefinition(setup.getProblemDefinition());
+        const auto status = planner->solve(ompl::base::timedPlannerTerminationCondition(budget));
+        if (status != ompl::base::PlannerStatus::EXACT_SOLUTION &&
+            status != ompl::base::PlannerStatus::APPROXIMATE_SOLUTION)
+            continue;
+        const auto *path = setup.getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        planned.push_back({snapshot, std::make_shared<ompl::geometric::PathGeometric>(*path),
+                           status == ompl::base::PlannerStatus::EXACT_SOLUTION});
+    }
+    return planned;
 }
 }  // namespace stplan::benchmarks

@@ -10,7 +10,7 @@ namespace stplan::ext
 namespace
 {
 /** Calls visit(track, motion, robotPositionAtMotionBegin, robotVelocity) for every obstacle piece overlapping the
-    robot's straight motion from (p0, t0) to (p1, t1). */
+    robot's straight motion from (p0, t0) to (p1, t1), until visit returns false. */
 template <class Visitor>
 void forEachOverlap(const std::vector<ObstacleTrack> &tracks, const Eigen::Vector2d &p0, double t0,
                     const Eigen::Vector2d &p1, double t1, Visitor &&visit)
@@ -18,11 +18,19 @@ void forEachOverlap(const std::vector<ObstacleTrack> &tracks, const Eigen::Vecto
     const double duration = t1 - t0;
     const Eigen::Vector2d robotVelocity =
         duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
+    bool going = true;
     for (const auto &track : tracks)
-        track.forEachMotion(
-            t0, t1,
-            [&](const LinearMotion &motion)
-            { visit(track, motion, Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0)), robotVelocity); });
+    {
+        track.forEachMotion(t0, t1,
+                            [&](const LinearMotion &motion)
+                            {
+                                going = going && visit(track, motion,
+                                                       Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0)),
+                                                       robotVelocity);
+                            });
+        if (!going)
+            return;
+    }
 }
 }  // namespace
 
@@ -56,31 +64,24 @@ double MovingObstacles::minimumClearance(const Eigen::Vector2d &p0, double t0, c
                        const double d = relative_motion::minimumDistance(
                            robot - motion.position, robotVelocity - motion.velocity, motion.timeEnd - motion.timeBegin);
                        best = std::min(best, d - track.radius());
+                       return true;
                    });
     return best;
 }
 
 bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const
 {
-    const double duration = t1 - t0;
-    const Eigen::Vector2d robotVelocity =
-        duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
     bool clear = true;
-    for (const auto &track : tracks_)
-    {
-        track.forEachMotion(t0, t1,
-                            [&](const LinearMotion &motion)
-                            {
-                                const Eigen::Vector2d robot = p0 + robotVelocity * (motion.timeBegin - t0);
-                                const double d = relative_motion::minimumDistance(robot - motion.position,
-                                                                                  robotVelocity - motion.velocity,
-                                                                                  motion.timeEnd - motion.timeBegin);
-                                clear = clear && d - track.radius() >= 0.0;
-                            });
-        if (!clear)
-            return false;
-    }
-    return true;
+    forEachOverlap(tracks_, p0, t0, p1, t1,
+                   [&](const ObstacleTrack &track, const LinearMotion &motion, const Eigen::Vector2d &robot,
+                       const Eigen::Vector2d &robotVelocity)
+                   {
+                       const double d = relative_motion::minimumDistance(
+                           robot - motion.position, robotVelocity - motion.velocity, motion.timeEnd - motion.timeBegin);
+                       clear = d - track.radius() >= 0.0;
+                       return clear;
+                   });
+    return clear;
 }
 
 double MovingObstacles::firstContactTime(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
@@ -92,11 +93,12 @@ double MovingObstacles::firstContactTime(const Eigen::Vector2d &p0, double t0, c
                        const Eigen::Vector2d &robotVelocity)
                    {
                        if (motion.timeBegin >= first)
-                           return;
+                           return true;
                        const double tau =
                            relative_motion::firstTimeWithin(robot - motion.position, robotVelocity - motion.velocity,
                                                             motion.timeEnd - motion.timeBegin, track.radius());
                        first = std::min(first, motion.timeBegin + tau);
+                       return true;
                    });
     return first;
 }

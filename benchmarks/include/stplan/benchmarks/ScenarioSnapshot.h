@@ -1,10 +1,15 @@
 #pragma once
 
+#include <ompl/geometric/PathGeometric.h>
+
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "stplan/ompl_ext/MovingObstacles.h"
+#include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/scenarios/Scenario.h"
 
 namespace stplan::benchmarks
@@ -24,4 +29,18 @@ struct ScenarioSnapshot
     the constant-velocity prediction. */
 std::vector<ScenarioSnapshot> drawSnapshots(const scenarios::Scenario &scenario, int count, std::uint64_t seed,
                                             bool oracle = false);
+
+/** \brief A snapshot with a planner's path for it: the back-end benchmarks' input. */
+struct PlannedSnapshot
+{
+    ScenarioSnapshot snapshot;
+    std::shared_ptr<ompl::geometric::PathGeometric> path;
+    /** Whether the path is an exact solution (it reaches the goal). */
+    bool exact{false};
+};
+
+/** \brief Plans each snapshot on setup (the robot at rest) with a fresh instance of the registered planner
+    plannerName under budget seconds, and keeps the snapshots it found an exact or approximate path for. */
+std::vector<PlannedSnapshot> planSnapshots(ext::StateTimeSetup &setup, const std::vector<ScenarioSnapshot> &snapshots,
+                                           const std::string &plannerName, double budget);
 }  // namespace stplan::benchmarks
