@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "CgalTypes.h"
+
 namespace stplan::planners::detail
 {
 namespace
@@ -20,6 +22,8 @@ double cross(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Ve
 
 /** Number of vertices of the polygon that circumscribes a circular workspace. */
 constexpr int CIRCLE_VERTICES = 12;
+/** How many slices away a built slice may be for a new slice to be moved from it (TimedTriangleGraph::slice). */
+constexpr int MOVE_REACH = 3;
 /** How far the boundary vertices stand outside the workspace, m, so that its border is strictly inside the hull. */
 constexpr double HULL_MARGIN = 0.05;
 }  // namespace
@@ -27,57 +31,424 @@ constexpr double HULL_MARGIN = 0.05;
 TriangleSlice::TriangleSlice(const std::vector<Eigen::Vector2d> &obstaclePositions,
                              const std::vector<int> &obstacleIndices,
                              const std::vector<Eigen::Vector2d> &boundaryVertices)
+    : obstacleIndices_(obstacleIndices)
 {
+    const int boundaryCount = static_cast<int>(boundaryVertices.size());
     std::vector<std::pair<Point, int>> points;
     points.reserve(obstaclePositions.size() + boundaryVertices.size());
-    for (std::size_t i = 0; i < boundaryVertices.size(); ++i)
-        points.emplace_back(toPoint(boundaryVertices[i]), -1 - static_cast<int>(i));
+    // CGAL's vertex info is the vertex's place in labels_ / points_: the boundary first, then the obstacles.
+    for (int i = 0; i < boundaryCount; ++i)
+        points.emplace_back(toPoint(boundaryVertices[static_cast<std::size_t>(i)]), i);
     for (std::size_t i = 0; i < obstaclePositions.size(); ++i)
-        points.emplace_back(toPoint(obstaclePositions[i]), obstacleIndices[i]);
-    // Bulk insertion (spatially sorted); a point that coincides with an earlier one keeps the earlier label.
-    triangulation_.insert(points.begin(), points.end());
+        points.emplace_back(toPoint(obstaclePositions[i]), boundaryCount + static_cast<int>(i));
+    labels_.resize(points.size());
+    points_.resize(points.size());
+    for (int i = 0; i < boundaryCount; ++i)
+    {
+        labels_[static_cast<std::size_t>(i)] = -1 - i;
+        points_[static_cast<std::size_t>(i)] = boundaryVertices[static_cast<std::size_t>(i)];
+    }
+    for (std::size_t i = 0; i < obstaclePositions.size(); ++i)
+    {
+        labels_[boundaryVertices.size() + i] = obstacleIndices[i];
+        points_[boundaryVertices.size() + i] = obstaclePositions[i];
+    }
+
+    // Bulk insertion (spatially sorted); a point that coincides with an earlier one keeps the earlier vertex.
+    Delaunay triangulation;
+    triangulation.insert(points.begin(), points.end());
+    everyObstacleIsAVertex_ = triangulation.number_of_vertices() == points.size();
 
     int id = 0;
-    for (auto face = triangulation_.all_faces_begin(); face != triangulation_.all_faces_end(); ++face)
-        face->info() = triangulation_.is_infinite(face) ? -1 : id++;
-    faces_.resize(id);
-    neighbors_.resize(id);
-    vertices_.resize(id);
-    gateWidths_.resize(id);
-    vertexPositions_.resize(id);
-    for (auto face = triangulation_.finite_faces_begin(); face != triangulation_.finite_faces_end(); ++face)
+    for (auto face = triangulation.all_faces_begin(); face != triangulation.all_faces_end(); ++face)
+        face->info() = triangulation.is_infinite(face) ? -1 : id++;
+    corners_.resize(static_cast<std::size_t>(id));
+    neighbors_.resize(static_cast<std::size_t>(id));
+    for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
     {
-        const int f = face->info();
-        faces_[f] = face;
+        const auto f = static_cast<std::size_t>(face->info());
         for (int i = 0; i < 3; ++i)
         {
-            const auto &point = face->vertex(i)->point();
-            vertices_[f][i] = face->vertex(i)->info();
-            vertexPositions_[f][i] = Eigen::Vector2d(point.x(), point.y());
-            neighbors_[f][i] = face->neighbor(i)->info();
+            corners_[f][static_cast<std::size_t>(i)] = face->vertex(i)->info();
+            neighbors_[f][static_cast<std::size_t>(i)] = face->neighbor(i)->info();
         }
-        for (int i = 0; i < 3; ++i)
-            gateWidths_[f][i] = (vertexPositions_[f][(i + 1) % 3] - vertexPositions_[f][(i + 2) % 3]).norm();
     }
+    finish();
+}
+
+std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
+                                                    const std::vector<Eigen::Vector2d> &obstaclePositions,
+                                                    const std::vector<int> &obstacleIndices)
+{
+    if (!base.everyObstacleIsAVertex_ || obstaclePositions.size() != obstacleIndices.size())
+        return nullptr;
+    const std::size_t boundaryCount = base.points_.size() - base.obstacleIndices_.size();
+    // Both label lists are increasing: walk them together. kept: (vertex, place in obstacleIndices) of the
+    // obstacles in both; gone: base's vertices that are not among the new obstacles; added: places of new ones.
+    std::vector<std::pair<std::size_t, std::size_t>> kept;
+    std::vector<int> gone;
+    std::vector<std::size_t> added;
+    {
+        std::size_t i = 0;
+        std::size_t j = 0;
+        const auto &old = base.obstacleIndices_;
+        while (i < old.size() || j < obstacleIndices.size())
+        {
+            if (j == obstacleIndices.size() || (i < old.size() && old[i] < obstacleIndices[j]))
+                gone.push_back(static_cast<int>(boundaryCount + i++));
+            else if (i == old.size() || obstacleIndices[j] < old[i])
+                added.push_back(j++);
+            else
+                kept.emplace_back(boundaryCount + i++, j++);
+        }
+    }
+
+    // Obstacles that are gone are removed at base's positions, where the triangulation is valid; the others move.
+    // A face that would be inverted or flat at the new positions cannot be repaired by flips: its obstacles are
+    // removed too (at base's positions) and inserted again at their new ones, and the move is tried again.
+    const Kernel::Orientation_2 orientation;
+    std::vector<char> reinserted(base.points_.size(), 0);
+    std::unique_ptr<TriangleSlice> slice;
+    constexpr int ATTEMPTS = 4;
+    for (int attempt = 0;; ++attempt)
+    {
+        if (attempt == ATTEMPTS)
+            return nullptr;
+        slice.reset(new TriangleSlice());
+        slice->obstacleIndices_ = obstacleIndices;
+        slice->labels_ = base.labels_;
+        slice->points_ = base.points_;
+        slice->corners_ = base.corners_;
+        slice->neighbors_ = base.neighbors_;
+        for (const int v : gone)
+            if (!slice->removeVertex(v))
+                return nullptr;
+        for (const auto &[v, j] : kept)
+            if (reinserted[v] != 0 && !slice->removeVertex(static_cast<int>(v)))
+                return nullptr;
+        for (const auto &[v, j] : kept)
+            if (reinserted[v] == 0)
+                slice->points_[v] = obstaclePositions[j];
+        bool inverted = false;
+        for (const auto &c : slice->corners_)
+            if (c[0] >= 0 && orientation(toPoint(slice->points_[static_cast<std::size_t>(c[0])]),
+                                         toPoint(slice->points_[static_cast<std::size_t>(c[1])]),
+                                         toPoint(slice->points_[static_cast<std::size_t>(c[2])])) != CGAL::LEFT_TURN)
+            {
+                inverted = true;
+                for (const int v : c)
+                    if (static_cast<std::size_t>(v) >= boundaryCount)
+                        reinserted[static_cast<std::size_t>(v)] = 1;
+            }
+        if (!inverted)
+            break;
+    }
+    for (const auto &[v, j] : kept)
+        if (reinserted[v] != 0)
+            added.push_back(j);
+    for (const std::size_t j : added)
+        if (!slice->insertVertex(obstacleIndices[j], obstaclePositions[j]))
+            return nullptr;
+    if (!slice->restoreDelaunay())
+        return nullptr;
+    if (!gone.empty() || !added.empty())
+    {
+        // Number the vertices boundary first, then by their place among the new obstacles; inserted vertices
+        // were appended in the order of added.
+        std::vector<int> vertexId(slice->points_.size(), -1);
+        for (std::size_t v = 0; v < boundaryCount; ++v)
+            vertexId[v] = static_cast<int>(v);
+        for (const auto &[v, j] : kept)
+            if (reinserted[v] == 0)
+                vertexId[v] = static_cast<int>(boundaryCount + j);
+        for (std::size_t m = 0; m < added.size(); ++m)
+            vertexId[base.points_.size() + m] = static_cast<int>(boundaryCount + added[m]);
+        slice->compact(vertexId);
+    }
+    slice->finish();
+    return slice;
+}
+
+bool TriangleSlice::flipIfConvex(int f, int i)
+{
+    const int g = neighbors_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)];
+    if (g < 0)
+        return false;
+    const auto &cf = corners_[static_cast<std::size_t>(f)];
+    const auto &ng = neighbors_[static_cast<std::size_t>(g)];
+    const int j = ng[0] == f ? 0 : (ng[1] == f ? 1 : 2);
+    const auto point = [this](int v) { return toPoint(points_[static_cast<std::size_t>(v)]); };
+    const Point a = point(cf[static_cast<std::size_t>(i)]);
+    const Point b = point(cf[static_cast<std::size_t>((i + 1) % 3)]);
+    const Point c = point(cf[static_cast<std::size_t>((i + 2) % 3)]);
+    const Point d = point(corners_[static_cast<std::size_t>(g)][static_cast<std::size_t>(j)]);
+    const Kernel::Orientation_2 orientation;
+    if (orientation(a, b, d) != CGAL::LEFT_TURN || orientation(a, d, c) != CGAL::LEFT_TURN)
+        return false;
+    flip(f, i);
+    return true;
+}
+
+bool TriangleSlice::removeVertex(int v)
+{
+    std::vector<std::pair<int, int>> star;  // (face, corner of v), counterclockwise around v
+    for (;;)
+    {
+        star.clear();
+        int first = -1;
+        for (int f = 0; f < faceCount() && first < 0; ++f)
+            for (int i = 0; i < 3 && first < 0; ++i)
+                if (corners_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)] == v)
+                    first = f;
+        if (first < 0)
+            return false;
+        int f = first;
+        do
+        {
+            const auto &c = corners_[static_cast<std::size_t>(f)];
+            const int i = c[0] == v ? 0 : (c[1] == v ? 1 : 2);
+            star.emplace_back(f, i);
+            // The next face counterclockwise is across the edge from v to its corner i + 2.
+            f = neighbors_[static_cast<std::size_t>(f)][static_cast<std::size_t>((i + 1) % 3)];
+            if (f < 0 || star.size() > corners_.size())
+                return false;  // v is on the hull
+        } while (f != first);
+        if (star.size() <= 3)
+            break;
+        bool flipped = false;
+        for (const auto &[face, i] : star)
+            if (flipIfConvex(face, (i + 2) % 3))  // the edge from v to its corner i + 1
+            {
+                flipped = true;
+                break;
+            }
+        if (!flipped)
+            return false;
+    }
+    if (star.size() != 3)
+        return false;
+    // v has three faces (v, p_k, q_k); their outer edges p_k q_k bound the one face that replaces them.
+    std::array<int, 3> ring{};
+    std::array<int, 3> outer{};
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+        const auto [face, i] = star[k];
+        ring[k] = corners_[static_cast<std::size_t>(face)][static_cast<std::size_t>((i + 1) % 3)];
+        outer[k] = neighbors_[static_cast<std::size_t>(face)][static_cast<std::size_t>(i)];
+    }
+    const Kernel::Orientation_2 orientation;
+    if (orientation(toPoint(points_[static_cast<std::size_t>(ring[0])]),
+                    toPoint(points_[static_cast<std::size_t>(ring[1])]),
+                    toPoint(points_[static_cast<std::size_t>(ring[2])])) != CGAL::LEFT_TURN)
+        return false;
+    const int kept = star[0].first;
+    // Face (ring0, ring1, ring2): the edge opposite ring0 is ring1 ring2, the outer edge of star face 1.
+    corners_[static_cast<std::size_t>(kept)] = ring;
+    neighbors_[static_cast<std::size_t>(kept)] = {outer[1], outer[2], outer[0]};
+    for (std::size_t k = 1; k < 3; ++k)
+    {
+        const int dead = star[k].first;
+        if (outer[k] >= 0)
+            for (auto &n : neighbors_[static_cast<std::size_t>(outer[k])])
+                if (n == dead)
+                    n = kept;
+        corners_[static_cast<std::size_t>(dead)] = {-1, -1, -1};
+        neighbors_[static_cast<std::size_t>(dead)] = {-1, -1, -1};
+    }
+    return true;
+}
+
+bool TriangleSlice::insertVertex(int label, const Eigen::Vector2d &p)
+{
+    const int f = locate(p);
+    if (f < 0)
+        return false;
+    const Kernel::Orientation_2 orientation;
+    const Point q = toPoint(p);
+    const auto c = corners_[static_cast<std::size_t>(f)];
+    const auto n = neighbors_[static_cast<std::size_t>(f)];
+    for (std::size_t i = 0; i < 3; ++i)
+        if (orientation(toPoint(points_[static_cast<std::size_t>(c[(i + 1) % 3])]),
+                        toPoint(points_[static_cast<std::size_t>(c[(i + 2) % 3])]), q) != CGAL::LEFT_TURN)
+            return false;  // on an edge or a vertex
+    const int v = static_cast<int>(points_.size());
+    labels_.push_back(label);
+    points_.push_back(p);
+    // (a, b, c) becomes (a, b, v), (b, c, v) and (c, a, v).
+    const int g1 = faceCount();
+    const int g2 = g1 + 1;
+    corners_[static_cast<std::size_t>(f)] = {c[0], c[1], v};
+    neighbors_[static_cast<std::size_t>(f)] = {g1, g2, n[2]};
+    corners_.push_back({c[1], c[2], v});
+    neighbors_.push_back({g2, f, n[0]});
+    corners_.push_back({c[2], c[0], v});
+    neighbors_.push_back({f, g1, n[1]});
+    for (const auto &[across, to] : {std::pair<int, int>{n[0], g1}, std::pair<int, int>{n[1], g2}})
+        if (across >= 0)
+            for (auto &m : neighbors_[static_cast<std::size_t>(across)])
+                if (m == f)
+                    m = to;
+    return true;
+}
+
+void TriangleSlice::compact(const std::vector<int> &vertexId)
+{
+    // Faces: the live ones, in their order.
+    std::vector<int> faceId(corners_.size(), -1);
+    int live = 0;
+    for (std::size_t f = 0; f < corners_.size(); ++f)
+        if (corners_[f][0] >= 0)
+            faceId[f] = live++;
+    const std::size_t vertexCount =
+        labels_.size() - static_cast<std::size_t>(std::count(vertexId.begin(), vertexId.end(), -1));
+    std::vector<int> labels(vertexCount);
+    std::vector<Eigen::Vector2d> points(vertexCount);
+    for (std::size_t v = 0; v < labels_.size(); ++v)
+        if (vertexId[v] >= 0)
+        {
+            labels[static_cast<std::size_t>(vertexId[v])] = labels_[v];
+            points[static_cast<std::size_t>(vertexId[v])] = points_[v];
+        }
+    std::size_t out = 0;
+    for (std::size_t f = 0; f < corners_.size(); ++f)
+    {
+        if (faceId[f] < 0)
+            continue;
+        for (std::size_t i = 0; i < 3; ++i)
+        {
+            corners_[out][i] = vertexId[static_cast<std::size_t>(corners_[f][i])];
+            neighbors_[out][i] = neighbors_[f][i] < 0 ? -1 : faceId[static_cast<std::size_t>(neighbors_[f][i])];
+        }
+        ++out;
+    }
+    corners_.resize(out);
+    neighbors_.resize(out);
+    labels_ = std::move(labels);
+    points_ = std::move(points);
+}
+
+bool TriangleSlice::restoreDelaunay()
+{
+    const Kernel::Side_of_oriented_circle_2 sideOfCircle;
+    std::vector<std::pair<int, int>> stack;  // (face, i): the edge opposite corner i
+    stack.reserve(3 * corners_.size());
+    for (int f = 0; f < faceCount(); ++f)
+        for (int i = 0; i < 3; ++i)
+            if (neighbors_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)] > f)
+                stack.emplace_back(f, i);  // dead faces have no neighbours
+    // Each flip removes an edge for good (Lawson), so at most as many flips as there are vertex pairs; far fewer
+    // in practice, where vertices have moved little.
+    const std::size_t limit = points_.size() * points_.size();
+    std::size_t flips = 0;
+    while (!stack.empty())
+    {
+        const auto [f, i] = stack.back();
+        stack.pop_back();
+        const int g = neighbors_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)];
+        if (g < 0)
+            continue;
+        const auto &cf = corners_[static_cast<std::size_t>(f)];
+        const auto &ng = neighbors_[static_cast<std::size_t>(g)];
+        const int j = ng[0] == f ? 0 : (ng[1] == f ? 1 : 2);
+        const int d = corners_[static_cast<std::size_t>(g)][static_cast<std::size_t>(j)];
+        if (sideOfCircle(toPoint(points_[static_cast<std::size_t>(cf[0])]),
+                         toPoint(points_[static_cast<std::size_t>(cf[1])]),
+                         toPoint(points_[static_cast<std::size_t>(cf[2])]),
+                         toPoint(points_[static_cast<std::size_t>(d)])) != CGAL::ON_POSITIVE_SIDE)
+            continue;
+        if (++flips > limit)
+            return false;
+        flip(f, i);
+        stack.emplace_back(f, 0);
+        stack.emplace_back(f, 2);
+        stack.emplace_back(g, 0);
+        stack.emplace_back(g, 1);
+    }
+    return true;
+}
+
+void TriangleSlice::flip(int f, int i)
+{
+    // f = (a, b, c) counterclockwise with the edge bc opposite a; g = (d, c, b) across it. After the flip,
+    // f = (a, b, d) and g = (a, d, c), sharing the edge ad.
+    auto &cf = corners_[static_cast<std::size_t>(f)];
+    auto &nf = neighbors_[static_cast<std::size_t>(f)];
+    const int g = nf[static_cast<std::size_t>(i)];
+    auto &cg = corners_[static_cast<std::size_t>(g)];
+    auto &ng = neighbors_[static_cast<std::size_t>(g)];
+    const int j = ng[0] == f ? 0 : (ng[1] == f ? 1 : 2);
+    const auto at = [](int k) { return static_cast<std::size_t>(k % 3); };
+    const int a = cf[at(i)], b = cf[at(i + 1)], c = cf[at(i + 2)], d = cg[at(j)];
+    const int acrossAB = nf[at(i + 2)], acrossCA = nf[at(i + 1)];
+    const int acrossBD = ng[at(j + 1)], acrossDC = ng[at(j + 2)];
+    cf = {a, b, d};
+    nf = {acrossBD, g, acrossAB};
+    cg = {a, d, c};
+    ng = {acrossDC, acrossCA, f};
+    const auto repoint = [this](int face, int from, int to)
+    {
+        if (face < 0)
+            return;
+        for (auto &n : neighbors_[static_cast<std::size_t>(face)])
+            if (n == from)
+                n = to;
+    };
+    repoint(acrossBD, g, f);
+    repoint(acrossCA, f, g);
+}
+
+void TriangleSlice::finish()
+{
+    vertices_.resize(corners_.size());
+    for (std::size_t f = 0; f < corners_.size(); ++f)
+        for (std::size_t i = 0; i < 3; ++i)
+            vertices_[f][i] = labels_[static_cast<std::size_t>(corners_[f][i])];
 }
 
 int TriangleSlice::locate(const Eigen::Vector2d &p, int hint) const
 {
-    Delaunay::Locate_type type;
-    int index = 0;
-    const auto start = hint >= 0 && hint < faceCount() ? faces_[hint] : Delaunay::Face_handle();
-    const auto face = triangulation_.locate(toPoint(p), type, index, start);
-    if (type == Delaunay::OUTSIDE_CONVEX_HULL || type == Delaunay::OUTSIDE_AFFINE_HULL || face == nullptr)
+    if (corners_.empty())
         return -1;
-    if (triangulation_.is_infinite(face))
+    // A visibility walk: cross any edge that has p strictly on its far side. It ends in a Delaunay triangulation;
+    // the step bound and the scan below only guard against the unforeseen.
+    const Kernel::Orientation_2 orientation;
+    const Point q = toPoint(p);
+    int f = hint >= 0 && hint < faceCount() ? hint : 0;
+    while (f < faceCount() && corners_[static_cast<std::size_t>(f)][0] < 0)
+        ++f;  // a dead face, while moved() removes vertices
+    if (f == faceCount())
+        return -1;
+    const int maxSteps = 4 * faceCount() + 8;
+    for (int step = 0; step < maxSteps; ++step)
     {
-        // On a hull edge or vertex CGAL may answer with an infinite face: take a finite one through that feature.
-        for (int i = 0; i < 3; ++i)
-            if (!triangulation_.is_infinite(face->neighbor(i)))
-                return face->neighbor(i)->info();
-        return -1;
+        const auto &c = corners_[static_cast<std::size_t>(f)];
+        int next = f;
+        for (std::size_t k = 0; k < 3 && next == f; ++k)
+        {
+            const std::size_t i = (k + static_cast<std::size_t>(step)) % 3;
+            if (orientation(toPoint(points_[static_cast<std::size_t>(c[(i + 1) % 3])]),
+                            toPoint(points_[static_cast<std::size_t>(c[(i + 2) % 3])]), q) == CGAL::RIGHT_TURN)
+                next = neighbors_[static_cast<std::size_t>(f)][i];
+        }
+        if (next == f)
+            return f;
+        if (next < 0)
+            return -1;  // beyond a hull edge
+        f = next;
     }
-    return face->info();
+    for (int face = 0; face < faceCount(); ++face)
+    {
+        const auto &c = corners_[static_cast<std::size_t>(face)];
+        if (c[0] < 0)
+            continue;
+        bool inside = true;
+        for (std::size_t i = 0; i < 3 && inside; ++i)
+            inside = orientation(toPoint(points_[static_cast<std::size_t>(c[(i + 1) % 3])]),
+                                 toPoint(points_[static_cast<std::size_t>(c[(i + 2) % 3])]), q) != CGAL::RIGHT_TURN;
+        if (inside)
+            return face;
+    }
+    return -1;
 }
 
 TimedTriangleGraph::TimedTriangleGraph(const ext::MovingObstacles &prediction, const ext::WorkspaceBoundary &boundary,
@@ -100,6 +471,24 @@ TimedTriangleGraph::TimedTriangleGraph(const ext::MovingObstacles &prediction, c
         const Eigen::Vector2d hi = boundary.upperCorner() + Eigen::Vector2d::Constant(HULL_MARGIN);
         boundaryVertices_ = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
     }
+    // A circle around the polygon's centroid of vertices inside which cross(edge, p) > 1e-9 for every edge: the
+    // inscribed radius less 1e-6 m, where every edge is longer than 1 mm (1e-6 m of distance is then more than
+    // 1e-9 of cross product). Without such edges, no circle.
+    hullCenter_ = Eigen::Vector2d::Zero();
+    for (const auto &v : boundaryVertices_)
+        hullCenter_ += v;
+    hullCenter_ /= static_cast<double>(boundaryVertices_.size());
+    double inscribed = std::numeric_limits<double>::infinity();
+    double shortestEdge = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < boundaryVertices_.size(); ++j)
+    {
+        const Eigen::Vector2d &a = boundaryVertices_[j];
+        const Eigen::Vector2d &b = boundaryVertices_[(j + 1) % boundaryVertices_.size()];
+        shortestEdge = std::min(shortestEdge, (b - a).norm());
+        inscribed = std::min(inscribed, cross(a, b, hullCenter_) / (b - a).norm());
+    }
+    const double surelyInside = shortestEdge > 1e-3 ? inscribed - 1e-6 : 0.0;
+    surelyInsideSquared_ = surelyInside > 0.0 ? surelyInside * surelyInside : 0.0;
     hullLower_ = boundaryVertices_.front();
     hullUpper_ = boundaryVertices_.front();
     for (const auto &v : boundaryVertices_)
@@ -133,16 +522,34 @@ const TriangleSlice &TimedTriangleGraph::slice(int k)
                 continue;
             if ((p.array() <= hullLower_.array()).any() || (p.array() >= hullUpper_.array()).any())
                 continue;
-            // Strictly inside the convex boundary polygon, so the hull stays the boundary polygon.
-            bool inside = true;
-            for (std::size_t j = 0; j < hullSize && inside; ++j)
-                inside = cross(boundaryVertices_[j], boundaryVertices_[(j + 1) % hullSize], p) > 1e-9;
+            // Strictly inside the convex boundary polygon, so the hull stays the boundary polygon. Well inside its
+            // inscribed circle every edge test passes.
+            bool inside = (p - hullCenter_).squaredNorm() < surelyInsideSquared_;
+            for (std::size_t j = 0; j < hullSize && !inside; ++j)
+            {
+                if (cross(boundaryVertices_[j], boundaryVertices_[(j + 1) % hullSize], p) <= 1e-9)
+                    break;
+                inside = j + 1 == hullSize;
+            }
             if (!inside)
                 continue;
             positions.push_back(p);
             indices.push_back(static_cast<int>(i));
         }
-        slot = std::make_unique<TriangleSlice>(positions, indices, boundaryVertices_);
+        // Moved from a built slice at most MOVE_REACH slices away (positions change little between slices), else
+        // triangulated anew: over longer steps, repairs cost more than a new triangulation.
+        const TriangleSlice *base = nullptr;
+        for (int d = 1; d <= MOVE_REACH && base == nullptr; ++d)
+            for (const int j : {k - d, k + d})
+                if (base == nullptr && j >= 0 && j < sliceCount() && slices_[static_cast<std::size_t>(j)])
+                    base = slices_[static_cast<std::size_t>(j)].get();
+        if (base != nullptr)
+        {
+            slot = TriangleSlice::moved(*base, positions, indices);
+            movedSlices_ += slot ? 1 : 0;
+        }
+        if (!slot)
+            slot = std::make_unique<TriangleSlice>(positions, indices, boundaryVertices_);
     }
     return *slot;
 }
@@ -161,23 +568,24 @@ const std::vector<Eigen::Vector2d> &TimedTriangleGraph::positionsAt(int k)
     return positions;
 }
 
-bool TimedTriangleGraph::containsAt(const TriangleSlice::Triple &labels, int k, const Eigen::Vector2d &p)
+TimedTriangleGraph::MovedFace TimedTriangleGraph::movedFace(const TriangleSlice::Triple &labels, int k)
 {
     const std::vector<Eigen::Vector2d> &positions = positionsAt(k);
-    std::array<Eigen::Vector2d, 3> corner;
-    for (int i = 0; i < 3; ++i)
+    MovedFace face;
+    for (std::size_t i = 0; i < 3; ++i)
     {
-        corner[i] = labels[i] < 0 ? boundaryVertices_[static_cast<std::size_t>(-1 - labels[i])]
-                                  : positions[static_cast<std::size_t>(labels[i])];
-        if (!corner[i].allFinite())
-            return false;  // the obstacle is absent then
+        face.corner[i] = labels[i] < 0 ? boundaryVertices_[static_cast<std::size_t>(-1 - labels[i])]
+                                       : positions[static_cast<std::size_t>(labels[i])];
+        if (!face.corner[i].allFinite())
+            return face;  // the obstacle is absent then
     }
-    const double area = cross(corner[0], corner[1], corner[2]);
+    const double area = cross(face.corner[0], face.corner[1], face.corner[2]);
     if (area == 0.0)
-        return false;  // the moved triangle has collapsed
-    const double sign = area > 0.0 ? 1.0 : -1.0;
-    const double tolerance = -1e-9 * std::abs(area);
-    return sign * cross(corner[0], corner[1], p) >= tolerance && sign * cross(corner[1], corner[2], p) >= tolerance &&
-           sign * cross(corner[2], corner[0], p) >= tolerance;
+        return face;  // the moved triangle has collapsed
+    face.sign = area > 0.0 ? 1.0 : -1.0;
+    face.tolerance = -1e-9 * std::abs(area);
+    face.valid = true;
+    return face;
 }
+
 }  // namespace stplan::planners::detail

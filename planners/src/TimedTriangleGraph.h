@@ -5,7 +5,6 @@
 #include <memory>
 #include <vector>
 
-#include "CgalTypes.h"
 #include "stplan/ompl_ext/MovingObstacles.h"
 #include "stplan/ompl_ext/WorkspaceBoundary.h"
 
@@ -13,17 +12,34 @@ namespace stplan::planners::detail
 {
 /** \brief One time slice of the timed triangle graph: the Delaunay triangulation of the obstacles' predicted
     positions at one time plus fixed boundary vertices, whose convex hull contains the whole workspace, so that
-    every admissible position lies in a face. Faces are numbered 0..faceCount()-1. */
+    every admissible position lies in a face. Faces are numbered 0..faceCount()-1; their corners run counterclockwise.
+
+    A slice is built by CGAL's Delaunay_triangulation_2, or (moved()) from the slice of another time: its structure,
+    with obstacles that left or entered the hull removed or inserted and every vertex at its new position, repaired
+    by Lawson's edge flips. Both use CGAL's exact predicates, so either way the result is a Delaunay triangulation
+    (the same one wherever no four vertices are cocircular). */
 class TriangleSlice
 {
 public:
     /** \brief Vertex labels: an obstacle index (>= 0) or a boundary vertex (< 0). */
     using Triple = std::array<int, 3>;
 
+    /** \brief Triangulates the boundary vertices (labels -1, -2, ...) and the obstacle positions (labelled by
+        obstacleIndices); an obstacle at the position of an earlier vertex is left out. */
     TriangleSlice(const std::vector<Eigen::Vector2d> &obstaclePositions, const std::vector<int> &obstacleIndices,
                   const std::vector<Eigen::Vector2d> &boundaryVertices);
 
-    int faceCount() const { return static_cast<int>(faces_.size()); }
+    /** \brief The slice of the given obstacles (obstaclePositions[i] for label obstacleIndices[i], the boundary
+        vertices unchanged) made from base, a slice of the same boundary at another time: base's faces with the
+        obstacles base has and these lack removed (by flips down to degree 3, at base's positions), the others
+        moved to their new positions, the new ones inserted, and every edge repaired to Delaunay by Lawson's flips.
+        Null when that cannot be done this way (base left an obstacle out, a face would be inverted or flat at the
+        new positions, a new obstacle falls on an edge or vertex): triangulate anew then. */
+    static std::unique_ptr<TriangleSlice> moved(const TriangleSlice &base,
+                                                const std::vector<Eigen::Vector2d> &obstaclePositions,
+                                                const std::vector<int> &obstacleIndices);
+
+    int faceCount() const { return static_cast<int>(corners_.size()); }
     /** \brief The face containing p (a point on an edge or vertex gets one of its faces), or -1 outside the hull.
         hint is a face id to start the walk from, or -1. */
     int locate(const Eigen::Vector2d &p, int hint = -1) const;
@@ -33,17 +49,47 @@ public:
     /** \brief The labels of the face's three vertices. */
     const Triple &vertices(int face) const { return vertices_[face]; }
     /** \brief The length of the edge opposite vertex i of the face: the width of that gate, m. */
-    double gateWidth(int face, int i) const { return gateWidths_[face][i]; }
-    /** \brief The position of a vertex label in this slice. */
-    const Eigen::Vector2d &vertexPosition(int face, int i) const { return vertexPositions_[face][i]; }
+    double gateWidth(int face, int i) const
+    {
+        return (vertexPosition(face, (i + 1) % 3) - vertexPosition(face, (i + 2) % 3)).norm();
+    }
+    /** \brief The position of the face's vertex i in this slice. */
+    const Eigen::Vector2d &vertexPosition(int face, int i) const
+    {
+        return points_[static_cast<std::size_t>(corners_[static_cast<std::size_t>(face)][static_cast<std::size_t>(i)])];
+    }
+    /** \brief The labels of the obstacles this slice was built from, in the order given. */
+    const std::vector<int> &obstacleIndices() const { return obstacleIndices_; }
 
 private:
-    Delaunay triangulation_;
-    std::vector<Delaunay::Face_handle> faces_;
+    TriangleSlice() = default;
+    /** Lawson's flips until every edge is locally Delaunay; false if that takes implausibly many flips. */
+    bool restoreDelaunay();
+    /** Flips the edge opposite corner i of the face: the two faces across it become the other diagonal's. */
+    void flip(int face, int i);
+    /** Flips the edge opposite corner i of the face if the quadrilateral of its two faces is strictly convex. */
+    bool flipIfConvex(int face, int i);
+    /** Removes vertex v, which must be interior: flips its edges until it has three, then merges its faces into
+        one (the other two are marked dead: corner 0 = -1). False when no edge can be flipped. */
+    bool removeVertex(int v);
+    /** Adds a vertex at p strictly inside a face, splitting that face in three; false when p is outside the hull or
+        on an edge or vertex. */
+    bool insertVertex(int label, const Eigen::Vector2d &p);
+    /** Drops dead faces and renumbers vertex v as vertexId[v] (-1: a removed vertex). */
+    void compact(const std::vector<int> &vertexId);
+    /** Fills the per-face labels from the corners. */
+    void finish();
+
+    std::vector<int> obstacleIndices_;
+    /** Whether every obstacle given is a vertex (none coincided with an earlier vertex). */
+    bool everyObstacleIsAVertex_{true};
+    /** Per vertex: its label and position. Vertices 0..B-1 are the boundary's, then the obstacles' in order. */
+    std::vector<int> labels_;
+    std::vector<Eigen::Vector2d> points_;
+    /** Per face: its vertices, counterclockwise, and the faces across the edges opposite them. */
+    std::vector<std::array<int, 3>> corners_;
     std::vector<std::array<int, 3>> neighbors_;
     std::vector<Triple> vertices_;
-    std::vector<std::array<double, 3>> gateWidths_;
-    std::vector<std::array<Eigen::Vector2d, 3>> vertexPositions_;
 };
 
 /** \brief The paper's timed triangle graph G: slices t_k = t0 + k dt, k = 0..K-1, of the predicted obstacles'
@@ -60,12 +106,45 @@ public:
     double sliceTime(int k) const { return t0_ + k * dt_; }
     /** \brief The slice index nearest time t, clamped to the graph. */
     int sliceAt(double t) const;
-    /** \brief Slice k, built on first use. */
+    /** \brief Slice k, built on first use: moved (TriangleSlice::moved) from the nearest built slice when one is
+        at most three slices away and the move works, else triangulated anew. */
     const TriangleSlice &slice(int k);
 
+    /** \brief How many of the slices built so far were moved from another slice rather than triangulated anew. */
+    int movedSliceCount() const { return movedSlices_; }
+
+    /** \brief A face "moved" to another slice's time: the triangle its three labels span there. */
+    struct MovedFace
+    {
+        std::array<Eigen::Vector2d, 3> corner;
+        /** The sign of its orientation, and the tolerance of the border test (a tiny negative area). */
+        double sign{0.0};
+        double tolerance{0.0};
+        /** False when a label is absent at that time or the triangle has collapsed: it contains nothing. */
+        bool valid{false};
+
+        /** \brief True when p lies in the triangle, its border included. */
+        bool contains(const Eigen::Vector2d &p) const
+        {
+            return valid && sign * cross(corner[0], corner[1], p) >= tolerance &&
+                   sign * cross(corner[1], corner[2], p) >= tolerance &&
+                   sign * cross(corner[2], corner[0], p) >= tolerance;
+        }
+        /** \brief Twice the signed area of the triangle (a, b, c). */
+        static double cross(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c)
+        {
+            return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+        }
+    };
+
+    /** \brief The triangle the three labels span at slice k's time (cached positions of slice k). */
+    MovedFace movedFace(const TriangleSlice::Triple &labels, int k);
     /** \brief True when p lies in the triangle spanned by the three labels' positions at slice k's time (its border
-        included): the face "moved" to another time. Uses the cached positions of slice k. */
-    bool containsAt(const TriangleSlice::Triple &labels, int k, const Eigen::Vector2d &p);
+        included): movedFace(labels, k).contains(p). */
+    bool containsAt(const TriangleSlice::Triple &labels, int k, const Eigen::Vector2d &p)
+    {
+        return movedFace(labels, k).contains(p);
+    }
 
     /** \brief The fixed boundary vertices: the rectangle's corners, or a polygon circumscribing the circle. */
     const std::vector<Eigen::Vector2d> &boundaryVertices() const { return boundaryVertices_; }
@@ -75,9 +154,13 @@ private:
     double t0_;
     double dt_;
     std::vector<Eigen::Vector2d> boundaryVertices_;
+    /** Positions closer than sqrt(surelyInsideSquared_) to hullCenter_ are strictly inside the hull. */
+    Eigen::Vector2d hullCenter_;
+    double surelyInsideSquared_{0.0};
     Eigen::Vector2d hullLower_;
     Eigen::Vector2d hullUpper_;
     std::vector<std::unique_ptr<TriangleSlice>> slices_;
+    int movedSlices_{0};
     /** Every obstacle's predicted position at each slice's time (NaN when absent), computed on first use. */
     std::vector<std::vector<Eigen::Vector2d>> positions_;
 

@@ -249,3 +249,116 @@ TEST(TimedTriangleGraph, ContainsAtMovesAFaceToAnotherSlice)
     EXPECT_TRUE(graph.containsAt(slice.vertices(face), 4, {5.0, 3.0}));  // on its border
     EXPECT_FALSE(graph.containsAt(slice.vertices(face), 4, {5.0, 2.9}));
 }
+
+namespace
+{
+/** The faces of a slice as sets of vertex labels. */
+std::set<std::set<int>> labelTriples(const TriangleSlice &slice)
+{
+    std::set<std::set<int>> triples;
+    for (int f = 0; f < slice.faceCount(); ++f)
+        triples.insert({slice.vertices(f)[0], slice.vertices(f)[1], slice.vertices(f)[2]});
+    return triples;
+}
+
+/** Brute force: the number of (face, vertex) pairs of the slice with the vertex strictly inside the face's
+    circumcircle (0 for a Delaunay triangulation), up to a relative tolerance. */
+int emptyCircleViolations(const TriangleSlice &slice)
+{
+    std::vector<Eigen::Vector2d> points;
+    for (int f = 0; f < slice.faceCount(); ++f)
+        for (int i = 0; i < 3; ++i)
+            points.push_back(slice.vertexPosition(f, i));
+    int violations = 0;
+    for (int f = 0; f < slice.faceCount(); ++f)
+    {
+        const Eigen::Vector2d &a = slice.vertexPosition(f, 0);
+        const Eigen::Vector2d &b = slice.vertexPosition(f, 1);
+        const Eigen::Vector2d &c = slice.vertexPosition(f, 2);
+        const double d = 2.0 * cross(a, b, c);
+        const Eigen::Vector2d center((a.squaredNorm() * (b.y() - c.y()) + b.squaredNorm() * (c.y() - a.y()) +
+                                      c.squaredNorm() * (a.y() - b.y())) /
+                                         d,
+                                     (a.squaredNorm() * (c.x() - b.x()) + b.squaredNorm() * (a.x() - c.x()) +
+                                      c.squaredNorm() * (b.x() - a.x())) /
+                                         d);
+        const double radius = (a - center).norm();
+        for (const auto &p : points)
+            if ((p - center).norm() < radius * (1.0 - 1e-9))
+                ++violations;
+    }
+    return violations;
+}
+}  // namespace
+
+TEST(TimedTriangleGraph, SlicesMovedFromTheirNeighboursEqualFreshTriangulations)
+{
+    // Slices built in order are moved from the one before (obstacles removed, moved, inserted, edges flipped); each
+    // must be the Delaunay triangulation a graph that builds only that slice gets from CGAL. Short and long steps
+    // between slices, so that some moves invert faces.
+    int slices = 0;
+    int moved = 0;
+    int flippedSomewhere = 0;
+    for (unsigned seed = 21; seed < 27; ++seed)
+        for (const double dt : {0.1, 0.5})
+        {
+            const ext::MovingObstacles obstacles = crowd(seed, 40);
+            const auto boundary = seed % 2 == 0 ? ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0})
+                                                : ext::WorkspaceBoundary::circle({5.0, 5.0}, 5.0);
+            TimedTriangleGraph inOrder(obstacles, boundary, 0.0, dt, 12);
+            std::set<std::set<int>> previous;
+            for (int k = 0; k < inOrder.sliceCount(); ++k)
+            {
+                TimedTriangleGraph alone(obstacles, boundary, 0.0, dt, 12);
+                const TriangleSlice &moved = inOrder.slice(k);
+                const auto triples = labelTriples(moved);
+                EXPECT_EQ(triples, labelTriples(alone.slice(k))) << "seed " << seed << " dt " << dt << " slice " << k;
+                EXPECT_EQ(emptyCircleViolations(moved), 0) << "seed " << seed << " dt " << dt << " slice " << k;
+                EXPECT_NEAR(totalArea(moved), totalArea(alone.slice(k)), 1e-9);
+                if (k > 0 && triples != previous)
+                    ++flippedSomewhere;
+                previous = triples;
+                ++slices;
+            }
+            moved += inOrder.movedSliceCount();
+        }
+    EXPECT_EQ(slices, 6 * 2 * 12);
+    EXPECT_GT(flippedSomewhere, 20);  // the structure did change between slices
+    // Every graph's first slice is triangulated anew; nearly all the others are moved, through obstacles that
+    // appear, jump and leave the hull and faces that invert between slices.
+    EXPECT_GE(moved, (slices - 12) * 95 / 100);
+    EXPECT_LE(moved, slices - 12);
+}
+
+TEST(TimedTriangleGraph, WalkingLocateFindsTheFaceFromAnyHint)
+{
+    const ext::MovingObstacles obstacles = crowd(31, 60);
+    TimedTriangleGraph graph(obstacles, ext::WorkspaceBoundary::circle({5.0, 5.0}, 5.0), 0.0, 0.1, 20);
+    std::mt19937_64 engine(32);
+    std::uniform_real_distribution<double> coordinate(-1.0, 11.0);
+    int located = 0;
+    int outside = 0;
+    for (int k = 0; k < graph.sliceCount(); ++k)
+    {
+        const TriangleSlice &slice = graph.slice(k);
+        for (int sample = 0; sample < 200; ++sample)
+        {
+            const Eigen::Vector2d p(coordinate(engine), coordinate(engine));
+            const int hint = static_cast<int>(engine() % static_cast<unsigned>(slice.faceCount()));
+            const int face = slice.locate(p, hint);
+            bool inAny = false;
+            for (int f = 0; f < slice.faceCount() && !inAny; ++f)
+                inAny = faceContains(slice, f, p);
+            if (face < 0)
+            {
+                EXPECT_FALSE(inAny) << p.transpose();
+                ++outside;
+                continue;
+            }
+            EXPECT_TRUE(faceContains(slice, face, p)) << "slice " << k << " at " << p.transpose();
+            ++located;
+        }
+    }
+    EXPECT_GT(located, 2000);
+    EXPECT_GT(outside, 50);
+}
