@@ -222,7 +222,9 @@ public:
         index_[key(0, startFace)] = 0;
         open_.push({nodes_[0].f, 0});
         nearestDistance_ = (goal_ - start.position()).norm();
-        order_.reserve(primitives_.size());
+        ranked_.reserve(primitives_.size());
+        moved_.resize(4 * static_cast<std::size_t>(graph_.sliceCount()));
+        movedStamp_.assign(moved_.size(), 0);
         for (const auto &track : environment.obstacles().tracks())
             maxRadius_ = std::max(maxRadius_, track.radius());
     }
@@ -384,8 +386,8 @@ private:
     void expand(int n, const Node &node)
     {
         const detail::TriangleSlice &slice = graph_.slice(node.slice);
+        ++expansions_;
         Targets targets = placementTargets(node, slice);
-        rankPrimitives(node);
         placeNodes(n, node, slice, &targets);
     }
 
@@ -408,24 +410,6 @@ private:
         return targets;
     }
 
-    /** The primitives by decreasing score, into order_: the paper's cos(v', p_rg) + |v'| tau, or the distance to
-        the goal the motion gains, m (ties: the shorter motion first). */
-    void rankPrimitives(const Node &node)
-    {
-        const Eigen::Vector2d toGoal = goal_ - node.position;
-        const Eigen::Vector2d toGoalUnit = toGoal.normalized();
-        const double distance = toGoal.norm();
-        const bool paper = settings_.placementScore == PlacementScore::PAPER;
-        order_.clear();
-        for (std::size_t c = 0; c < primitives_.size(); ++c)
-        {
-            const auto &primitive = primitives_[c];
-            const double score = paper ? paperScore(toGoalUnit, primitive) : progressScore(toGoal, distance, primitive);
-            order_.emplace_back(-score, static_cast<int>(c));
-        }
-        std::sort(order_.begin(), order_.end());
-    }
-
     /** Where a primitive's motion from a node ends: position (m), time (s) and slice. */
     struct Landing
     {
@@ -434,38 +418,88 @@ private:
         int slice;
     };
 
+    /** A primitive whose motion from the node being expanded ends inside some target face (moved to its end
+        slice): its negated score, its index and the targets that contain its end (bit i for target i). */
+    struct Candidate
+    {
+        double negativeScore;
+        int primitive;
+        unsigned targets;
+    };
+
     /** PlaceNode for every target at once: each primitive, best first, fills the first unfilled target face its
         motion ends in (moved to its end slice), if the motion stays within the horizon and the workspace and
-        passes the motion validator. */
+        passes the motion validator. The score is the paper's cos(v', p_rg) + |v'| tau, or the distance to the
+        goal the motion gains, m (ties: the shorter motion first). Only primitives that end in a target are
+        ranked. */
     void placeNodes(int n, const Node &node, const detail::TriangleSlice &slice, Targets *targets)
     {
-        int unfilled = targets->count;
-        for (const auto &[negativeScore, c] : order_)
+        const Eigen::Vector2d toGoal = goal_ - node.position;
+        const Eigen::Vector2d toGoalUnit = toGoal.normalized();
+        const double distance = toGoal.norm();
+        const bool paper = settings_.placementScore == PlacementScore::PAPER;
+        const double horizonEnd = t0_ + (settings_.sliceCount - 1) * settings_.timeStep + 1e-9;
+        ranked_.clear();
+        for (std::size_t c = 0; c < primitives_.size(); ++c)
         {
-            (void)negativeScore;
-            const Primitive &primitive = primitives_[static_cast<std::size_t>(c)];
-            const Eigen::Vector2d end = node.position + primitive.velocity * primitive.duration;
+            const Primitive &primitive = primitives_[c];
             const double endTime = node.time + primitive.duration;
-            const Landing landing{end, endTime, graph_.sliceAt(endTime)};
-            if (endTime > t0_ + (settings_.sliceCount - 1) * settings_.timeStep + 1e-9)
+            if (endTime > horizonEnd)
                 continue;
+            const Eigen::Vector2d end = node.position + primitive.velocity * primitive.duration;
             if (!environment_.boundary().contains(end))
                 continue;
+            const int k = graph_.sliceAt(endTime);
+            unsigned inside = 0;
+            for (int i = 0; i < targets->count; ++i)
+                if (movedTarget(slice, *targets, i, k).contains(end))
+                    inside |= 1u << static_cast<unsigned>(i);
+            if (inside == 0)
+                continue;
+            const double score = paper ? paperScore(toGoalUnit, primitive) : progressScore(toGoal, distance, primitive);
+            ranked_.push_back({-score, static_cast<int>(c), inside});
+        }
+        std::sort(ranked_.begin(), ranked_.end(),
+                  [](const Candidate &a, const Candidate &b) {
+                      return a.negativeScore < b.negativeScore ||
+                             (a.negativeScore == b.negativeScore && a.primitive < b.primitive);
+                  });
+        int unfilled = targets->count;
+        for (const Candidate &candidate : ranked_)
+        {
             int target = -1;
             for (int i = 0; i < targets->count && target < 0; ++i)
-                if (!targets->faces[i].filled &&
-                    graph_.containsAt(slice.vertices(targets->faces[i].face), landing.slice, end))
+                if (!targets->faces[static_cast<std::size_t>(i)].filled && (candidate.targets >> i & 1u) != 0)
                     target = i;
             if (target < 0)
                 continue;
-            toState()->set(end, primitive.velocity, endTime);
+            const Primitive &primitive = primitives_[static_cast<std::size_t>(candidate.primitive)];
+            const double endTime = node.time + primitive.duration;
+            const Landing landing{node.position + primitive.velocity * primitive.duration, endTime,
+                                  graph_.sliceAt(endTime)};
+            toState()->set(landing.position, primitive.velocity, landing.time);
             if (!si_->checkMotion(from_, to_))
                 continue;
-            targets->faces[target].filled = true;
+            targets->faces[static_cast<std::size_t>(target)].filled = true;
             --unfilled;
-            if (addChild(n, node, primitive, landing, targets->faces[target]) && unfilled == 0)
+            if (addChild(n, node, primitive, landing, targets->faces[static_cast<std::size_t>(target)]) &&
+                unfilled == 0)
                 break;
         }
+    }
+
+    /** Target i's face moved to slice k, computed once per expansion (placeNodes asks for the same few slices
+        about forty times each). */
+    const detail::TimedTriangleGraph::MovedFace &movedTarget(const detail::TriangleSlice &slice, const Targets &targets,
+                                                             int i, int k)
+    {
+        const auto entry = static_cast<std::size_t>(4 * k + i);
+        if (movedStamp_[entry] != expansions_)
+        {
+            movedStamp_[entry] = expansions_;
+            moved_[entry] = graph_.movedFace(slice.vertices(targets.faces[static_cast<std::size_t>(i)].face), k);
+        }
+        return moved_[entry];
     }
 
     /** Adds the node that primitive places from node n at landing, through target's gate, unless its (slice, face)
@@ -535,8 +569,13 @@ private:
     std::unordered_map<std::uint64_t, int> index_;
     ompl::base::State *from_;
     ompl::base::State *to_;
-    /** (score, primitive) of one expansion. */
-    std::vector<std::pair<double, int>> order_;
+    /** The targets of the current expansion moved to each slice (4 per slice), and the expansion that computed
+        each entry. */
+    std::vector<detail::TimedTriangleGraph::MovedFace> moved_;
+    std::vector<long> movedStamp_;
+    long expansions_{0};
+    /** The ranked primitives of one expansion. */
+    std::vector<Candidate> ranked_;
     int nearest_{0};
     double nearestDistance_{0.0};
 };
