@@ -76,9 +76,13 @@ bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const 
                    [&](const ObstacleTrack &track, const LinearMotion &motion, const Eigen::Vector2d &robot,
                        const Eigen::Vector2d &robotVelocity)
                    {
-                       const double d = relative_motion::minimumDistance(
-                           robot - motion.position, robotVelocity - motion.velocity, motion.timeEnd - motion.timeBegin);
-                       clear = d - track.radius() >= 0.0;
+                       const Eigen::Vector2d offset = robot - motion.position;
+                       const Eigen::Vector2d rate = robotVelocity - motion.velocity;
+                       const double duration = motion.timeEnd - motion.timeBegin;
+                       // Broad phase: apart along one axis by clearly more than the radius over the whole piece.
+                       if (relative_motion::axisSeparation(offset, rate, duration) > track.radius() + 1e-9)
+                           return true;
+                       clear = relative_motion::minimumDistance(offset, rate, duration) - track.radius() >= 0.0;
                        return clear;
                    });
     return clear;

@@ -49,6 +49,7 @@ TEST(RelativeMotion, AgreesWithDenseSamplingOnRandomInputs)
         for (int k = 0; k <= 10000; ++k)
             sampled = std::min(sampled, (offset + rate * (duration * k / 10000.0)).norm());
         const double exact = minimumDistance(offset, rate, duration);
+        EXPECT_LE(axisSeparation(offset, rate, duration), exact + 1e-12);  // the broad phase's bound
         EXPECT_LE(exact, sampled + 1e-12);
         EXPECT_GE(exact, sampled - 1e-5);
         const double radius = 1.0;
@@ -64,4 +65,14 @@ TEST(RelativeMotion, AgreesWithDenseSamplingOnRandomInputs)
             EXPECT_NEAR((offset + rate * first).norm(), std::min(radius, offset.norm()), 1e-9);
         }
     }
+}
+
+TEST(RelativeMotion, AxisSeparationIsTheLeastGapAlongTheFartherAxis)
+{
+    EXPECT_DOUBLE_EQ(axisSeparation({3.0, 0.0}, {-1.0, 0.0}, 2.0), 1.0);  // x from 3 to 1
+    EXPECT_DOUBLE_EQ(axisSeparation({3.0, 0.0}, {-2.0, 0.0}, 2.0), 0.0);  // x crosses 0
+    EXPECT_DOUBLE_EQ(axisSeparation({1.0, -2.5}, {1.0, 0.5}, 1.0), 2.0);  // y from -2.5 to -2, x from 1 to 2
+    EXPECT_DOUBLE_EQ(axisSeparation({0.0, 0.0}, {0.0, 0.0}, 1.0), 0.0);
+    // Along one axis it is exact: parallel to the other axis, the distance is the gap.
+    EXPECT_DOUBLE_EQ(axisSeparation({-1.0, 0.7}, {2.0, 0.0}, 1.0), minimumDistance({-1.0, 0.7}, {2.0, 0.0}, 1.0));
 }

@@ -190,3 +190,18 @@ TEST(MovingObstacles, IsMotionClearIsTheSignOfTheMinimumClearance)
     EXPECT_GT(clear, 1000);
     EXPECT_GT(blocked, 1000);
 }
+
+TEST(MovingObstacles, IsMotionClearDecidesGrazingMotionsExactly)
+{
+    // The broad phase leaves every motion within 1e-9 m of a disc to the exact test: a robot passing a resting disc
+    // of radius 0.5 at 0.5 m + delta from its centre is clear exactly when delta >= 0.
+    for (const double delta : {1e-6, 1e-8, 2e-9, 1e-9, 5e-10, 1e-12, 0.0, -1e-12, -5e-10, -1e-9, -1e-8, -1e-6})
+    {
+        MovingObstacles obstacles;
+        obstacles.add(stplan::test::movingDisc(0, {5.0, 5.0 + 0.5 + delta}, {0.0, 0.0}, 0.5));
+        EXPECT_EQ(obstacles.isMotionClear({2.0, 5.0}, 0.0, {8.0, 5.0}, 4.0), delta >= 0.0) << delta;
+        EXPECT_EQ(obstacles.isMotionClear({2.0, 5.0}, 0.0, {8.0, 5.0}, 4.0),
+                  obstacles.minimumClearance({2.0, 5.0}, 0.0, {8.0, 5.0}, 4.0) >= 0.0)
+            << delta;
+    }
+}

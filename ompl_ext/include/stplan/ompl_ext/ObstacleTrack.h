@@ -81,6 +81,13 @@ void ObstacleTrack::forEachMotion(double timeBegin, double timeEnd, Visitor &&vi
     if (times_.empty() || timeEnd < timeBegin || timeEnd < times_.front() || timeBegin > endTime())
         return;
     const std::size_t n = times_.size();
+    if (n == 1 && hasTail_)
+    {
+        // A constant-velocity prediction: one piece from its sample on.
+        const double a = std::max(times_[0], timeBegin);
+        visit(LinearMotion{a, timeEnd, positions_[0] + tailVelocity_ * (a - times_[0]), tailVelocity_});
+        return;
+    }
     // First sample index i whose piece [t_i, t_{i+1}] can overlap: the last i with t_i <= timeBegin.
     std::size_t i =
         static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), timeBegin) - times_.begin());

@@ -30,6 +30,21 @@ inline double minimumDistance(const Eigen::Vector2d &offset, const Eigen::Vector
     return (offset + rate * closestApproachTime(offset, rate, duration)).norm();
 }
 
+/** \brief A lower bound of minimumDistance(offset, rate, duration) without a division or a root: the larger over
+    the two axes of the least |offset_k + rate_k tau|, tau in [0, duration]. */
+inline double axisSeparation(const Eigen::Vector2d &offset, const Eigen::Vector2d &rate, double duration)
+{
+    double separation = 0.0;
+    for (int k = 0; k < 2; ++k)
+    {
+        const double begin = offset[k];
+        const double end = offset[k] + rate[k] * duration;
+        if ((begin > 0.0) == (end > 0.0) && begin != 0.0 && end != 0.0)
+            separation = std::max(separation, std::min(std::abs(begin), std::abs(end)));
+    }
+    return separation;
+}
+
 /** \brief The smallest tau in [0, duration] with |offset + rate * tau| < radius, or +inf when there is none. */
 inline double firstTimeWithin(const Eigen::Vector2d &offset, const Eigen::Vector2d &rate, double duration,
                               double radius)
