@@ -225,6 +225,8 @@ public:
         ranked_.reserve(primitives_.size());
         moved_.resize(4 * static_cast<std::size_t>(graph_.sliceCount()));
         movedStamp_.assign(moved_.size(), 0);
+        boxes_.resize(static_cast<std::size_t>(graph_.sliceCount()));
+        boxStamp_.assign(boxes_.size(), 0);
         for (const auto &track : environment.obstacles().tracks())
             maxRadius_ = std::max(maxRadius_, track.radius());
     }
@@ -447,9 +449,9 @@ private:
             if (endTime > horizonEnd)
                 continue;
             const Eigen::Vector2d end = node.position + primitive.velocity * primitive.duration;
-            if (!environment_.boundary().contains(end))
-                continue;
             const int k = graph_.sliceAt(endTime);
+            if (!targetBox(slice, *targets, k).contains(end) || !environment_.boundary().contains(end))
+                continue;
             unsigned inside = 0;
             for (int i = 0; i < targets->count; ++i)
                 if (movedTarget(slice, *targets, i, k).contains(end))
@@ -500,6 +502,48 @@ private:
             moved_[entry] = graph_.movedFace(slice.vertices(targets.faces[static_cast<std::size_t>(i)].face), k);
         }
         return moved_[entry];
+    }
+
+    /** An axis-aligned box, m. */
+    struct Box
+    {
+        Eigen::Vector2d lower{Eigen::Vector2d::Constant(INF)};
+        Eigen::Vector2d upper{Eigen::Vector2d::Constant(-INF)};
+        bool contains(const Eigen::Vector2d &p) const
+        {
+            return (p.array() >= lower.array()).all() && (p.array() <= upper.array()).all();
+        }
+    };
+
+    /** A box around every target face moved to slice k, a little larger than their borders' tolerance: a landing
+        point outside it is in none of them. Computed once per expansion. */
+    const Box &targetBox(const detail::TriangleSlice &slice, const Targets &targets, int k)
+    {
+        const auto entry = static_cast<std::size_t>(k);
+        if (boxStamp_[entry] != expansions_)
+        {
+            boxStamp_[entry] = expansions_;
+            Box box;
+            for (int i = 0; i < targets.count; ++i)
+            {
+                const auto &face = movedTarget(slice, targets, i, k);
+                if (!face.valid)
+                    continue;
+                for (const auto &corner : face.corner)
+                {
+                    box.lower = box.lower.cwiseMin(corner);
+                    box.upper = box.upper.cwiseMax(corner);
+                }
+            }
+            const double margin = 1e-6 * (1.0 + (box.upper - box.lower).cwiseAbs().maxCoeff());
+            if (box.lower.x() <= box.upper.x())
+            {
+                box.lower -= Eigen::Vector2d::Constant(margin);
+                box.upper += Eigen::Vector2d::Constant(margin);
+            }
+            boxes_[entry] = box;
+        }
+        return boxes_[entry];
     }
 
     /** Adds the node that primitive places from node n at landing, through target's gate, unless its (slice, face)
@@ -573,6 +617,9 @@ private:
         each entry. */
     std::vector<detail::TimedTriangleGraph::MovedFace> moved_;
     std::vector<long> movedStamp_;
+    /** The box around the targets moved to each slice, and the expansion that computed it. */
+    std::vector<Box> boxes_;
+    std::vector<long> boxStamp_;
     long expansions_{0};
     /** The ranked primitives of one expansion. */
     std::vector<Candidate> ranked_;

@@ -498,12 +498,6 @@ TimedTriangleGraph::TimedTriangleGraph(const ext::MovingObstacles &prediction, c
     }
 }
 
-int TimedTriangleGraph::sliceAt(double t) const
-{
-    const long k = std::lround((t - t0_) / dt_);
-    return static_cast<int>(std::clamp<long>(k, 0, sliceCount() - 1));
-}
-
 const TriangleSlice &TimedTriangleGraph::slice(int k)
 {
     auto &slot = slices_[k];

@@ -105,7 +105,20 @@ public:
     int sliceCount() const { return static_cast<int>(slices_.size()); }
     double sliceTime(int k) const { return t0_ + k * dt_; }
     /** \brief The slice index nearest time t, clamped to the graph. */
-    int sliceAt(double t) const;
+    int sliceAt(double t) const
+    {
+        // std::lround clamped to the slices, without the library call (half away from zero; x - k is exact here).
+        const double x = (t - t0_) / dt_;
+        const int last = sliceCount() - 1;
+        if (!(x > 0.0))
+            return 0;
+        if (x >= last)
+            return last;
+        int k = static_cast<int>(x);
+        if (x - k >= 0.5)
+            ++k;
+        return k;
+    }
     /** \brief Slice k, built on first use: moved (TriangleSlice::moved) from the nearest built slice when one is
         at most three slices away and the move works, else triangulated anew. */
     const TriangleSlice &slice(int k);
