@@ -248,9 +248,9 @@ std::vector<double> motionDurations(const std::vector<double> &times)
 /** The MAP problem of docs/DESIGN.md Section 5 on the support states xi_i = (p_i, v_i), which Ceres optimizes: xi_0
     fixed at the robot's state, the GP prior and the speed limits on every motion between consecutive states, the
     boundary and obstacle hinges on every free position, and the soft end point of a partial input. Each xi_i is one
-    4-vector parameter block (p at offset 0, v at 2), and the factors are stacked into two residual blocks per
-    state, one for the motion that arrives at it and one for the state itself (StackedFactor): the same cost as one
-    block per factor, with a third of Ceres's per-block work. The blocks are added state by state in a fixed order,
+    4-vector parameter block (p at offset 0, v at 2), and the factors are stacked into one residual block per
+    motion, holding the factors of the motion and of the state it arrives at (StackedFactor): the same cost as one
+    block per factor, with a sixth of Ceres's per-block work. The blocks are added state by state in a fixed order,
     which fixes Ceres's ordering and so its arithmetic. writeBack() copies the optimized states into the support. */
 class MapProblem
 {
@@ -274,11 +274,15 @@ public:
         addSupportStates();
         if (options_.boundVelocities)
             boundVelocities();
+        // One residual block per motion, holding the factors of the state it ends at: half the blocks, the same
+        // residuals (Ceres's cost per block is much of an evaluation).
         for (std::size_t i = 1; i < n_; ++i)
         {
-            addMotion(i);
+            auto *block = new StackedFactor({4, 4});
+            addMotion(i, block);
             if (positionFree(i))
-                addState(i, endTarget);
+                addState(i, endTarget, block);
+            problem_.AddResidualBlock(block, nullptr, xi_[i - 1].data(), xi_[i].data());
         }
     }
 
@@ -324,13 +328,12 @@ private:
             }
     }
 
-    /** The motion from xi_{i-1} to xi_i: the GP prior, the velocity hinge (unless the velocities are bounded), and,
-        unless both positions are fixed, the speed of the straight motion between them and (with sweptChord) its
-        swept obstacle term. */
-    void addMotion(std::size_t i)
+    /** The factors of the motion from xi_{i-1} to xi_i, into its block: the GP prior, the velocity hinge (unless
+        the velocities are bounded), and, unless both positions are fixed, the speed of the straight motion between
+        them and (with sweptChord) its swept obstacle term. */
+    void addMotion(std::size_t i, StackedFactor *motion)
     {
         const double dt = times_[i] - times_[i - 1];
-        auto *motion = new StackedFactor({4, 4});
         motion->add(GpPriorFactor::create(prior_, dt), {P, V, P_LATER, V_LATER});
         if (!options_.boundVelocities)
             motion->add(VelocityLimitFactor::create(speedLimit_, options_.sigmaVelocity), {V_LATER});
@@ -342,24 +345,23 @@ private:
                     ChordObstacleFactor::create(&field_, times_[i - 1], dt, options_.epsilon, options_.sigmaObstacle),
                     {P, P_LATER});
         }
-        problem_.AddResidualBlock(motion, nullptr, xi_[i - 1].data(), xi_[i].data());
     }
 
-    /** The free state xi_i: the workspace boundary, the Timed-ESDF at (p_i, t_i), the swept distance of the motion
-        that leaves it, and at the end of a partial input the soft end point. */
-    void addState(std::size_t i, const Eigen::Vector2d &endTarget)
+    /** The factors of the free state xi_i, into the block of the motion that arrives at it (xi_i is its later
+        state): the workspace boundary, the Timed-ESDF at (p_i, t_i), the swept distance of the motion that leaves
+        it, and at the end of a partial input the soft end point. */
+    void addState(std::size_t i, const Eigen::Vector2d &endTarget, StackedFactor *state)
     {
-        auto *state = new StackedFactor({4});
-        state->add(BoundaryFactor::create(boundary_, options_.boundaryEpsilon, options_.sigmaBoundary), {P});
+        state->add(BoundaryFactor::create(boundary_, options_.boundaryEpsilon, options_.sigmaBoundary), {P_LATER});
         if (options_.pointFactors)
-            state->add(PointObstacleFactor::create(&field_, times_[i], options_.epsilon, options_.sigmaObstacle), {P});
+            state->add(PointObstacleFactor::create(&field_, times_[i], options_.epsilon, options_.sigmaObstacle),
+                       {P_LATER});
         if (options_.sweptFactors && !options_.sweptChord && i + 1 < n_)
             state->add(SweptObstacleFactor::create(&field_, times_[i], times_[i + 1] - times_[i], options_.epsilon,
                                                    options_.sigmaObstacle),
-                       {P, V});
+                       {P_LATER, V_LATER});
         if (!holdExactly_ && i == n_ - 1)
-            state->add(EndPointFactor::create(endTarget, options_.sigmaEnd), {P});
-        problem_.AddResidualBlock(state, nullptr, xi_[i].data());
+            state->add(EndPointFactor::create(endTarget, options_.sigmaEnd), {P_LATER});
     }
 
     bool positionFree(std::size_t i) const { return i > 0 && !(holdExactly_ && i == n_ - 1); }
