@@ -226,6 +226,7 @@ public:
         moved_.resize(4 * static_cast<std::size_t>(graph_.sliceCount()));
         movedStamp_.assign(moved_.size(), 0);
         boxes_.resize(static_cast<std::size_t>(graph_.sliceCount()));
+        locateHints_.assign(boxes_.size(), -1);
         boxStamp_.assign(boxes_.size(), 0);
         for (const auto &track : environment.obstacles().tracks())
             maxRadius_ = std::max(maxRadius_, track.radius());
@@ -551,7 +552,10 @@ private:
         valid: a better placement for a key is a new node, and the key forgets the old one. */
     bool addChild(int n, const Node &node, const Primitive &primitive, const Landing &landing, const Target &target)
     {
-        const int endFace = graph_.slice(landing.slice).locate(landing.position);
+        // The walk starts at the face found last in that slice: successive landings are close to each other.
+        int &hint = locateHints_[static_cast<std::size_t>(landing.slice)];
+        const int endFace = graph_.slice(landing.slice).locate(landing.position, hint);
+        hint = endFace;
         const double step = primitive.velocity.norm() * primitive.duration;
         const bool byClearance = settings_.costMode == CostMode::NAVI_CLEARANCE;
         const double g =
@@ -617,6 +621,8 @@ private:
         each entry. */
     std::vector<detail::TimedTriangleGraph::MovedFace> moved_;
     std::vector<long> movedStamp_;
+    /** Per slice, the face the last landing in it was located in (-1: none yet). */
+    std::vector<int> locateHints_;
     /** The box around the targets moved to each slice, and the expansion that computed it. */
     std::vector<Box> boxes_;
     std::vector<long> boxStamp_;

@@ -108,6 +108,8 @@ std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
     // removed too (at base's positions) and inserted again at their new ones, and the move is tried again.
     const Kernel::Orientation_2 orientation;
     std::vector<char> reinserted(base.points_.size(), 0);
+    // Where each re-inserted vertex was removed (the face its three last faces merged into): near its new place.
+    std::vector<int> removedAt(base.points_.size(), -1);
     std::unique_ptr<TriangleSlice> slice;
     constexpr int ATTEMPTS = 4;
     for (int attempt = 0;; ++attempt)
@@ -120,11 +122,20 @@ std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
         slice->points_ = base.points_;
         slice->corners_ = base.corners_;
         slice->neighbors_ = base.neighbors_;
+        if (!gone.empty() || std::any_of(reinserted.begin(), reinserted.end(), [](char r) { return r != 0; }))
+        {
+            // A face of every vertex, kept up to date by the flips and merges of removeVertex.
+            slice->vertexFace_.assign(slice->points_.size(), -1);
+            for (std::size_t f = 0; f < slice->corners_.size(); ++f)
+                for (const int v : slice->corners_[f])
+                    slice->vertexFace_[static_cast<std::size_t>(v)] = static_cast<int>(f);
+        }
+        int merged = -1;
         for (const int v : gone)
-            if (!slice->removeVertex(v))
+            if (!slice->removeVertex(v, &merged))
                 return nullptr;
         for (const auto &[v, j] : kept)
-            if (reinserted[v] != 0 && !slice->removeVertex(static_cast<int>(v)))
+            if (reinserted[v] != 0 && !slice->removeVertex(static_cast<int>(v), &removedAt[v]))
                 return nullptr;
         for (const auto &[v, j] : kept)
             if (reinserted[v] == 0)
@@ -143,11 +154,16 @@ std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
         if (!inverted)
             break;
     }
+    slice->vertexFace_.clear();  // only removals need it
+    std::vector<int> hints(added.size(), -1);
     for (const auto &[v, j] : kept)
         if (reinserted[v] != 0)
+        {
             added.push_back(j);
-    for (const std::size_t j : added)
-        if (!slice->insertVertex(obstacleIndices[j], obstaclePositions[j]))
+            hints.push_back(removedAt[v]);
+        }
+    for (std::size_t m = 0; m < added.size(); ++m)
+        if (!slice->insertVertex(obstacleIndices[added[m]], obstaclePositions[added[m]], hints[m]))
             return nullptr;
     if (!slice->restoreDelaunay())
         return nullptr;
@@ -189,19 +205,16 @@ bool TriangleSlice::flipIfConvex(int f, int i)
     return true;
 }
 
-bool TriangleSlice::removeVertex(int v)
+bool TriangleSlice::removeVertex(int v, int *merged)
 {
     std::vector<std::pair<int, int>> star;  // (face, corner of v), counterclockwise around v
     for (;;)
     {
         star.clear();
-        int first = -1;
-        for (int f = 0; f < faceCount() && first < 0; ++f)
-            for (int i = 0; i < 3 && first < 0; ++i)
-                if (corners_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)] == v)
-                    first = f;
-        if (first < 0)
-            return false;
+        const int first = vertexFace_[static_cast<std::size_t>(v)];
+        const auto &corners = corners_[static_cast<std::size_t>(first)];
+        if (corners[0] != v && corners[1] != v && corners[2] != v)
+            return false;  // not kept up to date: cannot happen
         int f = first;
         do
         {
@@ -244,6 +257,9 @@ bool TriangleSlice::removeVertex(int v)
     const int kept = star[0].first;
     // Face (ring0, ring1, ring2): the edge opposite ring0 is ring1 ring2, the outer edge of star face 1.
     corners_[static_cast<std::size_t>(kept)] = ring;
+    for (const int u : ring)
+        vertexFace_[static_cast<std::size_t>(u)] = kept;
+    *merged = kept;
     neighbors_[static_cast<std::size_t>(kept)] = {outer[1], outer[2], outer[0]};
     for (std::size_t k = 1; k < 3; ++k)
     {
@@ -258,9 +274,9 @@ bool TriangleSlice::removeVertex(int v)
     return true;
 }
 
-bool TriangleSlice::insertVertex(int label, const Eigen::Vector2d &p)
+bool TriangleSlice::insertVertex(int label, const Eigen::Vector2d &p, int hint)
 {
-    const int f = locate(p);
+    const int f = locate(p, hint);
     if (f < 0)
         return false;
     const Kernel::Orientation_2 orientation;
@@ -385,6 +401,13 @@ void TriangleSlice::flip(int f, int i)
     nf = {acrossBD, g, acrossAB};
     cg = {a, d, c};
     ng = {acrossDC, acrossCA, f};
+    if (!vertexFace_.empty())
+    {
+        vertexFace_[static_cast<std::size_t>(a)] = f;
+        vertexFace_[static_cast<std::size_t>(b)] = f;
+        vertexFace_[static_cast<std::size_t>(d)] = f;
+        vertexFace_[static_cast<std::size_t>(c)] = g;
+    }
     const auto repoint = [this](int face, int from, int to)
     {
         if (face < 0)
@@ -399,10 +422,20 @@ void TriangleSlice::flip(int f, int i)
 
 void TriangleSlice::finish()
 {
+    // Every face starts at its smallest label (the order stays counterclockwise), so that a face lists its corners
+    // and neighbours the same way however the slice was built.
     vertices_.resize(corners_.size());
     for (std::size_t f = 0; f < corners_.size(); ++f)
+    {
+        auto &c = corners_[f];
+        auto &n = neighbors_[f];
+        const auto label = [&](std::size_t i) { return labels_[static_cast<std::size_t>(c[i])]; };
+        const std::size_t first = label(0) < label(1) ? (label(0) < label(2) ? 0 : 2) : (label(1) < label(2) ? 1 : 2);
+        std::rotate(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(first), c.end());
+        std::rotate(n.begin(), n.begin() + static_cast<std::ptrdiff_t>(first), n.end());
         for (std::size_t i = 0; i < 3; ++i)
-            vertices_[f][i] = labels_[static_cast<std::size_t>(corners_[f][i])];
+            vertices_[f][i] = labels_[static_cast<std::size_t>(c[i])];
+    }
 }
 
 int TriangleSlice::locate(const Eigen::Vector2d &p, int hint) const

@@ -70,11 +70,11 @@ private:
     /** Flips the edge opposite corner i of the face if the quadrilateral of its two faces is strictly convex. */
     bool flipIfConvex(int face, int i);
     /** Removes vertex v, which must be interior: flips its edges until it has three, then merges its faces into
-        one (the other two are marked dead: corner 0 = -1). False when no edge can be flipped. */
-    bool removeVertex(int v);
-    /** Adds a vertex at p strictly inside a face, splitting that face in three; false when p is outside the hull or
-        on an edge or vertex. */
-    bool insertVertex(int label, const Eigen::Vector2d &p);
+        one, *merged (the other two are marked dead: corner 0 = -1). False when no edge can be flipped. */
+    bool removeVertex(int v, int *merged);
+    /** Adds a vertex at p strictly inside a face (found by a walk from hint, a face id or -1), splitting that face
+        in three; false when p is outside the hull or on an edge or vertex. */
+    bool insertVertex(int label, const Eigen::Vector2d &p, int hint);
     /** Drops dead faces and renumbers vertex v as vertexId[v] (-1: a removed vertex). */
     void compact(const std::vector<int> &vertexId);
     /** Fills the per-face labels from the corners. */
@@ -90,6 +90,8 @@ private:
     std::vector<std::array<int, 3>> corners_;
     std::vector<std::array<int, 3>> neighbors_;
     std::vector<Triple> vertices_;
+    /** While moved() removes vertices: a face of each vertex. */
+    std::vector<int> vertexFace_;
 };
 
 /** \brief The paper's timed triangle graph G: slices t_k = t0 + k dt, k = 0..K-1, of the predicted obstacles'

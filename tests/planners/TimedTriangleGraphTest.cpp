@@ -252,13 +252,24 @@ TEST(TimedTriangleGraph, ContainsAtMovesAFaceToAnotherSlice)
 
 namespace
 {
-/** The faces of a slice as sets of vertex labels. */
-std::set<std::set<int>> labelTriples(const TriangleSlice &slice)
+/** The faces of a slice as their vertex labels in the order the slice lists them, each with the label triples of
+    its neighbours across its three edges (empty for none). */
+using FaceRecord = std::pair<TriangleSlice::Triple, std::array<TriangleSlice::Triple, 3>>;
+std::set<FaceRecord> labelTriples(const TriangleSlice &slice)
 {
-    std::set<std::set<int>> triples;
+    std::set<FaceRecord> faces;
     for (int f = 0; f < slice.faceCount(); ++f)
-        triples.insert({slice.vertices(f)[0], slice.vertices(f)[1], slice.vertices(f)[2]});
-    return triples;
+    {
+        FaceRecord record{slice.vertices(f), {}};
+        for (int i = 0; i < 3; ++i)
+        {
+            const int neighbor = slice.neighbors(f)[i];
+            record.second[static_cast<std::size_t>(i)] =
+                neighbor < 0 ? TriangleSlice::Triple{0, 0, 0} : slice.vertices(neighbor);
+        }
+        faces.insert(record);
+    }
+    return faces;
 }
 
 /** Brute force: the number of (face, vertex) pairs of the slice with the vertex strictly inside the face's
@@ -294,7 +305,8 @@ int emptyCircleViolations(const TriangleSlice &slice)
 TEST(TimedTriangleGraph, SlicesMovedFromTheirNeighboursEqualFreshTriangulations)
 {
     // Slices built in order are moved from the one before (obstacles removed, moved, inserted, edges flipped); each
-    // must be the Delaunay triangulation a graph that builds only that slice gets from CGAL. Short and long steps
+    // must be the Delaunay triangulation a graph that builds only that slice gets from CGAL, every face listing its
+    // corners and neighbours in the same order. Short and long steps
     // between slices, so that some moves invert faces.
     int slices = 0;
     int moved = 0;
@@ -306,7 +318,7 @@ TEST(TimedTriangleGraph, SlicesMovedFromTheirNeighboursEqualFreshTriangulations)
             const auto boundary = seed % 2 == 0 ? ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0})
                                                 : ext::WorkspaceBoundary::circle({5.0, 5.0}, 5.0);
             TimedTriangleGraph inOrder(obstacles, boundary, 0.0, dt, 12);
-            std::set<std::set<int>> previous;
+            std::set<FaceRecord> previous;
             for (int k = 0; k < inOrder.sliceCount(); ++k)
             {
                 TimedTriangleGraph alone(obstacles, boundary, 0.0, dt, 12);
