@@ -13,6 +13,11 @@ namespace stplan::optimization
 namespace
 {
 constexpr double INF = std::numeric_limits<double>::infinity();
+/** The side of a slice's grid cells, m (larger when the obstacles spread over more than MAX_CELLS of them). */
+constexpr double GRID_CELL = 1.0;
+constexpr double MAX_CELLS = 64.0;
+/** Slices with at most this many obstacles are read whole: a grid would not pay for itself. */
+constexpr std::size_t GRID_MINIMUM = 8;
 /** Samples of the robot segment (plus its start) used when it enters a static polygon. */
 constexpr int POLYGON_SAMPLES = 8;
 
@@ -62,11 +67,92 @@ void AnalyticTimedEsdf::setSlices(const std::vector<double> &times, const std::v
     slices_.reserve(times.size());
     for (std::size_t k = 0; k < times.size(); ++k)
     {
-        Slice slice{times[k], durations[k], {}, {}};
+        Slice slice{times[k], durations[k], {}, {}, {}, {}, 0.0, 0.0};
         collectDiscs(times[k], &slice.discs);
         collectPieces(times[k], durations[k], &slice.pieces);
+        std::vector<Eigen::Vector2d> points;
+        points.reserve(slice.discs.size());
+        for (const Disc &disc : slice.discs)
+        {
+            points.push_back(disc.position);
+            slice.largestRadius = std::max(slice.largestRadius, disc.radius);
+        }
+        slice.discCells.build(points, GRID_CELL);
+        points.clear();
+        for (const Piece &piece : slice.pieces)
+        {
+            points.push_back(piece.middle);
+            slice.largestPieceReach = std::max(slice.largestPieceReach, piece.half + piece.radius);
+        }
+        slice.pieceCells.build(points, GRID_CELL);
         slices_.push_back(std::move(slice));
     }
+}
+
+void AnalyticTimedEsdf::CellIndex::build(const std::vector<Eigen::Vector2d> &points, double cellSize)
+{
+    start.clear();
+    items.clear();
+    columns = rows = 0;
+    if (points.empty())
+        return;
+    Eigen::Vector2d lower = points.front();
+    Eigen::Vector2d upper = points.front();
+    for (const auto &p : points)
+    {
+        lower = lower.cwiseMin(p);
+        upper = upper.cwiseMax(p);
+    }
+    // At most MAX_CELLS cells a side: a spread-out set gets larger cells.
+    const double extent = (upper - lower).maxCoeff();
+    cell = std::max(cellSize, extent / MAX_CELLS);
+    origin = lower;
+    columns = static_cast<int>(std::floor((upper.x() - lower.x()) / cell)) + 1;
+    rows = static_cast<int>(std::floor((upper.y() - lower.y()) / cell)) + 1;
+    const auto cellOf = [&](const Eigen::Vector2d &p)
+    {
+        const int c = std::min(columns - 1, static_cast<int>(std::floor((p.x() - origin.x()) / cell)));
+        const int r = std::min(rows - 1, static_cast<int>(std::floor((p.y() - origin.y()) / cell)));
+        return static_cast<std::size_t>(r) * static_cast<std::size_t>(columns) + static_cast<std::size_t>(c);
+    };
+    start.assign(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows) + 1, 0);
+    for (const auto &p : points)
+        ++start[cellOf(p) + 1];
+    for (std::size_t c = 1; c < start.size(); ++c)
+        start[c] += start[c - 1];
+    items.resize(points.size());
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        items[static_cast<std::size_t>(next[cellOf(points[i])]++)] = static_cast<int>(i);  // increasing per cell
+}
+
+void AnalyticTimedEsdf::CellIndex::gather(const Eigen::Vector2d &center, double radius, std::vector<int> *out) const
+{
+    if (columns == 0 || !(radius >= 0.0))
+        return;
+    // The cells the box [center - radius, center + radius] touches, clamped to the grid (points beyond its edge
+    // are in its edge cells).
+    const auto range = [&](double low, double high, double from, int count, int *first, int *last)
+    {
+        *first = std::clamp(static_cast<int>(std::floor((low - from) / cell)), 0, count - 1);
+        *last = std::clamp(static_cast<int>(std::floor((high - from) / cell)), 0, count - 1);
+        return !(high < from) && !(low > from + count * cell);
+    };
+    int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+    if (!range(center.x() - radius, center.x() + radius, origin.x(), columns, &c0, &c1) ||
+        !range(center.y() - radius, center.y() + radius, origin.y(), rows, &r0, &r1))
+        return;
+    const std::size_t first = out->size();
+    for (int r = r0; r <= r1; ++r)
+    {
+        const std::size_t row = static_cast<std::size_t>(r) * static_cast<std::size_t>(columns);
+        for (int c = c0; c <= c1; ++c)
+        {
+            const std::size_t cellId = row + static_cast<std::size_t>(c);
+            out->insert(out->end(), items.begin() + start[cellId], items.begin() + start[cellId + 1]);
+        }
+    }
+    std::sort(out->begin() + static_cast<std::ptrdiff_t>(first), out->end());
 }
 
 const AnalyticTimedEsdf::Slice *AnalyticTimedEsdf::findSlice(double t, double duration) const
@@ -118,8 +204,19 @@ double AnalyticTimedEsdf::distanceBelow(const Eigen::Vector2d &p, double t, doub
     };
     if (const Slice *slice = findSlice(t, -1.0))
     {
-        for (const Disc &disc : slice->discs)
-            visit(disc.position, disc.radius);
+        // A disc farther than bound + its radius cannot go below bound: read only the cells within reach.
+        if (std::isfinite(bound) && slice->discs.size() > GRID_MINIMUM)
+        {
+            thread_local std::vector<int> candidates;
+            candidates.clear();
+            slice->discCells.gather(p, bound + slice->largestRadius, &candidates);
+            for (const int i : candidates)
+                visit(slice->discs[static_cast<std::size_t>(i)].position,
+                      slice->discs[static_cast<std::size_t>(i)].radius);
+        }
+        else
+            for (const Disc &disc : slice->discs)
+                visit(disc.position, disc.radius);
     }
     else
     {
@@ -252,8 +349,19 @@ double AnalyticTimedEsdf::sweptDistanceBelow(const Eigen::Vector2d &p, const Eig
     };
     if (const Slice *slice = findSlice(t, duration))
     {
-        for (const Piece &piece : slice->pieces)
-            visit(piece);
+        // A piece whose middle is farther from the robot's than bound + both half-lengths + its radius cannot go
+        // below bound: read only the cells within reach.
+        if (std::isfinite(bound) && slice->pieces.size() > GRID_MINIMUM)
+        {
+            thread_local std::vector<int> candidates;
+            candidates.clear();
+            slice->pieceCells.gather(robotMiddle, bound + robotHalf + slice->largestPieceReach, &candidates);
+            for (const int i : candidates)
+                visit(slice->pieces[static_cast<std::size_t>(i)]);
+        }
+        else
+            for (const Piece &piece : slice->pieces)
+                visit(piece);
     }
     else
     {

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 #include "stplan/optimization/AnalyticTimedEsdf.h"
 #include "stplan/optimization/GridTimedEsdf.h"
@@ -193,5 +194,49 @@ TEST(AnalyticTimedEsdf, BoundedQueriesAgreeBelowTheBoundAndStayAtOrAboveItElsewh
         }
         EXPECT_GT(below, 100);
         EXPECT_GT(above, 100);
+    }
+}
+
+TEST(AnalyticTimedEsdf, CachedBoundedQueriesReadOnlyNearbyCellsAndAgreeWithUncachedOnes)
+{
+    // 300 discs over 40 m x 40 m (the slices' grids have many cells), queries inside, at the edge and far outside;
+    // a field with cached slices (grids) against one without (every obstacle read), bit for bit.
+    std::mt19937_64 engine(17);
+    std::uniform_real_distribution<double> where(-5.0, 45.0);
+    std::uniform_real_distribution<double> spot(0.0, 40.0);
+    std::uniform_real_distribution<double> velocity(-1.5, 1.5);
+    std::uniform_real_distribution<double> bound(-0.3, 1.5);
+    ext::MovingObstacles obstacles;
+    for (int i = 0; i < 300; ++i)
+        obstacles.add(stplan::test::movingDisc(i, {spot(engine), spot(engine)}, {velocity(engine), velocity(engine)},
+                                               0.2 + 0.1 * (i % 4)));
+    for (const auto query : {AnalyticTimedEsdf::SweptQuery::SEGMENT, AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED})
+    {
+        AnalyticTimedEsdf::Options options;
+        options.sweptQuery = query;
+        AnalyticTimedEsdf cached(obstacles, ext::StaticObstacles(), options);
+        const AnalyticTimedEsdf direct(obstacles, ext::StaticObstacles(), options);
+        cached.setSlices({0.0, 0.2, 0.4}, {0.2, 0.2, 0.2});
+        int belowBound = 0;
+        for (int trial = 0; trial < 3000; ++trial)
+        {
+            const Eigen::Vector2d p(where(engine), where(engine));
+            const Eigen::Vector2d v(velocity(engine), velocity(engine));
+            const double t = 0.2 * (trial % 3);
+            const double b = bound(engine);
+            Eigen::Vector2d g1, g2, gp1, gp2, gv1, gv2;
+            const double d1 = cached.distanceBelow(p, t, b, &g1);
+            const double d2 = direct.distanceBelow(p, t, b, &g2);
+            ASSERT_EQ(d1, d2) << trial;
+            ASSERT_EQ(g1, g2) << trial;
+            const double s1 = cached.sweptDistanceBelow(p, v, t, 0.2, b, &gp1, &gv1);
+            const double s2 = direct.sweptDistanceBelow(p, v, t, 0.2, b, &gp2, &gv2);
+            ASSERT_EQ(s1, s2) << trial;
+            ASSERT_EQ(gp1, gp2) << trial;
+            ASSERT_EQ(gv1, gv2) << trial;
+            belowBound += d1 < b ? 1 : 0;
+        }
+        EXPECT_GT(belowBound, 300);
+        EXPECT_LT(belowBound, 2700);
     }
 }

@@ -64,7 +64,8 @@ public:
     double sweptDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t, double duration,
                          Eigen::Vector2d *gradientPosition, Eigen::Vector2d *gradientVelocity) const override;
     /** Prunes every obstacle whose bounding circle stays bound away: an exact closest-point test only for the few
-        within reach of the back end's hinge. */
+        within reach of the back end's hinge. At a cached time only the grid cells within reach are read, in the
+        obstacles' order, so the result is the one of reading them all. */
     double distanceBelow(const Eigen::Vector2d &p, double t, double bound, Eigen::Vector2d *gradient) const override;
     double sweptDistanceBelow(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t, double duration,
                               double bound, Eigen::Vector2d *gradientPosition,
@@ -99,13 +100,34 @@ private:
         Eigen::Vector2d middle;
         double half;
     };
-    /** The obstacles at one cached time and over its interval. */
+    /** A uniform grid of square cells over points: for each cell, the indices of the points in it, increasing. */
+    struct CellIndex
+    {
+        Eigen::Vector2d origin{0.0, 0.0};
+        double cell{1.0};
+        int columns{0};
+        int rows{0};
+        /** Cell c holds items[start[c]] .. items[start[c + 1] - 1]; cells run row by row. */
+        std::vector<int> start;
+        std::vector<int> items;
+
+        void build(const std::vector<Eigen::Vector2d> &points, double cellSize);
+        /** Appends to *out, in increasing order, the indices of every point within distance radius of center (and of
+            some a little farther). */
+        void gather(const Eigen::Vector2d &center, double radius, std::vector<int> *out) const;
+    };
+    /** The obstacles at one cached time and over its interval, each indexed by a grid (discs by their centre,
+        pieces by the middle of their segment), with the largest radius and the largest half-length + radius. */
     struct Slice
     {
         double time;
         double duration;
         std::vector<Disc> discs;
         std::vector<Piece> pieces;
+        CellIndex discCells;
+        CellIndex pieceCells;
+        double largestRadius{0.0};
+        double largestPieceReach{0.0};
     };
 
     /** The cached slice at time t with at least this duration, or null. */
