@@ -175,6 +175,8 @@ struct SearchSettings
     /** Radius of the disc around the goal that GoalReached may aim for when the goal point itself is blocked, m
         (0: the goal point only). */
     double goalReachRadius;
+    /** The factor on h in f = g + w h (1: A*; above 1 a weighted search, at most w times the cheapest). */
+    double heuristicWeight;
 };
 
 /** One planning call's A* over the timed triangle graph (Alg. 1), from the start node (slice 0) until GoalReached,
@@ -326,7 +328,8 @@ private:
     StateTimeSpace::StateType *toState() { return to_->as<StateTimeSpace::StateType>(); }
     double heuristicAt(const Eigen::Vector2d &p) const
     {
-        return heuristic(settings_.costMode, goal_, p, settings_.vMax, settings_.timeWeight);
+        return settings_.heuristicWeight *
+               heuristic(settings_.costMode, goal_, p, settings_.vMax, settings_.timeWeight);
     }
     /** The least clearance of the straight motion (p0, t0) -> (p1, t1) to the moving discs and static polygons, m. */
     double clearance(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const
@@ -709,6 +712,8 @@ StateTimeAStar::StateTimeAStar(const ompl::base::SpaceInformationPtr &si) : ompl
     declareParam<int>("speeds", this, &StateTimeAStar::setSpeeds, &StateTimeAStar::getSpeeds, "1:1:10");
     declareParam<std::string>("goal_reach", this, &StateTimeAStar::setGoalReach, &StateTimeAStar::getGoalReach,
                               "point,disc");
+    declareParam<double>("heuristic_weight", this, &StateTimeAStar::setHeuristicWeight,
+                         &StateTimeAStar::getHeuristicWeight, "1.:0.1:5.");
 }
 
 StateTimeAStar::~StateTimeAStar() = default;
@@ -780,6 +785,13 @@ void StateTimeAStar::setTimeWeight(double weight)
     timeWeight_ = weight;
 }
 
+void StateTimeAStar::setHeuristicWeight(double weight)
+{
+    if (!(weight >= 1.0 && weight <= 5.0))
+        throw Exception("ST-FE: heuristic_weight must be in [1, 5]");
+    heuristicWeight_ = weight;
+}
+
 void StateTimeAStar::setSpeeds(int speeds)
 {
     if (speeds < 1 || speeds > 10)
@@ -835,7 +847,7 @@ ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTermina
     TimedGraphAStar astar(
         si_, *query.checker->getEnvironment(),
         {vMax, timeStep_, sliceCount, costMode_, placementScore_, timeWeight_,
-         goalReachDisc_ ? GOAL_REACH_FRACTION * query.goal->getThreshold() : 0.0},
+         goalReachDisc_ ? GOAL_REACH_FRACTION * query.goal->getThreshold() : 0.0, heuristicWeight_},
         *start, goal,
         motionPrimitives(headings_, speeds_, durations_, maxDuration_, allowWait_, vMax, goal - start->position()),
         &search_->nodes);

@@ -376,17 +376,20 @@ TEST(StateTimeAStar, GoalDiscIsReachedWhereTheGoalPointIsBlocked)
 
 // Issue 12: under NaviCost a wait costs nothing, so with the progress score a search whose way a parked obstacle
 // blocks drives up to it and fills the slices with free waits there until the horizon ends it with a partial path.
-// A cost per second (time_weight) makes idling cost what it costs the robot, and the detour is found.
+// A cost per second (time_weight) makes idling cost what it costs the robot, and the detour is found (under A*,
+// heuristic_weight 1: a weighted search may leave the pocket greedily even without it).
 TEST(StateTimeAStar, TimeWeightKeepsTheSearchFromIdlingInFrontOfAParkedObstacle)
 {
     const MovingObstacles obstacles({movingDisc(1, {5.0, 5.0}, {0.0, 0.0}, 0.5)});
     const Eigen::Vector2d goal(10.0, 5.0);
     ob::PlannerStatus status;
     const auto idle =
-        solvedWith(obstacles, {0.0, 5.0}, goal, {{"placement_score", "progress"}, {"time_weight", "0"}}, &status);
+        solvedWith(obstacles, {0.0, 5.0}, goal,
+                   {{"placement_score", "progress"}, {"time_weight", "0"}, {"heuristic_weight", "1"}}, &status);
     EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
     const auto weighted =
-        solvedWith(obstacles, {0.0, 5.0}, goal, {{"placement_score", "progress"}, {"time_weight", "1.8"}}, &status);
+        solvedWith(obstacles, {0.0, 5.0}, goal,
+                   {{"placement_score", "progress"}, {"time_weight", "1.8"}, {"heuristic_weight", "1"}}, &status);
     ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(everySegmentValid(*weighted));
     const auto &path = weighted->getSolutionPath();
@@ -428,7 +431,10 @@ TEST(StateTimeAStar, ClearanceCostPrefersTheWiderOfTwoPassableGates)
         const auto side = [&](const og::PathGeometric &path) { return yAtX(path, 5.0) > middle ? 1 : -1; };
         const int narrowSide = narrowBelow ? -1 : 1;
         ob::PlannerStatus status;
-        const auto gate = solvedWith(obstacles, start, goal, {{"cost_mode", "navi_gate"}}, &status);
+        // Both under A* (heuristic_weight 1): the preference is the cheapest path's, which a weighted search need
+        // not find.
+        const auto gate =
+            solvedWith(obstacles, start, goal, {{"cost_mode", "navi_gate"}, {"heuristic_weight", "1"}}, &status);
         ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_TRUE(everySegmentValid(*gate));
         // Below, the gate cost takes the narrow gate; in the mirror image the 16 headings happen to make the wide
@@ -437,7 +443,8 @@ TEST(StateTimeAStar, ClearanceCostPrefersTheWiderOfTwoPassableGates)
         {
             EXPECT_EQ(side(gate->getSolutionPath()), narrowSide);
         }
-        const auto clearance = solvedWith(obstacles, start, goal, {{"cost_mode", "navi_clearance"}}, &status);
+        const auto clearance =
+            solvedWith(obstacles, start, goal, {{"cost_mode", "navi_clearance"}, {"heuristic_weight", "1"}}, &status);
         ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_TRUE(everySegmentValid(*clearance));
         EXPECT_EQ(side(clearance->getSolutionPath()), -narrowSide) << "narrow below: " << narrowBelow;
@@ -446,4 +453,48 @@ TEST(StateTimeAStar, ClearanceCostPrefersTheWiderOfTwoPassableGates)
         const double far = narrowBelow ? above : below;
         EXPECT_GT(std::min(std::abs(y - middle), std::abs(y - far)), 0.5 + 0.5);
     }
+}
+
+// Issue 13: a weighted heuristic (f = g + w h) makes the search greedier: on students003 snapshots the searches
+// with w = 2 create fewer nodes than A*'s, every path they return is valid, and they still reach the goal.
+TEST(StateTimeAStar, HeuristicWeightSearchesLessAndStaysValid)
+{
+    const ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const ConstantVelocityPredictor predictor;
+    const Scenario scenario = catalog.load("students003");
+    std::mt19937_64 engine(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::size_t nodes[2] = {0, 0};
+    int exact[2] = {0, 0};
+    int queries = 0;
+    const auto setup = makeSetup(scenario.world.boundary(), scenario.limits, MovingObstacles());
+    auto *astar = setup->getPlanner()->as<StateTimeAStar>();
+    while (queries < 60)
+    {
+        const double t = scenario.trialTimeBegin + unit(engine) * (scenario.trialTimeEnd - scenario.trialTimeBegin);
+        setup->setObstacles(predictor.predict(scenario.world.observe(t)));
+        setup->setQuery(scenario.start, {0.0, 0.0}, t, scenario.goal);
+        if (!setup->getSpaceInformation()->isValid(setup->getProblemDefinition()->getStartState(0)))
+            continue;
+        ++queries;
+        for (int k = 0; k < 2; ++k)
+        {
+            astar->setHeuristicWeight(k == 0 ? 1.0 : 2.0);
+            setup->getPlanner()->clear();
+            setup->getProblemDefinition()->clearSolutionPaths();
+            const auto status = setup->solve(ob::timedPlannerTerminationCondition(1.0));
+            ASSERT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION ||
+                        status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
+            ASSERT_TRUE(everySegmentValid(*setup, setup->getSolutionPath())) << "w index " << k << " query " << queries;
+            nodes[k] += astar->getNodeCount();
+            exact[k] += status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
+        }
+    }
+    EXPECT_LT(nodes[1], nodes[0] * 8 / 10);
+    EXPECT_GE(exact[1], exact[0] - 3);
+    EXPECT_GT(exact[1], queries / 3);
+    EXPECT_THROW(astar->setHeuristicWeight(0.9), stplan::Exception);
+    EXPECT_THROW(astar->setHeuristicWeight(5.5), stplan::Exception);
+    RecordProperty("nodes_a_star", static_cast<int>(nodes[0]));
+    RecordProperty("nodes_weighted", static_cast<int>(nodes[1]));
 }

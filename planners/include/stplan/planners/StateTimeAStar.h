@@ -115,6 +115,12 @@ public:
     void setGoalReach(const std::string &reach);
     std::string getGoalReach() const;
 
+    /** \brief w in f = g + w h, in [1, 5] (heuristic_weight): 1 is A*; above 1 the search is weighted A*,
+        greedier towards the goal, and its path costs at most w times the cheapest. The default, 1.5, expands about
+        a third as many nodes where the goal is blocked, at the same success (docs/DESIGN.md 4.5). */
+    void setHeuristicWeight(double weight);
+    double getHeuristicWeight() const { return heuristicWeight_; }
+
     /** \brief Nodes created by the last solve (for benchmarks and tests). */
     std::size_t getNodeCount() const;
 
@@ -133,5 +139,6 @@ private:
     int speeds_{1};
     double timeWeight_{1.8};
     bool goalReachDisc_{false};
+    double heuristicWeight_{1.5};
 };
 }  // namespace stplan::planners
