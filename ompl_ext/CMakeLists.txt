@@ -2,7 +2,6 @@ add_library(stplan_ompl_ext
     # geometry of moving obstacles
     src/ObstacleTrack.cpp
     src/MovingObstacles.cpp
-    src/ConstantVelocityDiscs.cpp
     src/WorkspaceBoundary.cpp
     src/SegmentDistance.cpp
     src/StaticPolygon.cpp

@@ -52,7 +52,7 @@ bool StateTimeMotionValidator::checkMotion(const ompl::base::State *s1, const om
     const auto endValid = [&](const ompl::base::State *s)
     { return checker != nullptr ? checker->isAdmissible(s) : si_->isValid(s); };
     const bool valid = isAdmissible(s1, s2) && endValid(s1) && endValid(s2) &&
-                       environment_->isMotionClear(a->position(), a->time(), b->position(), b->time()) &&
+                       environment_->obstacles().isMotionClear(a->position(), a->time(), b->position(), b->time()) &&
                        environment_->staticObstacles().minimumClearance(a->position(), b->position()) >= 0.0;
     if (valid)
         ++valid_;

@@ -91,11 +91,12 @@ void AnalyticTimedEsdf::setSlices(const std::vector<double> &times, const std::v
 
 void AnalyticTimedEsdf::CellIndex::build(const std::vector<Eigen::Vector2d> &points, double cellSize)
 {
+    count = points.size();
     start.clear();
     items.clear();
     columns = rows = 0;
-    if (points.empty())
-        return;
+    if (points.size() <= GRID_MINIMUM)
+        return;  // read whole
     Eigen::Vector2d lower = points.front();
     Eigen::Vector2d upper = points.front();
     for (const auto &p : points)
@@ -128,7 +129,7 @@ void AnalyticTimedEsdf::CellIndex::build(const std::vector<Eigen::Vector2d> &poi
 
 void AnalyticTimedEsdf::CellIndex::gather(const Eigen::Vector2d &center, double radius, std::vector<int> *out) const
 {
-    if (columns == 0 || !(radius >= 0.0))
+    if (!(radius >= 0.0))
         return;
     // The cells the box [center - radius, center + radius] touches, clamped to the grid (points beyond its edge
     // are in its edge cells).
@@ -205,18 +206,8 @@ double AnalyticTimedEsdf::distanceBelow(const Eigen::Vector2d &p, double t, doub
     if (const Slice *slice = findSlice(t, -1.0))
     {
         // A disc farther than bound + its radius cannot go below bound: read only the cells within reach.
-        if (std::isfinite(bound) && slice->discs.size() > GRID_MINIMUM)
-        {
-            thread_local std::vector<int> candidates;
-            candidates.clear();
-            slice->discCells.gather(p, bound + slice->largestRadius, &candidates);
-            for (const int i : candidates)
-                visit(slice->discs[static_cast<std::size_t>(i)].position,
-                      slice->discs[static_cast<std::size_t>(i)].radius);
-        }
-        else
-            for (const Disc &disc : slice->discs)
-                visit(disc.position, disc.radius);
+        slice->discCells.forEachWithin(p, bound + slice->largestRadius,
+                                       [&](std::size_t i) { visit(slice->discs[i].position, slice->discs[i].radius); });
     }
     else
     {
@@ -351,17 +342,8 @@ double AnalyticTimedEsdf::sweptDistanceBelow(const Eigen::Vector2d &p, const Eig
     {
         // A piece whose middle is farther from the robot's than bound + both half-lengths + its radius cannot go
         // below bound: read only the cells within reach.
-        if (std::isfinite(bound) && slice->pieces.size() > GRID_MINIMUM)
-        {
-            thread_local std::vector<int> candidates;
-            candidates.clear();
-            slice->pieceCells.gather(robotMiddle, bound + robotHalf + slice->largestPieceReach, &candidates);
-            for (const int i : candidates)
-                visit(slice->pieces[static_cast<std::size_t>(i)]);
-        }
-        else
-            for (const Piece &piece : slice->pieces)
-                visit(piece);
+        slice->pieceCells.forEachWithin(robotMiddle, bound + robotHalf + slice->largestPieceReach,
+                                        [&](std::size_t i) { visit(slice->pieces[i]); });
     }
     else
     {

@@ -225,11 +225,8 @@ public:
         open_.push({nodes_[0].f, 0});
         nearestDistance_ = (goal_ - start.position()).norm();
         ranked_.reserve(primitives_.size());
-        moved_.resize(4 * static_cast<std::size_t>(graph_.sliceCount()));
-        movedStamp_.assign(moved_.size(), 0);
-        boxes_.resize(static_cast<std::size_t>(graph_.sliceCount()));
-        locateHints_.assign(boxes_.size(), -1);
-        boxStamp_.assign(boxes_.size(), 0);
+        movedTargets_.resize(static_cast<std::size_t>(graph_.sliceCount()));
+        locateHints_.assign(movedTargets_.size(), -1);
         for (const auto &track : environment.obstacles().tracks())
             maxRadius_ = std::max(maxRadius_, track.radius());
     }
@@ -453,12 +450,12 @@ private:
             if (endTime > horizonEnd)
                 continue;
             const Eigen::Vector2d end = node.position + primitive.velocity * primitive.duration;
-            const int k = graph_.sliceAt(endTime);
-            if (!targetBox(slice, *targets, k).contains(end) || !environment_.boundary().contains(end))
+            const MovedTargets &moved = movedTargets(slice, *targets, graph_.sliceAt(endTime));
+            if (!moved.box.contains(end) || !environment_.boundary().contains(end))
                 continue;
             unsigned inside = 0;
             for (int i = 0; i < targets->count; ++i)
-                if (movedTarget(slice, *targets, i, k).contains(end))
+                if (moved.faces[static_cast<std::size_t>(i)].contains(end))
                     inside |= 1u << static_cast<unsigned>(i);
             if (inside == 0)
                 continue;
@@ -494,20 +491,6 @@ private:
         }
     }
 
-    /** Target i's face moved to slice k, computed once per expansion (placeNodes asks for the same few slices
-        about forty times each). */
-    const detail::TimedTriangleGraph::MovedFace &movedTarget(const detail::TriangleSlice &slice, const Targets &targets,
-                                                             int i, int k)
-    {
-        const auto entry = static_cast<std::size_t>(4 * k + i);
-        if (movedStamp_[entry] != expansions_)
-        {
-            movedStamp_[entry] = expansions_;
-            moved_[entry] = graph_.movedFace(slice.vertices(targets.faces[static_cast<std::size_t>(i)].face), k);
-        }
-        return moved_[entry];
-    }
-
     /** An axis-aligned box, m. */
     struct Box
     {
@@ -519,35 +502,43 @@ private:
         }
     };
 
-    /** A box around every target face moved to slice k, a little larger than their borders' tolerance: a landing
-        point outside it is in none of them. Computed once per expansion. */
-    const Box &targetBox(const detail::TriangleSlice &slice, const Targets &targets, int k)
+    /** The expansion's target faces moved to one slice, and a box around them a little larger than their borders'
+        tolerance (a landing point outside it is in none of them). */
+    struct MovedTargets
     {
-        const auto entry = static_cast<std::size_t>(k);
-        if (boxStamp_[entry] != expansions_)
+        long expansion{-1};
+        std::array<detail::TimedTriangleGraph::MovedFace, 4> faces;
+        Box box;
+    };
+
+    /** The targets moved to slice k, computed once per expansion (placeNodes asks for the same few slices about
+        forty times each). */
+    const MovedTargets &movedTargets(const detail::TriangleSlice &slice, const Targets &targets, int k)
+    {
+        MovedTargets &moved = movedTargets_[static_cast<std::size_t>(k)];
+        if (moved.expansion == expansions_)
+            return moved;
+        moved.expansion = expansions_;
+        moved.box = Box();
+        for (int i = 0; i < targets.count; ++i)
         {
-            boxStamp_[entry] = expansions_;
-            Box box;
-            for (int i = 0; i < targets.count; ++i)
+            auto &face = moved.faces[static_cast<std::size_t>(i)];
+            face = graph_.movedFace(slice.vertices(targets.faces[static_cast<std::size_t>(i)].face), k);
+            if (!face.valid)
+                continue;
+            for (const auto &corner : face.corner)
             {
-                const auto &face = movedTarget(slice, targets, i, k);
-                if (!face.valid)
-                    continue;
-                for (const auto &corner : face.corner)
-                {
-                    box.lower = box.lower.cwiseMin(corner);
-                    box.upper = box.upper.cwiseMax(corner);
-                }
+                moved.box.lower = moved.box.lower.cwiseMin(corner);
+                moved.box.upper = moved.box.upper.cwiseMax(corner);
             }
-            const double margin = 1e-6 * (1.0 + (box.upper - box.lower).cwiseAbs().maxCoeff());
-            if (box.lower.x() <= box.upper.x())
-            {
-                box.lower -= Eigen::Vector2d::Constant(margin);
-                box.upper += Eigen::Vector2d::Constant(margin);
-            }
-            boxes_[entry] = box;
         }
-        return boxes_[entry];
+        if (moved.box.lower.x() <= moved.box.upper.x())
+        {
+            const double margin = 1e-6 * (1.0 + (moved.box.upper - moved.box.lower).cwiseAbs().maxCoeff());
+            moved.box.lower -= Eigen::Vector2d::Constant(margin);
+            moved.box.upper += Eigen::Vector2d::Constant(margin);
+        }
+        return moved;
     }
 
     /** Adds the node that primitive places from node n at landing, through target's gate, unless its (slice, face)
@@ -620,15 +611,10 @@ private:
     std::unordered_map<std::uint64_t, int> index_;
     ompl::base::State *from_;
     ompl::base::State *to_;
-    /** The targets of the current expansion moved to each slice (4 per slice), and the expansion that computed
-        each entry. */
-    std::vector<detail::TimedTriangleGraph::MovedFace> moved_;
-    std::vector<long> movedStamp_;
+    /** Per slice, the current expansion's targets moved there. */
+    std::vector<MovedTargets> movedTargets_;
     /** Per slice, the face the last landing in it was located in (-1: none yet). */
     std::vector<int> locateHints_;
-    /** The box around the targets moved to each slice, and the expansion that computed it. */
-    std::vector<Box> boxes_;
-    std::vector<long> boxStamp_;
     long expansions_{0};
     /** The ranked primitives of one expansion. */
     std::vector<Candidate> ranked_;

@@ -106,7 +106,6 @@ std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
     // Obstacles that are gone are removed at base's positions, where the triangulation is valid; the others move.
     // A face that would be inverted or flat at the new positions cannot be repaired by flips: its obstacles are
     // removed too (at base's positions) and inserted again at their new ones, and the move is tried again.
-    const Kernel::Orientation_2 orientation;
     std::vector<char> reinserted(base.points_.size(), 0);
     // Where each re-inserted vertex was removed (the face its three last faces merged into): near its new place.
     std::vector<int> removedAt(base.points_.size(), -1);
@@ -130,21 +129,18 @@ std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
                 for (const int v : slice->corners_[f])
                     slice->vertexFace_[static_cast<std::size_t>(v)] = static_cast<int>(f);
         }
-        int merged = -1;
         for (const int v : gone)
-            if (!slice->removeVertex(v, &merged))
+            if (slice->removeVertex(v) < 0)
                 return nullptr;
         for (const auto &[v, j] : kept)
-            if (reinserted[v] != 0 && !slice->removeVertex(static_cast<int>(v), &removedAt[v]))
+            if (reinserted[v] != 0 && (removedAt[v] = slice->removeVertex(static_cast<int>(v))) < 0)
                 return nullptr;
         for (const auto &[v, j] : kept)
             if (reinserted[v] == 0)
                 slice->points_[v] = obstaclePositions[j];
         bool inverted = false;
         for (const auto &c : slice->corners_)
-            if (c[0] >= 0 && orientation(toPoint(slice->points_[static_cast<std::size_t>(c[0])]),
-                                         toPoint(slice->points_[static_cast<std::size_t>(c[1])]),
-                                         toPoint(slice->points_[static_cast<std::size_t>(c[2])])) != CGAL::LEFT_TURN)
+            if (c[0] >= 0 && !slice->leftTurn(c[0], c[1], c[2]))
             {
                 inverted = true;
                 for (const int v : c)
@@ -191,21 +187,17 @@ bool TriangleSlice::flipIfConvex(int f, int i)
     if (g < 0)
         return false;
     const auto &cf = corners_[static_cast<std::size_t>(f)];
-    const auto &ng = neighbors_[static_cast<std::size_t>(g)];
-    const int j = ng[0] == f ? 0 : (ng[1] == f ? 1 : 2);
-    const auto point = [this](int v) { return toPoint(points_[static_cast<std::size_t>(v)]); };
-    const Point a = point(cf[static_cast<std::size_t>(i)]);
-    const Point b = point(cf[static_cast<std::size_t>((i + 1) % 3)]);
-    const Point c = point(cf[static_cast<std::size_t>((i + 2) % 3)]);
-    const Point d = point(corners_[static_cast<std::size_t>(g)][static_cast<std::size_t>(j)]);
-    const Kernel::Orientation_2 orientation;
-    if (orientation(a, b, d) != CGAL::LEFT_TURN || orientation(a, d, c) != CGAL::LEFT_TURN)
+    const int a = cf[static_cast<std::size_t>(i)];
+    const int b = cf[static_cast<std::size_t>((i + 1) % 3)];
+    const int c = cf[static_cast<std::size_t>((i + 2) % 3)];
+    const int d = corners_[static_cast<std::size_t>(g)][static_cast<std::size_t>(cornerFacing(g, f))];
+    if (!leftTurn(a, b, d) || !leftTurn(a, d, c))
         return false;
     flip(f, i);
     return true;
 }
 
-bool TriangleSlice::removeVertex(int v, int *merged)
+int TriangleSlice::removeVertex(int v)
 {
     std::vector<std::pair<int, int>> star;  // (face, corner of v), counterclockwise around v
     for (;;)
@@ -214,7 +206,7 @@ bool TriangleSlice::removeVertex(int v, int *merged)
         const int first = vertexFace_[static_cast<std::size_t>(v)];
         const auto &corners = corners_[static_cast<std::size_t>(first)];
         if (corners[0] != v && corners[1] != v && corners[2] != v)
-            return false;  // not kept up to date: cannot happen
+            return -1;  // not kept up to date: cannot happen
         int f = first;
         do
         {
@@ -224,7 +216,7 @@ bool TriangleSlice::removeVertex(int v, int *merged)
             // The next face counterclockwise is across the edge from v to its corner i + 2.
             f = neighbors_[static_cast<std::size_t>(f)][static_cast<std::size_t>((i + 1) % 3)];
             if (f < 0 || star.size() > corners_.size())
-                return false;  // v is on the hull
+                return -1;  // v is on the hull
         } while (f != first);
         if (star.size() <= 3)
             break;
@@ -236,10 +228,10 @@ bool TriangleSlice::removeVertex(int v, int *merged)
                 break;
             }
         if (!flipped)
-            return false;
+            return -1;
     }
     if (star.size() != 3)
-        return false;
+        return -1;
     // v has three faces (v, p_k, q_k); their outer edges p_k q_k bound the one face that replaces them.
     std::array<int, 3> ring{};
     std::array<int, 3> outer{};
@@ -249,29 +241,22 @@ bool TriangleSlice::removeVertex(int v, int *merged)
         ring[k] = corners_[static_cast<std::size_t>(face)][static_cast<std::size_t>((i + 1) % 3)];
         outer[k] = neighbors_[static_cast<std::size_t>(face)][static_cast<std::size_t>(i)];
     }
-    const Kernel::Orientation_2 orientation;
-    if (orientation(toPoint(points_[static_cast<std::size_t>(ring[0])]),
-                    toPoint(points_[static_cast<std::size_t>(ring[1])]),
-                    toPoint(points_[static_cast<std::size_t>(ring[2])])) != CGAL::LEFT_TURN)
-        return false;
+    if (!leftTurn(ring[0], ring[1], ring[2]))
+        return -1;
     const int kept = star[0].first;
     // Face (ring0, ring1, ring2): the edge opposite ring0 is ring1 ring2, the outer edge of star face 1.
     corners_[static_cast<std::size_t>(kept)] = ring;
     for (const int u : ring)
         vertexFace_[static_cast<std::size_t>(u)] = kept;
-    *merged = kept;
     neighbors_[static_cast<std::size_t>(kept)] = {outer[1], outer[2], outer[0]};
     for (std::size_t k = 1; k < 3; ++k)
     {
         const int dead = star[k].first;
-        if (outer[k] >= 0)
-            for (auto &n : neighbors_[static_cast<std::size_t>(outer[k])])
-                if (n == dead)
-                    n = kept;
+        repoint(outer[k], dead, kept);
         corners_[static_cast<std::size_t>(dead)] = {-1, -1, -1};
         neighbors_[static_cast<std::size_t>(dead)] = {-1, -1, -1};
     }
-    return true;
+    return kept;
 }
 
 bool TriangleSlice::insertVertex(int label, const Eigen::Vector2d &p, int hint)
@@ -279,13 +264,10 @@ bool TriangleSlice::insertVertex(int label, const Eigen::Vector2d &p, int hint)
     const int f = locate(p, hint);
     if (f < 0)
         return false;
-    const Kernel::Orientation_2 orientation;
-    const Point q = toPoint(p);
     const auto c = corners_[static_cast<std::size_t>(f)];
     const auto n = neighbors_[static_cast<std::size_t>(f)];
     for (std::size_t i = 0; i < 3; ++i)
-        if (orientation(toPoint(points_[static_cast<std::size_t>(c[(i + 1) % 3])]),
-                        toPoint(points_[static_cast<std::size_t>(c[(i + 2) % 3])]), q) != CGAL::LEFT_TURN)
+        if (side(c[(i + 1) % 3], c[(i + 2) % 3], p) <= 0)
             return false;  // on an edge or a vertex
     const int v = static_cast<int>(points_.size());
     labels_.push_back(label);
@@ -299,11 +281,8 @@ bool TriangleSlice::insertVertex(int label, const Eigen::Vector2d &p, int hint)
     neighbors_.push_back({g2, f, n[0]});
     corners_.push_back({c[2], c[0], v});
     neighbors_.push_back({f, g1, n[1]});
-    for (const auto &[across, to] : {std::pair<int, int>{n[0], g1}, std::pair<int, int>{n[1], g2}})
-        if (across >= 0)
-            for (auto &m : neighbors_[static_cast<std::size_t>(across)])
-                if (m == f)
-                    m = to;
+    repoint(n[0], f, g1);
+    repoint(n[1], f, g2);
     return true;
 }
 
@@ -364,9 +343,7 @@ bool TriangleSlice::restoreDelaunay()
         if (g < 0)
             continue;
         const auto &cf = corners_[static_cast<std::size_t>(f)];
-        const auto &ng = neighbors_[static_cast<std::size_t>(g)];
-        const int j = ng[0] == f ? 0 : (ng[1] == f ? 1 : 2);
-        const int d = corners_[static_cast<std::size_t>(g)][static_cast<std::size_t>(j)];
+        const int d = corners_[static_cast<std::size_t>(g)][static_cast<std::size_t>(cornerFacing(g, f))];
         if (sideOfCircle(toPoint(points_[static_cast<std::size_t>(cf[0])]),
                          toPoint(points_[static_cast<std::size_t>(cf[1])]),
                          toPoint(points_[static_cast<std::size_t>(cf[2])]),
@@ -392,7 +369,7 @@ void TriangleSlice::flip(int f, int i)
     const int g = nf[static_cast<std::size_t>(i)];
     auto &cg = corners_[static_cast<std::size_t>(g)];
     auto &ng = neighbors_[static_cast<std::size_t>(g)];
-    const int j = ng[0] == f ? 0 : (ng[1] == f ? 1 : 2);
+    const int j = cornerFacing(g, f);
     const auto at = [](int k) { return static_cast<std::size_t>(k % 3); };
     const int a = cf[at(i)], b = cf[at(i + 1)], c = cf[at(i + 2)], d = cg[at(j)];
     const int acrossAB = nf[at(i + 2)], acrossCA = nf[at(i + 1)];
@@ -408,16 +385,30 @@ void TriangleSlice::flip(int f, int i)
         vertexFace_[static_cast<std::size_t>(d)] = f;
         vertexFace_[static_cast<std::size_t>(c)] = g;
     }
-    const auto repoint = [this](int face, int from, int to)
-    {
-        if (face < 0)
-            return;
-        for (auto &n : neighbors_[static_cast<std::size_t>(face)])
-            if (n == from)
-                n = to;
-    };
     repoint(acrossBD, g, f);
     repoint(acrossCA, f, g);
+}
+
+int TriangleSlice::side(int a, int b, const Eigen::Vector2d &p) const
+{
+    const CGAL::Orientation o = Kernel::Orientation_2()(toPoint(points_[static_cast<std::size_t>(a)]),
+                                                        toPoint(points_[static_cast<std::size_t>(b)]), toPoint(p));
+    return o == CGAL::LEFT_TURN ? 1 : (o == CGAL::RIGHT_TURN ? -1 : 0);
+}
+
+int TriangleSlice::cornerFacing(int g, int f) const
+{
+    const auto &n = neighbors_[static_cast<std::size_t>(g)];
+    return n[0] == f ? 0 : (n[1] == f ? 1 : 2);
+}
+
+void TriangleSlice::repoint(int face, int from, int to)
+{
+    if (face < 0)
+        return;
+    for (auto &n : neighbors_[static_cast<std::size_t>(face)])
+        if (n == from)
+            n = to;
 }
 
 void TriangleSlice::finish()
@@ -444,8 +435,6 @@ int TriangleSlice::locate(const Eigen::Vector2d &p, int hint) const
         return -1;
     // A visibility walk: cross any edge that has p strictly on its far side. It ends in a Delaunay triangulation;
     // the step bound and the scan below only guard against the unforeseen.
-    const Kernel::Orientation_2 orientation;
-    const Point q = toPoint(p);
     int f = hint >= 0 && hint < faceCount() ? hint : 0;
     while (f < faceCount() && corners_[static_cast<std::size_t>(f)][0] < 0)
         ++f;  // a dead face, while moved() removes vertices
@@ -459,8 +448,7 @@ int TriangleSlice::locate(const Eigen::Vector2d &p, int hint) const
         for (std::size_t k = 0; k < 3 && next == f; ++k)
         {
             const std::size_t i = (k + static_cast<std::size_t>(step)) % 3;
-            if (orientation(toPoint(points_[static_cast<std::size_t>(c[(i + 1) % 3])]),
-                            toPoint(points_[static_cast<std::size_t>(c[(i + 2) % 3])]), q) == CGAL::RIGHT_TURN)
+            if (side(c[(i + 1) % 3], c[(i + 2) % 3], p) < 0)
                 next = neighbors_[static_cast<std::size_t>(f)][i];
         }
         if (next == f)
@@ -476,8 +464,7 @@ int TriangleSlice::locate(const Eigen::Vector2d &p, int hint) const
             continue;
         bool inside = true;
         for (std::size_t i = 0; i < 3 && inside; ++i)
-            inside = orientation(toPoint(points_[static_cast<std::size_t>(c[(i + 1) % 3])]),
-                                 toPoint(points_[static_cast<std::size_t>(c[(i + 2) % 3])]), q) != CGAL::RIGHT_TURN;
+            inside = side(c[(i + 1) % 3], c[(i + 2) % 3], p) >= 0;
         if (inside)
             return face;
     }

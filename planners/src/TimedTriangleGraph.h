@@ -70,8 +70,8 @@ private:
     /** Flips the edge opposite corner i of the face if the quadrilateral of its two faces is strictly convex. */
     bool flipIfConvex(int face, int i);
     /** Removes vertex v, which must be interior: flips its edges until it has three, then merges its faces into
-        one, *merged (the other two are marked dead: corner 0 = -1). False when no edge can be flipped. */
-    bool removeVertex(int v, int *merged);
+        one, whose id it returns (the other two are marked dead: corner 0 = -1); -1 when no edge can be flipped. */
+    int removeVertex(int v);
     /** Adds a vertex at p strictly inside a face (found by a walk from hint, a face id or -1), splitting that face
         in three; false when p is outside the hull or on an edge or vertex. */
     bool insertVertex(int label, const Eigen::Vector2d &p, int hint);
@@ -79,6 +79,14 @@ private:
     void compact(const std::vector<int> &vertexId);
     /** Fills the per-face labels from the corners. */
     void finish();
+    /** CGAL's exact orientation of (vertex a, vertex b, p): +1 left turn, 0 collinear, -1 right turn. */
+    int side(int a, int b, const Eigen::Vector2d &p) const;
+    /** Whether the vertices a, b, c turn left (counterclockwise, not flat), exactly. */
+    bool leftTurn(int a, int b, int c) const { return side(a, b, points_[static_cast<std::size_t>(c)]) > 0; }
+    /** Which of face g's neighbours is face f. */
+    int cornerFacing(int g, int f) const;
+    /** In face's neighbours (none if face < 0), from becomes to. */
+    void repoint(int face, int from, int to);
 
     std::vector<int> obstacleIndices_;
     /** Whether every obstacle given is a vertex (none coincided with an earlier vertex). */

@@ -7,7 +7,6 @@
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 #include "common/SanitizerScale.h"
-#include "stplan/ompl_ext/ConstantVelocityDiscs.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 
@@ -205,36 +204,4 @@ TEST(MovingObstacles, IsMotionClearDecidesGrazingMotionsExactly)
                   obstacles.minimumClearance({2.0, 5.0}, 0.0, {8.0, 5.0}, 4.0) >= 0.0)
             << delta;
     }
-}
-
-TEST(ConstantVelocityDiscs, AnswersAsMovingObstaclesDoes)
-{
-    // Flat copies of the constant-velocity tracks (half of randomObstacles'; the rest are sampled tracks with jumps,
-    // checked as they are), on random motions of every length, some starting before an obstacle appears.
-    std::mt19937_64 engine(41);
-    std::uniform_real_distribution<double> position(0.0, 10.0);
-    std::uniform_real_distribution<double> time(-1.0, 8.0);
-    std::uniform_real_distribution<double> duration(0.0, 1.5);
-    int clear = 0;
-    int blocked = 0;
-    for (int trial = 0; trial < 200; ++trial)
-    {
-        MovingObstacles obstacles = stplan::test::randomObstacles(engine, 16, 0.5);
-        obstacles.add(stplan::test::movingDisc(99, {position(engine), position(engine)}, {0.3, -0.2}, 0.4));
-        const stplan::ext::ConstantVelocityDiscs discs(obstacles);
-        EXPECT_GE(discs.flatCount(), 9u);
-        EXPECT_LT(discs.flatCount(), obstacles.size());
-        for (int k = 0; k < 50; ++k)
-        {
-            const Eigen::Vector2d p0(position(engine), position(engine));
-            const Eigen::Vector2d p1 = k % 10 == 0 ? p0 : Eigen::Vector2d(position(engine), position(engine));
-            const double t0 = time(engine);
-            const double t1 = t0 + (k % 7 == 0 ? 0.0 : duration(engine));
-            const bool expected = obstacles.isMotionClear(p0, t0, p1, t1);
-            ASSERT_EQ(discs.isMotionClear(p0, t0, p1, t1), expected) << trial << " " << k;
-            (expected ? clear : blocked) += 1;
-        }
-    }
-    EXPECT_GT(clear, 1000);
-    EXPECT_GT(blocked, 1000);
 }

@@ -4,7 +4,6 @@
 
 #include <utility>
 
-#include "stplan/ompl_ext/ConstantVelocityDiscs.h"
 #include "stplan/ompl_ext/MovingObstacles.h"
 #include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/ompl_ext/WorkspaceBoundary.h"
@@ -21,22 +20,13 @@ class DynamicEnvironment
 {
 public:
     DynamicEnvironment(WorkspaceBoundary boundary, MovingObstacles obstacles)
-        : boundary_(std::move(boundary)), obstacles_(std::move(obstacles)), discs_(obstacles_)
+        : boundary_(std::move(boundary)), obstacles_(std::move(obstacles))
     {
     }
 
     const WorkspaceBoundary &boundary() const { return boundary_; }
     const MovingObstacles &obstacles() const { return obstacles_; }
-    void setObstacles(MovingObstacles obstacles)
-    {
-        obstacles_ = std::move(obstacles);
-        discs_ = ConstantVelocityDiscs(obstacles_);
-    }
-    /** \brief obstacles().isMotionClear(p0, t0, p1, t1), from flat copies of the constant-velocity tracks. */
-    bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const
-    {
-        return discs_.isMotionClear(p0, t0, p1, t1);
-    }
+    void setObstacles(MovingObstacles obstacles) { obstacles_ = std::move(obstacles); }
 
     /** \brief The static polygons (walls, furniture), checked next to the moving discs; empty by default. They
         belong to the map, not to a prediction, so setObstacles() leaves them alone. */
@@ -46,7 +36,6 @@ public:
 private:
     WorkspaceBoundary boundary_;
     MovingObstacles obstacles_;
-    ConstantVelocityDiscs discs_;
     StaticObstacles staticObstacles_;
 };
 }  // namespace stplan::ext

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -100,9 +101,11 @@ private:
         Eigen::Vector2d middle;
         double half;
     };
-    /** A uniform grid of square cells over points: for each cell, the indices of the points in it, increasing. */
+    /** A uniform grid of square cells over points: for each cell, the indices of the points in it, increasing. A
+        small set (or a query without a finite radius) is read whole. */
     struct CellIndex
     {
+        std::size_t count{0};
         Eigen::Vector2d origin{0.0, 0.0};
         double cell{1.0};
         int columns{0};
@@ -112,8 +115,13 @@ private:
         std::vector<int> items;
 
         void build(const std::vector<Eigen::Vector2d> &points, double cellSize);
-        /** Appends to *out, in increasing order, the indices of every point within distance radius of center (and of
-            some a little farther). */
+        /** Calls visit(i), in increasing order of i, for every point i within distance radius of center (and for
+            some a little farther, or all of them). */
+        template <class Visit>
+        void forEachWithin(const Eigen::Vector2d &center, double radius, Visit &&visit) const;
+
+    private:
+        /** Appends to *out, in increasing order, the indices the grid holds in the cells within radius. */
         void gather(const Eigen::Vector2d &center, double radius, std::vector<int> *out) const;
     };
     /** The obstacles at one cached time and over its interval, each indexed by a grid (discs by their centre,
@@ -143,4 +151,20 @@ private:
     Options options_;
     std::vector<Slice> slices_;
 };
+
+template <class Visit>
+void AnalyticTimedEsdf::CellIndex::forEachWithin(const Eigen::Vector2d &center, double radius, Visit &&visit) const
+{
+    if (columns == 0 || !std::isfinite(radius))
+    {
+        for (std::size_t i = 0; i < count; ++i)
+            visit(i);
+        return;
+    }
+    thread_local std::vector<int> candidates;
+    candidates.clear();
+    gather(center, radius, &candidates);
+    for (const int i : candidates)
+        visit(static_cast<std::size_t>(i));
+}
 }  // namespace stplan::optimization
