@@ -16,6 +16,8 @@ add_library(stplan_optimization
     src/factors/BoundaryFactor.cpp
     src/factors/EndPointFactor.cpp
     src/factors/StackedFactor.cpp
+    # the minimizer for the chain of support states
+    src/ChainLevenbergMarquardt.cpp
     # the MAP problem
     src/TrajectoryOptimizer.cpp
 )

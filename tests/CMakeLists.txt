@@ -56,6 +56,8 @@ stplan_add_test(AllPlannersTest planners/AllPlannersTest.cpp LIBS stplan::planne
 # optimization (the back end; the residual tests reach the private headers in optimization/src/)
 stplan_add_test(FactorJacobianTest optimization/FactorJacobianTest.cpp LIBS stplan::optimization Ceres::ceres)
 target_include_directories(FactorJacobianTest PRIVATE ${PROJECT_SOURCE_DIR}/optimization/src)
+stplan_add_test(ChainLevenbergMarquardtTest optimization/ChainLevenbergMarquardtTest.cpp LIBS stplan::optimization Ceres::ceres)
+target_include_directories(ChainLevenbergMarquardtTest PRIVATE ${PROJECT_SOURCE_DIR}/optimization/src)
 stplan_add_test(GpPriorTest optimization/GpPriorTest.cpp LIBS stplan::optimization)
 stplan_add_test(TimedEsdfTest optimization/TimedEsdfTest.cpp LIBS stplan::optimization)
 stplan_add_test(SupportTrajectoryTest optimization/SupportTrajectoryTest.cpp LIBS stplan::optimization)

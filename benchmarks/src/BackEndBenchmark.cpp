@@ -4,9 +4,9 @@
 // the first trial start times of seed 1. The front end runs once per snapshot outside the timed region; each
 // iteration then optimizes one snapshot's path, cycling through them. The counter median_ms is the median over all
 // solves of the wall-clock time of one solve (build_ms, solve_ms, validate_ms, linear_solve_ms: means of its parts;
-// iterations, jacobian_evaluations, residual_blocks: means per solve); the argument selects the sparse linear solver (0
-// Eigen, 1 SuiteSparse, 2 CXSparse). The paper reports 15 ms on average for its back end on these two sequences. Build
-// in Release.
+// iterations, jacobian_evaluations, residual_blocks: means per solve); the argument selects the minimizer (0 the
+// default, stplan's ChainLevenbergMarquardt; 1, 2, 3 ceres::Solve with Eigen's, SuiteSparse's, CXSparse's sparse
+// Cholesky). The paper reports 15 ms on average for its back end on these two sequences. Build in Release.
 #include <benchmark/benchmark.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -35,7 +35,12 @@ using optimization::TrajectoryOptimizer;
 void optimizeSnapshots(benchmark::State &state, const std::string &scenarioName, TrajectoryOptimizer::Options options)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    options.linearSolver = static_cast<TrajectoryOptimizer::LinearSolver>(state.range(0));
+    // 0: the default minimizer (CHAIN); 1, 2, 3: ceres::Solve with Eigen's, SuiteSparse's, CXSparse's Cholesky.
+    if (state.range(0) > 0)
+    {
+        options.solver = TrajectoryOptimizer::Solver::CERES;
+        options.linearSolver = static_cast<TrajectoryOptimizer::LinearSolver>(state.range(0) - 1);
+    }
     const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
     const scenarios::Scenario scenario = catalog.load(scenarioName);
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
@@ -107,10 +112,10 @@ TrajectoryOptimizer::Options gridField()
     return options;
 }
 
-/** The three sparse solvers. */
+/** The chain minimizer and Ceres with its three sparse solvers. */
 void solvers(benchmark::internal::Benchmark *benchmark)
 {
-    benchmark->ArgName("solver")->Arg(0)->Arg(1)->Arg(2);
+    benchmark->ArgName("solver")->Arg(0)->Arg(1)->Arg(2)->Arg(3);
 }
 }  // namespace
 
@@ -123,7 +128,9 @@ BENCHMARK_CAPTURE(optimizeSnapshots, students003, std::string("students003"), Tr
     ->Unit(benchmark::kMillisecond)
     ->Iterations(200);
 BENCHMARK_CAPTURE(optimizeSnapshots, sim, std::string("sim"), TrajectoryOptimizer::Options())
+    ->ArgName("solver")
     ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(200);
 BENCHMARK_CAPTURE(optimizeSnapshots, students003_grid, std::string("students003"), gridField())

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "ChainLevenbergMarquardt.h"
 #include "factors/BoundaryFactor.h"
 #include "factors/ChordObstacleFactor.h"
 #include "factors/EndPointFactor.h"
@@ -245,6 +246,72 @@ std::vector<double> motionDurations(const std::vector<double> &times)
     return durations;
 }
 
+/** Levenberg-Marquardt with a sparse normal Cholesky solve, silent, single-threaded, stopped by callback. */
+ceres::Solver::Options levenbergMarquardtOptions(const TrajectoryOptimizer::Options &options,
+                                                 ceres::IterationCallback *callback)
+{
+    ceres::Solver::Options solverOptions;
+    solverOptions.minimizer_type = ceres::TRUST_REGION;
+    solverOptions.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    solverOptions.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    solverOptions.sparse_linear_algebra_library_type = sparseLibrary(options.linearSolver);
+    solverOptions.max_num_iterations = options.maxIterations;
+    solverOptions.function_tolerance = options.functionTolerance;
+    solverOptions.num_threads = 1;
+    solverOptions.logging_type = ceres::SILENT;
+    solverOptions.minimizer_progress_to_stdout = false;
+    solverOptions.callbacks.push_back(callback);
+    return solverOptions;
+}
+
+Summary::Termination terminationOf(ceres::TerminationType type)
+{
+    switch (type)
+    {
+        case ceres::CONVERGENCE:
+            return Summary::Termination::CONVERGED;
+        case ceres::NO_CONVERGENCE:
+            return Summary::Termination::NO_CONVERGENCE;
+        case ceres::USER_SUCCESS:
+            return Summary::Termination::STOPPED;
+        default:
+            return Summary::Termination::FAILURE;
+    }
+}
+
+Summary::Termination terminationOf(ChainLevenbergMarquardt::Result::Termination type)
+{
+    switch (type)
+    {
+        case ChainLevenbergMarquardt::Result::Termination::CONVERGED:
+            return Summary::Termination::CONVERGED;
+        case ChainLevenbergMarquardt::Result::Termination::NO_CONVERGENCE:
+            return Summary::Termination::NO_CONVERGENCE;
+        case ChainLevenbergMarquardt::Result::Termination::STOPPED:
+            return Summary::Termination::STOPPED;
+        case ChainLevenbergMarquardt::Result::Termination::FAILURE:
+            break;
+    }
+    return Summary::Termination::FAILURE;
+}
+
+/** Solves the problem and records the solver's figures in summary. */
+void solve(const ceres::Solver::Options &solverOptions, ceres::Problem *problem, Summary *summary)
+{
+    const auto solveBegin = Clock::now();
+    ceres::Solver::Summary ceresSummary;
+    ceres::Solve(solverOptions, problem, &ceresSummary);
+    summary->solveMs = msSince(solveBegin);
+    summary->iterations = ceresSummary.num_successful_steps + ceresSummary.num_unsuccessful_steps;
+    summary->initialCost = ceresSummary.initial_cost;
+    summary->finalCost = ceresSummary.final_cost;
+    summary->termination = terminationOf(ceresSummary.termination_type);
+    summary->message = ceresSummary.message;
+    summary->residualEvaluations = ceresSummary.num_residual_evaluations;
+    summary->jacobianEvaluations = ceresSummary.num_jacobian_evaluations;
+    summary->linearSolveMs = 1e3 * ceresSummary.linear_solver_time_in_seconds;
+}
+
 /** The MAP problem of docs/DESIGN.md Section 5 on the support states xi_i = (p_i, v_i), which Ceres optimizes: xi_0
     fixed at the robot's state, the GP prior and the speed limits on every motion between consecutive states, the
     boundary and obstacle hinges on every free position, and the soft end point of a partial input. Each xi_i is one
@@ -271,22 +338,73 @@ public:
             xi_[i] << support.positions()[i], support.velocities()[i];
         xi_[0].tail<2>() = query.startVelocity;
         const Eigen::Vector2d endTarget = support.positions()[n_ - 1];
-        addSupportStates();
         if (options_.boundVelocities)
             boundVelocities();
         // One residual block per motion, holding the factors of the state it ends at: half the blocks, the same
-        // residuals (Ceres's cost per block is much of an evaluation).
+        // residuals (Ceres's cost per block is much of an evaluation). Only Ceres's minimizer re-evaluates a point
+        // it has just evaluated, so only its blocks remember their last evaluation.
+        const bool remember = options_.solver == TrajectoryOptimizer::Solver::CERES;
         for (std::size_t i = 1; i < n_; ++i)
         {
-            auto *block = new StackedFactor({4, 4});
-            addMotion(i, block);
+            blocks_.push_back(std::make_unique<StackedFactor>(std::vector<int>{4, 4}, remember));
+            addMotion(i, blocks_.back().get());
             if (positionFree(i))
-                addState(i, endTarget, block);
-            problem_.AddResidualBlock(block, nullptr, xi_[i - 1].data(), xi_[i].data());
+                addState(i, endTarget, blocks_.back().get());
         }
     }
 
-    ceres::Problem &ceresProblem() { return problem_; }
+    std::size_t residualBlocks() const { return blocks_.size(); }
+
+    /** Solves with ceres::Solve on a ceres::Problem of the same blocks (xi_0 constant, a SubsetManifold holding an
+        exact input's last position, the velocity box as parameter bounds), added state by state in a fixed order,
+        which fixes Ceres's ordering and so its arithmetic. */
+    void solveWithCeres(const ceres::Solver::Options &solverOptions, Summary *summary)
+    {
+        ceres::Problem::Options problemOptions;
+        problemOptions.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+        ceres::Problem problem(problemOptions);
+        for (std::size_t i = 0; i < n_; ++i)
+            problem.AddParameterBlock(xi_[i].data(), 4);
+        problem.SetParameterBlockConstant(xi_[0].data());
+        if (holdExactly_ && n_ > 1)
+            problem.SetManifold(xi_[n_ - 1].data(), new ceres::SubsetManifold(4, {0, 1}));
+        if (options_.boundVelocities)
+            for (std::size_t i = 1; i < n_; ++i)
+                for (int k = 2; k < 4; ++k)
+                {
+                    problem.SetParameterLowerBound(xi_[i].data(), k, -speedLimit_);
+                    problem.SetParameterUpperBound(xi_[i].data(), k, speedLimit_);
+                }
+        for (std::size_t i = 1; i < n_; ++i)
+            problem.AddResidualBlock(blocks_[i - 1].get(), nullptr, xi_[i - 1].data(), xi_[i].data());
+        solve(solverOptions, &problem, summary);
+    }
+
+    /** Solves with ChainLevenbergMarquardt, Ceres's steps on the block-tridiagonal normal equations. */
+    void solveWithChain(const ompl::base::PlannerTerminationCondition &ptc, Summary *summary)
+    {
+        ChainLevenbergMarquardt::Problem chain;
+        chain.states = &xi_;
+        for (const auto &block : blocks_)
+            chain.blocks.push_back(block.get());
+        chain.lastPositionFixed = holdExactly_ && n_ > 1;
+        if (options_.boundVelocities)
+            chain.velocityBound = speedLimit_;
+        ChainLevenbergMarquardt::Options chainOptions;
+        chainOptions.maxIterations = options_.maxIterations;
+        chainOptions.functionTolerance = options_.functionTolerance;
+        const auto solveBegin = Clock::now();
+        const ChainLevenbergMarquardt::Result result = ChainLevenbergMarquardt(chainOptions).minimize(chain, ptc);
+        summary->solveMs = msSince(solveBegin);
+        summary->iterations = result.iterations;
+        summary->initialCost = result.initialCost;
+        summary->finalCost = result.finalCost;
+        summary->termination = terminationOf(result.termination);
+        summary->message = result.message;
+        summary->residualEvaluations = result.residualEvaluations;
+        summary->jacobianEvaluations = result.jacobianEvaluations;
+        summary->linearSolveMs = result.linearSolveMs;
+    }
 
     /** Copies the optimized positions and velocities into *support (the states it was built from). */
     void writeBack(SupportTrajectory *support) const
@@ -306,26 +424,12 @@ private:
     static constexpr Input P_LATER{1, 0};
     static constexpr Input V_LATER{1, 2};
 
-    /** The parameter blocks xi_i, with xi_0 held constant and, for an exact input, the last position. */
-    void addSupportStates()
-    {
-        for (std::size_t i = 0; i < n_; ++i)
-            problem_.AddParameterBlock(xi_[i].data(), 4);
-        problem_.SetParameterBlockConstant(xi_[0].data());
-        if (holdExactly_ && n_ > 1)
-            problem_.SetManifold(xi_[n_ - 1].data(), new ceres::SubsetManifold(4, {0, 1}));
-    }
-
     /** The per-axis speed limit is a box: hard bounds on every free velocity (the initial guess clamped into it). */
     void boundVelocities()
     {
         for (std::size_t i = 1; i < n_; ++i)
             for (int k = 2; k < 4; ++k)
-            {
                 xi_[i][k] = std::clamp(xi_[i][k], -speedLimit_, speedLimit_);
-                problem_.SetParameterLowerBound(xi_[i].data(), k, -speedLimit_);
-                problem_.SetParameterUpperBound(xi_[i].data(), k, speedLimit_);
-            }
     }
 
     /** The factors of the motion from xi_{i-1} to xi_i, into its block: the GP prior, the velocity hinge (unless
@@ -375,58 +479,8 @@ private:
     const std::size_t n_;
     const GpPrior prior_;
     std::vector<Eigen::Vector4d> xi_;
-    ceres::Problem problem_;
+    std::vector<std::unique_ptr<StackedFactor>> blocks_;
 };
-
-/** Levenberg-Marquardt with a sparse normal Cholesky solve, silent, single-threaded, stopped by callback. */
-ceres::Solver::Options levenbergMarquardtOptions(const TrajectoryOptimizer::Options &options,
-                                                 ceres::IterationCallback *callback)
-{
-    ceres::Solver::Options solverOptions;
-    solverOptions.minimizer_type = ceres::TRUST_REGION;
-    solverOptions.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    solverOptions.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    solverOptions.sparse_linear_algebra_library_type = sparseLibrary(options.linearSolver);
-    solverOptions.max_num_iterations = options.maxIterations;
-    solverOptions.function_tolerance = options.functionTolerance;
-    solverOptions.num_threads = 1;
-    solverOptions.logging_type = ceres::SILENT;
-    solverOptions.minimizer_progress_to_stdout = false;
-    solverOptions.callbacks.push_back(callback);
-    return solverOptions;
-}
-
-Summary::Termination terminationOf(ceres::TerminationType type)
-{
-    switch (type)
-    {
-        case ceres::CONVERGENCE:
-            return Summary::Termination::CONVERGED;
-        case ceres::NO_CONVERGENCE:
-            return Summary::Termination::NO_CONVERGENCE;
-        case ceres::USER_SUCCESS:
-            return Summary::Termination::STOPPED;
-        default:
-            return Summary::Termination::FAILURE;
-    }
-}
-
-/** Solves the problem and records the solver's figures in summary. */
-void solve(const ceres::Solver::Options &solverOptions, ceres::Problem *problem, Summary *summary)
-{
-    const auto solveBegin = Clock::now();
-    ceres::Solver::Summary ceresSummary;
-    ceres::Solve(solverOptions, problem, &ceresSummary);
-    summary->solveMs = msSince(solveBegin);
-    summary->iterations = ceresSummary.num_successful_steps + ceresSummary.num_unsuccessful_steps;
-    summary->initialCost = ceresSummary.initial_cost;
-    summary->finalCost = ceresSummary.final_cost;
-    summary->termination = terminationOf(ceresSummary.termination_type);
-    summary->message = ceresSummary.message;
-    summary->residualEvaluations = ceresSummary.num_residual_evaluations;
-    summary->jacobianEvaluations = ceresSummary.num_jacobian_evaluations;
-    summary->linearSolveMs = 1e3 * ceresSummary.linear_solver_time_in_seconds;
-}
 
 /** Unpacks the optimized support states into *output (up to the goal, if the query has one) and re-validates them
     with the exact motion validator; the input is returned instead when the solve failed or when the optimized path
@@ -474,21 +528,28 @@ Summary optimizeSupport(const TrajectoryOptimizer::Options &options, const Traje
     const auto *space = query.path->getSpaceInformation()->getStateSpace()->as<spaces::StateTimeSpace>();
     const double speedLimit = space->getVMax() * (1.0 - options.velocityMargin);
     MapProblem problem(options, query, speedLimit, field, boundary, support);
-    summary.residualBlocks = static_cast<std::size_t>(problem.ceresProblem().NumResidualBlocks());
-
-    TerminationCallback callback(ptc);
-    const ceres::Solver::Options solverOptions = levenbergMarquardtOptions(options, &callback);
-    std::string optionsError;
-    if (!solverOptions.IsValid(&optionsError))
+    summary.residualBlocks = problem.residualBlocks();
+    if (options.solver == TrajectoryOptimizer::Solver::CHAIN)
     {
-        summary.termination = Summary::Termination::FAILURE;
-        summary.message = optionsError;
-        returnInput(*query.path, query.startVelocity, options.timeStep, &summary, output);
-        summary.totalMs = msSince(begin);
-        return summary;
+        summary.buildMs = msSince(begin);
+        problem.solveWithChain(ptc, &summary);
     }
-    summary.buildMs = msSince(begin);
-    solve(solverOptions, &problem.ceresProblem(), &summary);
+    else
+    {
+        TerminationCallback callback(ptc);
+        const ceres::Solver::Options solverOptions = levenbergMarquardtOptions(options, &callback);
+        std::string optionsError;
+        if (!solverOptions.IsValid(&optionsError))
+        {
+            summary.termination = Summary::Termination::FAILURE;
+            summary.message = optionsError;
+            returnInput(*query.path, query.startVelocity, options.timeStep, &summary, output);
+            summary.totalMs = msSince(begin);
+            return summary;
+        }
+        summary.buildMs = msSince(begin);
+        problem.solveWithCeres(solverOptions, &summary);
+    }
     problem.writeBack(&support);
 
     const auto validateBegin = Clock::now();

@@ -93,6 +93,8 @@ OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, 
                               &OptimizingPlanner::getSweptMotion, "velocity,chord");
     declareParam<std::string>("tesdf_field", this, &OptimizingPlanner::setField, &OptimizingPlanner::getField,
                               "analytic,grid");
+    declareParam<std::string>("tesdf_solver", this, &OptimizingPlanner::setSolver, &OptimizingPlanner::getSolver,
+                              "chain,ceres");
     declareParam<bool>("tesdf_warm_start", this, &OptimizingPlanner::setWarmStart, &OptimizingPlanner::getWarmStart,
                        "0,1");
 }
@@ -163,6 +165,20 @@ void OptimizingPlanner::setField(const std::string &field)
 std::string OptimizingPlanner::getField() const
 {
     return getOptimizerOptions().field == TrajectoryOptimizer::Field::GRID ? "grid" : "analytic";
+}
+
+void OptimizingPlanner::setSolver(const std::string &solver)
+{
+    if (solver != "chain" && solver != "ceres")
+        throw Exception(getName() + ": tesdf_solver must be chain or ceres, got '" + solver + "'");
+    updateOptions(
+        [&](TrajectoryOptimizer::Options &o)
+        { o.solver = solver == "ceres" ? TrajectoryOptimizer::Solver::CERES : TrajectoryOptimizer::Solver::CHAIN; });
+}
+
+std::string OptimizingPlanner::getSolver() const
+{
+    return getOptimizerOptions().solver == TrajectoryOptimizer::Solver::CERES ? "ceres" : "chain";
 }
 
 void OptimizingPlanner::setWarmStart(bool warmStart)

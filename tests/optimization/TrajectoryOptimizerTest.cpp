@@ -76,12 +76,11 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
     const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
     const TrajectoryOptimizer optimizer;
     const ext::ConstantVelocityPredictor predictor;
-    const std::vector<std::pair<std::string, int>> scenarios = {
-        {"sim", stplan::test::repetitions(300)},
-        {"students001", stplan::test::repetitions(250)},
-        {"students003", stplan::test::repetitions(250)},
-        {"crowds_zara01", stplan::test::repetitions(100)},
-        {"biwi_hotel", stplan::test::repetitions(100)}};
+    const std::vector<std::pair<std::string, int>> scenarios = {{"sim", stplan::test::repetitions(300)},
+                                                                {"students001", stplan::test::repetitions(250)},
+                                                                {"students003", stplan::test::repetitions(250)},
+                                                                {"crowds_zara01", stplan::test::repetitions(100)},
+                                                                {"biwi_hotel", stplan::test::repetitions(100)}};
     std::mt19937_64 engine(2024);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     Tally total;
@@ -200,6 +199,108 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
         plannerName.c_str(), total.inputs, total.validInputs, total.validOutputs, total.inputs - total.validOutputs,
         total.fallbacks, 100.0 * fallbackFraction, total.inputAcceleration / total.inputs,
         total.outputAcceleration / total.inputs, 100.0 * medianReduction, median(total.solveMs));
+}
+
+TEST(TrajectoryOptimizer, TheChainSolverReachesCeressOptimaOnSnapshots)
+{
+    // The default minimizer (Solver::CHAIN) against ceres::Solve (Solver::CERES) on the same ST-FE paths, robot at
+    // rest or moving, exact and partial inputs: the same algorithm, so the same optima up to rounding.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(5);
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    TrajectoryOptimizer::Options ceresOptions;
+    ceresOptions.solver = TrajectoryOptimizer::Solver::CERES;
+    const TrajectoryOptimizer chain;
+    const TrajectoryOptimizer ceres(ceresOptions);
+    ASSERT_EQ(chain.options().solver, TrajectoryOptimizer::Solver::CHAIN);
+    const ext::ConstantVelocityPredictor predictor;
+    std::mt19937_64 engine(99);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int queries = 0;
+    int sameOptimum = 0;
+    int sameIterations = 0;
+    int within1e3 = 0;
+    int chainLower = 0;
+    int ceresLower = 0;
+    std::vector<double> logRatios;
+    int chainFallbacks = 0;
+    int ceresFallbacks = 0;
+    double worstRatio = 0.0;
+    for (const std::string name : {"sim", "students003"})
+    {
+        const scenarios::Scenario scenario = catalog.load(name);
+        ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
+        const auto &si = setup.getSpaceInformation();
+        for (int attempt = 0, found = 0; found < stplan::test::repetitions(100) && attempt < 1000; ++attempt)
+        {
+            const double t = scenario.trialTimeBegin + unit(engine) * (scenario.trialTimeEnd - scenario.trialTimeBegin);
+            setup.setObstacles(predictor.predict(scenario.world.observe(t)));
+            const Eigen::Vector2d velocity =
+                scenario.limits.vMax * Eigen::Vector2d(unit(engine) - 0.5, unit(engine) - 0.5);
+            setup.setQuery(scenario.start, velocity, t, scenario.goal);
+            if (!si->isValid(setup.getProblemDefinition()->getStartState(0)))
+                continue;
+            const ob::PlannerPtr planner = registry.create("ST-FE", si);
+            planner->setProblemDefinition(setup.getProblemDefinition());
+            const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(1.0));
+            if (!setup.getProblemDefinition()->hasSolution())
+                continue;
+            const auto &input = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+            if (input.getStateCount() < 2)
+                continue;
+            ++found;
+            TrajectoryOptimizer::Query query;
+            query.path = &input;
+            query.startVelocity = velocity;
+            query.endCondition = status == ob::PlannerStatus::EXACT_SOLUTION
+                                     ? TrajectoryOptimizer::EndCondition::HOLD_EXACTLY
+                                     : TrajectoryOptimizer::EndCondition::HOLD_SOFTLY;
+            query.goal = setup.getProblemDefinition()->getGoal().get();
+            og::PathGeometric chainOutput(si);
+            og::PathGeometric ceresOutput(si);
+            const auto a =
+                chain.optimize(query, *setup.getEnvironment(), ob::plannerNonTerminatingCondition(), &chainOutput);
+            const auto b =
+                ceres.optimize(query, *setup.getEnvironment(), ob::plannerNonTerminatingCondition(), &ceresOutput);
+            ++queries;
+            EXPECT_NE(a.termination, TrajectoryOptimizer::Summary::Termination::FAILURE) << a.briefReport();
+            EXPECT_NEAR(a.initialCost, b.initialCost, 1e-9 * (1.0 + b.initialCost));
+            // Whatever the solver, the returned path is valid wherever the input was (the fallback guarantees it).
+            if (std::isinf(stplan::optimization::firstInvalidTime(input)))
+            {
+                EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(chainOutput))) << a.briefReport();
+            }
+            const double ratio = a.finalCost / std::max(b.finalCost, 1e-12);
+            sameOptimum += std::fabs(ratio - 1.0) < 1e-6 ? 1 : 0;
+            within1e3 += std::fabs(ratio - 1.0) < 1e-3 ? 1 : 0;
+            chainLower += ratio < 1.0 - 1e-6 ? 1 : 0;
+            ceresLower += ratio > 1.0 + 1e-6 ? 1 : 0;
+            logRatios.push_back(std::log(ratio));
+            sameIterations += a.iterations == b.iterations ? 1 : 0;
+            worstRatio = std::max(worstRatio, ratio);
+            chainFallbacks += a.fellBack ? 1 : 0;
+            ceresFallbacks += b.fellBack ? 1 : 0;
+        }
+    }
+    double meanLog = 0.0;
+    for (const double l : logRatios)
+        meanLog += l / static_cast<double>(logRatios.size());
+    std::printf(
+        "[ chain vs ceres ] %d snapshots: same final cost (1e-6) %d, within 1e-3 %d, chain lower %d, ceres "
+        "lower %d, geometric mean ratio %.5f, worst %.4f, same iterations %d, fallbacks %d vs %d\n",
+        queries, sameOptimum, within1e3, chainLower, ceresLower, std::exp(meanLog), worstRatio, sameIterations,
+        chainFallbacks, ceresFallbacks);
+    // Measured (200 snapshots): 95 the same to 1e-6, 139 to 1e-3, chain lower on 56 and Ceres on 49, geometric
+    // mean ratio 0.998, 170 with the same iteration count, 10 fallbacks each. The stiff hinges (sigma 1-3 mm) make
+    // the problems ill-conditioned enough that rounding in the two factorisations can lead to different nearby
+    // optima; neither solver is the better one.
+    ASSERT_GE(queries, stplan::test::repetitions(200));
+    EXPECT_GE(sameOptimum, 0.3 * queries);
+    EXPECT_GE(within1e3, 0.5 * queries);
+    EXPECT_GE(sameIterations, 0.6 * queries);
+    EXPECT_LE(std::exp(meanLog), 1.02);
+    EXPECT_LE(chainFallbacks, ceresFallbacks + queries / 50);
 }
 
 TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)

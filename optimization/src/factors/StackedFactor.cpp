@@ -15,7 +15,7 @@ constexpr std::size_t MAX_INPUTS = 4;
 constexpr std::size_t MAX_JACOBIAN = 16;
 }  // namespace
 
-StackedFactor::StackedFactor(const std::vector<int> &blockSizes)
+StackedFactor::StackedFactor(const std::vector<int> &blockSizes, bool remember) : remember_(remember)
 {
     for (const int size : blockSizes)
         mutable_parameter_block_sizes()->push_back(size);
@@ -46,6 +46,8 @@ void StackedFactor::add(ceres::CostFunction *factor, const std::vector<Input> &i
 
 bool StackedFactor::Evaluate(double const *const *parameters, double *residuals, double **jacobians) const
 {
+    if (!remember_)
+        return evaluateParts(parameters, residuals, jacobians);
     const auto &blocks = parameter_block_sizes();
     const auto m = static_cast<std::size_t>(num_residuals());
     if (memo_.parameters.empty())

@@ -30,8 +30,9 @@ public:
         int offset;
     };
 
-    /** \brief A stacked factor on parameter blocks of these sizes, without residuals yet. */
-    explicit StackedFactor(const std::vector<int> &blockSizes);
+    /** \brief A stacked factor on parameter blocks of these sizes, without residuals yet; remember: whether to
+        answer a repeated evaluation from memory (for Ceres's minimizer; see the class comment). */
+    explicit StackedFactor(const std::vector<int> &blockSizes, bool remember = true);
     ~StackedFactor() override;
 
     /** \brief Appends factor's residuals (the stacked factor owns it); inputs[j] places its j-th parameter block,
@@ -64,6 +65,7 @@ private:
         int row;
     };
     std::vector<Part> parts_;
+    bool remember_;
     mutable Memo memo_;
 };
 }  // namespace stplan::optimization

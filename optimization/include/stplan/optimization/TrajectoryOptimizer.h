@@ -27,7 +27,8 @@ namespace stplan::optimization
 
     with xi_0 = (start position, the robot's current velocity) fixed and, for an exact input (HOLD_EXACTLY), the
     last position fixed at the input's end (which satisfies the goal). Every factor has an analytic Jacobian; the
-    normal equations are block-banded and are solved with a sparse Cholesky factorisation (Levenberg-Marquardt).
+    normal equations are block tridiagonal (each residual block couples two consecutive states) and are solved by
+    Levenberg-Marquardt: Ceres's steps on a block Cholesky factorisation (Solver::CHAIN), or ceres::Solve itself.
 
     The optimized support states become a PathGeometric of one waypoint per state, which is re-validated with the
     exact motion validator of the input's SpaceInformation (checkMotion on every segment). If it becomes invalid
@@ -63,7 +64,19 @@ public:
         GRID
     };
 
-    /** \brief The sparse linear solver of the Levenberg-Marquardt steps (all exploit the block-banded structure). */
+    /** \brief Which Levenberg-Marquardt solves the MAP problem. */
+    enum class Solver
+    {
+        /** stplan's minimizer for the chain of support states: Ceres's trust-region steps, bounds, line search and
+            tolerances, on the block-tridiagonal normal equations solved by a block Cholesky factorisation in O(n)
+            (the default: about half of a back-end call was Ceres's generic sparse bookkeeping). */
+        CHAIN,
+        /** ceres::Solve with SPARSE_NORMAL_CHOLESKY on the linearSolver library: the reference. */
+        CERES
+    };
+
+    /** \brief The sparse linear solver of Ceres's Levenberg-Marquardt steps (Solver::CERES only; all exploit the
+        block-banded structure). */
     enum class LinearSolver
     {
         /** SPARSE_NORMAL_CHOLESKY with Eigen's simplicial LDL^T: the least overhead on problems this small. */
@@ -141,7 +154,9 @@ public:
         int maxIterations{20};
         /** Ceres's relative function tolerance, > 0: the solve stops when an iteration improves the cost by less. */
         double functionTolerance{1e-4};
-        /** Linear solver. */
+        /** Minimizer. */
+        Solver solver{Solver::CHAIN};
+        /** Ceres's linear solver (Solver::CERES only). */
         LinearSolver linearSolver{LinearSolver::EIGEN_SPARSE};
 
         /** \brief True when every field is in range; otherwise false with a message naming the first bad field
@@ -161,7 +176,7 @@ public:
             NO_CONVERGENCE,
             /** The termination condition fired during the solve; the last iterate is used. */
             STOPPED,
-            /** Ceres failed (numerical trouble); the input is returned. */
+            /** The solver failed (numerical trouble); the input is returned. */
             FAILURE,
             /** Nothing to optimize (a path of one state, or the termination condition fired before the solve). */
             SKIPPED
@@ -183,7 +198,7 @@ public:
         /** Support states and residual blocks of the problem. */
         std::size_t supportStates{0};
         std::size_t residualBlocks{0};
-        /** Wall-clock times, ms: building the field and the problem, the Ceres solve, the re-validation, and the
+        /** Wall-clock times, ms: building the field and the factors, the solve, the re-validation, and the
             whole call. */
         double buildMs{0.0};
         double solveMs{0.0};

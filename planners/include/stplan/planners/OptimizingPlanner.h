@@ -37,8 +37,8 @@ OMPL_CLASS_FORWARD(OptimizingPlanner);
 
     Parameters: the inner planner's, forwarded under their own names, plus the back end's under the prefix
     `tesdf_` (tesdf_qc, tesdf_epsilon, tesdf_sigma, tesdf_time_step, tesdf_iterations, tesdf_end_slack,
-    tesdf_slack_acceleration, tesdf_swept, tesdf_swept_motion, tesdf_field, tesdf_warm_start), so that a planner
-    parameter set by name reaches both.
+    tesdf_slack_acceleration, tesdf_swept, tesdf_swept_motion, tesdf_field, tesdf_solver, tesdf_warm_start), so that a
+   planner parameter set by name reaches both.
 
     Requires a stplan::ext::StateTimeValidityChecker (the back end reads the predicted obstacles, the static
     polygons and the boundary from its environment), like the front end does.
@@ -101,6 +101,10 @@ public:
     /** \brief "analytic" (exact, default) or "grid" (per-slice distance transforms) (tesdf_field). */
     void setField(const std::string &field);
     std::string getField() const;
+    /** \brief "chain" (the default: Ceres's Levenberg-Marquardt steps on the block-tridiagonal normal equations) or
+        "ceres" (ceres::Solve itself, the reference) (tesdf_solver). */
+    void setSolver(const std::string &solver);
+    std::string getSolver() const;
 
     /** \brief Whether a solve that continues the previous solve's trajectory optimizes that trajectory instead of
         the inner planner's path (tesdf_warm_start, on by default; see the class comment). Turning it off forgets

@@ -1,0 +1,514 @@
+#include "ChainLevenbergMarquardt.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <utility>
+
+namespace stplan::optimization
+{
+namespace
+{
+using Vec4 = Eigen::Vector4d;
+using Mat4 = Eigen::Matrix4d;
+using Result = ChainLevenbergMarquardt::Result;
+
+/** Ceres 2.1's fixed settings of the trust-region minimizer, the Levenberg-Marquardt strategy and the line search. */
+constexpr double MAX_RADIUS = 1e16;
+constexpr double MIN_RADIUS = 1e-32;
+constexpr double MIN_RELATIVE_DECREASE = 1e-3;
+constexpr double MIN_DIAGONAL = 1e-6;
+constexpr double MAX_DIAGONAL = 1e32;
+constexpr int MAX_CONSECUTIVE_INVALID_STEPS = 5;
+constexpr double SUFFICIENT_DECREASE = 1e-4;
+constexpr double MAX_STEP_CONTRACTION = 1e-3;
+constexpr double MIN_STEP_CONTRACTION = 0.6;
+constexpr int MAX_LINE_SEARCH_ITERATIONS = 20;
+constexpr double MIN_LINE_SEARCH_STEP = 1e-9;
+
+/** The cost at a point and, with the Jacobian, the normal-equation blocks there: hDiagonal[i] = (J^T J)_ii,
+    hNext[i] = (J^T J)_{i,i+1} and gradient[i] = (J^T f)_i for the free states i = 1 .. n-1 (index 0 unused), with
+    the held coordinates' columns removed (zero). */
+struct Evaluation
+{
+    std::vector<Vec4> x;
+    double cost{0.0};
+    bool valid{false};
+    bool withJacobian{false};
+    std::vector<Mat4> hDiagonal;
+    std::vector<Mat4> hNext;
+    std::vector<Vec4> gradient;
+};
+
+/** One solve: the problem's structure, its scratch space, and the evaluations. */
+class Chain
+{
+public:
+    Chain(const ChainLevenbergMarquardt::Problem &problem, Result *result)
+        : problem_(problem), n_(problem.states->size()), result_(result)
+    {
+        std::size_t rows = 0;
+        for (const ceres::CostFunction *block : problem_.blocks)
+            rows = std::max(rows, static_cast<std::size_t>(block->num_residuals()));
+        residuals_.resize(rows);
+        earlier_.resize(rows * 4);
+        later_.resize(rows * 4);
+        held_.assign(n_, Vec4::Ones());
+        if (problem_.lastPositionFixed && n_ > 1)
+            held_[n_ - 1] << 0.0, 0.0, 1.0, 1.0;
+    }
+
+    std::size_t size() const { return n_; }
+    bool constrained() const { return std::isfinite(problem_.velocityBound); }
+    /** 1 for a free coordinate of state i, 0 for a held one. */
+    const Vec4 &freeMask(std::size_t i) const { return held_[i]; }
+
+    /** P(x): every free velocity into its box. */
+    void project(std::vector<Vec4> *x) const
+    {
+        if (!constrained())
+            return;
+        const double b = problem_.velocityBound;
+        for (std::size_t i = 1; i < n_; ++i)
+            for (int c = 2; c < 4; ++c)
+                (*x)[i][c] = std::clamp((*x)[i][c], -b, b);
+    }
+
+    /** *to = P(from + alpha delta), with the arithmetic of Ceres's Plus on a scaled step. */
+    void plus(const std::vector<Vec4> &from, double alpha, const std::vector<Vec4> &delta, std::vector<Vec4> *to) const
+    {
+        to->resize(n_);
+        (*to)[0] = from[0];
+        for (std::size_t i = 1; i < n_; ++i)
+            (*to)[i] = from[i] + alpha * delta[i];
+        project(to);
+    }
+
+    /** Evaluates every block at e->x (its Jacobians too if asked); e->valid is false when a block fails or gives a
+        value that is not finite. */
+    void evaluate(Evaluation *e, bool withJacobian)
+    {
+        ++result_->residualEvaluations;
+        if (withJacobian)
+        {
+            ++result_->jacobianEvaluations;
+            e->hDiagonal.assign(n_, Mat4::Zero());
+            e->hNext.assign(n_, Mat4::Zero());
+            e->gradient.assign(n_, Vec4::Zero());
+        }
+        e->withJacobian = withJacobian;
+        e->valid = false;
+        double cost = 0.0;
+        for (std::size_t k = 1; k < n_; ++k)
+        {
+            const ceres::CostFunction *block = problem_.blocks[k - 1];
+            const int rows = block->num_residuals();
+            const std::array<const double *, 2> parameters{e->x[k - 1].data(), e->x[k].data()};
+            std::array<double *, 2> jacobians{k > 1 ? earlier_.data() : nullptr, later_.data()};
+            if (!block->Evaluate(parameters.data(), residuals_.data(), withJacobian ? jacobians.data() : nullptr))
+                return;
+            const Eigen::Map<const Eigen::VectorXd> r(residuals_.data(), rows);
+            cost += 0.5 * r.squaredNorm();
+            if (!withJacobian)
+                continue;
+            if (k + 1 == n_ && problem_.lastPositionFixed)
+                for (int row = 0; row < rows; ++row)
+                    later_[4 * row] = later_[4 * row + 1] = 0.0;  // the held position's columns
+            // Row by row: fixed-size outer products (a 4 x 4 update per residual) instead of dynamic products.
+            const bool withEarlier = k > 1;
+            Mat4 &hLater = e->hDiagonal[k];
+            Vec4 &gLater = e->gradient[k];
+            for (int row = 0; row < rows; ++row)
+            {
+                const Eigen::Map<const Vec4> b(later_.data() + 4 * row);
+                const double ri = residuals_[row];
+                hLater.noalias() += b * b.transpose();
+                gLater.noalias() += ri * b;
+                if (withEarlier)
+                {
+                    const Eigen::Map<const Vec4> a(earlier_.data() + 4 * row);
+                    e->hDiagonal[k - 1].noalias() += a * a.transpose();
+                    e->hNext[k - 1].noalias() += a * b.transpose();
+                    e->gradient[k - 1].noalias() += ri * a;
+                }
+            }
+            if (!hLater.allFinite() || (withEarlier && !e->hNext[k - 1].allFinite()))
+                return;
+        }
+        e->cost = cost;
+        e->valid = std::isfinite(cost);
+    }
+
+    /** The max norm of x - P(x - gradient) over the free coordinates (Ceres's projected gradient). */
+    double projectedGradientMaxNorm(const Evaluation &e) const
+    {
+        std::vector<Vec4> stepped(n_);
+        stepped[0] = e.x[0];
+        for (std::size_t i = 1; i < n_; ++i)
+            stepped[i] = e.x[i] - e.gradient[i];
+        project(&stepped);
+        double norm = 0.0;
+        for (std::size_t i = 1; i < n_; ++i)
+            norm = std::max(norm, (e.x[i] - stepped[i]).cwiseProduct(held_[i]).lpNorm<Eigen::Infinity>());
+        return norm;
+    }
+
+    /** The norm of the free states (Ceres's x_norm over the reduced program's parameters). */
+    double norm(const std::vector<Vec4> &x) const
+    {
+        double squared = 0.0;
+        for (std::size_t i = 1; i < n_; ++i)
+            squared += x[i].squaredNorm();
+        return std::sqrt(squared);
+    }
+
+    double dot(const std::vector<Vec4> &a, const std::vector<Vec4> &b) const
+    {
+        double sum = 0.0;
+        for (std::size_t i = 1; i < n_; ++i)
+            sum += a[i].dot(b[i]);
+        return sum;
+    }
+
+private:
+    const ChainLevenbergMarquardt::Problem &problem_;
+    const std::size_t n_;
+    Result *result_;
+    std::vector<double> residuals_;
+    std::vector<double> earlier_;
+    std::vector<double> later_;
+    std::vector<Vec4> held_;
+};
+
+/** Solves the block-tridiagonal system with diagonal blocks diagonal[i] and upper blocks next[i] (between i and
+    i + 1), i = 1 .. n-1, for rhs; false if a pivot block is not positive definite or the solution is not finite. */
+bool solveBlockTridiagonal(const std::vector<Mat4> &diagonal, const std::vector<Mat4> &next,
+                           const std::vector<Vec4> &rhs, std::vector<Vec4> *solution)
+{
+    const std::size_t n = diagonal.size();
+    std::vector<Eigen::LLT<Mat4>> factors(n);
+    std::vector<Mat4> coupling(n);  // L_i^{-1} next[i]
+    std::vector<Vec4> &z = *solution;
+    z.assign(n, Vec4::Zero());
+    Mat4 pivot = diagonal[1];
+    for (std::size_t i = 1; i < n; ++i)
+    {
+        factors[i].compute(pivot);
+        if (factors[i].info() != Eigen::Success)
+            return false;
+        z[i] = rhs[i];
+        if (i > 1)
+            z[i].noalias() -= coupling[i - 1].transpose() * z[i - 1];
+        factors[i].matrixL().solveInPlace(z[i]);
+        if (i + 1 < n)
+        {
+            coupling[i] = factors[i].matrixL().solve(next[i]);
+            pivot = diagonal[i + 1];
+            pivot.noalias() -= coupling[i].transpose() * coupling[i];
+        }
+    }
+    for (std::size_t i = n - 1; i >= 1; --i)
+    {
+        if (i + 1 < n)
+            z[i].noalias() -= coupling[i] * z[i + 1];
+        factors[i].matrixU().solveInPlace(z[i]);
+        if (!z[i].allFinite())
+            return false;
+    }
+    return true;
+}
+
+/** The minimizer of the cubic through (0, f0) with slope g0 and (x, f) with slope g (or, without a valid g, of the
+    quadratic through the first two and (x, f)) on [lower, upper], as Ceres's MinimizeInterpolatingPolynomial. */
+double interpolatedStep(double f0, double g0, double x, double f, double g, bool slopeValid, double lower, double upper)
+{
+    double a = 0.0;
+    double b = 0.0;
+    const double u = f - f0 - g0 * x;
+    if (slopeValid)
+    {
+        a = (g - g0) * x - 2.0 * u;
+        a /= x * x * x;
+        b = (3.0 * u - (g - g0) * x) / (x * x);
+    }
+    else
+        b = u / (x * x);
+    const auto value = [&](double t) { return ((a * t + b) * t + g0) * t + f0; };
+    double best = lower;
+    double bestValue = value(lower);
+    const auto consider = [&](double t)
+    {
+        if (t > lower && t < upper && std::isfinite(t) && value(t) < bestValue)
+        {
+            best = t;
+            bestValue = value(t);
+        }
+    };
+    if (value(upper) < bestValue)
+    {
+        best = upper;
+        bestValue = value(upper);
+    }
+    // Stationary points: 3 a t^2 + 2 b t + g0 = 0.
+    if (a != 0.0)
+    {
+        const double discriminant = 4.0 * b * b - 12.0 * a * g0;
+        if (discriminant >= 0.0)
+        {
+            const double root = std::sqrt(discriminant);
+            consider((-2.0 * b + root) / (6.0 * a));
+            consider((-2.0 * b - root) / (6.0 * a));
+        }
+    }
+    else if (b != 0.0)
+        consider(-g0 / (2.0 * b));
+    return best;
+}
+
+double msSince(std::chrono::steady_clock::time_point begin)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+}
+}  // namespace
+
+Result ChainLevenbergMarquardt::minimize(const Problem &problem,
+                                         const ompl::base::PlannerTerminationCondition &ptc) const
+{
+    Result result;
+    std::vector<Vec4> &states = *problem.states;
+    if (states.size() < 2 || problem.blocks.size() + 1 != states.size())
+    {
+        result.message = "a chain needs one residual block per pair of consecutive states";
+        return result;
+    }
+    Chain chain(problem, &result);
+    const std::size_t n = chain.size();
+
+    // Iteration zero: project the start onto the box, evaluate, fix the Jacobi scaling.
+    Evaluation current;
+    current.x = states;
+    chain.project(&current.x);
+    chain.evaluate(&current, true);
+    if (!current.valid)
+    {
+        result.message = "Residual and Jacobian evaluation failed.";
+        return result;
+    }
+    result.initialCost = current.cost;
+    std::vector<Vec4> scale(n, Vec4::Ones());
+    for (std::size_t i = 1; i < n; ++i)
+        for (int c = 0; c < 4; ++c)
+            scale[i][c] = chain.freeMask(i)[c] / (1.0 + std::sqrt(current.hDiagonal[i](c, c)));
+    double xNorm = chain.constrained() ? chain.norm(current.x) : -1.0;  // as Ceres: unset until a projection or step
+    double gradientMaxNorm = chain.projectedGradientMaxNorm(current);
+
+    std::vector<Vec4> best = current.x;
+    double minimumCost = current.cost;
+    double radius = options_.initialRadius;
+    double decreaseFactor = 2.0;
+    bool reuseDiagonal = false;
+    int consecutiveInvalid = 0;
+    int iteration = 0;
+    bool successful = true;
+
+    std::vector<Mat4> scaledDiagonal(n, Mat4::Identity());
+    std::vector<Mat4> scaledNext(n, Mat4::Zero());
+    std::vector<Vec4> rhs(n, Vec4::Zero());
+    std::vector<Vec4> diagonal(n, Vec4::Ones());
+    std::vector<Vec4> y;
+    std::vector<Vec4> delta(n, Vec4::Zero());
+    Evaluation trial;
+    Evaluation firstTrial;
+
+    const auto finish = [&](Result::Termination termination, const char *message)
+    {
+        result.termination = termination;
+        result.message = message;
+    };
+
+    while (true)
+    {
+        // Finalize the last iteration and check whether to go on (Ceres's order: callbacks, iterations, gradient
+        // tolerance, trust-region radius).
+        if (successful)
+        {
+            if (current.cost < minimumCost || iteration == 0)
+            {
+                minimumCost = current.cost;
+                best = current.x;
+            }
+        }
+        ++result.iterations;
+        if (ptc())
+        {
+            finish(Result::Termination::STOPPED, "User callback returned SOLVER_TERMINATE_SUCCESSFULLY.");
+            break;
+        }
+        if (iteration >= options_.maxIterations)
+        {
+            finish(Result::Termination::NO_CONVERGENCE, "Maximum number of iterations reached.");
+            break;
+        }
+        if (successful && gradientMaxNorm <= options_.gradientTolerance)
+        {
+            finish(Result::Termination::CONVERGED, "Gradient tolerance reached.");
+            break;
+        }
+        if (radius <= MIN_RADIUS)
+        {
+            finish(Result::Termination::CONVERGED, "Minimum trust region radius reached.");
+            break;
+        }
+        ++iteration;
+        successful = false;
+
+        // The Levenberg-Marquardt step on the scaled Jacobian J S: (S J^T J S + diag(clamped diag(S J^T J S)) /
+        // radius) y = S J^T f, delta = -S y.
+        for (std::size_t i = 1; i < n; ++i)
+        {
+            scaledDiagonal[i] = scale[i].asDiagonal() * current.hDiagonal[i] * scale[i].asDiagonal();
+            if (i + 1 < n)
+                scaledNext[i] = scale[i].asDiagonal() * current.hNext[i] * scale[i + 1].asDiagonal();
+            rhs[i] = scale[i].cwiseProduct(current.gradient[i]);
+            if (!reuseDiagonal)
+                for (int c = 0; c < 4; ++c)
+                    diagonal[i][c] = std::clamp(scaledDiagonal[i](c, c), MIN_DIAGONAL, MAX_DIAGONAL);
+            for (int c = 0; c < 4; ++c)
+            {
+                if (chain.freeMask(i)[c] == 0.0)
+                    scaledDiagonal[i](c, c) = 1.0;  // a held coordinate: an empty column, no step
+                else
+                    scaledDiagonal[i](c, c) += diagonal[i][c] / radius;
+            }
+        }
+        const auto solveBegin = std::chrono::steady_clock::now();
+        const bool solved = solveBlockTridiagonal(scaledDiagonal, scaledNext, rhs, &y);
+        result.linearSolveMs += msSince(solveBegin);
+        reuseDiagonal = true;
+        double modelCostChange = 0.0;
+        if (solved)
+        {
+            for (std::size_t i = 1; i < n; ++i)
+                delta[i] = -scale[i].cwiseProduct(y[i]);
+            // -(J delta)'(f + J delta / 2) = -g'delta - delta' J'J delta / 2
+            double quadratic = 0.0;
+            for (std::size_t i = 1; i < n; ++i)
+            {
+                quadratic += delta[i].dot(current.hDiagonal[i] * delta[i]);
+                if (i + 1 < n)
+                    quadratic += 2.0 * delta[i].dot(current.hNext[i] * delta[i + 1]);
+            }
+            modelCostChange = -chain.dot(current.gradient, delta) - 0.5 * quadratic;
+        }
+        if (!solved || !(modelCostChange > 0.0))
+        {
+            if (++consecutiveInvalid >= MAX_CONSECUTIVE_INVALID_STEPS)
+            {
+                finish(Result::Termination::FAILURE,
+                       "Number of consecutive invalid steps more than max_num_consecutive_invalid_steps.");
+                break;
+            }
+            radius /= decreaseFactor;
+            decreaseFactor *= 2.0;
+            continue;
+        }
+        consecutiveInvalid = 0;
+
+        // The candidate P(x + alpha delta): alpha from the projected Armijo line search when there are bounds.
+        double alpha = 1.0;
+        chain.plus(current.x, 1.0, delta, &trial.x);
+        chain.evaluate(&trial, true);
+        if (chain.constrained())
+        {
+            double maxDelta = 0.0;
+            for (std::size_t i = 1; i < n; ++i)
+                maxDelta = std::max(maxDelta, delta[i].lpNorm<Eigen::Infinity>());
+            const double initialSlope = chain.dot(current.gradient, delta);
+            bool lineSearchSucceeded = true;
+            bool firstKept = false;
+            int lineSearchIterations = 0;
+            double x = 1.0;
+            while (!trial.valid || trial.cost > current.cost + SUFFICIENT_DECREASE * initialSlope * x)
+            {
+                if (++lineSearchIterations >= MAX_LINE_SEARCH_ITERATIONS)
+                {
+                    lineSearchSucceeded = false;
+                    break;
+                }
+                const double lower = MAX_STEP_CONTRACTION * x;
+                const double upper = MIN_STEP_CONTRACTION * x;
+                double next = std::clamp(x * 0.5, lower, upper);
+                if (trial.valid)
+                {
+                    const double slope = chain.dot(trial.gradient, delta);
+                    next = interpolatedStep(current.cost, initialSlope, x, trial.cost, slope, std::isfinite(slope),
+                                            lower, upper);
+                }
+                if (next * maxDelta < MIN_LINE_SEARCH_STEP)
+                {
+                    lineSearchSucceeded = false;
+                    break;
+                }
+                if (!firstKept)
+                {
+                    std::swap(firstTrial, trial);  // the candidate if the search fails
+                    firstKept = true;
+                }
+                x = next;
+                chain.plus(current.x, x, delta, &trial.x);
+                chain.evaluate(&trial, true);
+            }
+            if (lineSearchSucceeded)
+                alpha = x;
+            else if (firstKept)
+                std::swap(firstTrial, trial);
+        }
+        if (alpha != 1.0)
+            for (std::size_t i = 1; i < n; ++i)
+                delta[i] *= alpha;
+        const double candidateCost = trial.valid ? trial.cost : std::numeric_limits<double>::max();
+
+        // Ceres's parameter and function tolerances end the solve at the best iterate so far.
+        double stepNorm = 0.0;
+        for (std::size_t i = 1; i < n; ++i)
+            stepNorm += (current.x[i] - trial.x[i]).squaredNorm();
+        stepNorm = std::sqrt(stepNorm);
+        if (stepNorm <= options_.parameterTolerance * (xNorm + options_.parameterTolerance))
+        {
+            finish(Result::Termination::CONVERGED, "Parameter tolerance reached.");
+            break;
+        }
+        if (std::fabs(current.cost - candidateCost) <= options_.functionTolerance * current.cost)
+        {
+            finish(Result::Termination::CONVERGED, "Function tolerance reached.");
+            break;
+        }
+
+        const double quality =
+            trial.valid ? (current.cost - candidateCost) / modelCostChange : std::numeric_limits<double>::lowest();
+        if (quality > MIN_RELATIVE_DECREASE)
+        {
+            std::swap(current, trial);
+            xNorm = chain.norm(current.x);
+            gradientMaxNorm = chain.projectedGradientMaxNorm(current);
+            successful = true;
+            radius = std::min(MAX_RADIUS, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * quality - 1.0, 3)));
+            decreaseFactor = 2.0;
+            reuseDiagonal = false;
+        }
+        else
+        {
+            radius /= decreaseFactor;
+            decreaseFactor *= 2.0;
+        }
+    }
+    for (std::size_t i = 1; i < n; ++i)
+        states[i] = best[i];
+    result.finalCost = minimumCost;
+    return result;
+}
+}  // namespace stplan::optimization
