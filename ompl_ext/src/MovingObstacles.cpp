@@ -88,6 +88,29 @@ bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const 
     return clear;
 }
 
+MovingObstacles MovingObstacles::near(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper, double t0,
+                                      double t1) const
+{
+    MovingObstacles kept;
+    for (const auto &track : tracks_)
+    {
+        bool meets = false;
+        track.forEachMotion(t0, t1,
+                            [&](const LinearMotion &motion)
+                            {
+                                const Eigen::Vector2d end =
+                                    motion.position + motion.velocity * (motion.timeEnd - motion.timeBegin);
+                                const Eigen::Vector2d reach = Eigen::Vector2d::Constant(track.radius());
+                                meets = meets || ((motion.position.cwiseMin(end) - reach).array() <= upper.array() &&
+                                                  (motion.position.cwiseMax(end) + reach).array() >= lower.array())
+                                                     .all();
+                            });
+        if (meets)
+            kept.add(track);
+    }
+    return kept;
+}
+
 double MovingObstacles::firstContactTime(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
                                          double t1) const
 {

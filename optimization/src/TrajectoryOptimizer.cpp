@@ -208,13 +208,11 @@ Summary withSupportStates(const TrajectoryOptimizer::Options &options, const Tra
     }
 }
 
-/** The GRID field over the support states' bounding box with room to move (GRID_PADDING plus eps), within the
-    workspace's box. */
-GridTimedEsdf gridField(const TrajectoryOptimizer::Options &options, const SupportTrajectory &support,
-                        const ext::DynamicEnvironment &environment)
+/** The support states' bounding box with room to move (GRID_PADDING plus eps): where the optimizer's queries can
+    need an obstacle. */
+std::pair<Eigen::Vector2d, Eigen::Vector2d> fieldRegion(const TrajectoryOptimizer::Options &options,
+                                                        const SupportTrajectory &support)
 {
-    GridTimedEsdf::Options gridOptions;
-    gridOptions.resolution = options.gridResolution;
     Eigen::Vector2d lower = support.positions().front();
     Eigen::Vector2d upper = lower;
     for (const Eigen::Vector2d &p : support.positions())
@@ -223,27 +221,38 @@ GridTimedEsdf gridField(const TrajectoryOptimizer::Options &options, const Suppo
         upper = upper.cwiseMax(p);
     }
     const Eigen::Vector2d padding = Eigen::Vector2d::Constant(GRID_PADDING + options.epsilon);
-    lower = (lower - padding).cwiseMax(environment.boundary().lowerCorner());
-    upper = (upper + padding).cwiseMin(environment.boundary().upperCorner());
-    return GridTimedEsdf(lower, upper, environment.obstacles(), environment.staticObstacles(), support.times(),
-                         gridOptions);
+    return {lower - padding, upper + padding};
 }
 
-AnalyticTimedEsdf::Options analyticFieldOptions(const TrajectoryOptimizer::Options &options)
+/** The GRID field over fieldRegion within the workspace's box. */
+GridTimedEsdf gridField(const TrajectoryOptimizer::Options &options, const SupportTrajectory &support,
+                        const ext::DynamicEnvironment &environment)
+{
+    GridTimedEsdf::Options gridOptions;
+    gridOptions.resolution = options.gridResolution;
+    const auto [lower, upper] = fieldRegion(options, support);
+    return GridTimedEsdf(lower.cwiseMax(environment.boundary().lowerCorner()),
+                         upper.cwiseMin(environment.boundary().upperCorner()), environment.obstacles(),
+                         environment.staticObstacles(), support.times(), gridOptions);
+}
+
+/** The ANALYTIC field of the obstacles that come near fieldRegion during the support times: a query within
+    GRID_PADDING of the states' box finds every obstacle its hinge can see (within eps of it), and with hundreds of
+    obstacles the field's per-slice tables hold only these. */
+AnalyticTimedEsdf analyticField(const TrajectoryOptimizer::Options &options, const SupportTrajectory &support,
+                                const ext::DynamicEnvironment &environment)
 {
     AnalyticTimedEsdf::Options fieldOptions;
     fieldOptions.sweptQuery =
         options.sweptSegment ? AnalyticTimedEsdf::SweptQuery::SEGMENT : AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED;
-    return fieldOptions;
-}
-
-/** The duration of the motion that leaves each support state (0 for the last), the analytic field's slices. */
-std::vector<double> motionDurations(const std::vector<double> &times)
-{
-    std::vector<double> durations(times.size(), 0.0);
-    for (std::size_t i = 0; i + 1 < times.size(); ++i)
-        durations[i] = times[i + 1] - times[i];
-    return durations;
+    const auto [lower, upper] = fieldRegion(options, support);
+    AnalyticTimedEsdf field(environment.obstacles().near(lower, upper, support.times().front(), support.times().back()),
+                            environment.staticObstacles(), fieldOptions);
+    std::vector<double> durations(support.size(), 0.0);  // of the motion that leaves each support state
+    for (std::size_t i = 0; i + 1 < support.size(); ++i)
+        durations[i] = support.times()[i + 1] - support.times()[i];
+    field.setSlices(support.times(), durations);
+    return field;
 }
 
 /** Levenberg-Marquardt with a sparse normal Cholesky solve, silent, single-threaded, stopped by callback. */
@@ -655,9 +664,7 @@ Summary TrajectoryOptimizer::optimize(const Query &query, const ext::DynamicEnvi
                                      return optimizeSupport(options_, query, std::move(support), field,
                                                             environment.boundary(), ptc, output, begin);
                                  }
-                                 AnalyticTimedEsdf field(environment.obstacles(), environment.staticObstacles(),
-                                                         analyticFieldOptions(options_));
-                                 field.setSlices(support.times(), motionDurations(support.times()));
+                                 const AnalyticTimedEsdf field = analyticField(options_, support, environment);
                                  return optimizeSupport(options_, query, std::move(support), field,
                                                         environment.boundary(), ptc, output, begin);
                              });

@@ -191,6 +191,46 @@ TEST(MovingObstacles, IsMotionClearIsTheSignOfTheMinimumClearance)
     EXPECT_GT(blocked, 1000);
 }
 
+TEST(MovingObstacles, NearKeepsEveryObstacleAMotionInsideTheBoxCanEnter)
+{
+    // near(box, t0, t1) may drop only obstacles that never come within their radius of the box during [t0, t1]: for
+    // every motion inside the box in that window, the negative part of the clearance is the same with the subset.
+    std::mt19937_64 engine(37);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::size_t dropped = 0;
+    std::size_t total = 0;
+    int blocked = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const MovingObstacles obstacles = stplan::test::randomObstacles(engine, 20, 0.5);
+        const Eigen::Vector2d lower(8.0 * unit(engine), 8.0 * unit(engine));
+        const Eigen::Vector2d upper = lower + Eigen::Vector2d(0.5 + 3.0 * unit(engine), 0.5 + 3.0 * unit(engine));
+        const double t0 = 6.0 * unit(engine);
+        const double t1 = t0 + 0.1 + 2.0 * unit(engine);
+        const MovingObstacles near = obstacles.near(lower, upper, t0, t1);
+        ASSERT_LE(near.size(), obstacles.size());
+        dropped += obstacles.size() - near.size();
+        total += obstacles.size();
+        for (int k = 0; k < 50; ++k)
+        {
+            const auto inside = [&] {
+                return Eigen::Vector2d(lower +
+                                       (upper - lower).cwiseProduct(Eigen::Vector2d(unit(engine), unit(engine))));
+            };
+            const Eigen::Vector2d p0 = inside();
+            const Eigen::Vector2d p1 = inside();
+            const double a = t0 + (t1 - t0) * unit(engine);
+            const double b = a + (t1 - a) * unit(engine);
+            const double full = std::min(0.0, obstacles.minimumClearance(p0, a, p1, b));
+            ASSERT_EQ(std::min(0.0, near.minimumClearance(p0, a, p1, b)), full) << trial << " " << k;
+            blocked += full < 0.0 ? 1 : 0;
+        }
+    }
+    // The test means something: obstacles were dropped, and motions were blocked by the kept ones.
+    EXPECT_GT(dropped, total / 4);
+    EXPECT_GT(blocked, 500);
+}
+
 TEST(MovingObstacles, IsMotionClearDecidesGrazingMotionsExactly)
 {
     // The broad phase leaves every motion within 1e-9 m of a disc to the exact test: a robot passing a resting disc

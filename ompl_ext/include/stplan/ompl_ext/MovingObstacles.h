@@ -37,6 +37,11 @@ public:
     /** \brief Whether minimumClearance(p0, t0, p1, t1) >= 0, decided the same way but stopping at the first
         obstacle that the motion enters (the motion validator's question). */
     bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
+    /** \brief The obstacles that come within their radius of the box [lower, upper] at some time in [t0, t1] (by
+        the bounding box of each linear piece, so a few more than strictly do), in their order: what a query
+        confined to the box over that time can meet. */
+    MovingObstacles near(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper, double t0, double t1) const;
+
     /** \brief The earliest time in [t0, t1] at which the straight robot motion from (p0, t0) to (p1, t1) is strictly
         inside some obstacle's disc, or +inf if it never is. Exact for linear motion. */
     double firstContactTime(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
