@@ -12,6 +12,7 @@ PACKAGES=(
     libyaml-cpp-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     python3-matplotlib sqlite3
+    parallel
 )
 
 missing=()

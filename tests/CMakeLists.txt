@@ -96,3 +96,10 @@ add_test(NAME ReproductionQuickFigures
          COMMAND ${CMAKE_COMMAND} -E env bash -c
                  "for f in sweep_obstacles sweep_safe_distance sweep_v_max sequences trajectory_students003 trajectory_biwi_hotel; do test -s ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/figures/$f.png || { echo missing $f.png; exit 1; }; done; grep -q '| stu003 |' ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/tables.md")
 set_tests_properties(ReproductionQuickFigures PROPERTIES FIXTURES_REQUIRED reproduction)
+
+# scripts/sweep_parallel.sh: a small sweep as 4 shards under GNU parallel, merged, equal to the single run up to
+# the timing columns (docs/PARALLEL.md); then a resumed run, a refused --out and a failing shard's message.
+add_test(NAME SweepParallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_parallel_test.sh $<TARGET_FILE:stplan>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep_parallel)
+set_tests_properties(SweepParallel PROPERTIES TIMEOUT 300)

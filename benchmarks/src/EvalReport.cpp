@@ -29,6 +29,18 @@ std::string number(double value, int decimals = 6)
     return buffer;
 }
 
+/** A double as text that reads back to the same double (17 significant digits): runs_detail.csv's per-trial values,
+    from which merge recomputes runs.csv and the summaries, so that merged shards print what one run prints (fixed
+    decimals there would round a second time, moving a value that lies near a rounding boundary). */
+std::string exactNumber(double value)
+{
+    if (!std::isfinite(value))
+        return number(value);
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+    return buffer;
+}
+
 double mean(const std::vector<double> &values)
 {
     return values.empty() ? 0.0 : std::accumulate(values.begin(), values.end(), 0.0) / values.size();
@@ -239,10 +251,10 @@ void EvalReport::writeRunsDetail(std::ostream &out, const std::vector<TrialResul
     {
         const auto &r = trials[i];
         out << positions.at(i).first << ',' << positions.at(i).second << ',' << r.sweepValue << ',' << r.planner << ','
-            << r.scenario << ',' << r.trial << ',' << r.seed << ',' << number(r.startTime, 9) << ','
-            << (r.success ? 1 : 0) << ',' << outcomeName(r.outcome) << ',' << number(r.timeCost, 9) << ','
-            << number(r.pathLength, 9) << ',' << number(r.minClearance, 9) << ','
-            << number(r.meanSquaredAcceleration, 9) << ',' << r.deadlineMisses << ',' << joinNumbers(r.planMs) << ','
+            << r.scenario << ',' << r.trial << ',' << r.seed << ',' << exactNumber(r.startTime) << ','
+            << (r.success ? 1 : 0) << ',' << outcomeName(r.outcome) << ',' << exactNumber(r.timeCost) << ','
+            << exactNumber(r.pathLength) << ',' << exactNumber(r.minClearance) << ','
+            << exactNumber(r.meanSquaredAcceleration) << ',' << r.deadlineMisses << ',' << joinNumbers(r.planMs) << ','
             << joinNumbers(r.frontMs) << ',' << joinNumbers(r.backMs) << '\n';
     }
 }
