@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <map>
+#include <optional>
 #include <string_view>
 #include <system_error>
 #include <utility>
@@ -67,7 +69,7 @@ constexpr double DATASET_SAMPLE_RATE = 10.0;
 
 const char *const SIM_KEYS[] = {"obstacles", "speed_min", "speed_max", "safe_distance",
                                 "v_max",     "size",      "duration",  "world_per_trial"};
-const char *const DATASET_KEYS[] = {"period", "safe_distance", "v_max"};
+const char *const DATASET_KEYS[] = {"period", "safe_distance", "v_max", "circle"};  // circle: circleOverride
 const char *const YAML_KEYS[] = {"safe_distance", "v_max"};
 
 using detail::formatNumber;
@@ -216,19 +218,69 @@ std::string describePeriod(const Sequence &s, double period, bool periodSet)
     return text;
 }
 
+/** A boundary circle, m. */
+struct Circle
+{
+    Eigen::Vector2d center;
+    double radius;
+};
+
+/** The circle of --set circle=cx,cy,r (m), checked; the key is taken out of *overrides. */
+std::optional<Circle> circleOverride(std::map<std::string, std::string> *overrides)
+{
+    const auto it = overrides->find("circle");
+    if (it == overrides->end())
+        return std::nullopt;
+    const std::string raw = it->second;
+    overrides->erase(it);
+    std::vector<double> values;
+    std::size_t from = 0;
+    while (true)
+    {
+        const std::size_t comma = raw.find(',', from);
+        std::string_view text(raw.data() + from, (comma == std::string::npos ? raw.size() : comma) - from);
+        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+            text.remove_prefix(1);
+        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+            text.remove_suffix(1);
+        double value = 0.0;
+        const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+            !std::isfinite(value))
+            throw SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
+        values.push_back(value);
+        if (comma == std::string::npos)
+            break;
+        from = comma + 1;
+    }
+    if (values.size() != 3)
+        throw SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
+    if (std::abs(values[0]) > InputLimits::MAX_COORDINATE || std::abs(values[1]) > InputLimits::MAX_COORDINATE)
+        throw SettingError("circle", "the centre's coordinates must be within +-" +
+                                         formatNumber(InputLimits::MAX_COORDINATE) + " m, got '" + raw + "'");
+    if (!(values[2] > 0.0) || values[2] > InputLimits::MAX_LENGTH)
+        throw SettingError("circle", "the radius must be positive and at most " +
+                                         formatNumber(InputLimits::MAX_LENGTH) + " m, got " + formatNumber(values[2]));
+    return Circle{Eigen::Vector2d(values[0], values[1]), values[2]};
+}
+
 /** A shipped sequence, read from dataDirectory/eth_ucy/NAME.txt with its tabled boundary circle. */
 Scenario loadSequence(const Sequence &s, const std::string &dataDirectory, const ScenarioOptions &options)
 {
-    const auto values = parseOverrides(options, DATASET_KEYS, s.name);
+    ScenarioOptions rest = options;
+    const std::optional<Circle> given = circleOverride(&rest.overrides);
+    const auto values = parseOverrides(rest, DATASET_KEYS, s.name);
     const EthUcyReader reader = datasetReader(values, s.period);
     const double vMax = checkedVMax(values, DATASET_V_MAX);
     const std::string file =
         (std::filesystem::path(dataDirectory) / "eth_ucy" / (std::string(s.name) + ".txt")).string();
-    const Eigen::Vector2d center(s.centerX, s.centerY);
-    std::string description =
-        std::string(s.name) + ", " + describePeriod(s, reader.options().period, values.count("period") != 0) +
-        ", boundary circle centre " + formatPoint(center) + " radius " + formatNumber(s.radius) + " m";
-    return datasetScenario(s.name, reader, reader.parse(file), file, center, s.radius, vMax, std::move(description));
+    const Circle circle = given ? *given : Circle{Eigen::Vector2d(s.centerX, s.centerY), s.radius};
+    std::string description = std::string(s.name) + ", " +
+                              describePeriod(s, reader.options().period, values.count("period") != 0) +
+                              ", boundary circle centre " + formatPoint(circle.center) + " radius " +
+                              formatNumber(circle.radius) + " m" + (given ? ", given by --set circle" : "");
+    return datasetScenario(s.name, reader, reader.parse(file), file, circle.center, circle.radius, vMax,
+                           std::move(description));
 }
 
 /** A hand-written YAML scenario, with the settings safe_distance and v_max replacing the file's limits. */
@@ -243,16 +295,80 @@ Scenario loadYamlFile(const std::string &path, const ScenarioOptions &options)
     return YamlScenarioReader(o).read(path);
 }
 
-/** A boundary circle, m. */
-struct Circle
+/** The walkability rule's thresholds (docs/SEQUENCES.md): at least WALKED_BY distinct pedestrians pass within
+    WALKED_WITHIN of a start or goal, and one is within DATASET_SAFE_DISTANCE of it in at most BUSY_SHARE of the
+    10 Hz frames; radii are tried in steps of RADIUS_STEP. */
+constexpr int WALKED_BY = 10;
+constexpr double WALKED_WITHIN = 0.5;
+constexpr double BUSY_SHARE = 0.2;
+constexpr double RADIUS_STEP = 0.1;
+
+/** How a point is used by the pedestrians: the distinct pedestrians whose 10 Hz samples pass within WALKED_WITHIN
+    of it, and the share of the sequence's 10 Hz frames in which one is within DATASET_SAFE_DISTANCE. */
+struct PointUse
 {
-    Eigen::Vector2d center;
-    double radius;
+    int pedestrians{0};
+    double busyShare{0.0};
+    bool acceptable() const { return pedestrians >= WALKED_BY && busyShare <= BUSY_SHARE; }
 };
 
-/** The boundary circle fitted to a dataset: the centre of the box of the 2nd-98th percentiles of the positions,
-    radius half its smaller side. */
-Circle fittedCircle(const std::vector<EthUcyReader::Annotation> &annotations, const std::string &path)
+/** The samples of resampled tracks (all on the DATASET_SAMPLE_RATE grid) by frame number, with their pedestrians. */
+class Frames
+{
+public:
+    explicit Frames(const ext::MovingObstacles &tracks)
+    {
+        for (const ext::ObstacleTrack &track : tracks.tracks())
+            for (std::size_t i = 0; i < track.times().size(); ++i)
+            {
+                const long long frame = std::llround(track.times()[i] * DATASET_SAMPLE_RATE);
+                first_ = std::min(first_, frame);
+                last_ = std::max(last_, frame);
+                samples_.push_back({track.positions()[i], frame, track.id()});
+            }
+    }
+
+    PointUse use(const Eigen::Vector2d &p) const
+    {
+        PointUse use;
+        if (samples_.empty())
+            return use;
+        std::vector<int> passing;
+        std::vector<long long> busy;
+        for (const Sample &s : samples_)
+        {
+            const double d = (s.position - p).norm();
+            if (d < WALKED_WITHIN)
+                passing.push_back(s.id);
+            if (d < DATASET_SAFE_DISTANCE)
+                busy.push_back(s.frame);
+        }
+        std::sort(passing.begin(), passing.end());
+        std::sort(busy.begin(), busy.end());
+        use.pedestrians = static_cast<int>(std::unique(passing.begin(), passing.end()) - passing.begin());
+        const auto busyFrames = static_cast<double>(std::unique(busy.begin(), busy.end()) - busy.begin());
+        use.busyShare = busyFrames / static_cast<double>(last_ - first_ + 1);
+        return use;
+    }
+
+private:
+    struct Sample
+    {
+        Eigen::Vector2d position;
+        long long frame;
+        int id;
+    };
+    std::vector<Sample> samples_;
+    long long first_{std::numeric_limits<long long>::max()};
+    long long last_{std::numeric_limits<long long>::min()};
+};
+
+/** The boundary circle of a dataset by the shipped sequences' rule (docs/SEQUENCES.md): centred on the box of the
+    2nd-98th percentiles of the annotated positions (rounded to 1 cm), with the largest radius, a multiple of 0.1 m
+    and at most half the box's width, for which the start (centre - (R, 0)) and the goal (centre + (R, 0)) are
+    walkable and mostly free. *why gets the figures behind the choice. */
+Circle sequenceCircle(const std::vector<EthUcyReader::Annotation> &annotations, const ext::MovingObstacles &tracks,
+                      const std::string &path, std::string *why)
 {
     std::vector<double> xs;
     std::vector<double> ys;
@@ -265,29 +381,55 @@ Circle fittedCircle(const std::vector<EthUcyReader::Annotation> &annotations, co
     }
     const Eigen::Vector2d lower(percentile(xs, 0.02), percentile(ys, 0.02));
     const Eigen::Vector2d upper(percentile(xs, 0.98), percentile(ys, 0.98));
-    const double radius = 0.5 * (upper - lower).minCoeff();
-    if (!(radius > 0.0))
-        throw InputError(path +
-                         ": cannot fit a boundary circle: the box of the 2nd-98th percentiles of the "
-                         "positions has an empty side");
-    return Circle{0.5 * (lower + upper), radius};
+    const Eigen::Vector2d center = (0.5 * (lower + upper) * 100.0).array().round() / 100.0;
+    const double halfWidth = 0.5 * (upper.x() - lower.x());
+    const std::string box = "[" + formatNumber(lower.x()) + ", " + formatNumber(upper.x()) + "] x [" +
+                            formatNumber(lower.y()) + ", " + formatNumber(upper.y()) + "]";
+    const Frames frames(tracks);
+    for (int k = static_cast<int>(std::floor(halfWidth / RADIUS_STEP + 1e-9)); k >= 1; --k)
+    {
+        const double radius = k * RADIUS_STEP;
+        const PointUse start = frames.use(center - Eigen::Vector2d(radius, 0.0));
+        if (!start.acceptable())
+            continue;
+        const PointUse goal = frames.use(center + Eigen::Vector2d(radius, 0.0));
+        if (!goal.acceptable())
+            continue;
+        const auto figures = [](const PointUse &u)
+        {
+            return std::to_string(u.pedestrians) + " pedestrians within " + formatNumber(WALKED_WITHIN) + " m, " +
+                   formatNumber(100.0 * u.busyShare, "%.0f") + " % of frames within " +
+                   formatNumber(DATASET_SAFE_DISTANCE) + " m";
+        };
+        *why = "the shipped sequences' rule (docs/SEQUENCES.md): centre of the 2nd-98th percentile box " + box +
+               ", the largest radius up to half its width (" + formatNumber(halfWidth) +
+               " m) with a walkable, mostly free start (" + figures(start) + ") and goal (" + figures(goal) + ")";
+        return Circle{center, radius};
+    }
+    throw InputError(path +
+                     ": no boundary circle by the sequences' rule: no radius up to half the width of the "
+                     "2nd-98th percentile box " +
+                     box + " has a start and a goal that at least " + std::to_string(WALKED_BY) +
+                     " pedestrians pass and that are free in " + formatNumber(100.0 * (1.0 - BUSY_SHARE), "%.0f") +
+                     " % of the frames; give one with --set circle=cx,cy,r");
 }
 
-/** A dataset file in the ETH/UCY layout, with a boundary circle fitted now. */
+/** A dataset file in the ETH/UCY layout, with its boundary circle chosen now by the sequences' rule (or given). */
 Scenario loadDatasetFile(const std::string &path, const ScenarioOptions &options)
 {
-    const auto values = parseOverrides(options, DATASET_KEYS, path);
+    ScenarioOptions rest = options;
+    const std::optional<Circle> given = circleOverride(&rest.overrides);
+    const auto values = parseOverrides(rest, DATASET_KEYS, path);
     const EthUcyReader reader = datasetReader(values, DEFAULT_PERIOD);
     const double vMax = checkedVMax(values, DATASET_V_MAX);
     const std::vector<EthUcyReader::Annotation> annotations = reader.parse(path);
-    const auto [center, radius] = fittedCircle(annotations, path);
+    std::string why = "given by --set circle";
+    const Circle circle = given ? *given : sequenceCircle(annotations, reader.resample(annotations, path), path, &why);
     std::string description = "dataset " + path + ", " + formatNumber(reader.options().period, "%.3g") +
-                              " s per annotation, boundary circle centre " + formatPoint(center) + " radius " +
-                              formatNumber(radius) +
-                              " m fitted at load time (centre of the 2nd-98th percentile box of the positions, "
-                              "radius half its smaller side)";
-    return datasetScenario(std::filesystem::path(path).stem().string(), reader, annotations, path, center, radius, vMax,
-                           std::move(description));
+                              " s per annotation, boundary circle centre " + formatPoint(circle.center) + " radius " +
+                              formatNumber(circle.radius) + " m, " + why;
+    return datasetScenario(std::filesystem::path(path).stem().string(), reader, annotations, path, circle.center,
+                           circle.radius, vMax, std::move(description));
 }
 }  // namespace
 

@@ -266,7 +266,7 @@ TEST(ScenarioCatalog, SequenceOverrides)
 
     EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"obstacles", "3"}})),
                            "obstacles: not an option of scenario students003 (known: period, safe_distance, "
-                           "v_max)"));
+                           "v_max, circle)"));
     EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"period", "-1"}})), "period:"));
     EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"period", "nan"}})), "period: 'nan'"));
     EXPECT_TRUE(startsWith(errorOf("students003", withOverrides({{"v_max", "0"}})), "v_max:"));
@@ -292,43 +292,72 @@ TEST(ScenarioCatalog, UnknownName)
     }
 }
 
-TEST(ScenarioCatalog, DatasetPathGetsAFittedCircle)
+TEST(ScenarioCatalog, ADatasetFileGetsItsCircleByTheSequencesRule)
 {
-    // small_sequence.txt: x = -1, 0, 1, 2, 4, 5, 5 and y = 0, 0, 1, 1, 2, 5, 7, so the 2nd-98th percentile box is
-    // [-0.88, 5] x [0, 6.76]: centre (2.06, 3.38), radius half the smaller side, 2.94.
+    // The rule that chose the shipped circles (docs/SEQUENCES.md), applied to the shipped files as plain paths, gives
+    // back every tabled centre and radius.
+    const ScenarioCatalog catalog(DATA);
+    for (const SequenceCircle &expected : SEQUENCES)
+    {
+        SCOPED_TRACE(expected.name);
+        const ScenarioOptions options =
+            expected.name == "biwi_eth" ? withOverrides({{"period", "0.6666666666666666"}}) : ScenarioOptions();
+        const Scenario s = catalog.load(DATA + "/eth_ucy/" + expected.name + ".txt", options);
+        const WorkspaceBoundary &b = s.world.boundary();
+        ASSERT_EQ(b.shape(), WorkspaceBoundary::Shape::CIRCLE);
+        EXPECT_NEAR(b.center().x(), expected.x, 1e-9);
+        EXPECT_NEAR(b.center().y(), expected.y, 1e-9);
+        EXPECT_NEAR(b.radius(), expected.radius, 1e-9);
+        EXPECT_LT((s.start - (b.center() - Eigen::Vector2d(b.radius(), 0.0))).norm(), 1e-12);
+        // The description says which circle and why.
+        EXPECT_NE(s.description.find("the shipped sequences' rule"), std::string::npos) << s.description;
+        EXPECT_NE(s.description.find("pedestrians within 0.5 m"), std::string::npos) << s.description;
+    }
+}
+
+TEST(ScenarioCatalog, ADatasetPathReadsItsSettingsAndACircleCanBeGiven)
+{
+    // small_sequence.txt has 3 pedestrians: no start and goal that 10 pedestrians pass, so it needs a given circle.
     const std::string file = RESOURCES + "/small_sequence.txt";
-    const Scenario s = ScenarioCatalog(DATA).load(file);
+    const std::string message = errorOf(file);
+    EXPECT_TRUE(startsWith(message, file + ": no boundary circle by the sequences' rule")) << message;
+    EXPECT_NE(message.find("--set circle=cx,cy,r"), std::string::npos) << message;
+
+    const Scenario s = ScenarioCatalog(DATA).load(file, withOverrides({{"circle", "2, 3.5,2.5"}}));
     EXPECT_EQ(s.name, "small_sequence");
     const WorkspaceBoundary &b = s.world.boundary();
     ASSERT_EQ(b.shape(), WorkspaceBoundary::Shape::CIRCLE);
-    EXPECT_NEAR(b.center().x(), 2.06, 1e-12);
-    EXPECT_NEAR(b.center().y(), 3.38, 1e-12);
-    EXPECT_NEAR(b.radius(), 2.94, 1e-12);
-    EXPECT_LT((s.start - Eigen::Vector2d(2.06 - 2.94, 3.38)).norm(), 1e-12);
-    EXPECT_LT((s.goal - Eigen::Vector2d(2.06 + 2.94, 3.38)).norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(b.center().x(), 2.0);
+    EXPECT_DOUBLE_EQ(b.center().y(), 3.5);
+    EXPECT_DOUBLE_EQ(b.radius(), 2.5);
+    EXPECT_LT((s.start - Eigen::Vector2d(-0.5, 3.5)).norm(), 1e-12);
+    EXPECT_LT((s.goal - Eigen::Vector2d(4.5, 3.5)).norm(), 1e-12);
     EXPECT_DOUBLE_EQ(s.limits.vMax, 1.5);
     EXPECT_DOUBLE_EQ(s.limits.safeDistance, 0.4);
     EXPECT_EQ(s.world.groundTruth().size(), 3u);
     EXPECT_DOUBLE_EQ(s.world.timeEnd(), 2.0);  // 0.4 s per annotation
     EXPECT_DOUBLE_EQ(s.trialTimeBegin, 0.0);
     EXPECT_DOUBLE_EQ(s.trialTimeEnd, 0.0);  // shorter than 30 s
-    EXPECT_NE(s.description.find("fitted"), std::string::npos) << s.description;
+    EXPECT_NE(s.description.find("given by --set circle"), std::string::npos) << s.description;
 
-    const Scenario slow = ScenarioCatalog(DATA).load(file, withOverrides({{"period", "1"}, {"v_max", "0.8"}}));
+    const Scenario slow =
+        ScenarioCatalog(DATA).load(file, withOverrides({{"period", "1"}, {"v_max", "0.8"}, {"circle", "2,3,2"}}));
     EXPECT_DOUBLE_EQ(slow.world.timeEnd(), 5.0);
     EXPECT_DOUBLE_EQ(slow.limits.vMax, 0.8);
 
-    // The shipped tables' centres follow the same rule (their radii follow the walkability rule instead).
-    const Scenario s3 = ScenarioCatalog(DATA).load(DATA + "/eth_ucy/students003.txt");
-    EXPECT_EQ(s3.name, "students003");
-    EXPECT_NEAR(s3.world.boundary().center().x(), 7.73, 0.005);
-    EXPECT_NEAR(s3.world.boundary().center().y(), 7.05, 0.005);
-    EXPECT_NEAR(s3.world.boundary().radius(), 5.93, 0.005);
+    // A shipped sequence takes a given circle too.
+    const Scenario given = ScenarioCatalog(DATA).load("students003", withOverrides({{"circle", "7,7,5"}}));
+    EXPECT_DOUBLE_EQ(given.world.boundary().radius(), 5.0);
 
-    // Errors in the file keep naming it.
-    const std::string message = errorOf(RESOURCES + "/bad_number.txt");
-    EXPECT_TRUE(startsWith(message, RESOURCES + "/bad_number.txt:2: ")) << message;
-    EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"size", "3"}})), "size: not an option"));
+    // Bad circles name the setting; errors in the file keep naming it.
+    for (const char *bad : {"1,2", "1,2,3,4", "1,x,3", "1,2,0", "1,2,-1", "", "1,2,inf"})
+    {
+        const std::string m = errorOf(file, withOverrides({{"circle", bad}}));
+        EXPECT_TRUE(startsWith(m, "circle: ")) << bad << ": " << m;
+    }
+    const std::string badFile = errorOf(RESOURCES + "/bad_number.txt", withOverrides({{"circle", "0,0,1"}}));
+    EXPECT_TRUE(startsWith(badFile, RESOURCES + "/bad_number.txt:2: ")) << badFile;
+    EXPECT_TRUE(startsWith(errorOf(file, withOverrides({{"size", "3"}, {"circle", "0,0,1"}})), "size: not an option"));
 }
 
 TEST(ScenarioCatalog, YamlPathWithOverrides)
