@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "ConfiguredPlanner.h"
@@ -67,42 +68,76 @@ void addSnapshotProperties(const ompl::base::PlannerPtr &planner, std::size_t sn
 {
     planners::OptimizingPlanner::addRunProperties(planner, run);
     run["snapshot INTEGER"] = std::to_string(snapshot);
-    run["snapshot_time REAL"] = ompl::toString(t);
-    if (run.count("front_end_time REAL") == 0)
+    run["snapshot_time_s REAL"] = ompl::toString(t);
+    if (run.count("front_end_time_s REAL") == 0)
     {
-        run["front_end_time REAL"] = run["time REAL"];
-        run["back_end_time REAL"] = "0";
+        run["front_end_time_s REAL"] = run["time REAL"];
+        run["back_end_time_s REAL"] = "0";
     }
 }
 
-/** The run properties of the returned path: its minimum clearance from the predicted obstacles (through the motion
-    validator) and from the true ones, and, for an exact solution, its arrival time after the snapshot time t. */
+/** The run properties of the returned path: its metric length; its minimum clearance (distance minus the safe
+    distance, m; negative inside a disc) from the predicted obstacles (through the motion validator), from the true
+    motion of the obstacles the planner was given, from every true obstacle, including those that appear later, and
+    from every true obstacle over the path's first second (FIRST_SECOND); and, for an exact solution, its arrival time
+   after the snapshot time t. */
+/** How much of a path true_min_clearance_1s_m looks at, s. */
+constexpr double FIRST_SECOND = 1.0;
+
 void addPathProperties(const ext::StateTimeSetup &setup, const ext::StateTimeMotionValidator *validator,
                        const ext::World &world, double t, ompl::tools::Benchmark::RunProperties &run)
 {
+    double length = 0.0;
     double clearance = std::numeric_limits<double>::infinity();
+    double seenClearance = std::numeric_limits<double>::infinity();
     double trueClearance = std::numeric_limits<double>::infinity();
+    double firstSecondClearance = std::numeric_limits<double>::infinity();
     double arrival = std::numeric_limits<double>::quiet_NaN();
     if (setup.haveSolutionPath())
     {
         const auto &path = setup.getSolutionPath();
         const auto &truth = world.groundTruth();
+        std::set<int> seen;  // the obstacles the planner was given (predicted, or the oracle's true window)
+        for (const auto &track : setup.getEnvironment()->obstacles().tracks())
+            seen.insert(track.id());
+        ext::MovingObstacles seenTruth;
+        for (const auto &track : truth.tracks())
+            if (seen.count(track.id()) != 0)
+                seenTruth.add(track);
         for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
         {
             const auto *a = path.getState(i)->as<StateTimeSpace::StateType>();
             const auto *b = path.getState(i + 1)->as<StateTimeSpace::StateType>();
+            length += (b->position() - a->position()).norm();
             if (validator)
                 clearance = std::min(clearance, validator->minimumClearance(a, b));
-            trueClearance =
-                std::min({trueClearance, truth.minimumClearance(a->position(), a->time(), b->position(), b->time()),
-                          world.staticObstacles().minimumClearance(a->position(), b->position())});
+            const double polygons = world.staticObstacles().minimumClearance(a->position(), b->position());
+            seenClearance =
+                std::min({seenClearance, seenTruth.minimumClearance(a->position(), a->time(), b->position(), b->time()),
+                          polygons});
+            trueClearance = std::min(
+                {trueClearance, truth.minimumClearance(a->position(), a->time(), b->position(), b->time()), polygons});
+            // The first second: what a closed loop executes of this plan, at most, before it has replanned ten times.
+            const double until = t + FIRST_SECOND;
+            if (a->time() < until)
+            {
+                const double tb = std::min(b->time(), until);
+                const double share = b->time() > a->time() ? (tb - a->time()) / (b->time() - a->time()) : 1.0;
+                const Eigen::Vector2d pb = a->position() + share * (b->position() - a->position());
+                firstSecondClearance =
+                    std::min({firstSecondClearance, truth.minimumClearance(a->position(), a->time(), pb, tb),
+                              world.staticObstacles().minimumClearance(a->position(), pb)});
+            }
         }
         if (setup.haveExactSolutionPath())
             arrival = path.getState(path.getStateCount() - 1)->as<StateTimeSpace::StateType>()->time() - t;
     }
-    run["min_clearance REAL"] = real(clearance);
-    run["true_min_clearance REAL"] = real(trueClearance);
-    run["arrival_time REAL"] = real(arrival);
+    run["path_length_m REAL"] = real(length);
+    run["min_clearance_m REAL"] = real(clearance);
+    run["true_min_clearance_m REAL"] = real(seenClearance);
+    run["true_min_clearance_all_m REAL"] = real(trueClearance);
+    run["true_min_clearance_1s_m REAL"] = real(firstSecondClearance);
+    run["arrival_time_s REAL"] = real(arrival);
 }
 
 /** OMPL's log text of an experiment. Debian's OMPL writes "OMPL version " with an empty version: the real one goes
@@ -153,8 +188,8 @@ BenchmarkSummaryRow summarise(const ompl::tools::Benchmark::PlannerExperiment &e
         row.solved += solved ? 1 : 0;
         row.approximate += !solved && value("approximate solution BOOLEAN") == "1" ? 1 : 0;
         row.meanTime += std::stod(value("time REAL").empty() ? "0" : value("time REAL"));
-        if (solved && !value("arrival_time REAL").empty())
-            row.meanArrivalTime += std::stod(value("arrival_time REAL"));
+        if (solved && !value("arrival_time_s REAL").empty())
+            row.meanArrivalTime += std::stod(value("arrival_time_s REAL"));
     }
     if (row.runs > 0)
         row.meanTime /= row.runs;

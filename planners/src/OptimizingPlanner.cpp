@@ -306,14 +306,14 @@ void OptimizingPlanner::addRunProperties(const ompl::base::PlannerPtr &planner,
     if (optimizing == nullptr)
         return;
     const TrajectoryOptimizer::Summary &summary = optimizing->getLastSummary();
-    properties["front_end_time REAL"] = number(optimizing->getLastFrontEndMs() / 1000.0);
-    properties["back_end_time REAL"] = number(optimizing->getLastBackEndMs() / 1000.0);
+    properties["front_end_time_s REAL"] = number(optimizing->getLastFrontEndMs() / 1000.0);
+    properties["back_end_time_s REAL"] = number(optimizing->getLastBackEndMs() / 1000.0);
     properties["back_end_cost REAL"] = number(summary.finalCost);
     properties["back_end_initial_cost REAL"] = number(summary.initialCost);
     properties["back_end_iterations INTEGER"] = std::to_string(summary.iterations);
     properties["back_end_fallback BOOLEAN"] = summary.fellBack ? "1" : "0";
     properties["back_end_input_valid BOOLEAN"] = summary.inputValid ? "1" : "0";
-    properties["back_end_mean_sq_accel REAL"] = number(summary.outputMeanSquaredAcceleration);
-    properties["back_end_input_mean_sq_accel REAL"] = number(summary.inputMeanSquaredAcceleration);
+    properties["back_end_mean_sq_accel_m2_s4 REAL"] = number(summary.outputMeanSquaredAcceleration);
+    properties["back_end_input_mean_sq_accel_m2_s4 REAL"] = number(summary.inputMeanSquaredAcceleration);
 }
 }  // namespace stplan::planners

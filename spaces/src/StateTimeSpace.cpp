@@ -22,7 +22,7 @@ StateTimeSpace::StateTimeSpace() : StateTimeSpace(Options()) {}
 
 StateTimeSpace::StateTimeSpace(const Options &options) : vMax_(options.vMax)
 {
-    setName("StateTime" + getName());
+    setName("StateTimeSpace");  // what Planner Arena and OMPL's logs show (not the CompoundSpace<N> default)
     type_ = ompl::base::STATE_SPACE_TYPE_COUNT + 17;  // a type id of our own, outside OMPL's enumeration
 
     requireFinite(options.velocityWeight, "velocityWeight");

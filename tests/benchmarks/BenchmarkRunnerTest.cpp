@@ -129,9 +129,14 @@ TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerAren
 
     const std::string text = readFile(log);
     EXPECT_EQ(text.rfind("OMPL version 1.5.2\n", 0), 0u) << text.substr(0, 40);
-    for (const char *property : {"front_end_time REAL", "back_end_time REAL", "min_clearance REAL", "arrival_time REAL",
-                                 "snapshot INTEGER", "snapshot_time REAL"})
+    for (const char *property :
+         {"front_end_time_s REAL", "back_end_time_s REAL", "path_length_m REAL", "min_clearance_m REAL",
+          "true_min_clearance_m REAL", "true_min_clearance_all_m REAL", "true_min_clearance_1s_m REAL",
+          "arrival_time_s REAL", "snapshot INTEGER", "snapshot_time_s REAL"})
         EXPECT_NE(text.find(std::string("\n") + property + "\n"), std::string::npos) << property;
+    // The state space has a name of its own, not OMPL's CompoundSpace<N>.
+    EXPECT_NE(text.find("StateTimeSpace"), std::string::npos);
+    EXPECT_EQ(text.find("CompoundSpace"), std::string::npos);
     EXPECT_NE(text.find("range = 2"), std::string::npos);  // the declared settings, as set
 
     if (!std::filesystem::exists(STATISTICS))
@@ -144,9 +149,17 @@ TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerAren
     EXPECT_NE(query(db, "SELECT settings FROM plannerConfigs WHERE name = 'geometric_RRTConnect'").find("range"),
               std::string::npos);
     EXPECT_EQ(query(db, "SELECT count(*) FROM runs"), "6\n");
-    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE front_end_time IS NULL OR back_end_time IS NULL"), "0\n");
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE front_end_time_s IS NULL OR back_end_time_s IS NULL"), "0\n");
     EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE correct_solution = 0"), "0\n");
-    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE solved = 1 AND arrival_time IS NULL"), "0\n");
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE solved = 1 AND arrival_time_s IS NULL"), "0\n");
+    // Metres, not the state space's weighted length: a solved run covers at least the start-goal distance (10 m in
+    // the simulation, less the goal tolerance), and OMPL's length adds 1.5 x its duration on top.
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE solved = 1 AND path_length_m < 9.5"), "0\n");
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE solved = 1 AND path_length_m >= solution_length"), "0\n");
+    // The obstacles the planner was given are a subset of all: their clearance cannot be the smaller one.
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE true_min_clearance_m < true_min_clearance_all_m"), "0\n");
+    // and the first second is part of the whole path.
+    EXPECT_EQ(query(db, "SELECT count(*) FROM runs WHERE true_min_clearance_1s_m < true_min_clearance_all_m"), "0\n");
     // Planner Arena reads these tables; progress rows exist only for planners reporting progress properties.
     EXPECT_EQ(query(db,
                     "SELECT count(*) FROM sqlite_master WHERE name IN "

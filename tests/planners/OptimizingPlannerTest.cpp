@@ -178,7 +178,7 @@ TEST(OptimizingPlanner, AddsBackEndPropertiesToOmplBenchmarkRuns)
     ASSERT_EQ(optimized.runs.size(), 2u);
     for (const auto &run : optimized.runs)
     {
-        for (const char *key : {"front_end_time REAL", "back_end_time REAL", "back_end_cost REAL",
+        for (const char *key : {"front_end_time_s REAL", "back_end_time_s REAL", "back_end_cost REAL",
                                 "back_end_iterations INTEGER", "back_end_fallback BOOLEAN"})
             EXPECT_EQ(run.count(key), 1u) << key;
         for (const auto &[key, value] : run)
@@ -187,11 +187,11 @@ TEST(OptimizingPlanner, AddsBackEndPropertiesToOmplBenchmarkRuns)
                                endsWith(key, " ENUM") || endsWith(key, " VARCHAR(128)");
             EXPECT_TRUE(typed) << key;
         }
-        EXPECT_GT(std::stod(run.at("back_end_time REAL")), 0.0);
+        EXPECT_GT(std::stod(run.at("back_end_time_s REAL")), 0.0);
         EXPECT_EQ(run.at("back_end_fallback BOOLEAN"), "0");
     }
     // Other planners' runs are left alone.
-    EXPECT_EQ(experiment.planners[1].runs.at(0).count("back_end_time REAL"), 0u);
+    EXPECT_EQ(experiment.planners[1].runs.at(0).count("back_end_time_s REAL"), 0u);
 }
 
 namespace

@@ -63,13 +63,19 @@ struct BenchmarkSummaryRow
     snapshot time, the obstacles as observed then and predicted at constant velocity (or their true future with the
     oracle option), the goal position as goal. Every registered planner can be benchmarked by name.
 
-    Besides OMPL's own run properties, every run gets (through the post-run event):
-    - `snapshot INTEGER`, `snapshot_time REAL`: which query it was;
-    - `front_end_time REAL`, `back_end_time REAL` (s): taken from the planner's PlannerData properties of the same
-      names when it reports them (a front end followed by an optimizer), otherwise the run's whole time and 0;
-    - `min_clearance REAL` (m): the exact minimum over the returned path of the distance to a predicted obstacle
-      centre minus its safe distance; `true_min_clearance REAL`: the same against the ground truth;
-    - `arrival_time REAL` (s): arrival at the goal after the snapshot time, for exact solutions.
+    Besides OMPL's own run properties, every run gets (through the post-run event; each name carries its unit):
+    - `snapshot INTEGER`, `snapshot_time_s REAL`: which query it was;
+    - `front_end_time_s REAL`, `back_end_time_s REAL`: OptimizingPlanner::addRunProperties's split for an `X+TESDF`
+      planner, otherwise the run's whole time and 0;
+    - `path_length_m REAL`: the returned path's length in the plane (OMPL's `solution length` is the state space's
+      weighted distance, position + 1.5 x time + 0.1 x velocity, not metres);
+    - `min_clearance_m REAL`: the exact minimum over the returned path of the distance to an obstacle centre minus
+      its safe distance (negative: inside a safe disc), against the obstacles the planner was given (the prediction,
+      or the oracle's truth) and the static polygons; `true_min_clearance_m REAL`: the same against the true motion
+      of those obstacles (negative: the prediction was wrong where it mattered); `true_min_clearance_all_m REAL`:
+      against every true obstacle, including pedestrians that appear after the snapshot, which no planner can know;
+      `true_min_clearance_1s_m REAL`: the latter over the path's first second (what a closed loop executes of it);
+    - `arrival_time_s REAL`: arrival at the goal after the snapshot time, for exact solutions.
     Empty values (no path, no obstacle) become NULL in the database.
 
     The log's first line carries the real OMPL version ("OMPL version 1.5.2"), which Debian's build leaves empty. */

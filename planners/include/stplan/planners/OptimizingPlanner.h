@@ -126,11 +126,11 @@ public:
     std::size_t getFallbackCount() const { return fallbackCount_; }
 
     /** \brief An ompl::tools::Benchmark post-run event: for an OptimizingPlanner, adds the last solve's front-end
-        and back-end times and the back end's figures to the run's properties ("front_end_time REAL",
-        "back_end_time REAL", "back_end_cost REAL", "back_end_initial_cost REAL", "back_end_iterations INTEGER",
-        "back_end_fallback BOOLEAN", "back_end_input_valid BOOLEAN", "back_end_mean_sq_accel REAL",
-        "back_end_input_mean_sq_accel REAL"; times in s as OMPL's own "time REAL"); leaves other planners' runs
-        alone. Attach with benchmark.setPostRunEvent(&OptimizingPlanner::addRunProperties). */
+        and back-end times and the back end's figures to the run's properties ("front_end_time_s REAL",
+        "back_end_time_s REAL", "back_end_cost REAL", "back_end_initial_cost REAL", "back_end_iterations INTEGER",
+        "back_end_fallback BOOLEAN", "back_end_input_valid BOOLEAN", "back_end_mean_sq_accel_m2_s4 REAL",
+        "back_end_input_mean_sq_accel_m2_s4 REAL"; each name with its unit, the costs unitless); leaves other planners'
+       runs alone. Attach with benchmark.setPostRunEvent(&OptimizingPlanner::addRunProperties). */
     static void addRunProperties(const ompl::base::PlannerPtr &planner, std::map<std::string, std::string> &properties);
 
 private:
