@@ -5,10 +5,9 @@ their safe distance C_s (red while the robot touches or is inside one) with thei
 path so far, the time and the current clearance, in the workspace with the start, the goal and its tolerance
 circle.
 
-Only trials 0-2 have their obstacles recorded (scenes.csv); another trial is drawn without them. The outputs do not
-hold the plan of each cycle, so the robot's current plan is drawn only when the folder has a plans.csv (not written
-by stplan today; the columns it would need: sweep_value,planner,scenario,trial,plan_t,t,x,y, one row per waypoint
-of the plan made at time plan_t).
+Only trials 0-2 have their obstacles recorded (scenes.csv) and their plans (plans.csv: a row per waypoint of the
+plan made at plan_t, with used = 1 when the robot executed it); another trial is drawn without them. The robot's
+current plan is the last executed one made at or before the frame's time.
 
 Usage: /usr/bin/python3 scripts/animate_trial.py RESULTS_DIR --planner P --trial K [--out FILE.gif] [--fps N]
            [--setting VALUE] [--max-frames N]
@@ -66,13 +65,15 @@ def frame_times(t0, t1, max_frames, period=0.1):
 
 
 def load_plans(directory, setting, parameter, planner, trial):
-    """The plans of every cycle from plans.csv, if the folder has one: a list of (plan_t, t, x, y arrays)."""
+    """The executed plans of every cycle from plans.csv, if the folder has one: a list of (plan_t, t, x, y arrays)
+    (a plan that came late under the realtime option, used = 0, was not executed and is left out)."""
     path = os.path.join(directory, "plans.csv")
     if not os.path.exists(path):
         return None
     by_cycle = defaultdict(list)
     for r in read_csv(path):
-        if r["planner"] == planner and int(r["trial"]) == trial and setting_of(r, parameter) == setting:
+        if (r["planner"] == planner and int(r["trial"]) == trial and setting_of(r, parameter) == setting
+                and r.get("used", "1") == "1"):
             by_cycle[float(r["plan_t"])].append((float(r["t"]), float(r["x"]), float(r["y"])))
     return [(plan_t, *np.array(sorted(v)).T) for plan_t, v in sorted(by_cycle.items())]
 
@@ -132,7 +133,7 @@ def main():
     c_s = geometry["safe_distance"] or 0.0
     plans = load_plans(directory, setting, parameter, args.planner, args.trial)
     if plans is None:
-        print("animate_trial: the folder has no plans.csv (stplan does not write the plan of each cycle); "
+        print("animate_trial: the folder has no plans.csv (written by stplan since plans.csv was added); "
               "drawing the executed path only", file=sys.stderr)
 
     t, x, y = path

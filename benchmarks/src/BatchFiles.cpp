@@ -140,8 +140,9 @@ std::string sortedText(const char *header, std::vector<KeyedLine> lines)
 
 const char *TRAJECTORY_HEADER = "sweep_value,planner,scenario,trial,t,x,y";
 const char *SCENE_HEADER = "sweep_value,scenario,trial,id,t,x,y";
-/** Trials per setting whose true obstacles scenes.csv records. */
-constexpr int SCENE_TRIALS = 3;
+const char *PLAN_HEADER = "sweep_value,planner,scenario,trial,plan_t,used,t,x,y";
+/** Trials per setting whose true obstacles scenes.csv records (and whose plans plans.csv does). */
+constexpr int SCENE_TRIALS = TrialResult::PLANNED_TRIALS;
 
 /** The first `count` fields of a line of trajectories.csv (4: sweep value, planner, scenario, trial) or of
     scenes.csv (3: sweep value, scenario, trial), joined: the key that finds the trial a line belongs to. */
@@ -317,50 +318,61 @@ std::vector<PlacedTrial> readTrials(const std::vector<std::string> &shards, cons
     return all;
 }
 
-/** Where the lines of trajectories.csv and scenes.csv go in a merge: the canonical rank of the trial they belong
-    to, found by the key their first fields spell. */
+/** Where the lines of trajectories.csv, plans.csv and scenes.csv go in a merge: the canonical rank of the trial
+    they belong to, found by the key their first fields spell. */
 struct LineRanks
 {
     std::map<std::string, std::size_t> trajectory;
     std::map<std::string, std::size_t> scene;
 };
 
-/** The lines of one shard's trajectories.csv (or scenes.csv), each with the rank of its trial. */
-void readKeyedLines(const std::string &shard, bool scenes, const LineRanks &ranks, std::size_t &order,
+/** One of the per-trial line files: its name, header, fields per line, and how many leading fields key its trial
+    (in which of LineRanks's maps). */
+struct LineFile
+{
+    const char *name;
+    const char *header;
+    std::size_t fields;
+    std::size_t keyFields;
+    bool scene;
+};
+const LineFile TRAJECTORIES{"trajectories.csv", TRAJECTORY_HEADER, 7, 4, false};
+const LineFile PLANS{"plans.csv", PLAN_HEADER, 9, 4, false};
+const LineFile SCENES{"scenes.csv", SCENE_HEADER, 7, 3, true};
+
+/** The lines of one shard's file, each with the rank of its trial. */
+void readKeyedLines(const std::string &shard, const LineFile &file, const LineRanks &ranks, std::size_t &order,
                     std::vector<KeyedLine> &lines)
 {
-    const std::string file = scenes ? "scenes.csv" : "trajectories.csv";
-    auto in = openForReading(shard, file);
+    auto in = openForReading(shard, file.name);
     std::string line;
-    if (!std::getline(in, line) || line != (scenes ? SCENE_HEADER : TRAJECTORY_HEADER))
-        throw InputError(shard + "/" + file + ":1: unexpected header");
+    if (!std::getline(in, line) || line != file.header)
+        throw InputError(shard + "/" + file.name + ":1: unexpected header");
     for (int lineNumber = 2; std::getline(in, line); ++lineNumber)
     {
         if (line.empty())
             continue;
         const auto fields = detail::splitFields(line, ',');
-        if (fields.size() != 7)
-            throw InputError(shard + "/" + file + ":" + std::to_string(lineNumber) + ": expected 7 fields, found " +
-                             std::to_string(fields.size()));
-        const auto &rank = scenes ? ranks.scene : ranks.trajectory;
-        const auto it = rank.find(joinFields(fields, scenes ? 3 : 4));
+        if (fields.size() != file.fields)
+            throw InputError(shard + "/" + file.name + ":" + std::to_string(lineNumber) + ": expected " +
+                             std::to_string(file.fields) + " fields, found " + std::to_string(fields.size()));
+        const auto &rank = file.scene ? ranks.scene : ranks.trajectory;
+        const auto it = rank.find(joinFields(fields, file.keyFields));
         lines.push_back({it == rank.end() ? 0 : it->second, order++, line});
     }
 }
 
-/** Trajectories and scenes of all shards, re-ordered as the single run writes them. */
+/** Trajectories, plans and scenes of all shards, re-ordered as the single run writes them. */
 void writeMergedLines(StagedFolder &folder, const std::vector<std::string> &shards, const LineRanks &ranks)
 {
-    std::vector<KeyedLine> trajectoryLines;
-    std::vector<KeyedLine> sceneLines;
-    std::size_t order = 0;
-    for (const auto &shard : shards)
+    for (const LineFile *file : {&TRAJECTORIES, &PLANS, &SCENES})
     {
-        readKeyedLines(shard, false, ranks, order, trajectoryLines);
-        readKeyedLines(shard, true, ranks, order, sceneLines);
+        std::vector<KeyedLine> lines;
+        std::size_t order = 0;
+        for (const auto &shard : shards)
+            readKeyedLines(shard, *file, ranks, order, lines);
+        folder.write(file->name, sortedText(file->header, std::move(lines)));
     }
-    folder.write("trajectories.csv", sortedText(TRAJECTORY_HEADER, std::move(trajectoryLines)));
-    folder.write("scenes.csv", sortedText(SCENE_HEADER, std::move(sceneLines)));
 }
 
 /** trajectories.csv: the executed path of every trial. */
@@ -373,6 +385,21 @@ std::string trajectoriesText(const std::vector<TrialResult> &results)
             trajectories << r.sweepValue << ',' << r.planner << ',' << r.scenario << ',' << r.trial << ','
                          << format(w.z()) << ',' << format(w.x()) << ',' << format(w.y()) << '\n';
     return trajectories.str();
+}
+
+/** plans.csv: every planning call's plan in the trials that record them (TrialResult::PLANNED_TRIALS), one line
+    per waypoint: when the call was made, whether the robot executed the plan, and the waypoint. */
+std::string plansText(const std::vector<TrialResult> &results)
+{
+    std::ostringstream plans;
+    plans << PLAN_HEADER << '\n';
+    for (const auto &r : results)
+        for (const auto &plan : r.plans)
+            for (const auto &w : plan.waypoints)
+                plans << r.sweepValue << ',' << r.planner << ',' << r.scenario << ',' << r.trial << ','
+                      << format(plan.time) << ',' << (plan.used ? 1 : 0) << ',' << format(w.z()) << ',' << format(w.x())
+                      << ',' << format(w.y()) << '\n';
+    return plans.str();
 }
 
 /** scenes.csv: the true obstacles of the first SCENE_TRIALS trials of every setting, every 0.2 s, written by the job
@@ -426,6 +453,7 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
     writeOutputs(folder, parameter, EvalOptionTable::record(batch.settings().front().options) + batchIdentity(batch),
                  results, positions, rows);
     folder.write("trajectories.csv", trajectoriesText(results));
+    folder.write("plans.csv", plansText(results));
     folder.write("scenes.csv", scenesText(batch, jobs, results));
     folder.commit();
     return rows;

@@ -131,6 +131,18 @@ public:
         const bool hasPath = (status == ompl::base::PlannerStatus::EXACT_SOLUTION ||
                               status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) &&
                              pdef->hasSolution();
+        if (result_.trial < TrialResult::PLANNED_TRIALS)
+        {
+            PlannedPath planned;
+            planned.time = t_;
+            if (hasPath)
+                for (const auto *state : pdef->getSolutionPath()->as<PathGeometric>()->getStates())
+                {
+                    const auto *s = state->as<spaces::StateTimeSpace::StateType>();
+                    planned.waypoints.emplace_back(s->position().x(), s->position().y(), s->time());
+                }
+            result_.plans.push_back(std::move(planned));
+        }
         return {ms, hasPath ? pdef->getSolutionPath() : nullptr};
     }
 
@@ -143,7 +155,11 @@ public:
         if (late)
             ++result_.deadlineMisses;
         else if (call.path)
+        {
             currentPlan_ = std::make_unique<PathGeometric>(*call.path->as<PathGeometric>());
+            if (!result_.plans.empty() && result_.trial < TrialResult::PLANNED_TRIALS)
+                result_.plans.back().used = true;
+        }
         else
         {
             result_.outcome = Outcome::PLANNER_FAILURE;

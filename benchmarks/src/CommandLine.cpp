@@ -257,7 +257,7 @@ int runBatch(const BatchArguments &arguments, std::vector<EvalSetting> settings,
     const auto rows = BatchFiles::write(arguments.out, parameter, batch, jobs, results);
     EvalReport::printTable(std::cout, rows);
     std::cerr << command << ": wrote " << arguments.out
-              << "/runs.csv, summary.csv, summary_full.csv, runs_detail.csv, trajectories.csv, scenes.csv\n";
+              << "/runs.csv, summary.csv, summary_full.csv, runs_detail.csv, trajectories.csv, plans.csv, scenes.csv\n";
     return 0;
 }
 

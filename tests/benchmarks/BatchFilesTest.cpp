@@ -87,7 +87,7 @@ TEST(BatchFiles, MergedShardsEqualTheSingleRun)
         EXPECT_EQ(withoutColumns(readFile(singleDirectory / file), TIMING),
                   withoutColumns(readFile(mergedDirectory / file), TIMING))
             << file;
-    for (const char *file : {"trajectories.csv", "scenes.csv"})
+    for (const char *file : {"trajectories.csv", "plans.csv", "scenes.csv"})
         EXPECT_EQ(readFile(singleDirectory / file), readFile(mergedDirectory / file)) << file;
     // A shard holds only its slice: 2 settings x 2 planners x 4 trials = 16 jobs, 6 in shard 0 (jobs 0, 3, ...).
     const std::string shard0 = readFile(std::filesystem::path(shardDirectories[0]) / "runs.csv");
@@ -159,7 +159,7 @@ TEST(BatchFiles, OutputReplacesWhatIsThereWithWholeFiles)
     // With a slash after the name, the staging folder is still beside the folder, not in it.
     const auto run = quickEval(directory.string() + "/");
     ASSERT_EQ(run.code, 0) << run.errors;
-    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(directory), std::filesystem::directory_iterator()), 7);
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(directory), std::filesystem::directory_iterator()), 8);
     ASSERT_FALSE(std::filesystem::is_symlink(directory / "runs.csv"));
     const std::string runs = readFile(directory / "runs.csv");
     EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 3) << runs;

@@ -52,6 +52,32 @@ TEST(ClosedLoopRunner, EmptyWorldReachesTheGoalInTheShortestTime)
     EXPECT_NEAR(result.meanSquaredAcceleration, 18.0 * 18.0 / cycles, 1e-6);
 }
 
+TEST(ClosedLoopRunner, TheFirstTrialsRecordEveryPlanningCallsPlan)
+{
+    // plans.csv's source: one plan per planning call, made at the robot's state then and executed (realtime off),
+    // for trials 0-2 only.
+    const scenarios::Scenario scenario = emptySquare();
+    const auto registry = planners::PlannerRegistry::withDefaults();
+    const ClosedLoopRunner runner(scenario, registry, EvalOptions());
+    const auto first = runner.runTrial("Straight", 0, 1);
+    ASSERT_EQ(first.plans.size(), first.planMs.size());
+    ASSERT_GE(first.plans.size(), 50u);
+    for (std::size_t k = 0; k < first.plans.size(); ++k)
+    {
+        const auto &plan = first.plans[k];
+        EXPECT_TRUE(plan.used) << k;
+        EXPECT_NEAR(plan.time, first.startTime + 0.1 * static_cast<double>(k), 1e-9) << k;
+        ASSERT_GE(plan.waypoints.size(), 2u) << k;
+        // It starts where the robot was then (on its executed path) and moves forward in time to the goal.
+        EXPECT_NEAR(plan.waypoints.front().z(), plan.time, 1e-9) << k;
+        EXPECT_LT((plan.waypoints.front().head<2>() - first.executed[k].head<2>()).norm(), 1e-9) << k;
+        for (std::size_t i = 1; i < plan.waypoints.size(); ++i)
+            EXPECT_GT(plan.waypoints[i].z(), plan.waypoints[i - 1].z()) << k << " " << i;
+        EXPECT_LT((plan.waypoints.back().head<2>() - scenario.goal).norm(), 0.31) << k;
+    }
+    EXPECT_TRUE(runner.runTrial("Straight", stplan::benchmarks::TrialResult::PLANNED_TRIALS, 1).plans.empty());
+}
+
 namespace
 {
 /** A pedestrian stands beside the robot's line, then steps onto it within one control period: at 10 Hz the

@@ -3,8 +3,8 @@
 // merged. Any input either merges or raises stplan::InputError; anything else (another exception, a crash, a
 // sanitizer report, a hang) is a defect.
 //
-// An input is up to four parts separated by a form feed (0x0C): the second shard's runs_detail.csv, batch.info,
-// trajectories.csv and scenes.csv, in this order; a part not given keeps the shard's real file.
+// An input is up to five parts separated by a form feed (0x0C): the second shard's runs_detail.csv, batch.info,
+// trajectories.csv, scenes.csv and plans.csv, in this order; a part not given keeps the shard's real file.
 #include <unistd.h>
 
 #include <cstddef>
@@ -23,7 +23,7 @@ namespace
 {
 namespace fs = std::filesystem;
 
-const char *const SHARD_FILES[] = {"runs_detail.csv", "batch.info", "trajectories.csv", "scenes.csv"};
+const char *const SHARD_FILES[] = {"runs_detail.csv", "batch.info", "trajectories.csv", "scenes.csv", "plans.csv"};
 
 /** The two shards, written once per process into a folder of its own (removed at exit), and the second shard's
     real files, restored before every input. */

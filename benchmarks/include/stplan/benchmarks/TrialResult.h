@@ -19,9 +19,21 @@ enum class Outcome
 /** \brief "goal", "collision", "timeout" or "planner_failure", as written in runs.csv. */
 const char *outcomeName(Outcome outcome);
 
-/** \brief One closed-loop trial: a row of runs.csv, plus the executed path. */
+/** \brief The plan one planning call returned: (x, y, t) waypoints, and whether the robot executed it (with the
+    realtime option a late plan is not used). */
+struct PlannedPath
+{
+    double time{0.0};
+    bool used{false};
+    std::vector<Eigen::Vector3d> waypoints;
+};
+
+/** \brief One closed-loop trial: a row of runs.csv, plus the executed path (and the plans of its first trials). */
 struct TrialResult
 {
+    /** The trials whose plans are recorded (those of scenes.csv): trial < PLANNED_TRIALS. */
+    static constexpr int PLANNED_TRIALS = 3;
+
     std::string planner;
     std::string scenario;
     int trial{0};
@@ -51,5 +63,7 @@ struct TrialResult
     std::vector<double> backMs;
     /** The executed path as (x, y, t) waypoints. */
     std::vector<Eigen::Vector3d> executed;
+    /** Every planning call's plan, for trial < PLANNED_TRIALS (empty otherwise). */
+    std::vector<PlannedPath> plans;
 };
 }  // namespace stplan::benchmarks
