@@ -455,6 +455,9 @@ int commandBench(const std::vector<std::string> &args)
     printBenchmarkTable(rows);
     std::cerr << "bench: wrote " << out << " (ompl_benchmark_statistics " << out << " -d FILE.db makes the Planner "
               << "Arena database)\n";
+    if (options.timeLimit < 1.0)
+        std::cerr << "bench: Planner Arena's Progress tab plots nothing for runs under 1 s; --time-limit 2 gives "
+                     "RRT*, BIT* and the other optimizing planners' cost over time\n";
     return 0;
 }
 }  // namespace

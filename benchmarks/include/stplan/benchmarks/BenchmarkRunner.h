@@ -18,7 +18,8 @@ struct BenchmarkOptions
     /** Runs per planner; run j of every planner is the query on snapshot j modulo the number of snapshots. */
     int runs{10};
     /** Wall-clock limit of one planning query, s. OMPL's Benchmark checks it every 0.1 s, so shorter limits end
-        at the next multiple of 0.1 s for planners that use their whole budget. */
+        at the next multiple of 0.1 s for planners that use their whole budget. The default keeps a bench of several
+        planners within a minute; Planner Arena's Progress tab plots nothing below 1 s (`stplan bench` says so). */
     double timeLimit{0.5};
     /** Memory limit of one planning query, MB (OMPL's Benchmark). */
     double memoryLimit{4096.0};
