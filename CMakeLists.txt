@@ -62,6 +62,24 @@ if(STPLAN_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
+# The Python module `stplan` (python/, pybind11), for Debian's /usr/bin/python3 unless -DPython3_EXECUTABLE says
+# otherwise: on by default when pybind11 (pybind11-dev) is found, in a build with the stplan tool's libraries and
+# without the sanitizers (an instrumented module would need their runtime preloaded into python3).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the stplan module is built for")
+endif()
+find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(STPLAN_PYTHON_DEFAULT OFF)
+if(pybind11_FOUND AND Python3_FOUND AND STPLAN_BUILD_BENCHMARKS AND NOT STPLAN_SANITIZE AND NOT STPLAN_FUZZ)
+    set(STPLAN_PYTHON_DEFAULT ON)
+endif()
+option(STPLAN_BUILD_PYTHON "Build the Python module stplan (python/, pybind11)" ${STPLAN_PYTHON_DEFAULT})
+add_feature_info(python STPLAN_BUILD_PYTHON "Python module stplan (pybind11)")
+if(STPLAN_BUILD_PYTHON)
+    add_subdirectory(python)
+endif()
+
 # ---- install and export ----
 install(TARGETS stplan_all stplan_spaces stplan_ompl_ext stplan_optimization stplan_planners stplan_scenarios
         EXPORT stplanTargets

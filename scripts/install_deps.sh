@@ -11,7 +11,8 @@ PACKAGES=(
     libceres-dev
     libyaml-cpp-dev
     libgtest-dev libgmock-dev libbenchmark-dev
-    python3-matplotlib sqlite3
+    python3-matplotlib python3-pil sqlite3
+    python3-dev pybind11-dev python3-pybind11 python3-numpy
     parallel
 )
 
