@@ -115,17 +115,20 @@ void addPathProperties(const ext::StateTimeSetup &setup, const ext::StateTimeMot
             seenClearance =
                 std::min({seenClearance, seenTruth.minimumClearance(a->position(), a->time(), b->position(), b->time()),
                           polygons});
-            trueClearance = std::min(
-                {trueClearance, truth.minimumClearance(a->position(), a->time(), b->position(), b->time()), polygons});
-            // The first second: what a closed loop executes of this plan, at most, before it has replanned ten times.
+            const double segment =
+                std::min(truth.minimumClearance(a->position(), a->time(), b->position(), b->time()), polygons);
+            trueClearance = std::min(trueClearance, segment);
+            // The first second: what a closed loop executes of this plan, at most, before it has replanned ten times
+            // (a segment inside it counts whole; the one across its end up to the end).
             const double until = t + FIRST_SECOND;
-            if (a->time() < until)
+            if (b->time() <= until)
+                firstSecondClearance = std::min(firstSecondClearance, segment);
+            else if (a->time() < until)
             {
-                const double tb = std::min(b->time(), until);
-                const double share = b->time() > a->time() ? (tb - a->time()) / (b->time() - a->time()) : 1.0;
+                const double share = (until - a->time()) / (b->time() - a->time());
                 const Eigen::Vector2d pb = a->position() + share * (b->position() - a->position());
                 firstSecondClearance =
-                    std::min({firstSecondClearance, truth.minimumClearance(a->position(), a->time(), pb, tb),
+                    std::min({firstSecondClearance, truth.minimumClearance(a->position(), a->time(), pb, until),
                               world.staticObstacles().minimumClearance(a->position(), pb)});
             }
         }

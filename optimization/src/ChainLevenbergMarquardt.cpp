@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
 #include <utility>
 
 namespace stplan::optimization
@@ -30,15 +29,14 @@ constexpr double MIN_STEP_CONTRACTION = 0.6;
 constexpr int MAX_LINE_SEARCH_ITERATIONS = 20;
 constexpr double MIN_LINE_SEARCH_STEP = 1e-9;
 
-/** The cost at a point and, with the Jacobian, the normal-equation blocks there: hDiagonal[i] = (J^T J)_ii,
-    hNext[i] = (J^T J)_{i,i+1} and gradient[i] = (J^T f)_i for the free states i = 1 .. n-1 (index 0 unused), with
-    the held coordinates' columns removed (zero). */
+/** The cost at a point and the normal-equation blocks there: hDiagonal[i] = (J^T J)_ii, hNext[i] = (J^T J)_{i,i+1}
+    and gradient[i] = (J^T f)_i for the free states i = 1 .. n-1 (index 0 unused), with the held coordinates' columns
+    removed (zero). */
 struct Evaluation
 {
     std::vector<Vec4> x;
     double cost{0.0};
     bool valid{false};
-    bool withJacobian{false};
     std::vector<Mat4> hDiagonal;
     std::vector<Mat4> hNext;
     std::vector<Vec4> gradient;
@@ -88,19 +86,16 @@ public:
         project(to);
     }
 
-    /** Evaluates every block at e->x (its Jacobians too if asked); e->valid is false when a block fails or gives a
-        value that is not finite. */
-    void evaluate(Evaluation *e, bool withJacobian)
+    /** Evaluates every block and its Jacobians at e->x (every point the minimizer tries may become the next
+        iterate, and the line search needs its slope); e->valid is false when a block fails or gives a value that
+        is not finite. */
+    void evaluate(Evaluation *e)
     {
         ++result_->residualEvaluations;
-        if (withJacobian)
-        {
-            ++result_->jacobianEvaluations;
-            e->hDiagonal.assign(n_, Mat4::Zero());
-            e->hNext.assign(n_, Mat4::Zero());
-            e->gradient.assign(n_, Vec4::Zero());
-        }
-        e->withJacobian = withJacobian;
+        ++result_->jacobianEvaluations;
+        e->hDiagonal.assign(n_, Mat4::Zero());
+        e->hNext.assign(n_, Mat4::Zero());
+        e->gradient.assign(n_, Vec4::Zero());
         e->valid = false;
         double cost = 0.0;
         for (std::size_t k = 1; k < n_; ++k)
@@ -109,12 +104,10 @@ public:
             const int rows = block->num_residuals();
             const std::array<const double *, 2> parameters{e->x[k - 1].data(), e->x[k].data()};
             std::array<double *, 2> jacobians{k > 1 ? earlier_.data() : nullptr, later_.data()};
-            if (!block->Evaluate(parameters.data(), residuals_.data(), withJacobian ? jacobians.data() : nullptr))
+            if (!block->Evaluate(parameters.data(), residuals_.data(), jacobians.data()))
                 return;
             const Eigen::Map<const Eigen::VectorXd> r(residuals_.data(), rows);
             cost += 0.5 * r.squaredNorm();
-            if (!withJacobian)
-                continue;
             if (k + 1 == n_ && problem_.lastPositionFixed)
                 for (int row = 0; row < rows; ++row)
                     later_[4 * row] = later_[4 * row + 1] = 0.0;  // the held position's columns
@@ -146,14 +139,16 @@ public:
     /** The max norm of x - P(x - gradient) over the free coordinates (Ceres's projected gradient). */
     double projectedGradientMaxNorm(const Evaluation &e) const
     {
-        std::vector<Vec4> stepped(n_);
-        stepped[0] = e.x[0];
-        for (std::size_t i = 1; i < n_; ++i)
-            stepped[i] = e.x[i] - e.gradient[i];
-        project(&stepped);
+        const double b = problem_.velocityBound;
         double norm = 0.0;
         for (std::size_t i = 1; i < n_; ++i)
-            norm = std::max(norm, (e.x[i] - stepped[i]).cwiseProduct(held_[i]).lpNorm<Eigen::Infinity>());
+            for (int c = 0; c < 4; ++c)
+            {
+                double stepped = e.x[i][c] - e.gradient[i][c];
+                if (c >= 2 && constrained())
+                    stepped = std::clamp(stepped, -b, b);
+                norm = std::max(norm, std::abs((e.x[i][c] - stepped) * held_[i][c]));
+            }
         return norm;
     }
 
@@ -184,14 +179,29 @@ private:
     std::vector<Vec4> held_;
 };
 
-/** Solves the block-tridiagonal system with diagonal blocks diagonal[i] and upper blocks next[i] (between i and
-    i + 1), i = 1 .. n-1, for rhs; false if a pivot block is not positive definite or the solution is not finite. */
-bool solveBlockTridiagonal(const std::vector<Mat4> &diagonal, const std::vector<Mat4> &next,
-                           const std::vector<Vec4> &rhs, std::vector<Vec4> *solution)
+/** A block Cholesky factorisation of block-tridiagonal systems, its factors kept from one solve to the next (a
+    solve per Levenberg-Marquardt iteration, of the same size). */
+class BlockTridiagonalCholesky
+{
+public:
+    /** Solves the system with diagonal blocks diagonal[i] and upper blocks next[i] (between i and i + 1), i = 1 ..
+        n-1, for rhs; false if a pivot block is not positive definite or the solution is not finite. */
+    bool solve(const std::vector<Mat4> &diagonal, const std::vector<Mat4> &next, const std::vector<Vec4> &rhs,
+               std::vector<Vec4> *solution);
+
+private:
+    std::vector<Eigen::LLT<Mat4>> factors_;
+    std::vector<Mat4> coupling_;  // L_i^{-1} next[i]
+};
+
+bool BlockTridiagonalCholesky::solve(const std::vector<Mat4> &diagonal, const std::vector<Mat4> &next,
+                                     const std::vector<Vec4> &rhs, std::vector<Vec4> *solution)
 {
     const std::size_t n = diagonal.size();
-    std::vector<Eigen::LLT<Mat4>> factors(n);
-    std::vector<Mat4> coupling(n);  // L_i^{-1} next[i]
+    factors_.resize(n);
+    coupling_.resize(n);
+    std::vector<Eigen::LLT<Mat4>> &factors = factors_;
+    std::vector<Mat4> &coupling = coupling_;
     std::vector<Vec4> &z = *solution;
     z.assign(n, Vec4::Zero());
     Mat4 pivot = diagonal[1];
@@ -292,7 +302,7 @@ Result ChainLevenbergMarquardt::minimize(const Problem &problem,
     Evaluation current;
     current.x = states;
     chain.project(&current.x);
-    chain.evaluate(&current, true);
+    chain.evaluate(&current);
     if (!current.valid)
     {
         result.message = "Residual and Jacobian evaluation failed.";
@@ -321,6 +331,7 @@ Result ChainLevenbergMarquardt::minimize(const Problem &problem,
     std::vector<Vec4> diagonal(n, Vec4::Ones());
     std::vector<Vec4> y;
     std::vector<Vec4> delta(n, Vec4::Zero());
+    BlockTridiagonalCholesky linearSolver;
     Evaluation trial;
     Evaluation firstTrial;
 
@@ -328,6 +339,12 @@ Result ChainLevenbergMarquardt::minimize(const Problem &problem,
     {
         result.termination = termination;
         result.message = message;
+    };
+    // A rejected or invalid step: a smaller trust region, shrinking faster each time in a row (Ceres's StepRejected).
+    const auto shrink = [&]
+    {
+        radius /= decreaseFactor;
+        decreaseFactor *= 2.0;
     };
 
     while (true)
@@ -386,7 +403,7 @@ Result ChainLevenbergMarquardt::minimize(const Problem &problem,
             }
         }
         const auto solveBegin = std::chrono::steady_clock::now();
-        const bool solved = solveBlockTridiagonal(scaledDiagonal, scaledNext, rhs, &y);
+        const bool solved = linearSolver.solve(scaledDiagonal, scaledNext, rhs, &y);
         result.linearSolveMs += msSince(solveBegin);
         reuseDiagonal = true;
         double modelCostChange = 0.0;
@@ -412,16 +429,15 @@ Result ChainLevenbergMarquardt::minimize(const Problem &problem,
                        "Number of consecutive invalid steps more than max_num_consecutive_invalid_steps.");
                 break;
             }
-            radius /= decreaseFactor;
-            decreaseFactor *= 2.0;
+            shrink();
             continue;
         }
         consecutiveInvalid = 0;
 
-        // The candidate P(x + alpha delta): alpha from the projected Armijo line search when there are bounds.
-        double alpha = 1.0;
+        // The candidate P(x + alpha delta): alpha from the projected Armijo line search when there are bounds, and
+        // P(x + delta) when there are none or the search fails.
         chain.plus(current.x, 1.0, delta, &trial.x);
-        chain.evaluate(&trial, true);
+        chain.evaluate(&trial);
         if (chain.constrained())
         {
             double maxDelta = 0.0;
@@ -460,16 +476,11 @@ Result ChainLevenbergMarquardt::minimize(const Problem &problem,
                 }
                 x = next;
                 chain.plus(current.x, x, delta, &trial.x);
-                chain.evaluate(&trial, true);
+                chain.evaluate(&trial);
             }
-            if (lineSearchSucceeded)
-                alpha = x;
-            else if (firstKept)
+            if (!lineSearchSucceeded && firstKept)
                 std::swap(firstTrial, trial);
         }
-        if (alpha != 1.0)
-            for (std::size_t i = 1; i < n; ++i)
-                delta[i] *= alpha;
         const double candidateCost = trial.valid ? trial.cost : std::numeric_limits<double>::max();
 
         // Ceres's parameter and function tolerances end the solve at the best iterate so far.
@@ -501,10 +512,7 @@ Result ChainLevenbergMarquardt::minimize(const Problem &problem,
             reuseDiagonal = false;
         }
         else
-        {
-            radius /= decreaseFactor;
-            decreaseFactor *= 2.0;
-        }
+            shrink();
     }
     for (std::size_t i = 1; i < n; ++i)
         states[i] = best[i];

@@ -75,6 +75,22 @@ const char *const YAML_KEYS[] = {"safe_distance", "v_max"};
 using detail::formatNumber;
 using detail::formatPoint;
 
+/** text as a finite number, with the spaces around it and a leading '+' allowed; nullopt otherwise. */
+std::optional<double> finiteNumber(std::string_view text)
+{
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+        text.remove_prefix(1);
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+        text.remove_suffix(1);
+    if (!text.empty() && text.front() == '+')
+        text.remove_prefix(1);
+    double value = 0.0;
+    const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
 /** The overrides, checked against the keys a scenario knows and parsed as finite numbers. */
 template <std::size_t N>
 std::map<std::string, double> parseOverrides(const ScenarioOptions &options, const char *const (&known)[N],
@@ -92,19 +108,10 @@ std::map<std::string, double> parseOverrides(const ScenarioOptions &options, con
     std::map<std::string, double> values;
     for (const auto &[key, raw] : options.overrides)
     {
-        std::string_view text(raw);
-        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
-            text.remove_prefix(1);
-        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
-            text.remove_suffix(1);
-        if (!text.empty() && text.front() == '+')
-            text.remove_prefix(1);
-        double value = 0.0;
-        const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
-            !std::isfinite(value))
+        const std::optional<double> value = finiteNumber(raw);
+        if (!value)
             throw SettingError(key, "'" + raw + "' is not a finite number");
-        values[key] = value;
+        values[key] = *value;
     }
     return values;
 }
@@ -238,17 +245,11 @@ std::optional<Circle> circleOverride(std::map<std::string, std::string> *overrid
     while (true)
     {
         const std::size_t comma = raw.find(',', from);
-        std::string_view text(raw.data() + from, (comma == std::string::npos ? raw.size() : comma) - from);
-        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
-            text.remove_prefix(1);
-        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
-            text.remove_suffix(1);
-        double value = 0.0;
-        const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
-            !std::isfinite(value))
+        const std::optional<double> value =
+            finiteNumber(std::string_view(raw.data() + from, (comma == std::string::npos ? raw.size() : comma) - from));
+        if (!value)
             throw SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
-        values.push_back(value);
+        values.push_back(*value);
         if (comma == std::string::npos)
             break;
         from = comma + 1;
