@@ -46,11 +46,15 @@ struct Primitive
 /** A search node: one (slice, face) pair of the timed triangle graph, holding a state. */
 struct Node
 {
+    /** face while the node's slice is not yet located (TimedGraphAStar::locateSlice). */
+    static constexpr int UNLOCATED = -2;
+
     Eigen::Vector2d position;
     /** The velocity with which the node is reached (the robot's current velocity for the start). */
     Eigen::Vector2d velocity;
     double time;
     int slice;
+    /** The face of the slice the node lies in; -1 outside the hull, UNLOCATED until its slice is located. */
     int face;
     double g;
     double f;
@@ -227,6 +231,9 @@ public:
         ranked_.reserve(primitives_.size());
         movedTargets_.resize(static_cast<std::size_t>(graph_.sliceCount()));
         locateHints_.assign(movedTargets_.size(), -1);
+        unlocated_.assign(movedTargets_.size(), -1);
+        located_.assign(movedTargets_.size(), false);
+        located_[0] = true;
         for (const auto &track : environment.obstacles().tracks())
             maxRadius_ = std::max(maxRadius_, track.radius());
     }
@@ -261,6 +268,8 @@ public:
             if (nodes_[n].closed || f > nodes_[n].f)
                 continue;
             nodes_[n].closed = true;
+            if (nodes_[n].face == Node::UNLOCATED && nodes_[n].slice < settings_.sliceCount - 1)
+                locateSlice(nodes_[n].slice);
             const Node node = nodes_[n];  // copy: nodes may grow below
             fromState()->set(node.position, node.velocity, node.time);
             GoalCandidate direct{n, 0.0, goal_, 0.0};
@@ -546,10 +555,6 @@ private:
         valid: a better placement for a key is a new node, and the key forgets the old one. */
     bool addChild(int n, const Node &node, const Primitive &primitive, const Landing &landing, const Target &target)
     {
-        // The walk starts at the face found last in that slice: successive landings are close to each other.
-        int &hint = locateHints_[static_cast<std::size_t>(landing.slice)];
-        const int endFace = graph_.slice(landing.slice).locate(landing.position, hint);
-        hint = endFace;
         const double step = primitive.velocity.norm() * primitive.duration;
         const bool byClearance = settings_.costMode == CostMode::NAVI_CLEARANCE;
         const double g =
@@ -557,6 +562,19 @@ private:
             stepCost(settings_.costMode, step, primitive.duration,
                      byClearance ? clearance(node.position, node.time, landing.position, landing.time) : target.width,
                      byClearance ? maxRadius_ : target.radius, settings_.timeWeight);
+        const auto k = static_cast<std::size_t>(landing.slice);
+        if (!located_[k] && unlocated_[k] < 0)
+        {
+            // The first node in a slice that is not located yet: nothing to compare it with, so its face (and the
+            // slice itself) can wait until it is expanded or another node lands in the slice. Most slices that
+            // nodes land in are never expanded.
+            unlocated_[k] = pushNode({landing.position, primitive.velocity, landing.time, landing.slice,
+                                      Node::UNLOCATED, g, g + heuristicAt(landing.position), n, false});
+            return true;
+        }
+        if (!located_[k])
+            locateSlice(landing.slice);
+        const int endFace = locate(landing.slice, landing.position);
         const auto found = index_.find(key(landing.slice, endFace));
         if (found != index_.end() && nodes_[static_cast<std::size_t>(found->second)].g <= g)
             return false;
@@ -568,16 +586,47 @@ private:
         }
         else
             index_.emplace(key(landing.slice, endFace), child);
-        nodes_.push_back({landing.position, primitive.velocity, landing.time, landing.slice, endFace, g,
-                          g + heuristicAt(landing.position), n, false});
-        open_.push({nodes_.back().f, child});
-        const double distance = (goal_ - landing.position).norm();
+        pushNode({landing.position, primitive.velocity, landing.time, landing.slice, endFace, g,
+                  g + heuristicAt(landing.position), n, false});
+        return true;
+    }
+
+    /** Adds the node to the nodes and OPEN; returns its index. */
+    int pushNode(const Node &node)
+    {
+        const int child = static_cast<int>(nodes_.size());
+        nodes_.push_back(node);
+        open_.push({node.f, child});
+        const double distance = (goal_ - node.position).norm();
         if (distance < nearestDistance_)
         {
             nearestDistance_ = distance;
             nearest_ = child;
         }
-        return true;
+        return child;
+    }
+
+    /** The face of slice k that p lies in. The walk starts at the face found last in that slice: successive
+        landings are close to each other. */
+    int locate(int k, const Eigen::Vector2d &p)
+    {
+        int &hint = locateHints_[static_cast<std::size_t>(k)];
+        hint = graph_.slice(k).locate(p, hint);
+        return hint;
+    }
+
+    /** Builds slice k and locates the node that waits there unlocated, if any, keying it by its face. */
+    void locateSlice(int k)
+    {
+        const auto slot = static_cast<std::size_t>(k);
+        located_[slot] = true;
+        const int waiting = unlocated_[slot];
+        unlocated_[slot] = -1;
+        if (waiting < 0)
+            return;
+        Node &node = nodes_[static_cast<std::size_t>(waiting)];
+        node.face = locate(k, node.position);
+        index_.emplace(key(k, node.face), waiting);
     }
 
     const ompl::base::SpaceInformationPtr si_;
@@ -615,6 +664,9 @@ private:
     std::vector<MovedTargets> movedTargets_;
     /** Per slice, the face the last landing in it was located in (-1: none yet). */
     std::vector<int> locateHints_;
+    /** Per slice: whether its nodes are located (keyed by face), and else the one node waiting there (-1: none). */
+    std::vector<char> located_;
+    std::vector<int> unlocated_;
     long expansions_{0};
     /** The ranked primitives of one expansion. */
     std::vector<Candidate> ranked_;

@@ -324,31 +324,22 @@ void TriangleSlice::compact(const std::vector<int> &vertexId)
 
 bool TriangleSlice::restoreDelaunay()
 {
-    const Kernel::Side_of_oriented_circle_2 sideOfCircle;
-    std::vector<std::pair<int, int>> stack;  // (face, i): the edge opposite corner i
-    stack.reserve(3 * corners_.size());
-    for (int f = 0; f < faceCount(); ++f)
-        for (int i = 0; i < 3; ++i)
-            if (neighbors_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)] > f)
-                stack.emplace_back(f, i);  // dead faces have no neighbours
     // Each flip removes an edge for good (Lawson), so at most as many flips as there are vertex pairs; far fewer
     // in practice, where vertices have moved little.
     const std::size_t limit = points_.size() * points_.size();
     std::size_t flips = 0;
-    while (!stack.empty())
+    std::vector<std::pair<int, int>> stack;  // (face, i): the edge opposite corner i
+    stack.reserve(64);
+    // Flips edge (f, i) when it is not locally Delaunay, and stacks the four edges around it for another look.
+    const auto repair = [&](int f, int i)
     {
-        const auto [f, i] = stack.back();
-        stack.pop_back();
         const int g = neighbors_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)];
         if (g < 0)
-            continue;
+            return true;
         const auto &cf = corners_[static_cast<std::size_t>(f)];
         const int d = corners_[static_cast<std::size_t>(g)][static_cast<std::size_t>(cornerFacing(g, f))];
-        if (sideOfCircle(toPoint(points_[static_cast<std::size_t>(cf[0])]),
-                         toPoint(points_[static_cast<std::size_t>(cf[1])]),
-                         toPoint(points_[static_cast<std::size_t>(cf[2])]),
-                         toPoint(points_[static_cast<std::size_t>(d)])) != CGAL::ON_POSITIVE_SIDE)
-            continue;
+        if (!inCircle(cf[0], cf[1], cf[2], d))
+            return true;
         if (++flips > limit)
             return false;
         flip(f, i);
@@ -356,8 +347,63 @@ bool TriangleSlice::restoreDelaunay()
         stack.emplace_back(f, 2);
         stack.emplace_back(g, 0);
         stack.emplace_back(g, 1);
-    }
+        return true;
+    };
+    // Every edge once (from its lower-numbered face; dead faces have no neighbours), each flip's surroundings again.
+    const int faces = faceCount();
+    for (int f = 0; f < faces; ++f)
+        for (int i = 0; i < 3; ++i)
+        {
+            if (neighbors_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)] <= f)
+                continue;
+            if (!repair(f, i))
+                return false;
+            while (!stack.empty())
+            {
+                const auto [g, j] = stack.back();
+                stack.pop_back();
+                if (!repair(g, j))
+                    return false;
+            }
+        }
     return true;
+}
+
+bool TriangleSlice::inCircle(int a, int b, int c, int d) const
+{
+    // Shewchuk's first stage: the determinant in doubles, and a bound on its rounding error ("Adaptive precision
+    // floating-point arithmetic and fast robust geometric predicates", 1997, incircle, bound A). Where the sign is
+    // not certain (near-cocircular vertices), CGAL's exact predicate decides.
+    const Eigen::Vector2d &pa = points_[static_cast<std::size_t>(a)];
+    const Eigen::Vector2d &pb = points_[static_cast<std::size_t>(b)];
+    const Eigen::Vector2d &pc = points_[static_cast<std::size_t>(c)];
+    const Eigen::Vector2d &pd = points_[static_cast<std::size_t>(d)];
+    const double adx = pa.x() - pd.x(), ady = pa.y() - pd.y();
+    const double bdx = pb.x() - pd.x(), bdy = pb.y() - pd.y();
+    const double cdx = pc.x() - pd.x(), cdy = pc.y() - pd.y();
+    const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+    const double cdxady = cdx * ady, adxcdy = adx * cdy;
+    const double adxbdy = adx * bdy, bdxady = bdx * ady;
+    const double alift = adx * adx + ady * ady;
+    const double blift = bdx * bdx + bdy * bdy;
+    const double clift = cdx * cdx + cdy * cdy;
+    const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    const double permanent = (std::abs(bdxcdy) + std::abs(cdxbdy)) * alift +
+                             (std::abs(cdxady) + std::abs(adxcdy)) * blift +
+                             (std::abs(adxbdy) + std::abs(bdxady)) * clift;
+    constexpr double epsilon = std::numeric_limits<double>::epsilon() / 2.0;  // 2^-53, as in Shewchuk's paper
+    constexpr double boundA = (10.0 + 96.0 * epsilon) * epsilon;
+    const double bound = boundA * permanent;
+    // Far from underflow the bound holds; below it (or with non-finite input) ask the exact predicate.
+    if (permanent > 1e-200 && std::isfinite(permanent))
+    {
+        if (det > bound)
+            return true;
+        if (det < -bound)
+            return false;
+    }
+    return Kernel::Side_of_oriented_circle_2()(toPoint(pa), toPoint(pb), toPoint(pc), toPoint(pd)) ==
+           CGAL::ON_POSITIVE_SIDE;
 }
 
 void TriangleSlice::flip(int f, int i)
@@ -422,10 +468,14 @@ void TriangleSlice::finish()
         auto &n = neighbors_[f];
         const auto label = [&](std::size_t i) { return labels_[static_cast<std::size_t>(c[i])]; };
         const std::size_t first = label(0) < label(1) ? (label(0) < label(2) ? 0 : 2) : (label(1) < label(2) ? 1 : 2);
-        std::rotate(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(first), c.end());
-        std::rotate(n.begin(), n.begin() + static_cast<std::ptrdiff_t>(first), n.end());
-        for (std::size_t i = 0; i < 3; ++i)
-            vertices_[f][i] = labels_[static_cast<std::size_t>(c[i])];
+        if (first != 0)
+        {
+            const std::size_t second = (first + 1) % 3, third = (first + 2) % 3;
+            c = {c[first], c[second], c[third]};
+            n = {n[first], n[second], n[third]};
+        }
+        vertices_[f] = {labels_[static_cast<std::size_t>(c[0])], labels_[static_cast<std::size_t>(c[1])],
+                        labels_[static_cast<std::size_t>(c[2])]};
     }
 }
 

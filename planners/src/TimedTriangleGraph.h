@@ -65,6 +65,8 @@ private:
     TriangleSlice() = default;
     /** Lawson's flips until every edge is locally Delaunay; false if that takes implausibly many flips. */
     bool restoreDelaunay();
+    /** Whether vertex d lies strictly inside the circle through the counterclockwise vertices a, b, c, exactly. */
+    bool inCircle(int a, int b, int c, int d) const;
     /** Flips the edge opposite corner i of the face: the two faces across it become the other diagonal's. */
     void flip(int face, int i);
     /** Flips the edge opposite corner i of the face if the quadrilateral of its two faces is strictly convex. */

@@ -7,10 +7,13 @@
 #include <set>
 #include <vector>
 
+#include "CgalTypes.h"
 #include "TimedTriangleGraph.h"
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 
+using stplan::planners::detail::Kernel;
+using stplan::planners::detail::Point;
 using stplan::planners::detail::TimedTriangleGraph;
 using stplan::planners::detail::TriangleSlice;
 namespace ext = stplan::ext;
@@ -373,4 +376,53 @@ TEST(TimedTriangleGraph, WalkingLocateFindsTheFaceFromAnyHint)
     }
     EXPECT_GT(located, 2000);
     EXPECT_GT(outside, 50);
+}
+
+TEST(TimedTriangleGraph, MovedSlicesOfCocircularVerticesAreDelaunayByTheExactPredicate)
+{
+    // A lattice of obstacles that moves as one, so that every slice is full of four vertices on one circle (exactly
+    // at t = 0, within rounding later): the repairs' in-circle test cannot decide these in floating point and must
+    // leave them to the exact predicate. No vertex may lie strictly inside any face's circumcircle.
+    const auto boundary = ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0});
+    const double pi = std::acos(-1.0);
+    for (int scene = 0; scene < 4; ++scene)
+    {
+        ext::MovingObstacles obstacles;
+        const Eigen::Vector2d velocity = scene % 2 == 0 ? Eigen::Vector2d(0.25, 0.125) : Eigen::Vector2d(-0.3, 0.7);
+        int id = 0;
+        if (scene < 2)
+            for (int i = 0; i < 6; ++i)
+                for (int j = 0; j < 6; ++j, ++id)
+                    obstacles.add(stplan::test::movingDisc(id, {2.0 + 1.25 * i, 2.0 + 1.25 * j}, velocity));
+        else
+            for (; id < 40; ++id)  // on one circle, up to the rounding of their coordinates
+                obstacles.add(stplan::test::movingDisc(
+                    id,
+                    Eigen::Vector2d(5.0, 5.0) +
+                        3.0 * Eigen::Vector2d(std::cos(0.05 * pi * id), std::sin(0.05 * pi * id)),
+                    velocity));
+        TimedTriangleGraph graph(obstacles, boundary, 0.0, 0.1, 12);
+        std::vector<Point> points;
+        int checked = 0;
+        for (int k = 0; k < graph.sliceCount(); ++k)
+        {
+            const TriangleSlice &slice = graph.slice(k);
+            points.clear();
+            for (int f = 0; f < slice.faceCount(); ++f)
+                for (int i = 0; i < 3; ++i)
+                    points.emplace_back(slice.vertexPosition(f, i).x(), slice.vertexPosition(f, i).y());
+            for (int f = 0; f < slice.faceCount(); ++f)
+            {
+                const Point a(slice.vertexPosition(f, 0).x(), slice.vertexPosition(f, 0).y());
+                const Point b(slice.vertexPosition(f, 1).x(), slice.vertexPosition(f, 1).y());
+                const Point c(slice.vertexPosition(f, 2).x(), slice.vertexPosition(f, 2).y());
+                for (const Point &p : points)
+                    ASSERT_NE(Kernel::Side_of_oriented_circle_2()(a, b, c, p), CGAL::ON_POSITIVE_SIDE)
+                        << "slice " << k << " face " << f;
+                ++checked;
+            }
+        }
+        EXPECT_EQ(graph.movedSliceCount(), graph.sliceCount() - 1);  // every slice after the first was repaired
+        EXPECT_GT(checked, 12 * 40);
+    }
 }
