@@ -69,6 +69,23 @@ double MovingObstacles::minimumClearance(const Eigen::Vector2d &p0, double t0, c
     return best;
 }
 
+namespace
+{
+/** Whether the robot's straight motion from robot (at the piece's begin) at robotVelocity stays at least the
+    track's radius from one piece of its motion: isMotionClear's test of a piece. */
+bool pieceIsClear(const ObstacleTrack &track, const LinearMotion &motion, const Eigen::Vector2d &robot,
+                  const Eigen::Vector2d &robotVelocity)
+{
+    const Eigen::Vector2d offset = robot - motion.position;
+    const Eigen::Vector2d rate = robotVelocity - motion.velocity;
+    const double duration = motion.timeEnd - motion.timeBegin;
+    // Broad phase: apart along one axis by clearly more than the radius over the whole piece.
+    if (relative_motion::axisSeparation(offset, rate, duration) > track.radius() + 1e-9)
+        return true;
+    return relative_motion::minimumDistance(offset, rate, duration) - track.radius() >= 0.0;
+}
+}  // namespace
+
 bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const
 {
     bool clear = true;
@@ -76,15 +93,39 @@ bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const 
                    [&](const ObstacleTrack &track, const LinearMotion &motion, const Eigen::Vector2d &robot,
                        const Eigen::Vector2d &robotVelocity)
                    {
-                       const Eigen::Vector2d offset = robot - motion.position;
-                       const Eigen::Vector2d rate = robotVelocity - motion.velocity;
-                       const double duration = motion.timeEnd - motion.timeBegin;
-                       // Broad phase: apart along one axis by clearly more than the radius over the whole piece.
-                       if (relative_motion::axisSeparation(offset, rate, duration) > track.radius() + 1e-9)
-                           return true;
-                       clear = relative_motion::minimumDistance(offset, rate, duration) - track.radius() >= 0.0;
+                       clear = pieceIsClear(track, motion, robot, robotVelocity);
                        return clear;
                    });
+    return clear;
+}
+
+bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1,
+                                    std::size_t *hint) const
+{
+    std::size_t blocker = tracks_.size();
+    const std::size_t first = *hint < tracks_.size() ? *hint : 0;
+    bool clear = true;
+    const double duration = t1 - t0;
+    const Eigen::Vector2d robotVelocity =
+        duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
+    // Every track once, from the hinted one on and round: the answer does not depend on the order.
+    for (std::size_t k = 0; k < tracks_.size() && clear; ++k)
+    {
+        const std::size_t i = (first + k) % tracks_.size();
+        const ObstacleTrack &track = tracks_[i];
+        track.forEachMotion(t0, t1,
+                            [&](const LinearMotion &motion)
+                            {
+                                clear =
+                                    clear && pieceIsClear(track, motion,
+                                                          Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0)),
+                                                          robotVelocity);
+                            });
+        if (!clear)
+            blocker = i;
+    }
+    if (!clear)
+        *hint = blocker;
     return clear;
 }
 

@@ -42,6 +42,16 @@ bool StateTimeMotionValidator::isAdmissible(const ompl::base::State *s1, const o
     return dp.cwiseAbs().maxCoeff() <= vMax * dt * (1.0 + SPEED_SLACK) + 1e-12;
 }
 
+bool StateTimeMotionValidator::isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
+                                             double t1) const
+{
+    std::size_t hint = blockerHint_.load(std::memory_order_relaxed);
+    const bool clear = environment_->obstacles().isMotionClear(p0, t0, p1, t1, &hint);
+    if (!clear)
+        blockerHint_.store(hint, std::memory_order_relaxed);
+    return clear;
+}
+
 bool StateTimeMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
 {
     const auto *a = s1->as<StateTimeSpace::StateType>();
@@ -52,7 +62,7 @@ bool StateTimeMotionValidator::checkMotion(const ompl::base::State *s1, const om
     const auto endValid = [&](const ompl::base::State *s)
     { return checker != nullptr ? checker->isAdmissible(s) : si_->isValid(s); };
     const bool valid = isAdmissible(s1, s2) && endValid(s1) && endValid(s2) &&
-                       environment_->obstacles().isMotionClear(a->position(), a->time(), b->position(), b->time()) &&
+                       isMotionClear(a->position(), a->time(), b->position(), b->time()) &&
                        environment_->staticObstacles().minimumClearance(a->position(), b->position()) >= 0.0;
     if (valid)
         ++valid_;

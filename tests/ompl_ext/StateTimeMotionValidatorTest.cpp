@@ -39,6 +39,24 @@ bool sampledCollision(const MovingObstacles &obstacles, const Eigen::Vector2d &p
     }
     return false;
 }
+
+/** A random straight robot motion: ends in [0, 10]^2, starting in [0, 8] s, lasting up to 1.5 s. */
+struct RandomMotion
+{
+    Eigen::Vector2d p0, p1;
+    double t0, t1;
+
+    explicit RandomMotion(std::mt19937_64 &engine)
+    {
+        std::uniform_real_distribution<double> position(0.0, 10.0);
+        std::uniform_real_distribution<double> time(0.0, 8.0);
+        std::uniform_real_distribution<double> duration(0.0, 1.5);
+        p0 = {position(engine), position(engine)};
+        p1 = {position(engine), position(engine)};
+        t0 = time(engine);
+        t1 = t0 + duration(engine);
+    }
+};
 }  // namespace
 
 TEST(StateTimeMotionValidator, NeverAcceptsWhatDenseSamplingFindsInCollision)
@@ -168,9 +186,6 @@ TEST(MovingObstacles, IsMotionClearIsTheSignOfTheMinimumClearance)
 {
     // The validator's early-exit question against the full minimum it replaced, on random motions of both kinds.
     std::mt19937_64 engine(31);
-    std::uniform_real_distribution<double> position(0.0, 10.0);
-    std::uniform_real_distribution<double> time(0.0, 8.0);
-    std::uniform_real_distribution<double> duration(0.0, 1.5);
     int clear = 0;
     int blocked = 0;
     for (int trial = 0; trial < 200; ++trial)
@@ -178,17 +193,53 @@ TEST(MovingObstacles, IsMotionClearIsTheSignOfTheMinimumClearance)
         const MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.5);
         for (int k = 0; k < 50; ++k)
         {
-            const Eigen::Vector2d p0(position(engine), position(engine));
-            const Eigen::Vector2d p1(position(engine), position(engine));
-            const double t0 = time(engine);
-            const double t1 = t0 + duration(engine);
-            const bool expected = obstacles.minimumClearance(p0, t0, p1, t1) >= 0.0;
-            ASSERT_EQ(obstacles.isMotionClear(p0, t0, p1, t1), expected) << trial << " " << k;
+            const RandomMotion m(engine);
+            const bool expected = obstacles.minimumClearance(m.p0, m.t0, m.p1, m.t1) >= 0.0;
+            ASSERT_EQ(obstacles.isMotionClear(m.p0, m.t0, m.p1, m.t1), expected) << trial << " " << k;
             (expected ? clear : blocked) += 1;
         }
     }
     EXPECT_GT(clear, 1000);
     EXPECT_GT(blocked, 1000);
+}
+
+TEST(MovingObstacles, IsMotionClearWithAHintGivesTheSameAnswerAndNamesABlocker)
+{
+    // The hinted overload looks at *hint first: whatever the hint (in range or not), the answer is the plain one,
+    // a clear motion leaves the hint alone, and a blocked one names an obstacle that alone blocks it. Random tracks
+    // (several samples, jumps, lives) and constant-velocity predictions.
+    std::mt19937_64 engine(43);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int hintsUsed = 0;
+    int blocked = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        MovingObstacles obstacles;
+        if (trial % 2 == 0)
+            obstacles = stplan::test::randomObstacles(engine, 12, 0.5);
+        for (int i = 0; trial % 2 == 1 && i < 12; ++i)
+            obstacles.add(stplan::test::movingDisc(i, {10.0 * unit(engine), 10.0 * unit(engine)},
+                                                   {2.0 * unit(engine) - 1.0, 2.0 * unit(engine) - 1.0}, 0.5));
+        std::size_t hint = engine() % 16;  // sometimes out of range
+        for (int k = 0; k < 50; ++k)
+        {
+            const RandomMotion m(engine);
+            const std::size_t before = hint;
+            const bool expected = obstacles.isMotionClear(m.p0, m.t0, m.p1, m.t1);
+            ASSERT_EQ(obstacles.isMotionClear(m.p0, m.t0, m.p1, m.t1, &hint), expected) << trial << " " << k;
+            if (expected)
+            {
+                EXPECT_EQ(hint, before);
+                continue;
+            }
+            ++blocked;
+            hintsUsed += hint == before ? 1 : 0;
+            ASSERT_LT(hint, obstacles.size());
+            EXPECT_FALSE(MovingObstacles({obstacles.tracks()[hint]}).isMotionClear(m.p0, m.t0, m.p1, m.t1)) << trial;
+        }
+    }
+    EXPECT_GT(blocked, 1000);
+    EXPECT_GT(hintsUsed, 100);  // the same obstacle blocks again
 }
 
 TEST(MovingObstacles, NearKeepsEveryObstacleAMotionInsideTheBoxCanEnter)

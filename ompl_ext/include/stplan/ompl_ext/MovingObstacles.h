@@ -37,6 +37,11 @@ public:
     /** \brief Whether minimumClearance(p0, t0, p1, t1) >= 0, decided the same way but stopping at the first
         obstacle that the motion enters (the motion validator's question). */
     bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
+    /** \brief The same answer, looking first at obstacle *hint (an index into tracks(); any value is allowed), and
+        on a collision writing into *hint the index of an obstacle the motion enters. Successive motions from one
+        place tend to be blocked by the same obstacle: the motion validator keeps the last one as its hint. */
+    bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1,
+                       std::size_t *hint) const;
     /** \brief The obstacles that come within their radius of the box [lower, upper] at some time in [t0, t1] (by
         the bounding box of each linear piece, so a few more than strictly do), in their order: what a query
         confined to the box over that time can meet. */

@@ -2,6 +2,8 @@
 
 #include <ompl/base/MotionValidator.h>
 
+#include <atomic>
+#include <cstddef>
 #include <utility>
 
 #include "stplan/ompl_ext/DynamicEnvironment.h"
@@ -42,7 +44,13 @@ public:
 private:
     /** Time and speed rules only. */
     bool isAdmissible(const ompl::base::State *s1, const ompl::base::State *s2) const;
+    /** The moving discs' part of the check, with the blocker hint. */
+    bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
 
     DynamicEnvironmentPtr environment_;
+    /** The obstacle that blocked the last invalid motion, looked at first next time (MovingObstacles::isMotionClear
+        with a hint): planners try many motions from one state, and one pedestrian tends to block most of them. A
+        hint only, so relaxed atomic access suffices when one validator serves several threads. */
+    mutable std::atomic<std::size_t> blockerHint_{0};
 };
 }  // namespace stplan::ext
