@@ -210,7 +210,7 @@ public:
 
     TimedGraphAStar(const ompl::base::SpaceInformationPtr &si, const ext::DynamicEnvironment &environment,
                     const SearchSettings &settings, const StateTimeSpace::StateType &start, const Eigen::Vector2d &goal,
-                    std::vector<Primitive> primitives, std::vector<Node> *nodes)
+                    std::vector<Primitive> primitives, std::vector<Node> *nodes, const detail::SliceArchive *archive)
         : si_(si),
           environment_(environment),
           settings_(settings),
@@ -222,6 +222,7 @@ public:
           from_(si->allocState()),
           to_(si->allocState())
     {
+        graph_.useArchive(archive);
         const int startFace = graph_.slice(0).locate(start.position());
         nodes_.push_back(
             {start.position(), start.velocity(), t0_, 0, startFace, 0.0, heuristicAt(start.position()), -1, false});
@@ -243,6 +244,12 @@ public:
         si_->freeState(from_);
         si_->freeState(to_);
     }
+
+    /** Hands the slices the search built to archive (the next call's slices may be moved from them). */
+    void archiveSlices(detail::SliceArchive *archive) { graph_.archiveInto(archive); }
+    /** How many slices the search built, and how many of them it moved from another. */
+    int builtSliceCount() const { return graph_.builtSliceCount(); }
+    int movedSliceCount() const { return graph_.movedSliceCount(); }
 
     TimedGraphAStar(const TimedGraphAStar &) = delete;
     TimedGraphAStar &operator=(const TimedGraphAStar &) = delete;
@@ -726,7 +733,8 @@ struct StateTimeAStar::Search
     }
 };
 
-StateTimeAStar::StateTimeAStar(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "ST-FE")
+StateTimeAStar::StateTimeAStar(const ompl::base::SpaceInformationPtr &si)
+    : ompl::base::Planner(si, "ST-FE"), sliceArchive_(std::make_unique<detail::SliceArchive>())
 {
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
         throw Exception("ST-FE: the state space must be a stplan::spaces::StateTimeSpace");
@@ -752,9 +760,17 @@ StateTimeAStar::StateTimeAStar(const ompl::base::SpaceInformationPtr &si) : ompl
                               "point,disc");
     declareParam<double>("heuristic_weight", this, &StateTimeAStar::setHeuristicWeight,
                          &StateTimeAStar::getHeuristicWeight, "1.:0.1:5.");
+    declareParam<bool>("reuse_slices", this, &StateTimeAStar::setReuseSlices, &StateTimeAStar::getReuseSlices, "0,1");
 }
 
 StateTimeAStar::~StateTimeAStar() = default;
+
+void StateTimeAStar::setReuseSlices(bool reuse)
+{
+    reuseSlices_ = reuse;
+    if (!reuse)
+        *sliceArchive_ = detail::SliceArchive();
+}
 
 void StateTimeAStar::setTimeStep(double timeStep)
 {
@@ -888,8 +904,12 @@ ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTermina
          goalReachDisc_ ? GOAL_REACH_FRACTION * query.goal->getThreshold() : 0.0, heuristicWeight_},
         *start, goal,
         motionPrimitives(headings_, speeds_, durations_, maxDuration_, allowWait_, vMax, goal - start->position()),
-        &search_->nodes);
+        &search_->nodes, reuseSlices_ ? sliceArchive_.get() : nullptr);
     const TimedGraphAStar::Outcome outcome = astar.run(ptc);
+    builtSlices_ = astar.builtSliceCount();
+    movedSlices_ = astar.movedSliceCount();
+    if (reuseSlices_)
+        astar.archiveSlices(sliceArchive_.get());
     search_->goalArrival = outcome.goalArrival;
     search_->goalNode = outcome.reached;
     const int last = outcome.last();

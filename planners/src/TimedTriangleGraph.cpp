@@ -80,15 +80,62 @@ std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
                                                     const std::vector<Eigen::Vector2d> &obstaclePositions,
                                                     const std::vector<int> &obstacleIndices)
 {
+    return movedFrom(base, obstaclePositions, obstacleIndices, nullptr);
+}
+
+std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
+                                                    const std::vector<Eigen::Vector2d> &obstaclePositions,
+                                                    const std::vector<int> &obstacleIndices,
+                                                    const std::vector<int> &baseToNew)
+{
+    return movedFrom(base, obstaclePositions, obstacleIndices, &baseToNew);
+}
+
+std::unique_ptr<TriangleSlice> TriangleSlice::movedFrom(const TriangleSlice &base,
+                                                        const std::vector<Eigen::Vector2d> &obstaclePositions,
+                                                        const std::vector<int> &obstacleIndices,
+                                                        const std::vector<int> *baseToNew)
+{
     if (!base.everyObstacleIsAVertex_ || obstaclePositions.size() != obstacleIndices.size())
         return nullptr;
     const std::size_t boundaryCount = base.points_.size() - base.obstacleIndices_.size();
-    // Both label lists are increasing: walk them together. kept: (vertex, place in obstacleIndices) of the
-    // obstacles in both; gone: base's vertices that are not among the new obstacles; added: places of new ones.
+    // kept: (vertex, place in obstacleIndices) of the obstacles in both; gone: base's vertices that are not among
+    // the new obstacles; added: places of new ones, increasing.
     std::vector<std::pair<std::size_t, std::size_t>> kept;
     std::vector<int> gone;
     std::vector<std::size_t> added;
+    if (baseToNew != nullptr)
     {
+        // Through the table: the place of each new label, then each base obstacle's.
+        const int largest =
+            obstacleIndices.empty() ? -1 : *std::max_element(obstacleIndices.begin(), obstacleIndices.end());
+        std::vector<int> placeOf(static_cast<std::size_t>(largest + 1), -1);
+        for (std::size_t j = 0; j < obstacleIndices.size(); ++j)
+            if (obstacleIndices[j] >= 0)
+                placeOf[static_cast<std::size_t>(obstacleIndices[j])] = static_cast<int>(j);
+        std::vector<char> hit(obstacleIndices.size(), 0);
+        for (std::size_t i = 0; i < base.obstacleIndices_.size(); ++i)
+        {
+            const auto label = static_cast<std::size_t>(base.obstacleIndices_[i]);
+            const int now = label < baseToNew->size() ? (*baseToNew)[label] : -1;
+            const int j = now >= 0 && static_cast<std::size_t>(now) < placeOf.size()
+                              ? placeOf[static_cast<std::size_t>(now)]
+                              : -1;
+            if (j < 0 || hit[static_cast<std::size_t>(j)] != 0)
+            {
+                gone.push_back(static_cast<int>(boundaryCount + i));
+                continue;
+            }
+            hit[static_cast<std::size_t>(j)] = 1;
+            kept.emplace_back(boundaryCount + i, static_cast<std::size_t>(j));
+        }
+        for (std::size_t j = 0; j < obstacleIndices.size(); ++j)
+            if (hit[j] == 0)
+                added.push_back(j);
+    }
+    else
+    {
+        // Both label lists are increasing: walk them together.
         std::size_t i = 0;
         std::size_t j = 0;
         const auto &old = base.obstacleIndices_;
@@ -137,7 +184,10 @@ std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
                 return nullptr;
         for (const auto &[v, j] : kept)
             if (reinserted[v] == 0)
+            {
                 slice->points_[v] = obstaclePositions[j];
+                slice->labels_[v] = obstacleIndices[j];
+            }
         bool inverted = false;
         for (const auto &c : slice->corners_)
             if (c[0] >= 0 && !slice->leftTurn(c[0], c[1], c[2]))
@@ -163,7 +213,10 @@ std::unique_ptr<TriangleSlice> TriangleSlice::moved(const TriangleSlice &base,
             return nullptr;
     if (!slice->restoreDelaunay())
         return nullptr;
-    if (!gone.empty() || !added.empty())
+    const bool inPlace =
+        std::all_of(kept.begin(), kept.end(),
+                    [&](const std::pair<std::size_t, std::size_t> &k) { return k.first == boundaryCount + k.second; });
+    if (!gone.empty() || !added.empty() || !inPlace)
     {
         // Number the vertices boundary first, then by their place among the new obstacles; inserted vertices
         // were appended in the order of added.
@@ -600,22 +653,87 @@ const TriangleSlice &TimedTriangleGraph::slice(int k)
             positions.push_back(p);
             indices.push_back(static_cast<int>(i));
         }
-        // Moved from a built slice at most MOVE_REACH slices away (positions change little between slices), else
-        // triangulated anew: over longer steps, repairs cost more than a new triangulation.
+        // Moved from the built slice nearest in time, of this graph or of the archived call, at most MOVE_REACH
+        // slices away (positions change little between slices, and a prediction little between calls), else
+        // triangulated anew: over longer steps, repairs cost more than a new triangulation. Of two equally near,
+        // this graph's.
         const TriangleSlice *base = nullptr;
+        double baseDistance = std::numeric_limits<double>::infinity();
         for (int d = 1; d <= MOVE_REACH && base == nullptr; ++d)
             for (const int j : {k - d, k + d})
                 if (base == nullptr && j >= 0 && j < sliceCount() && slices_[static_cast<std::size_t>(j)])
+                {
                     base = slices_[static_cast<std::size_t>(j)].get();
-        if (base != nullptr)
+                    baseDistance = d * dt_;
+                }
+        const TriangleSlice *archived = nullptr;
+        if (archive_ != nullptr)
         {
-            slot = TriangleSlice::moved(*base, positions, indices);
-            movedSlices_ += slot ? 1 : 0;
+            const double t = sliceTime(k);
+            double nearest = std::min(baseDistance, (MOVE_REACH + 0.5) * dt_);
+            for (std::size_t j = 0; j < archive_->times.size(); ++j)
+                if (std::abs(archive_->times[j] - t) < nearest - 1e-9)
+                {
+                    nearest = std::abs(archive_->times[j] - t);
+                    archived = archive_->slices[j].get();
+                }
         }
+        if (archived != nullptr)
+            slot = TriangleSlice::moved(*archived, positions, indices, archiveToNew_);
+        if (!slot && base != nullptr)
+            slot = TriangleSlice::moved(*base, positions, indices);
+        movedSlices_ += slot ? 1 : 0;
         if (!slot)
             slot = std::make_unique<TriangleSlice>(positions, indices, boundaryVertices_);
+        ++builtSlices_;
     }
     return *slot;
+}
+
+void TimedTriangleGraph::useArchive(const SliceArchive *archive)
+{
+    archive_ = nullptr;
+    archiveToNew_.clear();
+    if (archive == nullptr || archive->slices.empty() || archive->boundaryVertices != boundaryVertices_)
+        return;
+    // Labels of that call to labels of this one, by track id; a repeated id on either side matches nothing.
+    std::vector<std::pair<int, int>> now;  // (id, label)
+    now.reserve(prediction_.size());
+    for (std::size_t i = 0; i < prediction_.size(); ++i)
+        now.emplace_back(prediction_.tracks()[i].id(), static_cast<int>(i));
+    std::sort(now.begin(), now.end());
+    for (std::size_t i = 1; i < now.size(); ++i)
+        if (now[i].first == now[i - 1].first)
+            return;
+    std::vector<int> sortedIds = archive->ids;
+    std::sort(sortedIds.begin(), sortedIds.end());
+    if (std::adjacent_find(sortedIds.begin(), sortedIds.end()) != sortedIds.end())
+        return;
+    archiveToNew_.assign(archive->ids.size(), -1);
+    for (std::size_t l = 0; l < archive->ids.size(); ++l)
+    {
+        const auto found = std::lower_bound(now.begin(), now.end(), std::make_pair(archive->ids[l], -1));
+        if (found != now.end() && found->first == archive->ids[l])
+            archiveToNew_[l] = found->second;
+    }
+    archive_ = archive;
+}
+
+void TimedTriangleGraph::archiveInto(SliceArchive *archive)
+{
+    archive->boundaryVertices = boundaryVertices_;
+    archive->ids.resize(prediction_.size());
+    for (std::size_t i = 0; i < prediction_.size(); ++i)
+        archive->ids[i] = prediction_.tracks()[i].id();
+    archive->times.clear();
+    archive->slices.clear();
+    for (std::size_t k = 0; k < slices_.size(); ++k)
+        if (slices_[k])
+        {
+            archive->times.push_back(sliceTime(static_cast<int>(k)));
+            archive->slices.push_back(std::move(slices_[k]));
+        }
+    archive_ = nullptr;
 }
 
 const std::vector<Eigen::Vector2d> &TimedTriangleGraph::positionsAt(int k)

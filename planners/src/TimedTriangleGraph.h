@@ -38,6 +38,13 @@ public:
     static std::unique_ptr<TriangleSlice> moved(const TriangleSlice &base,
                                                 const std::vector<Eigen::Vector2d> &obstaclePositions,
                                                 const std::vector<int> &obstacleIndices);
+    /** \brief The same from a base whose labels name other obstacles: base label l is obstacle baseToNew[l] here
+        (-1, or l beyond the table: gone). The slice of an earlier planning call, whose prediction listed the
+        obstacles differently, serves as a base this way. */
+    static std::unique_ptr<TriangleSlice> moved(const TriangleSlice &base,
+                                                const std::vector<Eigen::Vector2d> &obstaclePositions,
+                                                const std::vector<int> &obstacleIndices,
+                                                const std::vector<int> &baseToNew);
 
     int faceCount() const { return static_cast<int>(corners_.size()); }
     /** \brief The face containing p (a point on an edge or vertex gets one of its faces), or -1 outside the hull.
@@ -63,6 +70,11 @@ public:
 
 private:
     TriangleSlice() = default;
+    /** moved(), with the base's obstacles matched to the new ones through baseToNew when it is given. */
+    static std::unique_ptr<TriangleSlice> movedFrom(const TriangleSlice &base,
+                                                    const std::vector<Eigen::Vector2d> &obstaclePositions,
+                                                    const std::vector<int> &obstacleIndices,
+                                                    const std::vector<int> *baseToNew);
     /** Lawson's flips until every edge is locally Delaunay; false if that takes implausibly many flips. */
     bool restoreDelaunay();
     /** Whether vertex d lies strictly inside the circle through the counterclockwise vertices a, b, c, exactly. */
@@ -104,6 +116,20 @@ private:
     std::vector<int> vertexFace_;
 };
 
+/** \brief The slices one TimedTriangleGraph built, kept after its planning call (TimedTriangleGraph::archiveInto)
+    so that the next call's graph can move its slices from them (TimedTriangleGraph::useArchive): consecutive calls
+    slice nearly the same times of nearly the same prediction. */
+struct SliceArchive
+{
+    /** The boundary vertices of the graph: slices are reused only with the same ones. */
+    std::vector<Eigen::Vector2d> boundaryVertices;
+    /** The track id of each obstacle label of that call's prediction. */
+    std::vector<int> ids;
+    /** The built slices and their times, s. */
+    std::vector<double> times;
+    std::vector<std::unique_ptr<TriangleSlice>> slices;
+};
+
 /** \brief The paper's timed triangle graph G: slices t_k = t0 + k dt, k = 0..K-1, of the predicted obstacles'
     Delaunay triangulation, built lazily and cached for one planning call. */
 class TimedTriangleGraph
@@ -131,12 +157,22 @@ public:
             ++k;
         return k;
     }
-    /** \brief Slice k, built on first use: moved (TriangleSlice::moved) from the nearest built slice when one is
-        at most three slices away and the move works, else triangulated anew. */
+    /** \brief Slice k, built on first use: moved (TriangleSlice::moved) from the nearest built slice (of this graph,
+        or of the archive) when one is at most three slices away and the move works, else triangulated anew. */
     const TriangleSlice &slice(int k);
 
     /** \brief How many of the slices built so far were moved from another slice rather than triangulated anew. */
     int movedSliceCount() const { return movedSlices_; }
+    /** \brief How many slices were built so far. */
+    int builtSliceCount() const { return builtSlices_; }
+
+    /** \brief Lets slices be moved from archive's slices too (when the boundary is the same; obstacles matched by
+        track id, and with a repeated id not at all): slice() takes the nearest in time of this graph's and archive's.
+        The result is the same Delaunay triangulation; archive must outlive the graph's use of it. */
+    void useArchive(const SliceArchive *archive);
+    /** \brief Hands the slices built so far to archive (replacing what it held), with their times, the track ids
+        and the boundary. The graph has no slices afterwards. */
+    void archiveInto(SliceArchive *archive);
 
     /** \brief A face "moved" to another slice's time: the triangle its three labels span there. */
     struct MovedFace
@@ -186,6 +222,10 @@ private:
     Eigen::Vector2d hullUpper_;
     std::vector<std::unique_ptr<TriangleSlice>> slices_;
     int movedSlices_{0};
+    int builtSlices_{0};
+    /** An earlier call's slices (useArchive), and its labels mapped to this prediction's (-1: gone). */
+    const SliceArchive *archive_{nullptr};
+    std::vector<int> archiveToNew_;
     /** Every obstacle's predicted position at each slice's time (NaN when absent), computed on first use. */
     std::vector<std::vector<Eigen::Vector2d>> positions_;
 

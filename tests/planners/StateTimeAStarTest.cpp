@@ -498,3 +498,55 @@ TEST(StateTimeAStar, HeuristicWeightSearchesLessAndStaysValid)
     RecordProperty("nodes_a_star", static_cast<int>(nodes[0]));
     RecordProperty("nodes_weighted", static_cast<int>(nodes[1]));
 }
+
+TEST(StateTimeAStar, ReusingTheLastCallsSlicesChangesNothingButHowTheyAreBuilt)
+{
+    // Consecutive calls 0.1 s apart on the real sequences, as in the closed loop: with reuse_slices on, slices are
+    // moved from the last call's (pedestrians matched by id, some arriving and leaving between calls); the paths
+    // must be the same, state for state, as those of a planner that triangulates every slice itself.
+    const ScenarioCatalog catalog(STPLAN_DATA_DIR);
+    const ConstantVelocityPredictor predictor;
+    int calls = 0;
+    int freshWith = 0;
+    int freshWithout = 0;
+    for (const std::string name : {"students001", "students003", "crowds_zara01"})
+    {
+        const Scenario scenario = catalog.load(name);
+        const auto reusing = makeSetup(scenario.world.boundary(), scenario.limits, MovingObstacles());
+        const auto fresh = makeSetup(scenario.world.boundary(), scenario.limits, MovingObstacles());
+        fresh->getPlanner()->params().setParam("reuse_slices", "0");
+        ASSERT_TRUE(reusing->getPlanner()->as<StateTimeAStar>()->getReuseSlices());
+        for (int k = 0; k < 60; ++k)
+        {
+            const double t = scenario.trialTimeBegin + 0.1 * k;
+            for (const auto &setup : {reusing, fresh})
+            {
+                setup->setObstacles(predictor.predict(scenario.world.observe(t)));
+                setup->setQuery(scenario.start, {0.0, 0.0}, t, scenario.goal);
+            }
+            if (!reusing->getSpaceInformation()->isValid(reusing->getProblemDefinition()->getStartState(0)))
+                continue;
+            const ob::PlannerStatus::StatusType status = reusing->solve(ob::timedPlannerTerminationCondition(10.0));
+            ASSERT_EQ(status, ob::PlannerStatus::StatusType(fresh->solve(ob::timedPlannerTerminationCondition(10.0))));
+            const og::PathGeometric &a = reusing->getSolutionPath();
+            const og::PathGeometric &b = fresh->getSolutionPath();
+            ASSERT_EQ(a.getStateCount(), b.getStateCount()) << name << " call " << k;
+            for (std::size_t i = 0; i < a.getStateCount(); ++i)
+            {
+                ASSERT_EQ(stateAt(a, i)->position(), stateAt(b, i)->position()) << name << " call " << k;
+                ASSERT_EQ(stateAt(a, i)->time(), stateAt(b, i)->time()) << name << " call " << k;
+            }
+            const auto *withReuse = reusing->getPlanner()->as<StateTimeAStar>();
+            const auto *without = fresh->getPlanner()->as<StateTimeAStar>();
+            EXPECT_EQ(withReuse->getBuiltSliceCount(), without->getBuiltSliceCount());
+            freshWith += withReuse->getBuiltSliceCount() - withReuse->getMovedSliceCount();
+            freshWithout += without->getBuiltSliceCount() - without->getMovedSliceCount();
+            ++calls;
+        }
+    }
+    EXPECT_GT(calls, 150);
+    // Only a call's first slice, and slices far from any earlier one, are triangulated anew.
+    EXPECT_LT(freshWith, freshWithout / 4);
+    RecordProperty("fresh_triangulations_with_reuse", freshWith);
+    RecordProperty("fresh_triangulations_without", freshWithout);
+}

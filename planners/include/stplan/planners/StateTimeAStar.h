@@ -3,6 +3,7 @@
 #include <ompl/base/Planner.h>
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,10 @@
 
 namespace stplan::planners
 {
+namespace detail
+{
+struct SliceArchive;
+}
 OMPL_CLASS_FORWARD(StateTimeAStar);
 
 /** \brief The paper's front end, registered as `ST-FE`: state-time A* over the timed triangle graph (Zhu et al.,
@@ -121,12 +126,29 @@ public:
     void setHeuristicWeight(double weight);
     double getHeuristicWeight() const { return heuristicWeight_; }
 
+    /** \brief Whether a call may move its slices from the last call's slices of the same times (reuse_slices, on
+        by default): where no slice of its own is near, a slice is repaired from the earlier one instead of being
+        triangulated anew. The triangulations, and so the search, are the same either way; only the time differs.
+        The kept slices survive clear(), like a warm start. */
+    void setReuseSlices(bool reuse);
+    bool getReuseSlices() const { return reuseSlices_; }
+
+    /** \brief How many slices the last solve built, and how many of those were moved from a slice of its own or of
+        the last call rather than triangulated anew (for benchmarks and tests). */
+    int getBuiltSliceCount() const { return builtSlices_; }
+    int getMovedSliceCount() const { return movedSlices_; }
+
     /** \brief Nodes created by the last solve (for benchmarks and tests). */
     std::size_t getNodeCount() const;
 
 private:
     struct Search;
     std::unique_ptr<Search> search_;
+    /** The last call's slices (reuse_slices). */
+    std::unique_ptr<detail::SliceArchive> sliceArchive_;
+    bool reuseSlices_{true};
+    int builtSlices_{0};
+    int movedSlices_{0};
 
     double timeStep_{0.1};
     double horizon_{5.0};
