@@ -45,6 +45,16 @@ void ObstacleTrack::setTailVelocity(const Eigen::Vector2d &velocity)
 
 bool ObstacleTrack::positionAt(double t, Eigen::Vector2d *position) const
 {
+    if (times_.size() == 1 && hasTail_)
+    {
+        // A constant-velocity prediction (the common case, in the front end's innermost loops): the branch below
+        // without the search.
+        if (!(t >= times_[0]))
+            return false;
+        *position = positions_[0];
+        *position += tailVelocity_ * (t - times_[0]);
+        return true;
+    }
     if (!isPresent(t))
         return false;
     // Last sample with time <= t: after a jump at t this is the new position.

@@ -467,13 +467,13 @@ private:
                 continue;
             const Eigen::Vector2d end = node.position + primitive.velocity * primitive.duration;
             const MovedTargets &moved = movedTargets(slice, *targets, graph_.sliceAt(endTime));
-            if (!moved.box.contains(end) || !environment_.boundary().contains(end))
+            if (!moved.box.contains(end))
                 continue;
             unsigned inside = 0;
             for (int i = 0; i < targets->count; ++i)
                 if (moved.faces[static_cast<std::size_t>(i)].contains(end))
                     inside |= 1u << static_cast<unsigned>(i);
-            if (inside == 0)
+            if (inside == 0 || !environment_.boundary().contains(end))
                 continue;
             const double score = paper ? paperScore(toGoalUnit, primitive) : progressScore(toGoal, distance, primitive);
             ranked_.push_back({-score, static_cast<int>(c), inside});
