@@ -2,6 +2,7 @@ add_library(stplan_ompl_ext
     # geometry of moving obstacles
     src/ObstacleTrack.cpp
     src/MovingObstacles.cpp
+    src/MovingObstacleGrid.cpp
     src/WorkspaceBoundary.cpp
     src/SegmentDistance.cpp
     src/StaticPolygon.cpp

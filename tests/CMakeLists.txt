@@ -21,6 +21,7 @@ stplan_add_test(ObstacleTrackTest ompl_ext/ObstacleTrackTest.cpp LIBS stplan::om
 stplan_add_test(WorkspaceBoundaryTest ompl_ext/WorkspaceBoundaryTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(WorldTest ompl_ext/WorldTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StateTimeMotionValidatorTest ompl_ext/StateTimeMotionValidatorTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(MovingObstacleGridTest ompl_ext/MovingObstacleGridTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StateTimeValidityCheckerTest ompl_ext/StateTimeValidityCheckerTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StaticObstaclesTest ompl_ext/StaticObstaclesTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(ArrivalTimeObjectiveTest ompl_ext/ArrivalTimeObjectiveTest.cpp LIBS stplan::ompl_ext)

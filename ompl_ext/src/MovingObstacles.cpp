@@ -99,34 +99,53 @@ bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const 
     return clear;
 }
 
+namespace
+{
+/** The robot's velocity on the straight motion from (p0, t0) to (p1, t1), as forEachOverlap computes it. */
+Eigen::Vector2d robotVelocityOf(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1)
+{
+    const double duration = t1 - t0;
+    return duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
+}
+
+/** Whether the motion from p0 at t0 at robotVelocity until t1 keeps clear of every piece of the track. */
+bool trackIsClear(const ObstacleTrack &track, const Eigen::Vector2d &p0, double t0, double t1,
+                  const Eigen::Vector2d &robotVelocity)
+{
+    bool clear = true;
+    track.forEachMotion(t0, t1,
+                        [&](const LinearMotion &motion)
+                        {
+                            clear = clear && pieceIsClear(track, motion,
+                                                          Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0)),
+                                                          robotVelocity);
+                        });
+    return clear;
+}
+}  // namespace
+
 bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1,
                                     std::size_t *hint) const
 {
-    std::size_t blocker = tracks_.size();
+    const Eigen::Vector2d robotVelocity = robotVelocityOf(p0, t0, p1, t1);
     const std::size_t first = *hint < tracks_.size() ? *hint : 0;
-    bool clear = true;
-    const double duration = t1 - t0;
-    const Eigen::Vector2d robotVelocity =
-        duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
     // Every track once, from the hinted one on and round: the answer does not depend on the order.
-    for (std::size_t k = 0; k < tracks_.size() && clear; ++k)
+    for (std::size_t k = 0; k < tracks_.size(); ++k)
     {
         const std::size_t i = (first + k) % tracks_.size();
-        const ObstacleTrack &track = tracks_[i];
-        track.forEachMotion(t0, t1,
-                            [&](const LinearMotion &motion)
-                            {
-                                clear =
-                                    clear && pieceIsClear(track, motion,
-                                                          Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0)),
-                                                          robotVelocity);
-                            });
-        if (!clear)
-            blocker = i;
+        if (!trackIsClear(tracks_[i], p0, t0, t1, robotVelocity))
+        {
+            *hint = i;
+            return false;
+        }
     }
-    if (!clear)
-        *hint = blocker;
-    return clear;
+    return true;
+}
+
+bool MovingObstacles::isMotionClearOf(std::size_t i, const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
+                                      double t1) const
+{
+    return trackIsClear(tracks_[i], p0, t0, t1, robotVelocityOf(p0, t0, p1, t1));
 }
 
 MovingObstacles MovingObstacles::near(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper, double t0,

@@ -46,7 +46,7 @@ bool StateTimeMotionValidator::isMotionClear(const Eigen::Vector2d &p0, double t
                                              double t1) const
 {
     std::size_t hint = blockerHint_.load(std::memory_order_relaxed);
-    const bool clear = environment_->obstacles().isMotionClear(p0, t0, p1, t1, &hint);
+    const bool clear = environment_->isMotionClear(p0, t0, p1, t1, &hint);
     if (!clear)
         blockerHint_.store(hint, std::memory_order_relaxed);
     return clear;

@@ -4,6 +4,7 @@
 
 #include <utility>
 
+#include "stplan/ompl_ext/MovingObstacleGrid.h"
 #include "stplan/ompl_ext/MovingObstacles.h"
 #include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/ompl_ext/WorkspaceBoundary.h"
@@ -20,13 +21,25 @@ class DynamicEnvironment
 {
 public:
     DynamicEnvironment(WorkspaceBoundary boundary, MovingObstacles obstacles)
-        : boundary_(std::move(boundary)), obstacles_(std::move(obstacles))
+        : boundary_(std::move(boundary)), obstacles_(std::move(obstacles)), grid_(obstacles_)
     {
     }
 
     const WorkspaceBoundary &boundary() const { return boundary_; }
     const MovingObstacles &obstacles() const { return obstacles_; }
-    void setObstacles(MovingObstacles obstacles) { obstacles_ = std::move(obstacles); }
+    void setObstacles(MovingObstacles obstacles)
+    {
+        obstacles_ = std::move(obstacles);
+        grid_ = MovingObstacleGrid(obstacles_);
+    }
+
+    /** \brief obstacles().isMotionClear(p0, t0, p1, t1, hint), through a broad phase of the obstacles
+        (MovingObstacleGrid): the same answer, from the same exact tests, of far fewer obstacles. */
+    bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1,
+                       std::size_t *hint) const
+    {
+        return grid_.isMotionClear(obstacles_, p0, t0, p1, t1, hint);
+    }
 
     /** \brief The static polygons (walls, furniture), checked next to the moving discs; empty by default. They
         belong to the map, not to a prediction, so setObstacles() leaves them alone. */
@@ -36,6 +49,7 @@ public:
 private:
     WorkspaceBoundary boundary_;
     MovingObstacles obstacles_;
+    MovingObstacleGrid grid_;
     StaticObstacles staticObstacles_;
 };
 }  // namespace stplan::ext

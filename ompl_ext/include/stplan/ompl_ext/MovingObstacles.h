@@ -42,6 +42,10 @@ public:
         place tend to be blocked by the same obstacle: the motion validator keeps the last one as its hint. */
     bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1,
                        std::size_t *hint) const;
+    /** \brief Whether the motion stays at least its radius away from obstacle i alone (an index into tracks()),
+        decided as isMotionClear decides it for each obstacle. */
+    bool isMotionClearOf(std::size_t i, const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1,
+                         double t1) const;
     /** \brief The obstacles that come within their radius of the box [lower, upper] at some time in [t0, t1] (by
         the bounding box of each linear piece, so a few more than strictly do), in their order: what a query
         confined to the box over that time can meet. */
