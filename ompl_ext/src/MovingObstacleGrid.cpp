@@ -83,6 +83,7 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles)
     lower_ = lower;
     const double extent = (upper - lower).maxCoeff();
     cell_ = std::max(CELL_SIDE, extent / MAX_CELLS_PER_AXIS);
+    inverseCell_ = 1.0 / cell_;
     columns_ = std::min(MAX_CELLS_PER_AXIS, std::max(1, static_cast<int>(std::ceil((upper.x() - lower.x()) / cell_))));
     rows_ = std::min(MAX_CELLS_PER_AXIS, std::max(1, static_cast<int>(std::ceil((upper.y() - lower.y()) / cell_))));
 
@@ -125,11 +126,12 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles)
 
 void MovingObstacleGrid::cellRange(double lower, double upper, double origin, int count, int *first, int *last) const
 {
-    // Clamping keeps the map from coordinates to cells monotone, so overlapping intervals share a cell.
+    // Clamping keeps the map from coordinates to cells monotone (and it is the same map for the discs' boxes and
+    // the motions'), so overlapping intervals share a cell.
     const auto clampCell = [&](double x)
     {
-        const double c = std::floor((x - origin) / cell_);
-        return c < 0.0 ? 0 : (c >= count ? count - 1 : static_cast<int>(c));
+        const double c = (x - origin) * inverseCell_;
+        return c < 1.0 ? 0 : (c >= count ? count - 1 : static_cast<int>(c));
     };
     *first = clampCell(lower);
     *last = clampCell(upper);

@@ -45,6 +45,7 @@ private:
     /** The grid: its lower corner, cell side (m) and size in cells. */
     Eigen::Vector2d lower_{0.0, 0.0};
     double cell_{1.0};
+    double inverseCell_{1.0};
     int columns_{0};
     int rows_{0};
     /** Per (bucket, row, column), the range of entries_ holding the discs entered there (compressed rows). */
