@@ -24,8 +24,14 @@ extern "C"
     //   leaks, 16 bytes and its components per throw (48 throws in AllPlannersTest's LazyPRM case). The roadmap's
     //   own states, which its defaulted destructor also leaked, are freed by stplan's RoadmapFreeingLazyPRM
     //   (planners/src/OmplPlanners.cpp), so they are not suppressed.
+    // - OMPL 1.5.2's FMT::solve(), with extended FMT* (its default), allocates a motion before the loop that samples
+    //   and connects new states while the open set is empty, `while (!ptc && Open_.empty())`, and adds it to the
+    //   tree only when a connection succeeds: when the termination condition fires first, the motion and its state
+    //   leak (112 bytes and the state, a few times in a hundred runs of AllPlannersTest's FMT case, depending on
+    //   when the time budget runs out). The motion is a local of solve(), out of reach of any wrapper.
     const char *__lsan_default_suppressions()
     {
-        return "leak:ompl::geometric::LazyPRM::solve\n";
+        return "leak:ompl::geometric::LazyPRM::solve\n"
+               "leak:ompl::geometric::FMT::solve\n";
     }
 }
