@@ -10,8 +10,11 @@ Usage: /usr/bin/python3 scripts/st_against_best.py RESULTS_DIR
 """
 import collections
 import csv
-import math
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from results_tables import sign_test_p  # noqa: E402
 
 SIM = ["sim_obstacles", "sim_safe_distance", "sim_v_max"]
 OTHERS = ["VO", "DC", "ST-FE"]
@@ -27,14 +30,6 @@ def successes(directory, group):
         for r in rows:
             result[(r[point], rename or r["planner"])][int(r["trial"])] = int(r["success"])
     return result
-
-
-def sign_p(a, b):
-    """Two-sided exact sign test of a against b discordant pairs."""
-    n = a + b
-    if n == 0:
-        return 1.0
-    return min(1.0, 2.0 * sum(math.comb(n, i) for i in range(min(a, b) + 1)) / 2.0 ** n)
 
 
 def paired(succ, point, other, counts):
@@ -67,11 +62,11 @@ def main():
                     paired(succ, point, other, simulation)
         for other in OTHERS:
             a, b = counts[(other, "ST")], counts[(other, other)]
-            print(f"  paired against {other}: ST only {a}, {other} only {b}, p = {sign_p(a, b):.3g}")
+            print(f"  paired against {other}: ST only {a}, {other} only {b}, p = {sign_test_p(a, b):.3g}")
     print("the 17 simulation points pooled:")
     for other in OTHERS:
         a, b = simulation[(other, "ST")], simulation[(other, other)]
-        print(f"  paired against {other}: ST only {a}, {other} only {b}, p = {sign_p(a, b):.3g}")
+        print(f"  paired against {other}: ST only {a}, {other} only {b}, p = {sign_test_p(a, b):.3g}")
 
 
 if __name__ == "__main__":

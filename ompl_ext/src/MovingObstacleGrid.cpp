@@ -15,11 +15,13 @@ constexpr int MAX_CELLS_PER_AXIS = 128;
 /** How much the swept boxes are padded beyond the radius, m, plus a relative part: far more than any rounding. */
 constexpr double PAD = 1e-6;
 
-/** A disc's swept box in one bucket, padded. */
+/** A disc's swept box in one bucket, padded; empty (lower above upper) in a bucket before its sample time. */
 struct SweptBox
 {
-    Eigen::Vector2d lower;
-    Eigen::Vector2d upper;
+    Eigen::Vector2d lower{Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity())};
+    Eigen::Vector2d upper{Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity())};
+
+    bool empty() const { return lower.x() > upper.x(); }
 };
 
 /** The box a constant-velocity track sweeps over [from, to] (times past its sample time), padded by its radius. */
@@ -55,7 +57,6 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles)
 
     // Every disc's box in every bucket it is present in (the bucket's part after its sample time).
     std::vector<SweptBox> boxes(indexed.size() * BUCKETS);
-    std::vector<char> present(boxes.size(), 0);
     Eigen::Vector2d lower = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector2d upper = -lower;
     for (int b = 0; b < BUCKETS; ++b)
@@ -69,7 +70,6 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles)
             const double bucketBegin = std::max(origin_ + b * BUCKET_SECONDS, sampleTime);
             const std::size_t slot = static_cast<std::size_t>(b) * indexed.size() + k;
             boxes[slot] = sweptBox(track, bucketBegin - sampleTime, bucketEnd - sampleTime);
-            present[slot] = 1;
             lower = lower.cwiseMin(boxes[slot].lower);
             upper = upper.cwiseMax(boxes[slot].upper);
         }
@@ -87,41 +87,34 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles)
     columns_ = std::min(MAX_CELLS_PER_AXIS, std::max(1, static_cast<int>(std::ceil((upper.x() - lower.x()) / cell_))));
     rows_ = std::min(MAX_CELLS_PER_AXIS, std::max(1, static_cast<int>(std::ceil((upper.y() - lower.y()) / cell_))));
 
-    // Two passes: count the entries of each cell, then fill them in (compressed rows).
+    // Compressed rows: count the entries of each cell, then fill them in.
     const std::size_t cellsPerBucket = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
-    cellBegin_.assign(cellsPerBucket * BUCKETS + 1, 0);
-    for (int pass = 0; pass < 2; ++pass)
+    const auto forEachEntry = [&](auto &&visit)
     {
-        std::vector<std::uint32_t> fill;
-        if (pass == 1)
-        {
-            for (std::size_t c = 1; c < cellBegin_.size(); ++c)
-                cellBegin_[c] += cellBegin_[c - 1];
-            entries_.resize(cellBegin_.back());
-            fill.assign(cellBegin_.begin(), cellBegin_.end() - 1);
-        }
         for (int b = 0; b < BUCKETS; ++b)
             for (std::size_t k = 0; k < indexed.size(); ++k)
             {
-                const std::size_t slot = static_cast<std::size_t>(b) * indexed.size() + k;
-                if (present[slot] == 0)
+                const SweptBox &box = boxes[static_cast<std::size_t>(b) * indexed.size() + k];
+                if (box.empty())
                     continue;
                 int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
-                cellRange(boxes[slot].lower.x(), boxes[slot].upper.x(), lower_.x(), columns_, &c0, &c1);
-                cellRange(boxes[slot].lower.y(), boxes[slot].upper.y(), lower_.y(), rows_, &r0, &r1);
+                cellRange(box.lower.x(), box.upper.x(), lower_.x(), columns_, &c0, &c1);
+                cellRange(box.lower.y(), box.upper.y(), lower_.y(), rows_, &r0, &r1);
                 for (int r = r0; r <= r1; ++r)
                     for (int c = c0; c <= c1; ++c)
-                    {
-                        const std::size_t cell = static_cast<std::size_t>(b) * cellsPerBucket +
-                                                 static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) +
-                                                 static_cast<std::size_t>(c);
-                        if (pass == 0)
-                            ++cellBegin_[cell + 1];
-                        else
-                            entries_[fill[cell]++] = indexed[k];
-                    }
+                        visit(static_cast<std::size_t>(b) * cellsPerBucket +
+                                  static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) +
+                                  static_cast<std::size_t>(c),
+                              indexed[k]);
             }
-    }
+    };
+    cellBegin_.assign(cellsPerBucket * BUCKETS + 1, 0);
+    forEachEntry([&](std::size_t cell, std::uint32_t) { ++cellBegin_[cell + 1]; });
+    for (std::size_t c = 1; c < cellBegin_.size(); ++c)
+        cellBegin_[c] += cellBegin_[c - 1];
+    entries_.resize(cellBegin_.back());
+    std::vector<std::uint32_t> fill(cellBegin_.begin(), cellBegin_.end() - 1);
+    forEachEntry([&](std::size_t cell, std::uint32_t track) { entries_[fill[cell]++] = track; });
 }
 
 void MovingObstacleGrid::cellRange(double lower, double upper, double origin, int count, int *first, int *last) const

@@ -9,28 +9,35 @@ namespace stplan::ext
 {
 namespace
 {
+/** The robot's velocity on the straight motion from (p0, t0) to (p1, t1) (zero for an instant). */
+Eigen::Vector2d robotVelocityOf(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1)
+{
+    const double duration = t1 - t0;
+    return duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
+}
+
+/** Calls visit(motion, robotPositionAtMotionBegin) for every piece of the track overlapping the robot's straight
+    motion from p0 at t0 at robotVelocity until t1. */
+template <class Visitor>
+void forEachPieceOf(const ObstacleTrack &track, const Eigen::Vector2d &p0, double t0, double t1,
+                    const Eigen::Vector2d &robotVelocity, Visitor &&visit)
+{
+    track.forEachMotion(t0, t1,
+                        [&](const LinearMotion &motion)
+                        { visit(motion, Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0))); });
+}
+
 /** Calls visit(track, motion, robotPositionAtMotionBegin, robotVelocity) for every obstacle piece overlapping the
-    robot's straight motion from (p0, t0) to (p1, t1), until visit returns false. */
+    robot's straight motion from (p0, t0) to (p1, t1). */
 template <class Visitor>
 void forEachOverlap(const std::vector<ObstacleTrack> &tracks, const Eigen::Vector2d &p0, double t0,
                     const Eigen::Vector2d &p1, double t1, Visitor &&visit)
 {
-    const double duration = t1 - t0;
-    const Eigen::Vector2d robotVelocity =
-        duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
-    bool going = true;
+    const Eigen::Vector2d robotVelocity = robotVelocityOf(p0, t0, p1, t1);
     for (const auto &track : tracks)
-    {
-        track.forEachMotion(t0, t1,
-                            [&](const LinearMotion &motion)
-                            {
-                                going = going && visit(track, motion,
-                                                       Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0)),
-                                                       robotVelocity);
-                            });
-        if (!going)
-            return;
-    }
+        forEachPieceOf(track, p0, t0, t1, robotVelocity,
+                       [&](const LinearMotion &motion, const Eigen::Vector2d &robot)
+                       { visit(track, motion, robot, robotVelocity); });
 }
 }  // namespace
 
@@ -64,7 +71,6 @@ double MovingObstacles::minimumClearance(const Eigen::Vector2d &p0, double t0, c
                        const double d = relative_motion::minimumDistance(
                            robot - motion.position, robotVelocity - motion.velocity, motion.timeEnd - motion.timeBegin);
                        best = std::min(best, d - track.radius());
-                       return true;
                    });
     return best;
 }
@@ -88,38 +94,20 @@ bool pieceIsClear(const ObstacleTrack &track, const LinearMotion &motion, const 
 
 bool MovingObstacles::isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const
 {
-    bool clear = true;
-    forEachOverlap(tracks_, p0, t0, p1, t1,
-                   [&](const ObstacleTrack &track, const LinearMotion &motion, const Eigen::Vector2d &robot,
-                       const Eigen::Vector2d &robotVelocity)
-                   {
-                       clear = pieceIsClear(track, motion, robot, robotVelocity);
-                       return clear;
-                   });
-    return clear;
+    std::size_t hint = 0;
+    return isMotionClear(p0, t0, p1, t1, &hint);
 }
 
 namespace
 {
-/** The robot's velocity on the straight motion from (p0, t0) to (p1, t1), as forEachOverlap computes it. */
-Eigen::Vector2d robotVelocityOf(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1)
-{
-    const double duration = t1 - t0;
-    return duration > 0.0 ? Eigen::Vector2d((p1 - p0) / duration) : Eigen::Vector2d::Zero();
-}
-
 /** Whether the motion from p0 at t0 at robotVelocity until t1 keeps clear of every piece of the track. */
 bool trackIsClear(const ObstacleTrack &track, const Eigen::Vector2d &p0, double t0, double t1,
                   const Eigen::Vector2d &robotVelocity)
 {
     bool clear = true;
-    track.forEachMotion(t0, t1,
-                        [&](const LinearMotion &motion)
-                        {
-                            clear = clear && pieceIsClear(track, motion,
-                                                          Eigen::Vector2d(p0 + robotVelocity * (motion.timeBegin - t0)),
-                                                          robotVelocity);
-                        });
+    forEachPieceOf(track, p0, t0, t1, robotVelocity,
+                   [&](const LinearMotion &motion, const Eigen::Vector2d &robot)
+                   { clear = clear && pieceIsClear(track, motion, robot, robotVelocity); });
     return clear;
 }
 }  // namespace
@@ -180,12 +168,11 @@ double MovingObstacles::firstContactTime(const Eigen::Vector2d &p0, double t0, c
                        const Eigen::Vector2d &robotVelocity)
                    {
                        if (motion.timeBegin >= first)
-                           return true;
+                           return;
                        const double tau =
                            relative_motion::firstTimeWithin(robot - motion.position, robotVelocity - motion.velocity,
                                                             motion.timeEnd - motion.timeBegin, track.radius());
                        first = std::min(first, motion.timeBegin + tau);
-                       return true;
                    });
     return first;
 }

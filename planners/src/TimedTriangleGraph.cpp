@@ -104,9 +104,9 @@ std::unique_ptr<TriangleSlice> TriangleSlice::movedFrom(const TriangleSlice &bas
     std::vector<std::pair<std::size_t, std::size_t>> kept;
     std::vector<int> gone;
     std::vector<std::size_t> added;
-    if (baseToNew != nullptr)
     {
-        // Through the table: the place of each new label, then each base obstacle's.
+        // Base label l is new label baseToNew[l] (l itself without a table); the place of each new label, then
+        // each base obstacle's.
         const int largest =
             obstacleIndices.empty() ? -1 : *std::max_element(obstacleIndices.begin(), obstacleIndices.end());
         std::vector<int> placeOf(static_cast<std::size_t>(largest + 1), -1);
@@ -116,8 +116,11 @@ std::unique_ptr<TriangleSlice> TriangleSlice::movedFrom(const TriangleSlice &bas
         std::vector<char> hit(obstacleIndices.size(), 0);
         for (std::size_t i = 0; i < base.obstacleIndices_.size(); ++i)
         {
-            const auto label = static_cast<std::size_t>(base.obstacleIndices_[i]);
-            const int now = label < baseToNew->size() ? (*baseToNew)[label] : -1;
+            const int label = base.obstacleIndices_[i];
+            const int now = baseToNew == nullptr ? label
+                                                 : (static_cast<std::size_t>(label) < baseToNew->size()
+                                                        ? (*baseToNew)[static_cast<std::size_t>(label)]
+                                                        : -1);
             const int j = now >= 0 && static_cast<std::size_t>(now) < placeOf.size()
                               ? placeOf[static_cast<std::size_t>(now)]
                               : -1;
@@ -132,22 +135,6 @@ std::unique_ptr<TriangleSlice> TriangleSlice::movedFrom(const TriangleSlice &bas
         for (std::size_t j = 0; j < obstacleIndices.size(); ++j)
             if (hit[j] == 0)
                 added.push_back(j);
-    }
-    else
-    {
-        // Both label lists are increasing: walk them together.
-        std::size_t i = 0;
-        std::size_t j = 0;
-        const auto &old = base.obstacleIndices_;
-        while (i < old.size() || j < obstacleIndices.size())
-        {
-            if (j == obstacleIndices.size() || (i < old.size() && old[i] < obstacleIndices[j]))
-                gone.push_back(static_cast<int>(boundaryCount + i++));
-            else if (i == old.size() || obstacleIndices[j] < old[i])
-                added.push_back(j++);
-            else
-                kept.emplace_back(boundaryCount + i++, j++);
-        }
     }
 
     // Obstacles that are gone are removed at base's positions, where the triangulation is valid; the others move.
