@@ -141,8 +141,6 @@ std::string sortedText(const char *header, std::vector<KeyedLine> lines)
 const char *TRAJECTORY_HEADER = "sweep_value,planner,scenario,trial,t,x,y";
 const char *SCENE_HEADER = "sweep_value,scenario,trial,id,t,x,y";
 const char *PLAN_HEADER = "sweep_value,planner,scenario,trial,plan_t,used,t,x,y";
-/** Trials per setting whose true obstacles scenes.csv records (and whose plans plans.csv does). */
-constexpr int SCENE_TRIALS = TrialResult::PLANNED_TRIALS;
 
 /** The first `count` fields of a line of trajectories.csv (4: sweep value, planner, scenario, trial) or of
     scenes.csv (3: sweep value, scenario, trial), joined: the key that finds the trial a line belongs to. */
@@ -387,7 +385,7 @@ std::string trajectoriesText(const std::vector<TrialResult> &results)
     return trajectories.str();
 }
 
-/** plans.csv: every planning call's plan in the trials that record them (TrialResult::PLANNED_TRIALS), one line
+/** plans.csv: every planning call's plan in the trials that record them (EvalOptions::recordedTrials), one line
     per waypoint: when the call was made, whether the robot executed the plan, and the waypoint. */
 std::string plansText(const std::vector<TrialResult> &results)
 {
@@ -402,8 +400,8 @@ std::string plansText(const std::vector<TrialResult> &results)
     return plans.str();
 }
 
-/** scenes.csv: the true obstacles of the first SCENE_TRIALS trials of every setting, every 0.2 s, written by the job
-    of the setting's first planner (so by exactly one shard). */
+/** scenes.csv: the true obstacles of the recorded trials (EvalOptions::recordedTrials) of every setting, every 0.2 s,
+   written by the job of the setting's first planner (so by exactly one shard). */
 std::string scenesText(const TrialBatch &batch, const std::vector<TrialJob> &jobs,
                        const std::vector<TrialResult> &results)
 {
@@ -411,9 +409,9 @@ std::string scenesText(const TrialBatch &batch, const std::vector<TrialJob> &job
     scenes << SCENE_HEADER << '\n';
     for (std::size_t i = 0; i < jobs.size(); ++i)
     {
-        if (jobs[i].trial >= SCENE_TRIALS || jobs[i].planner != 0)
-            continue;
         const EvalSetting &setting = batch.settings()[jobs[i].setting];
+        if (static_cast<double>(jobs[i].trial) >= setting.options.recordedTrials || jobs[i].planner != 0)
+            continue;
         const ext::World world = setting.scenario.worldForTrial(results[i].seed);
         const auto &boundary = world.boundary();
         const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0);

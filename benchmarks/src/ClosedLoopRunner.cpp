@@ -131,7 +131,7 @@ public:
         const bool hasPath = (status == ompl::base::PlannerStatus::EXACT_SOLUTION ||
                               status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION) &&
                              pdef->hasSolution();
-        if (result_.trial < TrialResult::PLANNED_TRIALS)
+        if (recorded())
         {
             PlannedPath planned;
             planned.time = t_;
@@ -157,7 +157,7 @@ public:
         else if (call.path)
         {
             currentPlan_ = std::make_unique<PathGeometric>(*call.path->as<PathGeometric>());
-            if (!result_.plans.empty() && result_.trial < TrialResult::PLANNED_TRIALS)
+            if (!result_.plans.empty() && recorded())
                 result_.plans.back().used = true;
         }
         else
@@ -196,6 +196,9 @@ public:
     }
 
 private:
+    /** The trial's plans are recorded (EvalOptions::recordedTrials). */
+    bool recorded() const { return static_cast<double>(result_.trial) < options_.recordedTrials; }
+
     /** The margin never puts the robot inside a disc it is outside of now: near obstacles get less. */
     void addSafetyMargin(ext::MovingObstacles &believed) const
     {

@@ -20,10 +20,12 @@ const std::string PLANNER_PREFIX = "planner.";
 void requireInRange(const char *key, double value, const NumberField &field)
 {
     const double minimum = field.range == Range::POSITIVE ? field.minimum : 0.0;
-    if (std::isfinite(value) && value >= minimum && value <= field.maximum)
+    if (std::isfinite(value) && value >= minimum && value <= field.maximum &&
+        (!field.whole || std::floor(value) == value))
         return;
-    throw InputError(std::string("--set ") + key + ": must be a number in [" + detail::numberText(minimum) + ", " +
-                     detail::numberText(field.maximum) + "] " + field.unit + ", got " + detail::numberText(value));
+    throw InputError(std::string("--set ") + key + ": must be a " + (field.whole ? "whole " : "") + "number in [" +
+                     detail::numberText(minimum) + ", " + detail::numberText(field.maximum) + "] " + field.unit +
+                     ", got " + detail::numberText(value));
 }
 }  // namespace
 
@@ -39,6 +41,8 @@ const std::vector<EvalOptionTable::Row> &EvalOptionTable::rows()
         {"realtime", FlagField{&EvalOptions::realtime}, true},
         {"safety_margin", NumberField{&EvalOptions::safetyMargin, Range::NON_NEGATIVE, 0.0, 100.0, "m"}, true},
         {"planned_velocity", FlagField{&EvalOptions::plannedVelocity}, true},
+        {"recorded_trials",
+         NumberField{&EvalOptions::recordedTrials, Range::NON_NEGATIVE, 0.0, 1e9, "trials", /*whole=*/true}, true},
     };
     return table;
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "ToolRun.h"
@@ -92,6 +93,63 @@ TEST(BatchFiles, MergedShardsEqualTheSingleRun)
     // A shard holds only its slice: 2 settings x 2 planners x 4 trials = 16 jobs, 6 in shard 0 (jobs 0, 3, ...).
     const std::string shard0 = readFile(std::filesystem::path(shardDirectories[0]) / "runs.csv");
     EXPECT_EQ(std::count(shard0.begin(), shard0.end(), '\n'), 1 + 6);
+}
+
+namespace
+{
+/** The trial numbers (4th field of plans.csv, 3rd of scenes.csv) that a file's lines name. */
+std::set<int> trialsIn(const std::string &text, std::size_t field)
+{
+    std::set<int> trials;
+    std::istringstream lines(text);
+    std::string line;
+    std::getline(lines, line);  // the header
+    while (std::getline(lines, line))
+    {
+        std::istringstream fields(line);
+        std::string value;
+        for (std::size_t k = 0; k <= field; ++k)
+            std::getline(fields, value, ',');
+        trials.insert(std::stoi(value));
+    }
+    return trials;
+}
+}  // namespace
+
+TEST(BatchFiles, RecordedTrialsSetsWhichTrialsWritePlansAndScenes)
+{
+    const auto byDefault = scratch("recorded_default");
+    const auto five = scratch("recorded_five");
+    const auto none = scratch("recorded_none");
+    // ST-FE always has a plan (a partial one at worst), so every call writes lines.
+    const std::vector<std::string> eval = {"eval",       "--scenario", "sim",         "--planner", "ST-FE",
+                                           "--trials",   "6",          "--seed",      "4",         "--set",
+                                           "max_time=3", "--set",      "obstacles=5", "--set",     "time_limit=5"};
+    for (const auto &[directory, extra] : std::vector<std::pair<std::filesystem::path, std::vector<std::string>>>{
+             {byDefault, {}}, {five, {"--set", "recorded_trials=5"}}, {none, {"--set", "recorded_trials=0"}}})
+    {
+        auto command = eval;
+        command.insert(command.end(), {"--out", directory.string()});
+        command.insert(command.end(), extra.begin(), extra.end());
+        ASSERT_EQ(run(command), 0);
+    }
+    EXPECT_EQ(trialsIn(readFile(byDefault / "plans.csv"), 3), (std::set<int>{0, 1, 2}));
+    EXPECT_EQ(trialsIn(readFile(byDefault / "scenes.csv"), 2), (std::set<int>{0, 1, 2}));
+    EXPECT_EQ(trialsIn(readFile(five / "plans.csv"), 3), (std::set<int>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(trialsIn(readFile(five / "scenes.csv"), 2), (std::set<int>{0, 1, 2, 3, 4}));
+    EXPECT_TRUE(trialsIn(readFile(none / "plans.csv"), 3).empty());
+    EXPECT_TRUE(trialsIn(readFile(none / "scenes.csv"), 2).empty());
+    // Recording changes nothing else.
+    EXPECT_EQ(withoutColumns(readFile(byDefault / "runs.csv"), TIMING),
+              withoutColumns(readFile(five / "runs.csv"), TIMING));
+    const auto fractional =
+        test::runTool({"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "1", "--seed", "4", "--set",
+                       "recorded_trials=2.5", "--out", scratch("recorded_bad").string()});
+    EXPECT_EQ(fractional.code, 2);
+    EXPECT_NE(
+        fractional.errors.find("--set recorded_trials: must be a whole number in [0, 1000000000] trials, got 2.5"),
+        std::string::npos)
+        << fractional.errors;
 }
 
 TEST(BatchFiles, SweepSummaryLeadsWithTheParameter)
@@ -222,7 +280,7 @@ TEST(BatchFiles, MergeNamesTheLineAndRejectsShardsOfAnotherBatch)
                              "--out", otherSeed.string(), "--set", "max_time=5", "--shard", "1/2"})
                   .code,
               0);
-    expectRejected({shard0.string(), otherSeed.string()}, otherSeed.string() + "/batch.info:11: batch.seed=5 where " +
+    expectRejected({shard0.string(), otherSeed.string()}, otherSeed.string() + "/batch.info:12: batch.seed=5 where " +
                                                               shard0.string() +
                                                               "/batch.info has batch.seed=4 (not shards of one batch)");
     const auto otherScenario = scratch("m_scenario");
@@ -233,7 +291,7 @@ TEST(BatchFiles, MergeNamesTheLineAndRejectsShardsOfAnotherBatch)
         0);
     expectRejected(
         {shard0.string(), otherScenario.string()},
-        otherScenario.string() + "/batch.info:16: batch.setting.0.description=simulation 10x10 m, 3 obstacles");
+        otherScenario.string() + "/batch.info:17: batch.setting.0.description=simulation 10x10 m, 3 obstacles");
 
     std::string trajectories = readFile(shard1 / "trajectories.csv");
     std::ofstream(shard1 / "trajectories.csv") << trajectories << "1,2,3\n";

@@ -75,7 +75,18 @@ TEST(ClosedLoopRunner, TheFirstTrialsRecordEveryPlanningCallsPlan)
             EXPECT_GT(plan.waypoints[i].z(), plan.waypoints[i - 1].z()) << k << " " << i;
         EXPECT_LT((plan.waypoints.back().head<2>() - scenario.goal).norm(), 0.31) << k;
     }
-    EXPECT_TRUE(runner.runTrial("Straight", stplan::benchmarks::TrialResult::PLANNED_TRIALS, 1).plans.empty());
+    EXPECT_TRUE(runner.runTrial("Straight", 3, 1).plans.empty());
+
+    // recorded_trials moves the bound: 0 records none, 5 records trial 4 too.
+    EvalOptions none;
+    none.recordedTrials = 0.0;
+    EXPECT_TRUE(ClosedLoopRunner(scenario, registry, none).runTrial("Straight", 0, 1).plans.empty());
+    EvalOptions five;
+    five.recordedTrials = 5.0;
+    const ClosedLoopRunner recordingFive(scenario, registry, five);
+    const auto fifth = recordingFive.runTrial("Straight", 4, 1);
+    EXPECT_EQ(fifth.plans.size(), fifth.planMs.size());
+    EXPECT_TRUE(recordingFive.runTrial("Straight", 5, 1).plans.empty());
 }
 
 namespace

@@ -60,7 +60,8 @@ std::filesystem::path scratch(const std::string &name)
 /** A value of the row's type that no default has. */
 std::string valueFor(const EvalOptionTable::Row &row)
 {
-    return std::holds_alternative<EvalOptionTable::NumberField>(row.field) ? "0.25" : "true";
+    const auto *number = std::get_if<EvalOptionTable::NumberField>(&row.field);
+    return number == nullptr ? "true" : number->whole ? "4" : "0.25";
 }
 }  // namespace
 
@@ -97,6 +98,14 @@ TEST(EvalOptionTable, EachKeySetsItsField)
         {"time_limit", &EvalOptions::timeLimit},
         {"horizon", &EvalOptions::horizon},
         {"safety_margin", &EvalOptions::safetyMargin}};
+    {
+        // The one whole-number setting.
+        EvalOptions options;
+        ASSERT_TRUE(EvalOptionTable::set("recorded_trials", "100", options));
+        EXPECT_EQ(options.recordedTrials, 100.0);
+        EXPECT_THROW(EvalOptionTable::set("recorded_trials", "2.5", options), stplan::InputError);
+        EXPECT_THROW(EvalOptionTable::set("recorded_trials", "-1", options), stplan::InputError);
+    }
     for (const auto &[key, member] : numbers)
     {
         EvalOptions options;
@@ -116,7 +125,7 @@ TEST(EvalOptionTable, EachKeySetsItsField)
         EXPECT_FALSE(options.*member) << key;
         EXPECT_THROW(EvalOptionTable::set(key, "maybe", options), stplan::InputError) << key;
     }
-    EXPECT_EQ(numbers.size() + 3, EvalOptionTable::rows().size());
+    EXPECT_EQ(numbers.size() + 4, EvalOptionTable::rows().size());
 
     EvalOptions options;
     EXPECT_TRUE(EvalOptionTable::set("planner.time_horizon", "3", options));
@@ -182,7 +191,8 @@ TEST(EvalOptionTable, BenchRejectsExactlyTheClosedLoopOnlyKeys)
             << run.errors;
         EXPECT_EQ(run.errors.find("--scenario nowhere") != std::string::npos, !row.closedLoopOnly) << run.errors;
     }
-    EXPECT_EQ(closedLoopOnly, (std::set<std::string>{"max_time", "realtime", "safety_margin", "planned_velocity"}));
+    EXPECT_EQ(closedLoopOnly,
+              (std::set<std::string>{"max_time", "realtime", "safety_margin", "planned_velocity", "recorded_trials"}));
 
     // The others all reach the queries.
     const auto directory = scratch("bench");
@@ -231,7 +241,8 @@ TEST(EvalOptionTable, BatchInfoRecordsEverySettingAndMergeKeepsIt)
     const std::string info = readFile(single / "batch.info");
     EXPECT_EQ(info,
               "parameter=\ncontrol_period=0.2\nmax_time=12\ngoal_tolerance=0.3\ntime_limit=0.1\nhorizon=5\n"
-              "oracle=true\nrealtime=false\nsafety_margin=0\nplanned_velocity=false\nplanner.time_horizon=3\n"
+              "oracle=true\nrealtime=false\nsafety_margin=0\nplanned_velocity=false\nrecorded_trials=3\nplanner.time_"
+              "horizon=3\n"
               // The batch's identity, which merge compares across shards (issue 11).
               "batch.seed=5\nbatch.trials=2\nbatch.planners=VO\nbatch.setting.0.value=\n"
               "batch.setting.0.scenario=students003\nbatch.setting.0.description=students003, 0.4 s per annotation, "

@@ -15,10 +15,10 @@ namespace stplan::benchmarks
     - summary_full.csv: the summary with Wilson 95 % intervals, outcome counts, front/back-end times, deadline
       misses;
     - runs_detail.csv: every trial with each planning call's times and its position in the batch (what merge reads);
-    - trajectories.csv: the executed robot paths; scenes.csv: the true obstacle positions during trials 0-2 of every
-      setting, every 0.2 s (for the trajectory figures); plans.csv: the plan of every planning call of trials 0-2
-      (TrialResult::PLANNED_TRIALS), a line per waypoint, with the call's time and whether it was executed (for the
-      animations);
+    - trajectories.csv: the executed robot paths; scenes.csv: the true obstacle positions during the recorded trials
+      (0 to recorded_trials - 1, 0-2 by default) of every setting, every 0.2 s (for the trajectory figures);
+      plans.csv: the plan of every planning call of the recorded trials, a line per waypoint, with the call's time and
+   whether it was executed (for the animations);
     - batch.info: `parameter=NAME` (the swept parameter, empty for an eval), then the closed-loop settings as
       EvalOptionTable::record writes them (key=value, every row of the table, then planner.NAME=VALUE). They are
       those of the first setting: in a sweep over a closed-loop setting, the swept column holds each row's value.

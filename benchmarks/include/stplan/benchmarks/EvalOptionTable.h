@@ -37,8 +37,10 @@ public:
         double minimum;
         /** The largest value. */
         double maximum;
-        /** The unit, for the messages: "s" or "m". */
+        /** The unit, for the messages: "s", "m" or "trials". */
         const char *unit;
+        /** Only whole numbers are accepted (a count). */
+        bool whole{false};
     };
 
     /** \brief A flag, written true, 1, yes or false, 0, no. */

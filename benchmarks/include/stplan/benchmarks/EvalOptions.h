@@ -35,6 +35,9 @@ struct EvalOptions
         and always when the period ends between two states: the executed piece's velocity. Only planners that read
         the start velocity (the back end) can tell the difference. */
     bool plannedVelocity{false};
+    /** recorded_trials: the trials whose every planning call's plan goes into plans.csv and whose true obstacles go
+        into scenes.csv: trial < recorded_trials (of every setting and planner). A whole number; 0 records none. */
+    double recordedTrials{3.0};
     /** planner.NAME: planner parameters, set by name through the planner's declareParam table. */
     std::map<std::string, std::string> plannerParameters;
 };

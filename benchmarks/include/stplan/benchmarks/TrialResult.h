@@ -31,9 +31,6 @@ struct PlannedPath
 /** \brief One closed-loop trial: a row of runs.csv, plus the executed path (and the plans of its first trials). */
 struct TrialResult
 {
-    /** The trials whose plans are recorded (those of scenes.csv): trial < PLANNED_TRIALS. */
-    static constexpr int PLANNED_TRIALS = 3;
-
     std::string planner;
     std::string scenario;
     int trial{0};
@@ -63,7 +60,7 @@ struct TrialResult
     std::vector<double> backMs;
     /** The executed path as (x, y, t) waypoints. */
     std::vector<Eigen::Vector3d> executed;
-    /** Every planning call's plan, for trial < PLANNED_TRIALS (empty otherwise). */
+    /** Every planning call's plan, for trial < EvalOptions::recordedTrials (empty otherwise). */
     std::vector<PlannedPath> plans;
 };
 }  // namespace stplan::benchmarks
