@@ -104,3 +104,8 @@ add_test(NAME SweepParallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_parallel_test.sh $<TARGET_FILE:stplan>
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep_parallel)
 set_tests_properties(SweepParallel PROPERTIES TIMEOUT 300)
+
+# scripts/failure_taxonomy.py on a hand-made folder of known failures (Debian's python3 with matplotlib, as the
+# reproduction's scripts).
+add_test(NAME FailureTaxonomy COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/failure_taxonomy_test.py)
+set_tests_properties(FailureTaxonomy PROPERTIES TIMEOUT 120)
