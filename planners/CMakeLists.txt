@@ -12,6 +12,8 @@ add_library(stplan_planners
     src/VelocityObstaclePlanner.cpp
     src/DynamicChannelPlanner.cpp
     src/OmplPlanners.cpp
+    src/SafeIntervals.cpp
+    src/SafeIntervalPlanner.cpp
 )
 add_library(stplan::planners ALIAS stplan_planners)
 set_target_properties(stplan_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME stplan_planners)

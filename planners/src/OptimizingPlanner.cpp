@@ -12,6 +12,7 @@
 #include "stplan/ompl_ext/ValidatedPlanner.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
+#include "stplan/planners/PlanningQuery.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -197,10 +198,7 @@ void OptimizingPlanner::setProblemDefinition(const ompl::base::ProblemDefinition
 void OptimizingPlanner::setup()
 {
     ompl::base::Planner::setup();
-    const auto *checker = dynamic_cast<const ext::StateTimeValidityChecker *>(si_->getStateValidityChecker().get());
-    if (checker == nullptr)
-        throw Exception(getName() + ": the validity checker must be a stplan::ext::StateTimeValidityChecker");
-    environment_ = checker->getEnvironment();
+    environment_ = PlanningQuery::requireChecker(*this).getEnvironment();
     if (!inner_->isSetup())
         inner_->setup();
 }

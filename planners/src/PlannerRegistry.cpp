@@ -5,6 +5,7 @@
 #include "stplan/planners/DynamicChannelPlanner.h"
 #include "stplan/planners/OmplPlanners.h"
 #include "stplan/planners/OptimizingPlanner.h"
+#include "stplan/planners/SafeIntervalPlanner.h"
 #include "stplan/planners/StateTimeAStar.h"
 #include "stplan/planners/StraightLinePlanner.h"
 #include "stplan/planners/VelocityObstaclePlanner.h"
@@ -36,6 +37,9 @@ PlannerRegistry PlannerRegistry::withDefaults()
         "velocity obstacles (Fiorini and Shiller 1998): closest admissible velocity outside every time-horizon VO");
     registry.add("DC", allocate<DynamicChannelPlanner>,
                  "dynamic channels (Cao, Trautman and Iba 2019): Delaunay channel with timed gates, then VO following");
+    registry.add("SIPP", allocate<SafeIntervalPlanner>,
+                 "safe interval path planning (Phillips and Likhachev 2011): earliest arrival on a position lattice, "
+                 "waiting within each point's safe intervals");
     OmplPlanners::addTo(registry);
     // Keep this last: every planner above gets its X+TESDF variant, and ST = ST-FE+TESDF.
     registry.addOptimizedVariants();

@@ -2,6 +2,8 @@
 
 #include <ompl/util/Console.h>
 
+#include "stplan/spaces/Exception.h"
+
 namespace stplan::planners
 {
 PlanningQuery PlanningQuery::read(ompl::base::Planner &planner, ompl::base::PlannerInputStates &inputStates,
@@ -37,5 +39,14 @@ PlanningQuery PlanningQuery::read(ompl::base::Planner &planner, ompl::base::Plan
         query.status = ompl::base::PlannerStatus::INVALID_START;
     }
     return query;
+}
+
+const ext::StateTimeValidityChecker &PlanningQuery::requireChecker(const ompl::base::Planner &planner)
+{
+    const auto *checker = dynamic_cast<const ext::StateTimeValidityChecker *>(
+        planner.getSpaceInformation()->getStateValidityChecker().get());
+    if (checker == nullptr)
+        throw Exception(planner.getName() + ": the validity checker must be a stplan::ext::StateTimeValidityChecker");
+    return *checker;
 }
 }  // namespace stplan::planners

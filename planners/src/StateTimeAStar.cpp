@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "SearchTreeData.h"
 #include "TimedTriangleGraph.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/planners/PlanningQuery.h"
@@ -877,8 +878,7 @@ void StateTimeAStar::clear()
 void StateTimeAStar::setup()
 {
     Planner::setup();
-    if (!dynamic_cast<const ext::StateTimeValidityChecker *>(si_->getStateValidityChecker().get()))
-        throw Exception("ST-FE: the validity checker must be a stplan::ext::StateTimeValidityChecker");
+    PlanningQuery::requireChecker(*this);
 }
 
 ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTerminationCondition &ptc)
@@ -940,17 +940,6 @@ void StateTimeAStar::getPlannerData(ompl::base::PlannerData &data) const
         states.push_back(si_->allocState());
     for (std::size_t i = 0; i < nodes.size(); ++i)
         states[i]->as<StateTimeSpace::StateType>()->set(nodes[i].position, nodes[i].velocity, nodes[i].time);
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-    {
-        const ompl::base::PlannerDataVertex vertex(states[i]);
-        if (i == 0)
-            data.addStartVertex(vertex);
-        else if (static_cast<int>(i) == search_->goalNode)
-            data.addGoalVertex(vertex);
-        else
-            data.addVertex(vertex);
-        if (nodes[i].parent >= 0)
-            data.addEdge(ompl::base::PlannerDataVertex(states[static_cast<std::size_t>(nodes[i].parent)]), vertex);
-    }
+    detail::addSearchTree(data, states, search_->goalNode, [&](std::size_t i) { return nodes[i].parent; });
 }
 }  // namespace stplan::planners

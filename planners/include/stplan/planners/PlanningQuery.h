@@ -45,5 +45,10 @@ struct PlanningQuery
         definition, its space information and inputStates, the planner's own PlannerInputStates. */
     static PlanningQuery read(ompl::base::Planner &planner, ompl::base::PlannerInputStates &inputStates,
                               const Needs &needs);
+
+    /** \brief planner's validity checker as a stplan::ext::StateTimeValidityChecker, for the setup() of a planner
+        that reads the predicted obstacles; throws stplan::Exception("<name>: the validity checker must be a
+        stplan::ext::StateTimeValidityChecker") when it is not one. */
+    static const ext::StateTimeValidityChecker &requireChecker(const ompl::base::Planner &planner);
 };
 }  // namespace stplan::planners
