@@ -121,7 +121,7 @@ SafeIntervalPlanner::SafeIntervalPlanner(const ompl::base::SpaceInformationPtr &
     declareParam<int>("connectivity", this, &SafeIntervalPlanner::setConnectivity,
                       &SafeIntervalPlanner::getConnectivity, "4,8,16");
     declareParam<double>("horizon", this, &SafeIntervalPlanner::setHorizon, &SafeIntervalPlanner::getHorizon,
-                         "0.5:0.5:3600.0");
+                         "0.0:0.5:3600.0");
     declareParam<double>("departure_step", this, &SafeIntervalPlanner::setDepartureStep,
                          &SafeIntervalPlanner::getDepartureStep, "0.001:0.001:1.0");
     declareParam<double>("heuristic_weight", this, &SafeIntervalPlanner::setHeuristicWeight,
@@ -148,8 +148,8 @@ void SafeIntervalPlanner::setConnectivity(int connectivity)
 
 void SafeIntervalPlanner::setHorizon(double horizon)
 {
-    if (!(horizon > 0.0 && horizon <= 3600.0))
-        throw Exception("SIPP: horizon must be in (0, 3600] s");
+    if (!(horizon >= 0.0 && horizon <= 3600.0))
+        throw Exception("SIPP: horizon must be in [0, 3600] s");
     horizon_ = horizon;
 }
 
@@ -221,7 +221,9 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
     const double t0 = start->time();
     const Eigen::Vector2d goal = query.goal->getGoalPosition();
     const double threshold = query.goal->getThreshold();
-    const double horizonEnd = t0 + horizon_;
+    // By default the search reaches as far as the state space's time window.
+    const double horizonEnd =
+        horizon_ > 0.0 ? t0 + horizon_ : std::max(si_->getStateSpace()->as<StateTimeSpace>()->getTimeMax(), t0);
     const std::vector<Eigen::Vector2i> offsets = neighbourOffsets(connectivity_);
     // The longest move, s: safe intervals are computed up to the latest arrival the search can make.
     const double longestMove = (connectivity_ >= 16 ? 2.0 : 1.0) * resolution_ / vMax;

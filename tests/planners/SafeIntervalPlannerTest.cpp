@@ -180,7 +180,8 @@ TEST(SafeIntervalPlanner, GoalHeldForEverGivesAValidPartialPath)
     // A disc stands on the goal for ever: the search reaches the horizon and returns the path that got furthest.
     const auto setup = withPlanner<SafeIntervalPlanner>(
         makeSquareSetup(MovingObstacles({movingDisc(0, {8.0, 5.0}, {0.0, 0.0}, 0.5)}), 6.0));
-    setup->getPlanner()->params().setParam("horizon", "6");
+    // horizon = 0 (the default): the search reaches the end of the setup's 6 s time window.
+    EXPECT_DOUBLE_EQ(setup->getPlanner()->as<SafeIntervalPlanner>()->getHorizon(), 0.0);
     setup->setQuery({1.0, 5.0}, {0.5, 0.0}, 0.0, {8.0, 5.0});
     ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::APPROXIMATE_SOLUTION);
     const og::PathGeometric &path = setup->getSolutionPath();

@@ -51,7 +51,8 @@ public:
     /** \brief Neighbours per lattice point: 4 (axes), 8 (and diagonals) or 16 (and the knight's moves). */
     void setConnectivity(int connectivity);
     int getConnectivity() const { return connectivity_; }
-    /** \brief How far ahead the search reaches, s, in (0, 3600] (horizon). */
+    /** \brief How far ahead the search reaches, s, in [0, 3600] (horizon); 0, the default, is up to the end of the
+        state space's time window (in the closed loop, the eval's horizon setting). */
     void setHorizon(double horizon);
     double getHorizon() const { return horizon_; }
     /** \brief Spacing of the departure times tried when the earliest is blocked, s, in [0.001, 1]
@@ -79,7 +80,7 @@ private:
 
     double resolution_{0.1};
     int connectivity_{8};
-    double horizon_{5.0};
+    double horizon_{0.0};
     double departureStep_{0.05};
     double heuristicWeight_{1.0};
     bool goalReachDisc_{false};
