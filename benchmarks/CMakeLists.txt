@@ -1,6 +1,7 @@
 # The closed-loop evaluation and benchmark runners, used by the stplan tool and by the tests.
 add_library(stplan_benchmarks
     src/ClosedLoopRunner.cpp
+    src/FeasibilityCeiling.cpp
     src/ConfiguredPlanner.cpp
     src/EvalOptionTable.cpp
     src/EvalReport.cpp

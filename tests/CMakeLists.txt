@@ -69,6 +69,7 @@ stplan_add_test(TrajectoryOptimizerTest optimization/TrajectoryOptimizerTest.cpp
 stplan_add_test(ClosedLoopRunnerTest benchmarks/ClosedLoopRunnerTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
+stplan_add_test(FeasibilityCeilingTest benchmarks/FeasibilityCeilingTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(EvalOptionTableTest benchmarks/EvalOptionTableTest.cpp LIBS stplan::benchmarks)
 # stplan_path_check's segment check (a header beside the tool)
@@ -96,7 +97,7 @@ add_test(NAME ReproductionQuick
 set_tests_properties(ReproductionQuick PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE FIXTURES_SETUP reproduction)
 add_test(NAME ReproductionQuickFigures
          COMMAND ${CMAKE_COMMAND} -E env bash -c
-                 "for f in sweep_obstacles sweep_safe_distance sweep_v_max sequences trajectory_students003 trajectory_biwi_hotel; do test -s ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/figures/$f.png || { echo missing $f.png; exit 1; }; done; grep -q '| stu003 |' ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/tables.md")
+                 "for f in sweep_obstacles sweep_safe_distance sweep_v_max sequences trajectory_students003 trajectory_biwi_hotel; do test -s ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/figures/$f.png || { echo missing $f.png; exit 1; }; done; grep -q '| stu003 |' ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/tables.md && grep -q '^Failed but feasible' ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/tables.md && grep -q '| SIPP | .* | feasible |$' ${CMAKE_CURRENT_BINARY_DIR}/reproduction_quick/tables.md")
 set_tests_properties(ReproductionQuickFigures PROPERTIES FIXTURES_REQUIRED reproduction)
 
 # scripts/sweep_parallel.sh: a small sweep as 4 shards under GNU parallel, merged, equal to the single run up to

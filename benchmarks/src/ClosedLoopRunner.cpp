@@ -13,6 +13,7 @@
 
 #include "ConfiguredPlanner.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
+#include "stplan/benchmarks/FeasibilityCeiling.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/RelativeMotion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
@@ -382,6 +383,13 @@ ompl::base::PlannerPtr ClosedLoopRunner::makePlanner(const std::string &plannerN
 {
     return detail::createConfiguredPlanner(registry_, plannerName, si, options_.plannerParameters,
                                            detail::UndeclaredParameter::REJECT);
+}
+
+bool ClosedLoopRunner::isFeasible(int trial, std::uint64_t seed) const
+{
+    const std::uint64_t trialSeed = ClosedLoopRunner::trialSeed(seed, trial);
+    const ext::World world = scenario_.worldForTrial(trialSeed);
+    return FeasibilityCeiling(scenario_, options_).search(world, drawStartTime(trialSeed, world)).feasible;
 }
 
 void ClosedLoopRunner::checkPlanner(const std::string &plannerName) const

@@ -43,6 +43,7 @@ const std::vector<EvalOptionTable::Row> &EvalOptionTable::rows()
         {"planned_velocity", FlagField{&EvalOptions::plannedVelocity}, true},
         {"recorded_trials",
          NumberField{&EvalOptions::recordedTrials, Range::NON_NEGATIVE, 0.0, 1e9, "trials", /*whole=*/true}, true},
+        {"ceiling", FlagField{&EvalOptions::ceiling}, true},
     };
     return table;
 }

@@ -45,6 +45,23 @@ double mean(const std::vector<double> &values)
 {
     return values.empty() ? 0.0 : std::accumulate(values.begin(), values.end(), 0.0) / values.size();
 }
+
+/** Whether any trial carries the ceiling's answer: then the files get its columns. */
+bool hasCeiling(const std::vector<TrialResult> &trials)
+{
+    return std::any_of(trials.begin(), trials.end(), [](const TrialResult &t) { return t.feasible >= 0; });
+}
+
+bool hasCeiling(const std::vector<SummaryRow> &rows)
+{
+    return std::any_of(rows.begin(), rows.end(), [](const SummaryRow &r) { return !std::isnan(r.feasibleRate); });
+}
+
+/** A trial's feasible field: 1, 0, or empty when not computed. */
+std::string feasibleText(int feasible)
+{
+    return feasible < 0 ? std::string() : std::to_string(feasible);
+}
 }  // namespace
 
 double EvalReport::quantile(std::vector<double> values, double q)
@@ -89,6 +106,8 @@ SummaryRow summariseGroup(const std::tuple<std::string, std::string, std::string
     std::vector<double> planMs, frontMs, backMs, timeCosts;
     int successes = 0;
     int misses = 0;
+    int feasible = 0;
+    int ceilings = 0;
     double acceleration = 0.0;
     for (const auto *trial : group)
     {
@@ -101,7 +120,14 @@ SummaryRow summariseGroup(const std::tuple<std::string, std::string, std::string
         if (trial->success)
             acceleration += trial->meanSquaredAcceleration;
         ++outcomeCount(row, trial->outcome);
+        if (trial->feasible >= 0)
+        {
+            ++ceilings;
+            feasible += trial->feasible;
+        }
     }
+    if (ceilings > 0)
+        row.feasibleRate = static_cast<double>(feasible) / ceilings;
     row.successRate = static_cast<double>(successes) / row.trials;
     row.meanTimeCost = mean(timeCosts);
     double variance = 0.0;
@@ -142,8 +168,10 @@ void EvalReport::writeRuns(std::ostream &out, const std::vector<TrialResult> &tr
 {
     if (!parameter.empty())
         out << parameter << ',';
+    const bool ceiling = hasCeiling(trials);
     out << "planner,scenario,trial,seed,start_time,success,outcome,time_cost,path_length,min_clearance,"
-           "mean_sq_accel,mean_plan_ms,p95_plan_ms,mean_front_ms,mean_back_ms\n";
+           "mean_sq_accel,mean_plan_ms,p95_plan_ms,mean_front_ms,mean_back_ms"
+        << (ceiling ? ",feasible\n" : "\n");
     for (const auto &r : trials)
     {
         if (!parameter.empty())
@@ -152,7 +180,10 @@ void EvalReport::writeRuns(std::ostream &out, const std::vector<TrialResult> &tr
             << (r.success ? 1 : 0) << ',' << outcomeName(r.outcome) << ',' << number(r.timeCost) << ','
             << number(r.pathLength) << ',' << number(r.minClearance) << ',' << number(r.meanSquaredAcceleration) << ','
             << number(mean(r.planMs), 4) << ',' << number(quantile(r.planMs, 0.95), 4) << ','
-            << number(mean(r.frontMs), 4) << ',' << number(mean(r.backMs), 4) << '\n';
+            << number(mean(r.frontMs), 4) << ',' << number(mean(r.backMs), 4);
+        if (ceiling)
+            out << ',' << feasibleText(r.feasible);
+        out << '\n';
     }
 }
 
@@ -160,11 +191,18 @@ void EvalReport::writeSummary(std::ostream &out, const std::vector<SummaryRow> &
 {
     if (!parameter.empty())
         out << parameter << ',';
-    out << "planner,scenario,trials,success_rate,mean_time_cost,mean_plan_ms,p95_plan_ms\n";
+    const bool ceiling = hasCeiling(rows);
+    out << "planner,scenario,trials,success_rate,mean_time_cost,mean_plan_ms,p95_plan_ms"
+        << (ceiling ? ",feasible_rate\n" : "\n");
     for (const auto &row : rows)
+    {
         out << (parameter.empty() ? "" : row.sweepValue + ",") << row.planner << ',' << row.scenario << ','
             << row.trials << ',' << number(row.successRate) << ',' << number(row.meanTimeCost) << ','
-            << number(row.meanPlanMs, 4) << ',' << number(row.p95PlanMs, 4) << '\n';
+            << number(row.meanPlanMs, 4) << ',' << number(row.p95PlanMs, 4);
+        if (ceiling)
+            out << ',' << number(row.feasibleRate);
+        out << '\n';
+    }
 }
 
 void EvalReport::printTable(std::ostream &out, const std::vector<SummaryRow> &rows)
@@ -176,16 +214,23 @@ void EvalReport::printTable(std::ostream &out, const std::vector<SummaryRow> &ro
         width = std::max(width, row.sweepValue.size());
     const auto valueColumn = [&](const std::string &text)
     { return swept ? text + std::string(width + 1 - text.size(), ' ') : std::string(); };
+    const bool ceiling = hasCeiling(rows);
     char line[320];
-    std::snprintf(line, sizeof(line), "%-22s %-16s %7s %9s %17s %12s %12s\n", "planner", "scenario", "trials",
-                  "success", "95% interval", "time_cost_s", "mean_plan_ms");
-    out << valueColumn("value") << line;
+    std::snprintf(line, sizeof(line), "%-22s %-16s %7s %9s %17s %12s %12s", "planner", "scenario", "trials", "success",
+                  "95% interval", "time_cost_s", "mean_plan_ms");
+    out << valueColumn("value") << line << (ceiling ? "  feasible\n" : "\n");
     for (const auto &row : rows)
     {
-        std::snprintf(line, sizeof(line), "%-22s %-16s %7d %8.1f%% %7.1f%% - %5.1f%% %12.2f %12.3f\n",
+        std::snprintf(line, sizeof(line), "%-22s %-16s %7d %8.1f%% %7.1f%% - %5.1f%% %12.2f %12.3f",
                       row.planner.c_str(), row.scenario.c_str(), row.trials, 100.0 * row.successRate,
                       100.0 * row.successLow, 100.0 * row.successHigh, row.meanTimeCost, row.meanPlanMs);
         out << valueColumn(row.sweepValue) << line;
+        if (ceiling)
+        {
+            std::snprintf(line, sizeof(line), " %8.1f%%", 100.0 * row.feasibleRate);
+            out << line;
+        }
+        out << '\n';
     }
 }
 }  // namespace stplan::benchmarks
@@ -232,21 +277,28 @@ void EvalReport::writeSummaryFull(std::ostream &out, const std::vector<SummaryRo
     out << (parameter.empty() ? "" : parameter + ",")
         << "planner,scenario,trials,success_rate,success_low,success_high,mean_time_cost,time_cost_half_width,"
            "mean_plan_ms,p95_plan_ms,mean_front_ms,mean_back_ms,mean_sq_accel_success,deadline_miss_rate,goals,"
-           "collisions,timeouts,planner_failures\n";
+           "collisions,timeouts,planner_failures"
+        << (hasCeiling(rows) ? ",feasible_rate\n" : "\n");
     for (const auto &row : rows)
+    {
         out << (parameter.empty() ? "" : row.sweepValue + ",") << row.planner << ',' << row.scenario << ','
             << row.trials << ',' << number(row.successRate) << ',' << number(row.successLow) << ','
             << number(row.successHigh) << ',' << number(row.meanTimeCost) << ',' << number(row.timeCostHalfWidth) << ','
             << number(row.meanPlanMs, 4) << ',' << number(row.p95PlanMs, 4) << ',' << number(row.meanFrontMs, 4) << ','
             << number(row.meanBackMs, 4) << ',' << number(row.meanSquaredAcceleration) << ','
             << number(row.deadlineMissRate) << ',' << row.goals << ',' << row.collisions << ',' << row.timeouts << ','
-            << row.plannerFailures << '\n';
+            << row.plannerFailures;
+        if (hasCeiling(rows))
+            out << ',' << number(row.feasibleRate);
+        out << '\n';
+    }
 }
 
 void EvalReport::writeRunsDetail(std::ostream &out, const std::vector<TrialResult> &trials,
                                  const std::vector<std::pair<std::size_t, std::size_t>> &positions)
 {
-    out << DETAIL_HEADER << '\n';
+    const bool ceiling = hasCeiling(trials);
+    out << DETAIL_HEADER << (ceiling ? ",feasible\n" : "\n");
     for (std::size_t i = 0; i < trials.size(); ++i)
     {
         const auto &r = trials[i];
@@ -255,7 +307,10 @@ void EvalReport::writeRunsDetail(std::ostream &out, const std::vector<TrialResul
             << (r.success ? 1 : 0) << ',' << outcomeName(r.outcome) << ',' << exactNumber(r.timeCost) << ','
             << exactNumber(r.pathLength) << ',' << exactNumber(r.minClearance) << ','
             << exactNumber(r.meanSquaredAcceleration) << ',' << r.deadlineMisses << ',' << joinNumbers(r.planMs) << ','
-            << joinNumbers(r.frontMs) << ',' << joinNumbers(r.backMs) << '\n';
+            << joinNumbers(r.frontMs) << ',' << joinNumbers(r.backMs);
+        if (ceiling)
+            out << ',' << feasibleText(r.feasible);
+        out << '\n';
     }
 }
 
@@ -263,8 +318,11 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
                                                     std::vector<std::pair<std::size_t, std::size_t>> *positions)
 {
     std::string line;
-    if (!std::getline(in, line) || line != DETAIL_HEADER)
+    const std::string ceilingHeader = std::string(DETAIL_HEADER) + ",feasible";
+    if (!std::getline(in, line) || (line != DETAIL_HEADER && line != ceilingHeader))
         throw InputError(name + ":1: not a runs_detail.csv (unexpected header)");
+    const bool ceiling = line == ceilingHeader;
+    const std::size_t fieldCount = ceiling ? 19 : 18;
     std::vector<TrialResult> trials;
     int lineNumber = 1;
     while (std::getline(in, line))
@@ -274,8 +332,9 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
             continue;
         const auto fields = splitCsvLine(line);
         const std::string where = name + ":" + std::to_string(lineNumber) + ": ";
-        if (fields.size() != 18)
-            throw InputError(where + "expected 18 fields, found " + std::to_string(fields.size()));
+        if (fields.size() != fieldCount)
+            throw InputError(where + "expected " + std::to_string(fieldCount) + " fields, found " +
+                             std::to_string(fields.size()));
         try
         {
             TrialResult r;
@@ -320,6 +379,8 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
             r.planMs = readList(fields[15]);
             r.frontMs = readList(fields[16]);
             r.backMs = readList(fields[17]);
+            if (ceiling && !fields[18].empty())
+                r.feasible = static_cast<int>(detail::parseInteger(fields[18], where + "feasible", 0, 1));
             if (positions)
                 positions->emplace_back(setting, planner);
             trials.push_back(std::move(r));

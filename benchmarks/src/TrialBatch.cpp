@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -11,6 +12,27 @@
 
 namespace stplan::benchmarks
 {
+namespace
+{
+/** The ceiling of job's trial (1 feasible, 0 not found): taken from ceilings, or computed outside the lock and
+    stored (two threads that compute the same trial at once find the same answer). */
+int ceilingOf(const ClosedLoopRunner &runner, const TrialJob &job, std::uint64_t seed,
+              std::map<std::pair<std::size_t, int>, int> &ceilings, std::mutex &mutex)
+{
+    const std::pair<std::size_t, int> key{job.setting, job.trial};
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        const auto found = ceilings.find(key);
+        if (found != ceilings.end())
+            return found->second;
+    }
+    const int feasible = runner.isFeasible(job.trial, seed) ? 1 : 0;
+    const std::lock_guard<std::mutex> lock(mutex);
+    ceilings.emplace(key, feasible);
+    return feasible;
+}
+}  // namespace
+
 TrialBatch::TrialBatch(std::vector<EvalSetting> settings, std::vector<std::string> planners, int trials,
                        std::uint64_t seed, const planners::PlannerRegistry &registry)
     : settings_(std::move(settings)), planners_(std::move(planners)), trials_(trials), seed_(seed), registry_(registry)
@@ -55,6 +77,8 @@ std::vector<TrialResult> TrialBatch::run(const std::vector<TrialJob> &jobs, int 
     std::atomic<std::size_t> done{0};
     std::mutex mutex;
     std::exception_ptr error;
+    // The ceiling of each (setting, trial), shared by the planners that run it: -1 while not known.
+    std::map<std::pair<std::size_t, int>, int> ceilings;
     const auto worker = [&]()
     {
         for (std::size_t i = next++; i < jobs.size(); i = next++)
@@ -66,6 +90,8 @@ std::vector<TrialResult> TrialBatch::run(const std::vector<TrialJob> &jobs, int 
                 const ClosedLoopRunner runner(setting.scenario, registry_, setting.options);
                 results[i] = runner.runTrial(planners_[job.planner], job.trial, seed_);
                 results[i].sweepValue = setting.value;
+                if (setting.options.ceiling)
+                    results[i].feasible = ceilingOf(runner, job, seed_, ceilings, mutex);
                 const std::size_t finished = ++done;
                 if (progress)
                 {

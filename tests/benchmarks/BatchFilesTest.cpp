@@ -90,9 +90,47 @@ TEST(BatchFiles, MergedShardsEqualTheSingleRun)
             << file;
     for (const char *file : {"trajectories.csv", "plans.csv", "scenes.csv"})
         EXPECT_EQ(readFile(singleDirectory / file), readFile(mergedDirectory / file)) << file;
+    // Without the ceiling setting, no feasible column.
+    EXPECT_EQ(readFile(singleDirectory / "runs.csv").find("feasible"), std::string::npos);
     // A shard holds only its slice: 2 settings x 2 planners x 4 trials = 16 jobs, 6 in shard 0 (jobs 0, 3, ...).
     const std::string shard0 = readFile(std::filesystem::path(shardDirectories[0]) / "runs.csv");
     EXPECT_EQ(std::count(shard0.begin(), shard0.end(), '\n'), 1 + 6);
+}
+
+TEST(BatchFiles, CeilingAddsFeasibleColumnsThatMergeBack)
+{
+    const auto singleDirectory = scratch("ceiling_single");
+    const auto mergedDirectory = scratch("ceiling_merged");
+    const std::vector<std::string> eval = {"eval", "--scenario", "sim", "--planner", "Straight,WG", "--trials",
+                                           "3",    "--seed",     "2",   "--set",     "ceiling=true"};
+    auto single = eval;
+    single.insert(single.end(), {"--out", singleDirectory.string()});
+    ASSERT_EQ(run(single), 0);
+    std::vector<std::string> merge = {"merge", "--out", mergedDirectory.string()};
+    for (int i = 0; i < 2; ++i)
+    {
+        auto shard = eval;
+        const auto directory = scratch("ceiling_shard" + std::to_string(i)).string();
+        shard.insert(shard.end(), {"--out", directory, "--shard", std::to_string(i) + "/2"});
+        ASSERT_EQ(run(shard), 0);
+        merge.push_back(directory);
+    }
+    ASSERT_EQ(run(merge), 0);
+    const std::string runs = readFile(singleDirectory / "runs.csv");
+    EXPECT_NE(runs.find(",mean_back_ms,feasible\n"), std::string::npos);
+    // The simulation's default trials are open enough: every one is feasible, for both planners alike.
+    EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 6);
+    std::istringstream lines(runs);
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line))
+        EXPECT_EQ(line.substr(line.size() - 2), ",1") << line;
+    EXPECT_NE(readFile(singleDirectory / "summary.csv").find(",feasible_rate\n"), std::string::npos);
+    EXPECT_NE(readFile(singleDirectory / "summary_full.csv").find(",feasible_rate\n"), std::string::npos);
+    for (const char *file : {"runs.csv", "summary.csv", "summary_full.csv", "runs_detail.csv"})
+        EXPECT_EQ(withoutColumns(readFile(singleDirectory / file), TIMING),
+                  withoutColumns(readFile(mergedDirectory / file), TIMING))
+            << file;
 }
 
 namespace
@@ -280,7 +318,7 @@ TEST(BatchFiles, MergeNamesTheLineAndRejectsShardsOfAnotherBatch)
                              "--out", otherSeed.string(), "--set", "max_time=5", "--shard", "1/2"})
                   .code,
               0);
-    expectRejected({shard0.string(), otherSeed.string()}, otherSeed.string() + "/batch.info:12: batch.seed=5 where " +
+    expectRejected({shard0.string(), otherSeed.string()}, otherSeed.string() + "/batch.info:13: batch.seed=5 where " +
                                                               shard0.string() +
                                                               "/batch.info has batch.seed=4 (not shards of one batch)");
     const auto otherScenario = scratch("m_scenario");
@@ -291,7 +329,7 @@ TEST(BatchFiles, MergeNamesTheLineAndRejectsShardsOfAnotherBatch)
         0);
     expectRejected(
         {shard0.string(), otherScenario.string()},
-        otherScenario.string() + "/batch.info:17: batch.setting.0.description=simulation 10x10 m, 3 obstacles");
+        otherScenario.string() + "/batch.info:18: batch.setting.0.description=simulation 10x10 m, 3 obstacles");
 
     std::string trajectories = readFile(shard1 / "trajectories.csv");
     std::ofstream(shard1 / "trajectories.csv") << trajectories << "1,2,3\n";

@@ -116,7 +116,8 @@ TEST(EvalOptionTable, EachKeySetsItsField)
     for (const auto &[key, member] :
          std::vector<std::pair<std::string, bool EvalOptions::*>>{{"oracle", &EvalOptions::oracle},
                                                                   {"realtime", &EvalOptions::realtime},
-                                                                  {"planned_velocity", &EvalOptions::plannedVelocity}})
+                                                                  {"planned_velocity", &EvalOptions::plannedVelocity},
+                                                                  {"ceiling", &EvalOptions::ceiling}})
     {
         EvalOptions options;
         ASSERT_TRUE(EvalOptionTable::set(key, "yes", options)) << key;
@@ -125,7 +126,7 @@ TEST(EvalOptionTable, EachKeySetsItsField)
         EXPECT_FALSE(options.*member) << key;
         EXPECT_THROW(EvalOptionTable::set(key, "maybe", options), stplan::InputError) << key;
     }
-    EXPECT_EQ(numbers.size() + 4, EvalOptionTable::rows().size());
+    EXPECT_EQ(numbers.size() + 5, EvalOptionTable::rows().size());
 
     EvalOptions options;
     EXPECT_TRUE(EvalOptionTable::set("planner.time_horizon", "3", options));
@@ -191,8 +192,8 @@ TEST(EvalOptionTable, BenchRejectsExactlyTheClosedLoopOnlyKeys)
             << run.errors;
         EXPECT_EQ(run.errors.find("--scenario nowhere") != std::string::npos, !row.closedLoopOnly) << run.errors;
     }
-    EXPECT_EQ(closedLoopOnly,
-              (std::set<std::string>{"max_time", "realtime", "safety_margin", "planned_velocity", "recorded_trials"}));
+    EXPECT_EQ(closedLoopOnly, (std::set<std::string>{"max_time", "realtime", "safety_margin", "planned_velocity",
+                                                     "recorded_trials", "ceiling"}));
 
     // The others all reach the queries.
     const auto directory = scratch("bench");
@@ -241,7 +242,8 @@ TEST(EvalOptionTable, BatchInfoRecordsEverySettingAndMergeKeepsIt)
     const std::string info = readFile(single / "batch.info");
     EXPECT_EQ(info,
               "parameter=\ncontrol_period=0.2\nmax_time=12\ngoal_tolerance=0.3\ntime_limit=0.1\nhorizon=5\n"
-              "oracle=true\nrealtime=false\nsafety_margin=0\nplanned_velocity=false\nrecorded_trials=3\nplanner.time_"
+              "oracle=true\nrealtime=false\nsafety_margin=0\nplanned_velocity=false\nrecorded_trials=3\nceiling="
+              "false\nplanner.time_"
               "horizon=3\n"
               // The batch's identity, which merge compares across shards (issue 11).
               "batch.seed=5\nbatch.trials=2\nbatch.planners=VO\nbatch.setting.0.value=\n"

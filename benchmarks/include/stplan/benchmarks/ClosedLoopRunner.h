@@ -36,8 +36,14 @@ public:
         redrawn while an obstacle of `world` is within its safe distance of the start. */
     double drawStartTime(std::uint64_t trialSeed, const ext::World &world) const;
 
-    /** \brief Runs one trial of the named planner. Throws stplan::InputError for an unknown planner or parameter. */
+    /** \brief Runs one trial of the named planner. Throws stplan::InputError for an unknown planner or parameter.
+        The result's `feasible` is left at -1: the ceiling belongs to the trial, not to the planner, and TrialBatch
+        computes it once per trial (isFeasible). */
     TrialResult runTrial(const std::string &planner, int trial, std::uint64_t seed) const;
+
+    /** \brief The ceiling (FeasibilityCeiling) of trial `trial` of a run seeded with `seed`: whether a path from its
+        start to the goal against the ground truth was found, in the world and from the start time runTrial uses. */
+    bool isFeasible(int trial, std::uint64_t seed) const;
 
     /** \brief Creates the named planner with the parameters set, and throws stplan::InputError if that fails: a
         check to run before the first trial. */

@@ -38,6 +38,9 @@ struct EvalOptions
     /** recorded_trials: the trials whose every planning call's plan goes into plans.csv and whose true obstacles go
         into scenes.csv: trial < recorded_trials (of every setting and planner). A whole number; 0 records none. */
     double recordedTrials{3.0};
+    /** ceiling: for every trial, also search for a path that reaches the goal against the ground truth
+        (FeasibilityCeiling): runs.csv gets a `feasible` column, the summaries a `feasible_rate`. */
+    bool ceiling{false};
     /** planner.NAME: planner parameters, set by name through the planner's declareParam table. */
     std::map<std::string, std::string> plannerParameters;
 };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -36,6 +37,8 @@ struct SummaryRow
     int collisions{0};
     int timeouts{0};
     int plannerFailures{0};
+    /** With the ceiling setting, the fraction of the trials found feasible; NaN when not computed. */
+    double feasibleRate{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /** \brief Writes and summarises closed-loop results in the command-line contract's formats (docs/DESIGN.md Section 8).

@@ -51,6 +51,9 @@ struct TrialResult
     double meanSquaredAcceleration{0.0};
     /** Planning calls whose plan was discarded for missing the control period (realtime option). */
     int deadlineMisses{0};
+    /** With the ceiling setting: 1 when a path to the goal against the ground truth was found for this trial's
+        start (FeasibilityCeiling), 0 when none was; -1 when not computed. */
+    int feasible{-1};
     /** The value of the swept parameter, empty outside a sweep. */
     std::string sweepValue;
     /** Wall-clock time of each planning call, ms. */
