@@ -111,6 +111,17 @@ def planner_order(rows):
     return list(order)
 
 
+def feasible_rates(rows, point):
+    """{point value: the ceiling's feasible rate in %} from the summary rows that carry one (a batch run with
+    --set ceiling=true); point(r) is a row's sweep point."""
+    rates = {}
+    for r in rows:
+        value = r.get("feasible_rate", "")
+        if value not in ("", None, "nan"):
+            rates.setdefault(point(r), 100 * float(value))
+    return rates
+
+
 def plot_sweep(parameter, rows, out):
     planners = planner_order(rows)
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.8))
@@ -125,6 +136,10 @@ def plot_sweep(parameter, rows, out):
         cost = [float(r["mean_time_cost"]) for r in mine]
         half = [float(r["time_cost_half_width"]) for r in mine]
         b.errorbar(x, cost, yerr=half, marker="o", capsize=3, label=planner)
+    ceiling = feasible_rates(rows, lambda r: float(r[parameter]))
+    if ceiling:
+        xs = sorted(ceiling)
+        a.plot(xs, [ceiling[x] for x in xs], "k--", linewidth=1.2, label="feasible (lower bound: a path was found)")
     a.set_xlabel(LABELS.get(parameter, parameter))
     a.set_ylabel("success rate (%)")
     a.set_ylim(0, 105)
@@ -136,7 +151,7 @@ def plot_sweep(parameter, rows, out):
         ax.grid(alpha=0.3)
     # One legend for both panels, below them, where it hides no line.
     handles, labels = a.get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=8, ncol=min(len(planners), 8), loc="lower center")
+    fig.legend(handles, labels, fontsize=8, ncol=min(len(handles), 8), loc="lower center")
     fig.suptitle(f"simulation, sweep of {LABELS.get(parameter, parameter)}")
     fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(out, dpi=120)
@@ -166,6 +181,12 @@ def plot_sequences(rows, out):
         trials = next(iter(by.values()))["trials"] if by else "0"
         a.bar(xs, rate, width, yerr=[low, high], capsize=2, label=f"{planner} (n={trials})")
         b.bar(xs, cost, width, yerr=half, capsize=2, label=planner)
+    ceiling = feasible_rates(rows, lambda r: r["scenario"])
+    for j, s in enumerate(sequences):
+        if s in ceiling:
+            a.hlines(ceiling[s], j - 0.45, j + 0.45, colors="k", linestyles="--", linewidth=1.2,
+                     label="feasible (lower bound: a path was found)" if j == min(
+                         k for k, q in enumerate(sequences) if q in ceiling) else None)
     for ax in (a, b):
         ax.set_xticks(range(len(sequences)))
         ax.set_xticklabels([SHORT.get(s, s) for s in sequences])
@@ -176,7 +197,7 @@ def plot_sequences(rows, out):
     b.set_ylabel(f"mean time cost (s; a failure counts {seconds(rows, 'max_time')})")
     b.set_title("time cost (95 % interval)")
     handles, labels = a.get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=8, ncol=len(planners), loc="lower center")
+    fig.legend(handles, labels, fontsize=8, ncol=len(handles), loc="lower center")
     fig.tight_layout(rect=(0, 0.04, 1, 1))
     fig.savefig(out, dpi=120)
     plt.close(fig)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the paper's Section VI: the three simulation sweeps and the seven ETH/UCY sequences, for ST, ST-FE,
-# WG, VO, DC (100 trials a point), RRTConnect and RRTstar (30 trials a point at a 0.02 s planning budget a cycle,
-# SAMPLING_BUDGET overrides),
+# WG, VO, DC and SIPP (100 trials a point, with the feasibility ceiling of every trial: --set ceiling=true),
+# RRTConnect and RRTstar (30 trials a point at a 0.02 s planning budget a cycle, SAMPLING_BUDGET overrides),
 # and ST with the ground-truth future (oracle), all with the realtime deadline rule; then the figures and tables.
 #
 #   bash scripts/reproduce.sh [--quick] [--jobs N] [--seed S] [--out DIR] [--figures DIR]
@@ -32,7 +32,7 @@ FIGURES=${FIGURES:-$OUT/figures}
 STPLAN=${STPLAN:-build/benchmarks/stplan}
 [ -x "$STPLAN" ] || { echo "reproduce.sh: $STPLAN not found: build stplan first (scripts/run_main.sh does)" >&2; exit 2; }
 
-DETERMINISTIC=${DETERMINISTIC:-ST,ST-FE,WG,VO,DC}
+DETERMINISTIC=${DETERMINISTIC:-ST,ST-FE,WG,VO,DC,SIPP}
 SAMPLING=${SAMPLING:-RRTConnect,RRTstar}
 SAMPLING_BUDGET=${SAMPLING_BUDGET:-0.02}
 if [ "$QUICK" = 1 ]; then
@@ -56,13 +56,15 @@ run() {  # run NAME ARGS...: one stplan sweep into $OUT/NAME, logged
 : > "$OUT/commands.txt"
 for sweep in "${SWEEPS[@]}"; do
     name=${sweep%%=*}
-    run "sim_${name}" sweep --param "$sweep" --scenario sim --planner "$DETERMINISTIC" --trials "$TRIALS" "${COMMON[@]}"
+    run "sim_${name}" sweep --param "$sweep" --scenario sim --planner "$DETERMINISTIC" --trials "$TRIALS" \
+        --set ceiling=true "${COMMON[@]}"
     run "sim_${name}_sampling" sweep --param "$sweep" --scenario sim --planner "$SAMPLING" \
         --trials "$SAMPLING_TRIALS" --set time_limit=$SAMPLING_BUDGET "${COMMON[@]}"
     run "sim_${name}_oracle" sweep --param "$sweep" --scenario sim --planner ST --trials "$TRIALS" \
         --set oracle=true "${COMMON[@]}"
 done
-run sequences sweep --param "scenario=$SEQUENCES" --planner "$DETERMINISTIC" --trials "$TRIALS" "${COMMON[@]}"
+run sequences sweep --param "scenario=$SEQUENCES" --planner "$DETERMINISTIC" --trials "$TRIALS" --set ceiling=true \
+    "${COMMON[@]}"
 run sequences_sampling sweep --param "scenario=$SEQUENCES" --planner "$SAMPLING" --trials "$SAMPLING_TRIALS" \
     --set time_limit=$SAMPLING_BUDGET "${COMMON[@]}"
 run sequences_oracle sweep --param "scenario=$SEQUENCES" --planner ST --trials "$TRIALS" --set oracle=true \

@@ -5,7 +5,9 @@ Usage: /usr/bin/python3 scripts/results_tables.py RESULT_DIR [RESULT_DIR ...] > 
 Folders that swept the same parameter are combined into one table (planners as columns); planners run with the
 oracle are named NAME-oracle. Each parameter's tables end with a paired comparison of ST against every other
 planner on the same trials: per point and pooled, the trials ST reached the goal in and the other did not, the
-reverse, and the two-sided exact sign (McNemar) test's p-value.
+reverse, and the two-sided exact sign (McNemar) test's p-value. Folders run with --set ceiling=true add a
+"feasible" column (the fraction of trials for which a path to the goal against the ground truth was found: a lower
+bound on what any planner could reach) and, per planner, the trials it failed that were feasible.
 """
 import csv
 import math
@@ -70,6 +72,30 @@ def trial_successes(info, runs):
     return outcomes
 
 
+def trial_feasibility(info, runs):
+    """{(point, trial): feasible} from a folder's runs.csv rows that carry the ceiling's answer."""
+    parameter = info.get("parameter", "")
+    return {(point_of(r, parameter), int(r["trial"])): r["feasible"] == "1" for r in runs if r.get("feasible")}
+
+
+def print_failed_but_feasible(outcomes, feasible, planners, values):
+    """Per planner, the trials it failed for which the ceiling found a path: the room it left."""
+    if not feasible:
+        return
+    print("Failed but feasible: trials a planner did not bring to the goal although the ceiling found a path "
+          "(point/trial; the ceiling covers only the points where it was run):\n")
+    print("| planner | failed | of which feasible | trials |")
+    print("|---|---|---|---|")
+    for p in planners:
+        failed = [(point, trial) for (point, trial), by in outcomes.items()
+                  if point in values and p in by and not by[p] and (point, trial) in feasible]
+        room = sorted((values.index(point), trial, point) for point, trial in failed if feasible[(point, trial)])
+        listed = ", ".join(f"{SHORT.get(point, point)}/{trial}" for _, trial, point in room[:30])
+        more = f" and {len(room) - 30} more" if len(room) > 30 else ""
+        print(f"| {p} | {len(failed)} | {len(room)} | {listed}{more} |")
+    print()
+
+
 def paired_counts(outcomes, points, other):
     """(ST succeeded where other failed, the reverse, pairs) over the trials of points that both ran."""
     b = c = n = 0
@@ -114,6 +140,7 @@ def main():
     by_parameter = OrderedDict()
     early_by_parameter = {}
     outcomes_by_parameter = {}
+    feasible_by_parameter = {}
     for directory in sys.argv[1:]:
         parameter, rows = load(directory)
         by_parameter.setdefault(parameter, []).extend(rows)
@@ -123,6 +150,7 @@ def main():
         outcomes = outcomes_by_parameter.setdefault(parameter, {})
         for point, by_planner in trial_successes(info, runs).items():
             outcomes.setdefault(point, {}).update(by_planner)
+        feasible_by_parameter.setdefault(parameter, {}).update(trial_feasibility(info, runs))
     for parameter, rows in by_parameter.items():
         planners = list(OrderedDict((r["planner"], True) for r in rows))
         values = list(OrderedDict((point_of(r, parameter), True) for r in rows))
@@ -131,13 +159,20 @@ def main():
               f"{seconds(rows, 'max_time')}). "
               "Trials per cell: " + ", ".join(f"{p} {next(r['trials'] for r in rows if r['planner'] == p)}"
                                               for p in planners) + ".\n")
-        print("| " + (LABELS.get(parameter, parameter) or "scenario") + " | " + " | ".join(planners) + " |")
-        print("|---" * (len(planners) + 1) + "|")
+        ceiling = {}
+        for r in rows:
+            if r.get("feasible_rate") not in (None, "", "nan"):
+                ceiling.setdefault(point_of(r, parameter), 100 * float(r["feasible_rate"]))
+        print("| " + (LABELS.get(parameter, parameter) or "scenario") + " | " + " | ".join(planners) +
+              (" | feasible |" if ceiling else " |"))
+        print("|---" * (len(planners) + 1 + bool(ceiling)) + "|")
         for v in values:
             cells = []
             for p in planners:
                 match = [r for r in rows if r["planner"] == p and point_of(r, parameter) == v]
                 cells.append(cell(match[0]) if match else "")
+            if ceiling:
+                cells.append(f"{ceiling[v]:.0f}%" if v in ceiling else "")
             print(f"| {SHORT.get(v, v)} | " + " | ".join(cells) + " |")
         print()
         print(f"Planning time per call, mean / p95 (ms), and fraction of calls over the "
@@ -165,6 +200,8 @@ def main():
             print(f"| {p} | {total['trials']} | {total['goals']} | {total['collisions']} | {early.get(p, 0)} | "
                   f"{total['timeouts']} | {total['planner_failures']} |")
         print()
+        print_failed_but_feasible(outcomes_by_parameter.get(parameter, {}), feasible_by_parameter.get(parameter, {}),
+                                  planners, values)
         print_paired(parameter, outcomes_by_parameter.get(parameter, {}), planners, values)
 
 
