@@ -14,6 +14,7 @@ add_library(stplan_planners
     src/OmplPlanners.cpp
     src/SafeIntervals.cpp
     src/SafeIntervalPlanner.cpp
+    src/SpaceTimeRRTstar.cpp
 )
 add_library(stplan::planners ALIAS stplan_planners)
 set_target_properties(stplan_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME stplan_planners)

@@ -38,6 +38,7 @@ stplan_add_test(ScenarioCatalogTest scenarios/ScenarioCatalogTest.cpp LIBS stpla
 stplan_add_test(StraightLinePlannerTest planners/StraightLinePlannerTest.cpp LIBS stplan::planners)
 stplan_add_test(StateTimeAStarTest planners/StateTimeAStarTest.cpp LIBS stplan::planners stplan::scenarios)
 stplan_add_test(SafeIntervalPlannerTest planners/SafeIntervalPlannerTest.cpp LIBS stplan::planners stplan::scenarios)
+stplan_add_test(SpaceTimeRRTstarTest planners/SpaceTimeRRTstarTest.cpp LIBS stplan::planners stplan::scenarios)
 stplan_add_test(OptimizingPlannerTest planners/OptimizingPlannerTest.cpp LIBS stplan::planners)
 stplan_add_test(WaitAndGoTest planners/WaitAndGoTest.cpp LIBS stplan::planners)
 stplan_add_test(VelocityObstacleTest planners/VelocityObstacleTest.cpp LIBS stplan::planners)

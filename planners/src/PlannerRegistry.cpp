@@ -6,6 +6,7 @@
 #include "stplan/planners/OmplPlanners.h"
 #include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/planners/SafeIntervalPlanner.h"
+#include "stplan/planners/SpaceTimeRRTstar.h"
 #include "stplan/planners/StateTimeAStar.h"
 #include "stplan/planners/StraightLinePlanner.h"
 #include "stplan/planners/VelocityObstaclePlanner.h"
@@ -40,6 +41,9 @@ PlannerRegistry PlannerRegistry::withDefaults()
     registry.add("SIPP", allocate<SafeIntervalPlanner>,
                  "safe interval path planning (Phillips and Likhachev 2011): earliest arrival on a position lattice, "
                  "waiting within each point's safe intervals");
+    registry.add("STRRTstar", allocate<SpaceTimeRRTstar>,
+                 "ST-RRT* (Grothe et al. 2022): bidirectional space-time RRT* with a growing time bound, minimizing "
+                 "the arrival time");
     OmplPlanners::addTo(registry);
     // Keep this last: every planner above gets its X+TESDF variant, and ST = ST-FE+TESDF.
     registry.addOptimizedVariants();

@@ -82,10 +82,11 @@ double chebyshev(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
     return (a - b).cwiseAbs().maxCoeff();
 }
 
-std::int64_t latticeKey(const Eigen::Vector2i &index)
+std::uint64_t latticeKey(const Eigen::Vector2i &index)
 {
-    return (static_cast<std::int64_t>(index.x()) << 32) ^
-           static_cast<std::int64_t>(static_cast<std::uint32_t>(index.y()));
+    // Two's-complement bits of each index, side by side (shifting an unsigned value: no sign bits to shift).
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(index.x())) << 32) |
+           static_cast<std::uint64_t>(static_cast<std::uint32_t>(index.y()));
 }
 
 const std::vector<std::string> GOAL_REACHES{"point", "disc"};
@@ -97,7 +98,7 @@ struct SafeIntervalPlanner::Search
     ompl::base::SpaceInformationPtr si;
     std::vector<Point> points;
     std::vector<Eigen::Vector2i> lattice;  // lattice index of each point (unused for the goal)
-    std::unordered_map<std::int64_t, int> pointOfKey;
+    std::unordered_map<std::uint64_t, int> pointOfKey;
     std::vector<Node> nodes;
     int goalNode{-1};
     std::size_t checkedMotions{0};

@@ -12,6 +12,7 @@
 #include "stplan/ompl_ext/ObstacleTrack.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/spaces/StateTimeSpace.h"
 
 namespace stplan::test
 {
@@ -71,6 +72,12 @@ inline ::testing::AssertionResult everySegmentValid(const ext::StateTimeSetup &s
         if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
             return ::testing::AssertionFailure() << "segment " << i << " of " << path.getStateCount() - 1;
     return ::testing::AssertionSuccess();
+}
+
+/** The time of the path's last state, s. */
+inline double arrivalOf(const ompl::geometric::PathGeometric &path)
+{
+    return path.getState(path.getStateCount() - 1)->as<spaces::StateTimeSpace::StateType>()->time();
 }
 
 /** everySegmentValid() of the setup's solution path. */

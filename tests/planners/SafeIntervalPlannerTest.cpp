@@ -38,11 +38,6 @@ const StateTimeSpace::StateType *stateAt(const og::PathGeometric &path, std::siz
     return path.getState(i)->as<StateTimeSpace::StateType>();
 }
 
-double arrivalOf(const og::PathGeometric &path)
-{
-    return stateAt(path, path.getStateCount() - 1)->time();
-}
-
 /** The longest time the path stands still at one position, s. */
 double longestWait(const og::PathGeometric &path)
 {

@@ -1,0 +1,460 @@
+#include "stplan/planners/SpaceTimeRRTstar.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/String.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "SearchTreeData.h"
+#include "stplan/ompl_ext/StateTimeGoalRegion.h"
+#include "stplan/ompl_ext/StateTimeValidityChecker.h"
+#include "stplan/planners/PlanningQuery.h"
+#include "stplan/spaces/Exception.h"
+#include "stplan/spaces/StateTimeSpace.h"
+
+namespace stplan::planners
+{
+using spaces::StateTimeSpace;
+
+namespace
+{
+constexpr double INF = std::numeric_limits<double>::infinity();
+
+/** A tree vertex: a position at a time. In the start tree the parent is earlier; in the goal tree it is later, and
+    `arrival` is the time of the goal state at the root. */
+struct Vertex
+{
+    Eigen::Vector2d position;
+    double time;
+    int parent;
+    double arrival;
+    bool alive;
+};
+
+double chebyshev(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+{
+    return (a - b).cwiseAbs().maxCoeff();
+}
+
+/** Whether the straight motion from (p0, t0) to (p1, t1) goes forward in time within the per-axis speed limit. */
+bool reachable(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1, double vMax)
+{
+    // The motion validator allows 1e-9 of vMax for rounding; this allows a tenth of that, so that a vertex placed
+    // on a motion at full speed can still reach that motion's end.
+    return t1 > t0 && chebyshev(p0, p1) <= vMax * (t1 - t0) * (1.0 + 1e-10);
+}
+}  // namespace
+
+/** One solve's trees and best solution, kept for getPlannerData. */
+struct SpaceTimeRRTstar::Search
+{
+    ompl::base::SpaceInformationPtr si;
+    /** trees[0] grows forward from the start, trees[1] backward from the goal states. */
+    std::vector<Vertex> trees[2];
+    /** The best solution's (position, time) sequence, start first, and its arrival time (+inf without one). */
+    std::vector<std::pair<Eigen::Vector2d, double>> best;
+    double bestArrival{INF};
+    double startTime{0.0};
+    int solutions{0};
+    /** Wall-clock time from the call's start to its first solution, s (+inf without one). */
+    double firstSolutionSeconds{INF};
+    /** The first solution's arrival time, s after the start (+inf without one). */
+    double firstArrival{INF};
+    mutable std::vector<ompl::base::State *> states;
+
+    ~Search()
+    {
+        for (auto *s : states)
+            si->freeState(s);
+    }
+};
+
+SpaceTimeRRTstar::SpaceTimeRRTstar(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "STRRTstar")
+{
+    if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
+        throw Exception("STRRTstar: the state space must be a stplan::spaces::StateTimeSpace");
+    specs_.approximateSolutions = true;
+    specs_.optimizingPaths = true;
+    specs_.directed = true;
+    declareParam<double>("range", this, &SpaceTimeRRTstar::setRange, &SpaceTimeRRTstar::getRange, "0.05:0.05:1000.0");
+    declareParam<int>("batch_size", this, &SpaceTimeRRTstar::setBatchSize, &SpaceTimeRRTstar::getBatchSize,
+                      "1:1:1000000");
+    declareParam<double>("time_bound_factor", this, &SpaceTimeRRTstar::setTimeBoundFactor,
+                         &SpaceTimeRRTstar::getTimeBoundFactor, "1.1:0.1:100.0");
+    declareParam<double>("initial_time_bound_factor", this, &SpaceTimeRRTstar::setInitialTimeBoundFactor,
+                         &SpaceTimeRRTstar::getInitialTimeBoundFactor, "1.0:0.1:100.0");
+}
+
+SpaceTimeRRTstar::~SpaceTimeRRTstar() = default;
+
+void SpaceTimeRRTstar::setRange(double range)
+{
+    if (!(range >= 0.05 && range <= 1000.0))
+        throw Exception("STRRTstar: range must be in [0.05, 1000] m");
+    range_ = range;
+}
+
+void SpaceTimeRRTstar::setBatchSize(int size)
+{
+    if (size < 1 || size > 1000000)
+        throw Exception("STRRTstar: batch_size must be in [1, 1000000]");
+    batchSize_ = size;
+}
+
+void SpaceTimeRRTstar::setTimeBoundFactor(double factor)
+{
+    if (!(factor > 1.0 && factor <= 100.0))
+        throw Exception("STRRTstar: time_bound_factor must be in (1, 100]");
+    timeBoundFactor_ = factor;
+}
+
+void SpaceTimeRRTstar::setInitialTimeBoundFactor(double factor)
+{
+    if (!(factor >= 1.0 && factor <= 100.0))
+        throw Exception("STRRTstar: initial_time_bound_factor must be in [1, 100]");
+    initialTimeBoundFactor_ = factor;
+}
+
+double SpaceTimeRRTstar::getBestArrival() const
+{
+    return search_ ? search_->bestArrival - search_->startTime : INF;
+}
+
+double SpaceTimeRRTstar::getFirstSolutionSeconds() const
+{
+    return search_ ? search_->firstSolutionSeconds : INF;
+}
+
+double SpaceTimeRRTstar::getFirstArrival() const
+{
+    return search_ ? search_->firstArrival : INF;
+}
+
+int SpaceTimeRRTstar::getSolutionCount() const
+{
+    return search_ ? search_->solutions : 0;
+}
+
+std::size_t SpaceTimeRRTstar::getVertexCount() const
+{
+    if (!search_)
+        return 0;
+    std::size_t count = 0;
+    for (const auto &tree : search_->trees)
+        count +=
+            static_cast<std::size_t>(std::count_if(tree.begin(), tree.end(), [](const Vertex &v) { return v.alive; }));
+    return count;
+}
+
+void SpaceTimeRRTstar::clear()
+{
+    Planner::clear();
+    search_.reset();
+}
+
+ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    const PlanningQuery query =
+        PlanningQuery::read(*this, pis_, {ompl::base::PlannerStatus::UNKNOWN, /*fromFirstStart=*/true});
+    if (query.status != ompl::base::PlannerStatus::UNKNOWN)
+        return query.status;
+    const auto *start = query.start->as<StateTimeSpace::StateType>();
+    const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
+    const Eigen::Vector2d goal = query.goal->getGoalPosition();
+    const Eigen::Vector2d origin = start->position();
+    const double t0 = start->time();
+    const double shortest = chebyshev(origin, goal) / vMax;
+
+    const auto began = std::chrono::steady_clock::now();
+    search_ = std::make_unique<Search>();
+    Search &search = *search_;
+    search.si = si_;
+    search.startTime = t0;
+    auto &forward = search.trees[0];
+    auto &backward = search.trees[1];
+    forward.push_back({origin, t0, -1, INF, true});
+
+    // Bounds of the position samples: the workspace's box (the validity checker rejects what lies outside).
+    const auto *space = si_->getStateSpace()->as<StateTimeSpace>();
+    const auto &positionBounds = space->getPositionSpace()->getBounds();
+    const Eigen::Vector2d lower(positionBounds.low[0], positionBounds.low[1]);
+    const Eigen::Vector2d upper(positionBounds.high[0], positionBounds.high[1]);
+
+    ompl::base::State *from = si_->allocState();
+    ompl::base::State *to = si_->allocState();
+    const auto stateValid = [&](const Eigen::Vector2d &p, double t)
+    {
+        from->as<StateTimeSpace::StateType>()->set(p, Eigen::Vector2d::Zero(), t);
+        return si_->isValid(from);
+    };
+    // The motion in time order, whichever tree it is added to.
+    const auto motionValid = [&](const Eigen::Vector2d &p0, double ta, const Eigen::Vector2d &p1, double tb)
+    {
+        const Eigen::Vector2d velocity = (p1 - p0) / (tb - ta);
+        from->as<StateTimeSpace::StateType>()->set(p0, velocity, ta);
+        to->as<StateTimeSpace::StateType>()->set(p1, velocity, tb);
+        return si_->checkMotion(from, to);
+    };
+    const auto distance = [&](const Vertex &v, const Eigen::Vector2d &p, double t)
+    { return (v.position - p).norm() + vMax * std::abs(v.time - t); };
+    // Whether vertex v of tree k can be joined to (p, t) in that tree's direction of time.
+    const auto joinable = [&](int k, const Vertex &v, const Eigen::Vector2d &p, double t)
+    { return k == 0 ? reachable(v.position, v.time, p, t, vMax) : reachable(p, t, v.position, v.time, vMax); };
+    const auto nearest = [&](int k, const Eigen::Vector2d &p, double t)
+    {
+        int best = -1;
+        double bestDistance = INF;
+        const auto &tree = search.trees[k];
+        for (std::size_t i = 0; i < tree.size(); ++i)
+            if (tree[i].alive && joinable(k, tree[i], p, t))
+            {
+                const double d = distance(tree[i], p, t);
+                if (d < bestDistance)
+                {
+                    bestDistance = d;
+                    best = static_cast<int>(i);
+                }
+            }
+        return best;
+    };
+    // Extends tree k from its nearest joinable vertex towards (p, t) by at most range_; returns the new vertex or
+    // -1. `reached` says whether the new vertex is (p, t) itself.
+    const auto extend = [&](int k, const Eigen::Vector2d &p, double t, bool *reached)
+    {
+        *reached = false;
+        const int n = nearest(k, p, t);
+        if (n < 0)
+            return -1;
+        const Vertex near = search.trees[k][static_cast<std::size_t>(n)];
+        const double d = distance(near, p, t);
+        Eigen::Vector2d q = p;
+        double tq = t;
+        if (d > range_)
+        {
+            const double f = range_ / d;
+            q = near.position + f * (p - near.position);
+            tq = near.time + f * (t - near.time);
+        }
+        else
+            *reached = true;
+        const bool valid =
+            k == 0 ? motionValid(near.position, near.time, q, tq) : motionValid(q, tq, near.position, near.time);
+        if (!valid)
+        {
+            *reached = false;
+            return -1;
+        }
+        search.trees[k].push_back({q, tq, n, near.arrival, true});
+        return static_cast<int>(search.trees[k].size()) - 1;
+    };
+
+    // The time bound, and the goal states that start the goal tree.
+    double bound = t0 + std::max(initialTimeBoundFactor_ * shortest, 1e-3);
+    const auto addGoalStates = [&](double low, double high)
+    {
+        for (int attempt = 0; attempt < 4; ++attempt)
+        {
+            const double t = rng_.uniformReal(low, high);
+            if (t > t0 + shortest && stateValid(goal, t) && t < search.bestArrival)
+            {
+                backward.push_back({goal, t, -1, t, true});
+                return;
+            }
+        }
+    };
+    addGoalStates(t0 + shortest, bound);
+
+    // A new solution through vertex a of the start tree and vertex b of the goal tree at the same state.
+    const auto recordSolution = [&](int a, int b)
+    {
+        const double arrival = backward[static_cast<std::size_t>(b)].arrival;
+        if (!(arrival < search.bestArrival))
+            return;
+        std::vector<std::pair<Eigen::Vector2d, double>> chain;
+        for (int i = a; i >= 0; i = forward[static_cast<std::size_t>(i)].parent)
+            chain.emplace_back(forward[static_cast<std::size_t>(i)].position,
+                               forward[static_cast<std::size_t>(i)].time);
+        std::reverse(chain.begin(), chain.end());
+        for (int i = backward[static_cast<std::size_t>(b)].parent; i >= 0;
+             i = backward[static_cast<std::size_t>(i)].parent)
+            chain.emplace_back(backward[static_cast<std::size_t>(i)].position,
+                               backward[static_cast<std::size_t>(i)].time);
+        search.best = std::move(chain);
+        search.bestArrival = arrival;
+        if (++search.solutions == 1)
+        {
+            search.firstSolutionSeconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+            search.firstArrival = arrival - t0;
+        }
+        bound = arrival;
+        // Prune what cannot arrive earlier: a start-tree vertex's time plus its shortest travel time to the goal
+        // (its subtree's bounds are no lower), a goal-tree vertex's arrival.
+        for (std::size_t i = 1; i < forward.size(); ++i)
+            if (forward[i].time + chebyshev(forward[i].position, goal) / vMax >= arrival)
+                forward[i].alive = false;
+        for (auto &v : backward)
+            if (v.arrival >= arrival)
+                v.alive = false;
+        OMPL_DEBUG("%s: solution %d arrives %.3f s after the start", getName().c_str(), search.solutions, arrival - t0);
+    };
+
+    long samples = 0;
+    long batchEnd = batchSize_;
+    int grow = 0;  // the tree that grows towards the sample: alternates
+    while (!ptc())
+    {
+        if (samples >= batchEnd)
+        {
+            // After a batch without a solution: a later bound, and goal states in the new stretch of time. After a
+            // solution, the bound is the best arrival, and each batch brings a goal state before it.
+            batchEnd += batchSize_;
+            if (search.solutions == 0)
+            {
+                const double previous = bound;
+                bound = t0 + (bound - t0) * timeBoundFactor_;
+                addGoalStates(previous, bound);
+            }
+            else
+                addGoalStates(t0 + shortest, bound);
+        }
+        if (backward.empty() || std::none_of(backward.begin(), backward.end(), [](const Vertex &v) { return v.alive; }))
+            addGoalStates(t0 + shortest, bound);
+        ++samples;
+        // A sample that can be reached from the start and can reach the goal within the bound.
+        const Eigen::Vector2d p(rng_.uniformReal(lower.x(), upper.x()), rng_.uniformReal(lower.y(), upper.y()));
+        const double earliest = t0 + chebyshev(origin, p) / vMax;
+        const double latest = bound - chebyshev(p, goal) / vMax;
+        if (!(latest > earliest))
+            continue;
+        const double t = rng_.uniformReal(earliest, latest);
+        if (!stateValid(p, t))
+            continue;
+
+        const int k = grow;
+        grow = 1 - grow;
+        bool reached = false;
+        const int added = extend(k, p, t, &reached);
+        if (added < 0)
+            continue;
+        const Vertex target = search.trees[k][static_cast<std::size_t>(added)];
+        // Connect the other tree to the new vertex, greedily, for as long as each step gets closer.
+        const int other = 1 - k;
+        for (double left = INF;;)
+        {
+            const int joined = extend(other, target.position, target.time, &reached);
+            if (joined < 0)
+                break;
+            const double now =
+                distance(search.trees[other][static_cast<std::size_t>(joined)], target.position, target.time);
+            if (!reached && !(now < left - 1e-9))
+                break;
+            left = now;
+            if (reached)
+            {
+                if (k == 0)
+                    recordSolution(added, joined);
+                else
+                    recordSolution(joined, added);
+                break;
+            }
+        }
+    }
+
+    // The result: the best solution, or the path to the start-tree vertex nearest the goal.
+    std::vector<std::pair<Eigen::Vector2d, double>> chain = search.best;
+    const bool exact = !chain.empty();
+    double difference = 0.0;
+    if (!exact)
+    {
+        int closest = 0;
+        double closestDistance = (origin - goal).norm();
+        for (std::size_t i = 1; i < forward.size(); ++i)
+        {
+            const double d = (forward[i].position - goal).norm();
+            if (d < closestDistance)
+            {
+                closestDistance = d;
+                closest = static_cast<int>(i);
+            }
+        }
+        for (int i = closest; i >= 0; i = forward[static_cast<std::size_t>(i)].parent)
+            chain.emplace_back(forward[static_cast<std::size_t>(i)].position,
+                               forward[static_cast<std::size_t>(i)].time);
+        std::reverse(chain.begin(), chain.end());
+        difference = closestDistance;
+    }
+    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_, query.start);
+    bool valid = true;
+    for (std::size_t i = 1; i < chain.size() && valid; ++i)
+    {
+        const auto &[p0, ta] = chain[i - 1];
+        const auto &[p1, tb] = chain[i];
+        // Checked again as a whole path: the first segment leaves from the robot's own state.
+        to->as<StateTimeSpace::StateType>()->set(p1, (p1 - p0) / (tb - ta), tb);
+        valid = si_->checkMotion(path->getState(path->getStateCount() - 1), to);
+        if (valid)
+            path->append(to);
+    }
+    si_->freeState(from);
+    si_->freeState(to);
+    if (!valid)
+    {
+        OMPL_ERROR("%s: a segment of the assembled path failed the motion validator", getName().c_str());
+        return ompl::base::PlannerStatus::CRASH;
+    }
+    if (exact)
+    {
+        pdef_->addSolutionPath(path, false, 0.0, getName());
+        return ompl::base::PlannerStatus::EXACT_SOLUTION;
+    }
+    if (path->getStateCount() < 2)
+        return ompl::base::PlannerStatus::TIMEOUT;
+    pdef_->addSolutionPath(path, true, difference, getName());
+    return ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+}
+
+void SpaceTimeRRTstar::getPlannerData(ompl::base::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    if (!search_)
+        return;
+    // OMPL's Benchmark records these as run properties.
+    data.properties["first_solution_time_s REAL"] = ompl::toString(search_->firstSolutionSeconds);
+    data.properties["solutions INTEGER"] = std::to_string(search_->solutions);
+    // Both trees, the start tree's vertices first; goal-tree edges run forward in time, from a vertex to its parent.
+    auto &states = search_->states;
+    const auto &forward = search_->trees[0];
+    const auto &backward = search_->trees[1];
+    const std::size_t total = forward.size() + backward.size();
+    while (states.size() < total)
+        states.push_back(si_->allocState());
+    for (std::size_t i = 0; i < total; ++i)
+    {
+        const Vertex &v = i < forward.size() ? forward[i] : backward[i - forward.size()];
+        states[i]->as<StateTimeSpace::StateType>()->set(v.position, Eigen::Vector2d::Zero(), v.time);
+    }
+    std::vector<ompl::base::State *> startTree(states.begin(), states.begin() + static_cast<long>(forward.size()));
+    detail::addSearchTree(data, startTree, -1, [&](std::size_t i) { return forward[i].parent; });
+    for (std::size_t i = 0; i < backward.size(); ++i)
+    {
+        const ompl::base::PlannerDataVertex vertex(states[forward.size() + i]);
+        if (backward[i].parent < 0)
+            data.addGoalVertex(vertex);
+        else
+        {
+            data.addVertex(vertex);
+            data.addEdge(vertex, ompl::base::PlannerDataVertex(
+                                     states[forward.size() + static_cast<std::size_t>(backward[i].parent)]));
+        }
+    }
+}
+}  // namespace stplan::planners
