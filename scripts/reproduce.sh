@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces the paper's Section VI: the three simulation sweeps and the seven ETH/UCY sequences, for ST, ST-FE,
 # WG, VO, DC and SIPP (100 trials a point, with the feasibility ceiling of every trial: --set ceiling=true),
-# RRTConnect and RRTstar (30 trials a point at a 0.02 s planning budget a cycle, SAMPLING_BUDGET overrides),
+# RRTConnect, RRTstar and STRRTstar (30 trials a point at a 0.02 s planning budget a cycle, SAMPLING_BUDGET
+# overrides),
 # and ST with the ground-truth future (oracle), all with the realtime deadline rule; then the figures and tables.
 #
 #   bash scripts/reproduce.sh [--quick] [--jobs N] [--seed S] [--out DIR] [--figures DIR]
@@ -33,7 +34,7 @@ STPLAN=${STPLAN:-build/benchmarks/stplan}
 [ -x "$STPLAN" ] || { echo "reproduce.sh: $STPLAN not found: build stplan first (scripts/run_main.sh does)" >&2; exit 2; }
 
 DETERMINISTIC=${DETERMINISTIC:-ST,ST-FE,WG,VO,DC,SIPP}
-SAMPLING=${SAMPLING:-RRTConnect,RRTstar}
+SAMPLING=${SAMPLING:-RRTConnect,RRTstar,STRRTstar}
 SAMPLING_BUDGET=${SAMPLING_BUDGET:-0.02}
 if [ "$QUICK" = 1 ]; then
     TRIALS=4; SAMPLING_TRIALS=2
