@@ -75,6 +75,11 @@ TEST(FeasibilityCeiling, AGoalTakenBeforeTheRobotCanGetThereIsNotFeasible)
 
 TEST(FeasibilityCeiling, MatchesTheIndependentLatticeCheckOnStudents003)
 {
+#ifdef STPLAN_SANITIZE
+    // Three whole-lattice searches of a crowded sequence take minutes under the sanitizers; the other tests take
+    // the ceiling's code through them.
+    GTEST_SKIP() << "Release only";
+#endif
     // An independent lattice check (5 cm, 0.1 s) found students003's seed-1 trial 21 infeasible (two pedestrians
     // close the whole reachable area within 0.09 s) and its neighbours feasible.
     const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);

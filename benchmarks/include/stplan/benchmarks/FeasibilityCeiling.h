@@ -29,8 +29,10 @@ public:
         std::vector<double> resolutions{0.05, 0.025};
         /** Spacing of the departure times tried after a blocked one, s. */
         double departureStep{0.05};
-        /** Wall-clock budget of each lattice's search, s; a search cut short finds nothing. */
-        double timeLimit{20.0};
+        /** Wall-clock budget of each lattice's search, s; a search cut short finds nothing. Far more than a search
+            takes in a Release build (at most about 2 s on the shipped sequences), so that the answer does not
+            depend on the machine's speed. */
+        double timeLimit{120.0};
     };
 
     /** \brief What one search found. */
