@@ -182,11 +182,11 @@ def plot_sequences(rows, out):
         a.bar(xs, rate, width, yerr=[low, high], capsize=2, label=f"{planner} (n={trials})")
         b.bar(xs, cost, width, yerr=half, capsize=2, label=planner)
     ceiling = feasible_rates(rows, lambda r: r["scenario"])
+    label = "feasible (lower bound: a path was found)"
     for j, s in enumerate(sequences):
         if s in ceiling:
-            a.hlines(ceiling[s], j - 0.45, j + 0.45, colors="k", linestyles="--", linewidth=1.2,
-                     label="feasible (lower bound: a path was found)" if j == min(
-                         k for k, q in enumerate(sequences) if q in ceiling) else None)
+            a.hlines(ceiling[s], j - 0.45, j + 0.45, colors="k", linestyles="--", linewidth=1.2, label=label)
+            label = None  # one legend entry
     for ax in (a, b):
         ax.set_xticks(range(len(sequences)))
         ax.set_xticklabels([SHORT.get(s, s) for s in sequences])

@@ -16,7 +16,7 @@ import sys
 from collections import OrderedDict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_results import LABELS, SHORT, batch_info, load, read_csv, seconds  # noqa: E402
+from plot_results import LABELS, SHORT, batch_info, feasible_rates, load, read_csv, seconds  # noqa: E402
 
 EARLY = 0.5  # s: a collision this soon after the start is counted as one at the start
 
@@ -159,10 +159,7 @@ def main():
               f"{seconds(rows, 'max_time')}). "
               "Trials per cell: " + ", ".join(f"{p} {next(r['trials'] for r in rows if r['planner'] == p)}"
                                               for p in planners) + ".\n")
-        ceiling = {}
-        for r in rows:
-            if r.get("feasible_rate") not in (None, "", "nan"):
-                ceiling.setdefault(point_of(r, parameter), 100 * float(r["feasible_rate"]))
+        ceiling = feasible_rates(rows, lambda r: point_of(r, parameter))
         print("| " + (LABELS.get(parameter, parameter) or "scenario") + " | " + " | ".join(planners) +
               (" | feasible |" if ceiling else " |"))
         print("|---" * (len(planners) + 1 + bool(ceiling)) + "|")

@@ -385,10 +385,19 @@ ompl::base::PlannerPtr ClosedLoopRunner::makePlanner(const std::string &plannerN
                                            detail::UndeclaredParameter::REJECT);
 }
 
+const ext::World &ClosedLoopRunner::worldOf(std::uint64_t trialSeed, std::optional<ext::World> *drawn) const
+{
+    if (!scenario_.trialWorld)
+        return scenario_.world;
+    *drawn = scenario_.trialWorld(trialSeed);
+    return **drawn;
+}
+
 bool ClosedLoopRunner::isFeasible(int trial, std::uint64_t seed) const
 {
     const std::uint64_t trialSeed = ClosedLoopRunner::trialSeed(seed, trial);
-    const ext::World world = scenario_.worldForTrial(trialSeed);
+    std::optional<ext::World> drawnWorld;
+    const ext::World &world = worldOf(trialSeed, &drawnWorld);
     return FeasibilityCeiling(scenario_, options_).search(world, drawStartTime(trialSeed, world)).feasible;
 }
 
@@ -406,9 +415,7 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
     result.trial = trial;
     result.seed = trialSeed(seed, trial);
     std::optional<ext::World> drawnWorld;
-    if (scenario_.trialWorld)
-        drawnWorld = scenario_.trialWorld(result.seed);
-    const ext::World &world = drawnWorld ? *drawnWorld : scenario_.world;
+    const ext::World &world = worldOf(result.seed, &drawnWorld);
     result.startTime = drawStartTime(result.seed, world);
 
     ext::StateTimeSetup::Options setupOptions;

@@ -274,11 +274,12 @@ std::pair<double, double> EvalReport::wilsonInterval(int successes, int n)
 
 void EvalReport::writeSummaryFull(std::ostream &out, const std::vector<SummaryRow> &rows, const std::string &parameter)
 {
+    const bool ceiling = hasCeiling(rows);
     out << (parameter.empty() ? "" : parameter + ",")
         << "planner,scenario,trials,success_rate,success_low,success_high,mean_time_cost,time_cost_half_width,"
            "mean_plan_ms,p95_plan_ms,mean_front_ms,mean_back_ms,mean_sq_accel_success,deadline_miss_rate,goals,"
            "collisions,timeouts,planner_failures"
-        << (hasCeiling(rows) ? ",feasible_rate\n" : "\n");
+        << (ceiling ? ",feasible_rate\n" : "\n");
     for (const auto &row : rows)
     {
         out << (parameter.empty() ? "" : row.sweepValue + ",") << row.planner << ',' << row.scenario << ','
@@ -288,7 +289,7 @@ void EvalReport::writeSummaryFull(std::ostream &out, const std::vector<SummaryRo
             << number(row.meanBackMs, 4) << ',' << number(row.meanSquaredAcceleration) << ','
             << number(row.deadlineMissRate) << ',' << row.goals << ',' << row.collisions << ',' << row.timeouts << ','
             << row.plannerFailures;
-        if (hasCeiling(rows))
+        if (ceiling)
             out << ',' << number(row.feasibleRate);
         out << '\n';
     }

@@ -4,9 +4,11 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include <cmath>
 #include <memory>
 
 #include "stplan/ompl_ext/StateTimeSetup.h"
+#include "stplan/optimization/PathMetrics.h"
 #include "stplan/planners/SafeIntervalPlanner.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
@@ -52,15 +54,13 @@ FeasibilityCeiling::Witness FeasibilityCeiling::searchOnLattice(const ext::World
         ompl::base::PlannerStatus::EXACT_SOLUTION)
         return witness;
     // The witness is checked again, independently of how it was found.
-    const auto si = setup.getSpaceInformation();
     const ompl::geometric::PathGeometric &path = setup.getSolutionPath();
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
-        {
-            OMPL_ERROR("ceiling: the witness of the trial at %.3f s fails the motion validator at segment %zu",
-                       startTime, i);
-            return witness;
-        }
+    if (const double invalid = optimization::firstInvalidTime(path); std::isfinite(invalid))
+    {
+        OMPL_ERROR("ceiling: the witness of the trial at %.3f s fails the validity checks at %.3f s", startTime,
+                   invalid);
+        return witness;
+    }
     const auto *end = path.getState(path.getStateCount() - 1)->as<spaces::StateTimeSpace::StateType>();
     if ((end->position() - scenario_.goal).norm() > options_.goalTolerance + 1e-9 || end->time() > deadline)
         return witness;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "SearchTreeData.h"
+#include "StraightMotionCheck.h"
 #include "stplan/ompl_ext/DynamicEnvironment.h"
 #include "stplan/planners/PlanningQuery.h"
 #include "stplan/planners/SafeIntervals.h"
@@ -39,6 +40,8 @@ constexpr double ARRIVAL_TIE = 1e-9;
 struct Point
 {
     Eigen::Vector2d position;
+    /** Its lattice index (the goal position's is unused). */
+    Eigen::Vector2i index;
     std::vector<TimeInterval> intervals;
     /** The node of the earliest arrival in each interval (of equal arrivals the shortest path), or -1. */
     std::vector<int> bestNode;
@@ -97,11 +100,20 @@ struct SafeIntervalPlanner::Search
 {
     ompl::base::SpaceInformationPtr si;
     std::vector<Point> points;
-    std::vector<Eigen::Vector2i> lattice;  // lattice index of each point (unused for the goal)
     std::unordered_map<std::uint64_t, int> pointOfKey;
     std::vector<Node> nodes;
     int goalNode{-1};
     std::size_t checkedMotions{0};
+
+    const Point &pointOf(const Node &node) const { return points[static_cast<std::size_t>(node.point)]; }
+    /** The velocity of the move that arrives at node (zero at the start). */
+    Eigen::Vector2d arrivalVelocity(const Node &node) const
+    {
+        if (node.parent < 0)
+            return Eigen::Vector2d::Zero();
+        const Node &parent = nodes[static_cast<std::size_t>(node.parent)];
+        return (pointOf(node).position - pointOf(parent).position) / (node.arrival - node.departure);
+    }
     mutable std::vector<ompl::base::State *> states;
 
     ~Search()
@@ -241,20 +253,18 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
         return ompl::base::PlannerStatus::EXACT_SOLUTION;
     }
 
-    const auto addPoint = [&](const Eigen::Vector2d &p)
+    const auto addPoint = [&](const Eigen::Vector2d &p, const Eigen::Vector2i &index)
     {
-        Point point{p, {}, {}};
+        Point point{p, index, {}, {}};
         if (environment.boundary().contains(p) && environment.staticObstacles().isClear(p))
             point.intervals = safeIntervals(environment.obstacles(), p, t0, intervalEnd);
         point.bestNode.assign(point.intervals.size(), -1);
         search.points.push_back(std::move(point));
         return static_cast<int>(search.points.size()) - 1;
     };
-    addPoint(origin);
-    search.lattice.emplace_back(0, 0);
+    addPoint(origin, {0, 0});
     search.pointOfKey.emplace(latticeKey({0, 0}), START_POINT);
-    addPoint(goal);
-    search.lattice.emplace_back(0, 0);
+    addPoint(goal, {0, 0});
 
     const auto isGoal = [&](int point)
     {
@@ -282,17 +292,9 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
     startPoint.bestNode[static_cast<std::size_t>(startInterval)] = 0;
     search.nodes.push_back(Node{START_POINT, startInterval, t0, t0, -1, 0.0});
 
-    // Scratch states for the motion validator.
-    ompl::base::State *from = si_->allocState();
-    ompl::base::State *to = si_->allocState();
+    detail::StraightMotionCheck check(si_);
     const auto motionValid = [&](const Eigen::Vector2d &p0, double ta, const Eigen::Vector2d &p1, double tb)
-    {
-        const Eigen::Vector2d velocity = (p1 - p0) / (tb - ta);
-        from->as<StateTimeSpace::StateType>()->set(p0, velocity, ta);
-        to->as<StateTimeSpace::StateType>()->set(p1, velocity, tb);
-        ++search.checkedMotions;
-        return si_->checkMotion(from, to);
-    };
+    { return check.motion(p0, ta, p1, tb); };
 
     std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
     open.push({t0 + heuristic(origin), t0, 0});
@@ -306,8 +308,7 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
         const auto found = search.pointOfKey.find(latticeKey(index));
         if (found != search.pointOfKey.end())
             return found->second;
-        const int point = addPoint(origin + resolution_ * index.cast<double>());
-        search.lattice.push_back(index);
+        const int point = addPoint(origin + resolution_ * index.cast<double>(), index);
         search.pointOfKey.emplace(latticeKey(index), point);
         return point;
     };
@@ -413,14 +414,13 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
         }
         if (node.point == GOAL_POINT)
             continue;
-        const Eigen::Vector2i index = search.lattice[static_cast<std::size_t>(node.point)];
+        const Eigen::Vector2i index = search.pointOf(node).index;
         for (const Eigen::Vector2i &offset : offsets)
             expandTo(entry.node, pointAt(index + offset));
         if (chebyshev(search.points[static_cast<std::size_t>(node.point)].position, goal) <= resolution_ + 1e-9)
             expandTo(entry.node, GOAL_POINT);
     }
-    si_->freeState(from);
-    si_->freeState(to);
+    search.checkedMotions = check.motionCount();
     search.goalNode = reached;
 
     const int last = reached >= 0 ? reached : (horizonNode >= 0 ? horizonNode : nearest);
@@ -434,14 +434,14 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
     {
         const Node &node = search.nodes[static_cast<std::size_t>(chain[c])];
         const Node &parent = search.nodes[static_cast<std::size_t>(node.parent)];
-        const Eigen::Vector2d p0 = search.points[static_cast<std::size_t>(parent.point)].position;
-        const Eigen::Vector2d p1 = search.points[static_cast<std::size_t>(node.point)].position;
         if (node.departure > parent.arrival)
         {
-            state->as<StateTimeSpace::StateType>()->set(p0, Eigen::Vector2d::Zero(), node.departure);
+            state->as<StateTimeSpace::StateType>()->set(search.pointOf(parent).position, Eigen::Vector2d::Zero(),
+                                                        node.departure);
             path->append(state);
         }
-        state->as<StateTimeSpace::StateType>()->set(p1, (p1 - p0) / (node.arrival - node.departure), node.arrival);
+        state->as<StateTimeSpace::StateType>()->set(search.pointOf(node).position, search.arrivalVelocity(node),
+                                                    node.arrival);
         path->append(state);
     }
     si_->freeState(state);
@@ -470,17 +470,8 @@ void SafeIntervalPlanner::getPlannerData(ompl::base::PlannerData &data) const
     while (states.size() < nodes.size())
         states.push_back(si_->allocState());
     for (std::size_t i = 0; i < nodes.size(); ++i)
-    {
-        const Node &node = nodes[i];
-        const Eigen::Vector2d p = search_->points[static_cast<std::size_t>(node.point)].position;
-        Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
-        if (node.parent >= 0)
-            velocity =
-                (p - search_->points[static_cast<std::size_t>(nodes[static_cast<std::size_t>(node.parent)].point)]
-                         .position) /
-                (node.arrival - node.departure);
-        states[i]->as<StateTimeSpace::StateType>()->set(p, velocity, node.arrival);
-    }
+        states[i]->as<StateTimeSpace::StateType>()->set(search_->pointOf(nodes[i]).position,
+                                                        search_->arrivalVelocity(nodes[i]), nodes[i].arrival);
     detail::addSearchTree(data, states, search_->goalNode, [&](std::size_t i) { return nodes[i].parent; });
 }
 }  // namespace stplan::planners

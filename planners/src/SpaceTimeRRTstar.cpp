@@ -14,8 +14,9 @@
 #include <vector>
 
 #include "SearchTreeData.h"
+#include "StraightMotionCheck.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
-#include "stplan/ompl_ext/StateTimeValidityChecker.h"
+#include "stplan/optimization/PathMetrics.h"
 #include "stplan/planners/PlanningQuery.h"
 #include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
@@ -188,21 +189,11 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
     const Eigen::Vector2d lower(positionBounds.low[0], positionBounds.low[1]);
     const Eigen::Vector2d upper(positionBounds.high[0], positionBounds.high[1]);
 
-    ompl::base::State *from = si_->allocState();
-    ompl::base::State *to = si_->allocState();
-    const auto stateValid = [&](const Eigen::Vector2d &p, double t)
-    {
-        from->as<StateTimeSpace::StateType>()->set(p, Eigen::Vector2d::Zero(), t);
-        return si_->isValid(from);
-    };
+    detail::StraightMotionCheck check(si_);
+    const auto stateValid = [&](const Eigen::Vector2d &p, double t) { return check.state(p, t); };
     // The motion in time order, whichever tree it is added to.
     const auto motionValid = [&](const Eigen::Vector2d &p0, double ta, const Eigen::Vector2d &p1, double tb)
-    {
-        const Eigen::Vector2d velocity = (p1 - p0) / (tb - ta);
-        from->as<StateTimeSpace::StateType>()->set(p0, velocity, ta);
-        to->as<StateTimeSpace::StateType>()->set(p1, velocity, tb);
-        return si_->checkMotion(from, to);
-    };
+    { return check.motion(p0, ta, p1, tb); };
     const auto distance = [&](const Vertex &v, const Eigen::Vector2d &p, double t)
     { return (v.position - p).norm() + vMax * std::abs(v.time - t); };
     // Whether vertex v of tree k can be joined to (p, t) in that tree's direction of time.
@@ -258,6 +249,8 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
 
     // The time bound, and the goal states that start the goal tree.
     double bound = t0 + std::max(initialTimeBoundFactor_ * shortest, 1e-3);
+    // Whether the goal tree has a live vertex (set when a goal state is added, recounted after pruning).
+    bool goalTreeLive = false;
     const auto addGoalStates = [&](double low, double high)
     {
         for (int attempt = 0; attempt < 4; ++attempt)
@@ -266,6 +259,7 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
             if (t > t0 + shortest && stateValid(goal, t) && t < search.bestArrival)
             {
                 backward.push_back({goal, t, -1, t, true});
+                goalTreeLive = true;
                 return;
             }
         }
@@ -304,6 +298,7 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
         for (auto &v : backward)
             if (v.arrival >= arrival)
                 v.alive = false;
+        goalTreeLive = std::any_of(backward.begin(), backward.end(), [](const Vertex &v) { return v.alive; });
         OMPL_DEBUG("%s: solution %d arrives %.3f s after the start", getName().c_str(), search.solutions, arrival - t0);
     };
 
@@ -326,7 +321,7 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
             else
                 addGoalStates(t0 + shortest, bound);
         }
-        if (backward.empty() || std::none_of(backward.begin(), backward.end(), [](const Vertex &v) { return v.alive; }))
+        if (!goalTreeLive)
             addGoalStates(t0 + shortest, bound);
         ++samples;
         // A sample that can be reached from the start and can reach the goal within the bound.
@@ -393,20 +388,17 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
         difference = closestDistance;
     }
     auto path = std::make_shared<ompl::geometric::PathGeometric>(si_, query.start);
-    bool valid = true;
-    for (std::size_t i = 1; i < chain.size() && valid; ++i)
+    ompl::base::State *state = si_->allocState();
+    for (std::size_t i = 1; i < chain.size(); ++i)
     {
         const auto &[p0, ta] = chain[i - 1];
         const auto &[p1, tb] = chain[i];
-        // Checked again as a whole path: the first segment leaves from the robot's own state.
-        to->as<StateTimeSpace::StateType>()->set(p1, (p1 - p0) / (tb - ta), tb);
-        valid = si_->checkMotion(path->getState(path->getStateCount() - 1), to);
-        if (valid)
-            path->append(to);
+        state->as<StateTimeSpace::StateType>()->set(p1, (p1 - p0) / (tb - ta), tb);
+        path->append(state);
     }
-    si_->freeState(from);
-    si_->freeState(to);
-    if (!valid)
+    si_->freeState(state);
+    // Checked again as a whole path: the first segment leaves from the robot's own state.
+    if (std::isfinite(optimization::firstInvalidTime(*path)))
     {
         OMPL_ERROR("%s: a segment of the assembled path failed the motion validator", getName().c_str());
         return ompl::base::PlannerStatus::CRASH;

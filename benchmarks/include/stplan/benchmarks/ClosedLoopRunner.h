@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "stplan/benchmarks/EvalOptions.h"
@@ -51,6 +52,8 @@ public:
 
 private:
     ompl::base::PlannerPtr makePlanner(const std::string &planner, const ompl::base::SpaceInformationPtr &si) const;
+    /** The world of the trial with this seed: the scenario's shared world, or one drawn into *drawn. */
+    const ext::World &worldOf(std::uint64_t trialSeed, std::optional<ext::World> *drawn) const;
 
     const scenarios::Scenario &scenario_;
     const planners::PlannerRegistry &registry_;
