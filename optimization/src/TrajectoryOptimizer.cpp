@@ -330,6 +330,10 @@ void solve(const ceres::Solver::Options &solverOptions, ceres::Problem *problem,
     which fixes Ceres's ordering and so its arithmetic. writeBack() copies the optimized states into the support. */
 class MapProblem
 {
+    /** The share of the speed limit at which the boundary clearance term lets a state's clearance grow from the
+        start's and shrink to a held end's. */
+    static constexpr double CLEARANCE_SPEED_SHARE = 0.8;
+
 public:
     MapProblem(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query, double speedLimit,
                const TimedEsdf &field, const ext::WorkspaceBoundary &boundary, const SupportTrajectory &support)
@@ -466,6 +470,20 @@ private:
     void addState(std::size_t i, const Eigen::Vector2d &endTarget, StackedFactor *state)
     {
         state->add(BoundaryFactor::create(boundary_, options_.boundaryEpsilon, options_.sigmaBoundary), {P_LATER});
+        if (options_.boundaryClearance > 0.0)
+        {
+            // No more clearance than the state can have at CLEARANCE_SPEED_SHARE of the speed limit from the start
+            // and, with a held end, to the end: the term shapes how the path leaves and reaches the border, and
+            // never asks for more than the speed limits allow.
+            const double reach = CLEARANCE_SPEED_SHARE * speedLimit_;
+            double clearance = std::min(options_.boundaryClearance,
+                                        boundary_.signedDistance(xi_[0].head<2>()) + reach * (times_[i] - times_[0]));
+            if (holdExactly_)
+                clearance =
+                    std::min(clearance, boundary_.signedDistance(endTarget) + reach * (times_[n_ - 1] - times_[i]));
+            if (clearance > options_.boundaryEpsilon)
+                state->add(BoundaryFactor::create(boundary_, clearance, options_.sigmaBoundaryClearance), {P_LATER});
+        }
         if (options_.pointFactors)
             state->add(PointObstacleFactor::create(&field_, times_[i], options_.epsilon, options_.sigmaObstacle),
                        {P_LATER});
@@ -583,6 +601,10 @@ bool TrajectoryOptimizer::Options::isValid(std::string *error) const
         return violated(error, "boundaryEpsilon", boundaryEpsilon, ">= 0");
     if (!(sigmaBoundary > 0.0) || !std::isfinite(sigmaBoundary))
         return violated(error, "sigmaBoundary", sigmaBoundary, "> 0");
+    if (!(boundaryClearance >= 0.0) || !std::isfinite(boundaryClearance))
+        return violated(error, "boundaryClearance", boundaryClearance, ">= 0");
+    if (!(sigmaBoundaryClearance > 0.0) || !std::isfinite(sigmaBoundaryClearance))
+        return violated(error, "sigmaBoundaryClearance", sigmaBoundaryClearance, "> 0");
     if (!(velocityMargin >= 0.0 && velocityMargin < 0.5))
         return violated(error, "velocityMargin", velocityMargin, "in [0, 0.5)");
     if (!(sigmaVelocity > 0.0) || !std::isfinite(sigmaVelocity))

@@ -86,6 +86,10 @@ OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, 
                       "1:1:200");
     declareParam<double>("tesdf_end_slack", this, &OptimizingPlanner::setEndSlack, &OptimizingPlanner::getEndSlack,
                          "0.:0.1:5.");
+    declareParam<double>("tesdf_boundary_clearance", this, &OptimizingPlanner::setBoundaryClearance,
+                         &OptimizingPlanner::getBoundaryClearance, "0.:0.1:5.");
+    declareParam<double>("tesdf_boundary_sigma", this, &OptimizingPlanner::setBoundaryClearanceSigma,
+                         &OptimizingPlanner::getBoundaryClearanceSigma, "0.001:0.001:1.");
     declareParam<double>("tesdf_slack_acceleration", this, &OptimizingPlanner::setSlackAcceleration,
                          &OptimizingPlanner::getSlackAcceleration, "0.1:0.1:20.");
     declareParam<std::string>("tesdf_swept", this, &OptimizingPlanner::setSweptQuery, &OptimizingPlanner::getSweptQuery,

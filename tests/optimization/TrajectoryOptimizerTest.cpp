@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/SanitizerScale.h"
@@ -65,6 +67,28 @@ struct Tally
     std::vector<double> reductions;
     std::vector<double> solveMs;
 };
+/** Straight+TESDF on setup's current query, with the given planner parameters: expects an exact solution from the
+    back end itself (no fallback) that passes the exact motion validator; returns it (nothing if no exact solution). */
+std::optional<og::PathGeometric> optimizedStraight(const ext::StateTimeSetup &setup,
+                                                   const stplan::planners::PlannerRegistry &registry,
+                                                   const std::vector<std::pair<std::string, std::string>> &params = {})
+{
+    const ob::PlannerPtr planner = registry.create("Straight+TESDF", setup.getSpaceInformation());
+    for (const auto &[key, value] : params)
+        EXPECT_TRUE(planner->params().setParam(key, value)) << key;
+    planner->setProblemDefinition(setup.getProblemDefinition());
+    if (planner->solve(ob::timedPlannerTerminationCondition(1.0)) != ob::PlannerStatus::EXACT_SOLUTION)
+    {
+        ADD_FAILURE() << "Straight+TESDF found no exact solution";
+        return std::nullopt;
+    }
+    const og::PathGeometric &output = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+    const auto &summary = dynamic_cast<const stplan::planners::OptimizingPlanner &>(*planner).getLastSummary();
+    EXPECT_FALSE(summary.fellBack) << summary.briefReport();
+    EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(output)));
+    std::printf("[ Straight+TESDF ] %s\n", summary.briefReport().c_str());
+    return output;
+}
 }  // namespace
 
 TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnapshots)
@@ -328,22 +352,52 @@ TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)
                     0.1, 1e-12);
 
         setup.setQuery(scenario.start, {speed, 0.0}, 0.0, scenario.goal);
-        const ob::PlannerPtr planner = registry.create("Straight+TESDF", si);
-        planner->setProblemDefinition(setup.getProblemDefinition());
-        ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION);
-        const og::PathGeometric &output = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-        const auto &summary = dynamic_cast<const stplan::planners::OptimizingPlanner &>(*planner).getLastSummary();
-        EXPECT_FALSE(summary.fellBack) << summary.briefReport();
-        EXPECT_TRUE(std::isinf(stplan::optimization::firstInvalidTime(output)));
+        const std::optional<og::PathGeometric> optimized = optimizedStraight(setup, registry);
+        ASSERT_TRUE(optimized);
+        const og::PathGeometric &output = *optimized;
         double clearance = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i + 1 < output.getStateCount(); ++i)
             clearance = std::min(
                 clearance, walls.minimumClearance(output.getState(i)->as<StateTimeSpace::StateType>()->position(),
                                                   output.getState(i + 1)->as<StateTimeSpace::StateType>()->position()));
         // The hinge is soft (sigma = 2 cm against the prior and the speed limits): eps is kept to within 1 cm.
-        EXPECT_GT(clearance, eps - 0.01) << summary.briefReport();
+        EXPECT_GT(clearance, eps - 0.01);
         RecordProperty("static_clearance_m", std::to_string(clearance));
-        std::printf("[ static polygon ] start speed %.1f m/s: clearance %.4f m (eps %.2f m), %s\n", speed, clearance,
-                    eps, summary.briefReport().c_str());
+        std::printf("[ static polygon ] start speed %.1f m/s: clearance %.4f m (eps %.2f m)\n", speed, clearance, eps);
     }
+}
+
+TEST(TrajectoryOptimizer, BoundaryClearanceLeavesTheBorderAndComesBackOnlyAtTheGoal)
+{
+    // Start and goal on the left face (tests/resources/along_the_border.yaml): the straight input runs along the
+    // border. Without the clearance term the back end keeps it there; with it the middle of the path moves into the
+    // workspace; the start stays, the end reaches the goal region. Both outputs must be exactly valid.
+    const scenarios::Scenario scenario =
+        scenarios::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/along_the_border.yaml");
+    ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
+    setup.setObstacles(ext::ConstantVelocityPredictor().predict(scenario.world.observe(0.0)));
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    const double clearance = TrajectoryOptimizer::Options().boundaryClearance;
+    ASSERT_GT(clearance, 0.1);
+    double furthest[2] = {0.0, 0.0};
+    for (const double wanted : {0.0, clearance})
+    {
+        setup.setQuery(scenario.start, {0.0, 0.0}, 0.0, scenario.goal);
+        const std::optional<og::PathGeometric> output =
+            optimizedStraight(setup, registry, {{"tesdf_boundary_clearance", std::to_string(wanted)}});
+        ASSERT_TRUE(output);
+        const auto *first = output->getState(0)->as<StateTimeSpace::StateType>();
+        const auto *last = output->getState(output->getStateCount() - 1)->as<StateTimeSpace::StateType>();
+        EXPECT_NEAR((first->position() - scenario.start).norm(), 0.0, 1e-9);
+        EXPECT_TRUE(setup.getProblemDefinition()->getGoal()->isSatisfied(last));
+        double &x = furthest[wanted > 0.0 ? 1 : 0];
+        for (std::size_t i = 0; i < output->getStateCount(); ++i)
+            x = std::max(x, output->getState(i)->as<StateTimeSpace::StateType>()->position().x());
+        std::printf("[ border ] clearance %.2f m: furthest from the border %.3f m\n", wanted, x);
+    }
+    EXPECT_LT(furthest[0], 0.1);
+    // A soft hinge against the prior: at least half the clearance (the prior's momentum may carry the bulge past
+    // it), and no wandering off.
+    EXPECT_GT(furthest[1], 0.5 * clearance);
+    EXPECT_LT(furthest[1], 3.0 * clearance);
 }

@@ -121,6 +121,17 @@ public:
         double boundaryEpsilon{0.02};
         /** Standard deviation of the boundary term, m, positive (stiff: leaving the workspace is invalid). */
         double sigmaBoundary{0.001};
+        /** Clearance the support states prefer from the workspace border, m, >= 0 (0: none). Beyond the border is
+            what the robot does not observe: an obstacle that enters there (a pedestrian whose track starts, an
+            obstacle re-entering the simulation's square) is seen first at the border, too late to avoid for a robot
+            that moves along it. A soft hinge (c_i - distance) / sigmaBoundaryClearance on every free state, next to
+            the stiff boundaryEpsilon one, with c_i = boundaryClearance capped by what the state can reach at 0.8 of
+            the speed limit from the start's clearance and, with a held end, to the end's: start and goal may lie on
+            the border, and the path leaves it sooner and reaches a goal on it across rather than along it, without
+            asking for more speed than the limits allow. */
+        double boundaryClearance{0.6};
+        /** Standard deviation of the boundary clearance term, m, positive. */
+        double sigmaBoundaryClearance{0.03};
         /** The speed limits act at (1 - velocityMargin) vMax per axis, a fraction in [0, 0.5), so that the soft
             hinge on the motion between states stays below the hard limit the motion validator enforces. */
         double velocityMargin{0.02};

@@ -87,6 +87,13 @@ public:
     /** \brief The most time the back end may add after the inner path's end, s, >= 0 (tesdf_end_slack). */
     void setEndSlack(double slack) { setOption(&Options::endTimeSlack, slack); }
     double getEndSlack() const { return getOptimizerOptions().endTimeSlack; }
+    /** \brief Clearance the support states prefer from the workspace border, m, >= 0; 0 turns the term off
+        (tesdf_boundary_clearance). */
+    void setBoundaryClearance(double clearance) { setOption(&Options::boundaryClearance, clearance); }
+    double getBoundaryClearance() const { return getOptimizerOptions().boundaryClearance; }
+    /** \brief sigma of the boundary clearance term, m, positive (tesdf_boundary_sigma). */
+    void setBoundaryClearanceSigma(double sigma) { setOption(&Options::sigmaBoundaryClearance, sigma); }
+    double getBoundaryClearanceSigma() const { return getOptimizerOptions().sigmaBoundaryClearance; }
     /** \brief The acceleration the end slack assumes for changing velocity, m/s^2, positive
         (tesdf_slack_acceleration); smaller values give more slack. */
     void setSlackAcceleration(double acceleration) { setOption(&Options::slackAcceleration, acceleration); }
