@@ -342,6 +342,8 @@ public:
           speedLimit_(speedLimit),
           field_(field),
           boundary_(boundary),
+          startClearance_(boundary.signedDistance(support.positions().front())),
+          endClearance_(boundary.signedDistance(support.positions().back())),
           times_(support.times()),
           n_(support.size()),
           prior_(options.qc),
@@ -469,21 +471,13 @@ private:
         it, and at the end of a partial input the soft end point. */
     void addState(std::size_t i, const Eigen::Vector2d &endTarget, StackedFactor *state)
     {
-        state->add(BoundaryFactor::create(boundary_, options_.boundaryEpsilon, options_.sigmaBoundary), {P_LATER});
-        if (options_.boundaryClearance > 0.0)
-        {
-            // No more clearance than the state can have at CLEARANCE_SPEED_SHARE of the speed limit from the start
-            // and, with a held end, to the end: the term shapes how the path leaves and reaches the border, and
-            // never asks for more than the speed limits allow.
-            const double reach = CLEARANCE_SPEED_SHARE * speedLimit_;
-            double clearance = std::min(options_.boundaryClearance,
-                                        boundary_.signedDistance(xi_[0].head<2>()) + reach * (times_[i] - times_[0]));
-            if (holdExactly_)
-                clearance =
-                    std::min(clearance, boundary_.signedDistance(endTarget) + reach * (times_[n_ - 1] - times_[i]));
-            if (clearance > options_.boundaryEpsilon)
-                state->add(BoundaryFactor::create(boundary_, clearance, options_.sigmaBoundaryClearance), {P_LATER});
-        }
+        // The stiff hinge, and on the same distance the clearance hinge where it asks for more.
+        const BoundaryFactor::Hinge stiff{options_.boundaryEpsilon, options_.sigmaBoundary};
+        const double clearance = clearanceAt(i);
+        state->add(clearance > options_.boundaryEpsilon
+                       ? BoundaryFactor::create(boundary_, stiff, {clearance, options_.sigmaBoundaryClearance})
+                       : BoundaryFactor::create(boundary_, stiff.eps, stiff.sigma),
+                   {P_LATER});
         if (options_.pointFactors)
             state->add(PointObstacleFactor::create(&field_, times_[i], options_.epsilon, options_.sigmaObstacle),
                        {P_LATER});
@@ -497,11 +491,28 @@ private:
 
     bool positionFree(std::size_t i) const { return i > 0 && !(holdExactly_ && i == n_ - 1); }
 
+    /** The boundary clearance state i is asked for (0: none): no more than it can have at CLEARANCE_SPEED_SHARE of
+        the speed limit from the start's clearance and, with a held end, to the end's, so that the term shapes how
+        the path leaves and reaches the border and never asks for more than the speed limits allow. */
+    double clearanceAt(std::size_t i) const
+    {
+        if (options_.boundaryClearance <= 0.0)
+            return 0.0;
+        const double reach = CLEARANCE_SPEED_SHARE * speedLimit_;
+        double clearance = std::min(options_.boundaryClearance, startClearance_ + reach * (times_[i] - times_[0]));
+        if (holdExactly_)
+            clearance = std::min(clearance, endClearance_ + reach * (times_[n_ - 1] - times_[i]));
+        return clearance;
+    }
+
     const TrajectoryOptimizer::Options &options_;
     const bool holdExactly_;
     const double speedLimit_;
     const TimedEsdf &field_;
     const ext::WorkspaceBoundary &boundary_;
+    /** The signed distances of the first and last support positions to the border, m. */
+    const double startClearance_;
+    const double endClearance_;
     const std::vector<double> &times_;
     const std::size_t n_;
     const GpPrior prior_;

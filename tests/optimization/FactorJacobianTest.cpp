@@ -430,11 +430,13 @@ TEST(BoundaryFactor, JacobiansMatchCentralDifferencesForRectangleAndCircle)
     for (const auto &boundary : boundaries)
     {
         const std::unique_ptr<ceres::CostFunction> cost(BoundaryFactor::create(boundary, 1.0, 0.01));
+        // The stiff hinge and the softer clearance hinge on the same distance (two residuals).
+        const std::unique_ptr<ceres::CostFunction> both(BoundaryFactor::create(boundary, {1.0, 0.01}, {2.0, 0.03}));
         for (int trial = 0; trial < 200; ++trial)
         {
             const Eigen::Vector2d p(position(engine), position(engine));
-            // Away from the kinks: the hinge's, the rectangle's diagonals and corners.
-            if (std::abs(boundary.signedDistance(p) - 1.0) < 1e-4)
+            // Away from the kinks: the hinges', the rectangle's diagonals and corners.
+            if (std::abs(boundary.signedDistance(p) - 1.0) < 1e-4 || std::abs(boundary.signedDistance(p) - 2.0) < 1e-4)
                 continue;
             const Eigen::Vector2d q = (p - Eigen::Vector2d(5.0, 5.0)).cwiseAbs();
             if (boundary.shape() == ext::WorkspaceBoundary::Shape::RECTANGLE &&
@@ -442,6 +444,7 @@ TEST(BoundaryFactor, JacobiansMatchCentralDifferencesForRectangleAndCircle)
                  std::abs(q.x() - 5.0) < 1e-3 || std::abs(q.y() - 5.0) < 1e-3))
                 continue;
             ASSERT_TRUE(jacobiansAgree(*cost, {vec2(p)})) << "trial " << trial;
+            ASSERT_TRUE(jacobiansAgree(*both, {vec2(p)})) << "trial " << trial;
         }
     }
 }

@@ -6,13 +6,20 @@ namespace stplan::optimization
 {
 ceres::CostFunction *BoundaryFactor::create(const ext::WorkspaceBoundary &boundary, double eps, double sigma)
 {
-    return new BoundaryFactor(boundary, eps, sigma);
+    return new BoundaryFactor(boundary, {eps, sigma}, {eps, sigma}, 1);
 }
 
-BoundaryFactor::BoundaryFactor(const ext::WorkspaceBoundary &boundary, double eps, double sigma)
-    : boundary_(boundary), eps_(eps), sigma_(sigma)
+ceres::CostFunction *BoundaryFactor::create(const ext::WorkspaceBoundary &boundary, Hinge first, Hinge second)
 {
-    assert(sigma_ > 0.0);
+    return new BoundaryFactor(boundary, first, second, 2);
+}
+
+BoundaryFactor::BoundaryFactor(const ext::WorkspaceBoundary &boundary, Hinge first, Hinge second, int hinges)
+    : boundary_(boundary), hinges_{first, second}
+{
+    assert(first.sigma > 0.0 && second.sigma > 0.0);
+    set_num_residuals(hinges);
+    mutable_parameter_block_sizes()->push_back(2);
 }
 
 bool BoundaryFactor::Evaluate(double const *const *parameters, double *residuals, double **jacobians) const
@@ -21,14 +28,24 @@ bool BoundaryFactor::Evaluate(double const *const *parameters, double *residuals
     if (!p.allFinite())
         return false;
     const double b = boundary_.signedDistance(p);
-    const bool active = b < eps_;
-    residuals[0] = active ? (eps_ - b) / sigma_ : 0.0;
-    if (jacobians != nullptr && jacobians[0] != nullptr)
+    const bool wantJacobian = jacobians != nullptr && jacobians[0] != nullptr;
+    Eigen::Vector2d g = Eigen::Vector2d::Zero();
+    bool gradient = false;
+    for (int k = 0; k < num_residuals(); ++k)
     {
-        const Eigen::Vector2d g =
-            active ? Eigen::Vector2d(boundary_.signedDistanceGradient(p)) : Eigen::Vector2d::Zero();
-        jacobians[0][0] = -g.x() / sigma_;
-        jacobians[0][1] = -g.y() / sigma_;
+        const Hinge &h = hinges_[k];
+        const bool active = b < h.eps;
+        residuals[k] = active ? (h.eps - b) / h.sigma : 0.0;
+        if (!wantJacobian)
+            continue;
+        if (active && !gradient)
+        {
+            g = boundary_.signedDistanceGradient(p);
+            gradient = true;
+        }
+        const Eigen::Vector2d gk = active ? g : Eigen::Vector2d::Zero();
+        jacobians[0][2 * k] = -gk.x() / h.sigma;
+        jacobians[0][2 * k + 1] = -gk.y() / h.sigma;
     }
     return true;
 }
