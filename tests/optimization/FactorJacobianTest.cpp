@@ -436,7 +436,8 @@ TEST(BoundaryFactor, JacobiansMatchCentralDifferencesForRectangleAndCircle)
         {
             const Eigen::Vector2d p(position(engine), position(engine));
             // Away from the kinks: the hinges', the rectangle's diagonals and corners.
-            if (std::abs(boundary.signedDistance(p) - 1.0) < 1e-4 || std::abs(boundary.signedDistance(p) - 2.0) < 1e-4)
+            const double b = boundary.signedDistance(p);
+            if (std::abs(b - 1.0) < 1e-4 || std::abs(b - 2.0) < 1e-4)
                 continue;
             const Eigen::Vector2d q = (p - Eigen::Vector2d(5.0, 5.0)).cwiseAbs();
             if (boundary.shape() == ext::WorkspaceBoundary::Shape::RECTANGLE &&

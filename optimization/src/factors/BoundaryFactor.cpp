@@ -1,5 +1,6 @@
 #include "factors/BoundaryFactor.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace stplan::optimization
@@ -29,23 +30,20 @@ bool BoundaryFactor::Evaluate(double const *const *parameters, double *residuals
         return false;
     const double b = boundary_.signedDistance(p);
     const bool wantJacobian = jacobians != nullptr && jacobians[0] != nullptr;
-    Eigen::Vector2d g = Eigen::Vector2d::Zero();
-    bool gradient = false;
+    // The gradient once, if any hinge is active (a single hinge is stored twice, so both entries count).
+    const Eigen::Vector2d g = wantJacobian && b < std::max(hinges_[0].eps, hinges_[1].eps)
+                                  ? Eigen::Vector2d(boundary_.signedDistanceGradient(p))
+                                  : Eigen::Vector2d::Zero();
     for (int k = 0; k < num_residuals(); ++k)
     {
         const Hinge &h = hinges_[k];
         const bool active = b < h.eps;
         residuals[k] = active ? (h.eps - b) / h.sigma : 0.0;
-        if (!wantJacobian)
-            continue;
-        if (active && !gradient)
+        if (wantJacobian)
         {
-            g = boundary_.signedDistanceGradient(p);
-            gradient = true;
+            jacobians[0][2 * k] = active ? -g.x() / h.sigma : 0.0;
+            jacobians[0][2 * k + 1] = active ? -g.y() / h.sigma : 0.0;
         }
-        const Eigen::Vector2d gk = active ? g : Eigen::Vector2d::Zero();
-        jacobians[0][2 * k] = -gk.x() / h.sigma;
-        jacobians[0][2 * k + 1] = -gk.y() / h.sigma;
     }
     return true;
 }

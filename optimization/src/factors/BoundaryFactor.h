@@ -35,6 +35,7 @@ private:
     BoundaryFactor(const ext::WorkspaceBoundary &boundary, Hinge first, Hinge second, int hinges);
 
     ext::WorkspaceBoundary boundary_;
+    /** The hinges, in residual order; a one-hinge factor holds its hinge in both. */
     Hinge hinges_[2];
 };
 }  // namespace stplan::optimization
