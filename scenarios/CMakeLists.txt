@@ -5,6 +5,7 @@ add_library(stplan_scenarios
     src/EthUcyReader.cpp
     src/YamlScenarioReader.cpp
     src/ScenarioCatalog.cpp
+    src/BoundaryCircleRule.cpp
     src/Text.cpp
 )
 add_library(stplan::scenarios ALIAS stplan_scenarios)

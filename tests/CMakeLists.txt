@@ -33,6 +33,7 @@ stplan_add_test(SimulationGeneratorTest scenarios/SimulationGeneratorTest.cpp LI
 stplan_add_test(EthUcyReaderTest scenarios/EthUcyReaderTest.cpp LIBS stplan::scenarios)
 stplan_add_test(YamlScenarioReaderTest scenarios/YamlScenarioReaderTest.cpp LIBS stplan::scenarios)
 stplan_add_test(ScenarioCatalogTest scenarios/ScenarioCatalogTest.cpp LIBS stplan::scenarios)
+stplan_add_test(BoundaryCircleRuleTest scenarios/BoundaryCircleRuleTest.cpp LIBS stplan::scenarios)
 
 # planners
 stplan_add_test(StraightLinePlannerTest planners/StraightLinePlannerTest.cpp LIBS stplan::planners)

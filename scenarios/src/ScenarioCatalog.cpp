@@ -13,6 +13,7 @@
 #include <system_error>
 #include <utility>
 
+#include "BoundaryCircleRule.h"
 #include "Text.h"
 #include "stplan/scenarios/EthUcyReader.h"
 #include "stplan/scenarios/InputLimits.h"
@@ -72,6 +73,7 @@ const char *const SIM_KEYS[] = {"obstacles", "speed_min", "speed_max", "safe_dis
 const char *const DATASET_KEYS[] = {"period", "safe_distance", "v_max", "circle"};  // circle: circleOverride
 const char *const YAML_KEYS[] = {"safe_distance", "v_max"};
 
+using detail::Circle;
 using detail::formatNumber;
 using detail::formatPoint;
 
@@ -122,16 +124,6 @@ double valueOr(const std::map<std::string, double> &values, const std::string &k
     return it == values.end() ? fallback : it->second;
 }
 
-/** The q-quantile (0 <= q <= 1) of values by linear interpolation between order statistics (numpy's default). */
-double percentile(std::vector<double> values, double q)
-{
-    std::sort(values.begin(), values.end());
-    const double h = q * static_cast<double>(values.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(std::floor(h));
-    const std::size_t hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
-}
-
 bool endsWithYaml(const std::string &path)
 {
     std::string ext = std::filesystem::path(path).extension().string();
@@ -140,11 +132,10 @@ bool endsWithYaml(const std::string &path)
 }
 
 /** A pedestrian scenario: tracks, a boundary circle and start and goal on its horizontal diameter. */
-Scenario datasetScenario(std::string name, const EthUcyReader &reader,
-                         const std::vector<EthUcyReader::Annotation> &annotations, const std::string &source,
+Scenario datasetScenario(std::string name, const EthUcyReader &reader, ext::MovingObstacles tracks,
                          const Eigen::Vector2d &center, double radius, double vMax, std::string description)
 {
-    ext::World world(ext::WorkspaceBoundary::circle(center, radius), reader.resample(annotations, source));
+    ext::World world(ext::WorkspaceBoundary::circle(center, radius), std::move(tracks));
     const double begin = world.timeBegin();
     const double end = std::max(begin, world.timeEnd() - DATASET_TRIAL_MARGIN);
     return Scenario{std::move(name),
@@ -225,13 +216,6 @@ std::string describePeriod(const Sequence &s, double period, bool periodSet)
     return text;
 }
 
-/** A boundary circle, m. */
-struct Circle
-{
-    Eigen::Vector2d center;
-    double radius;
-};
-
 /** The circle of --set circle=cx,cy,r (m), checked; the key is taken out of *overrides. */
 std::optional<Circle> circleOverride(std::map<std::string, std::string> *overrides)
 {
@@ -280,7 +264,7 @@ Scenario loadSequence(const Sequence &s, const std::string &dataDirectory, const
                               describePeriod(s, reader.options().period, values.count("period") != 0) +
                               ", boundary circle centre " + formatPoint(circle.center) + " radius " +
                               formatNumber(circle.radius) + " m" + (given ? ", given by --set circle" : "");
-    return datasetScenario(s.name, reader, reader.parse(file), file, circle.center, circle.radius, vMax,
+    return datasetScenario(s.name, reader, reader.read(file), circle.center, circle.radius, vMax,
                            std::move(description));
 }
 
@@ -296,125 +280,6 @@ Scenario loadYamlFile(const std::string &path, const ScenarioOptions &options)
     return YamlScenarioReader(o).read(path);
 }
 
-/** The walkability rule's thresholds (docs/SEQUENCES.md): at least WALKED_BY distinct pedestrians pass within
-    WALKED_WITHIN of a start or goal, and one is within DATASET_SAFE_DISTANCE of it in at most BUSY_SHARE of the
-    10 Hz frames; radii are tried in steps of RADIUS_STEP. */
-constexpr int WALKED_BY = 10;
-constexpr double WALKED_WITHIN = 0.5;
-constexpr double BUSY_SHARE = 0.2;
-constexpr double RADIUS_STEP = 0.1;
-
-/** How a point is used by the pedestrians: the distinct pedestrians whose 10 Hz samples pass within WALKED_WITHIN
-    of it, and the share of the sequence's 10 Hz frames in which one is within DATASET_SAFE_DISTANCE. */
-struct PointUse
-{
-    int pedestrians{0};
-    double busyShare{0.0};
-    bool acceptable() const { return pedestrians >= WALKED_BY && busyShare <= BUSY_SHARE; }
-};
-
-/** The samples of resampled tracks (all on the DATASET_SAMPLE_RATE grid) by frame number, with their pedestrians. */
-class Frames
-{
-public:
-    explicit Frames(const ext::MovingObstacles &tracks)
-    {
-        for (const ext::ObstacleTrack &track : tracks.tracks())
-            for (std::size_t i = 0; i < track.times().size(); ++i)
-            {
-                const long long frame = std::llround(track.times()[i] * DATASET_SAMPLE_RATE);
-                first_ = std::min(first_, frame);
-                last_ = std::max(last_, frame);
-                samples_.push_back({track.positions()[i], frame, track.id()});
-            }
-    }
-
-    PointUse use(const Eigen::Vector2d &p) const
-    {
-        PointUse use;
-        if (samples_.empty())
-            return use;
-        std::vector<int> passing;
-        std::vector<long long> busy;
-        for (const Sample &s : samples_)
-        {
-            const double d = (s.position - p).norm();
-            if (d < WALKED_WITHIN)
-                passing.push_back(s.id);
-            if (d < DATASET_SAFE_DISTANCE)
-                busy.push_back(s.frame);
-        }
-        std::sort(passing.begin(), passing.end());
-        std::sort(busy.begin(), busy.end());
-        use.pedestrians = static_cast<int>(std::unique(passing.begin(), passing.end()) - passing.begin());
-        const auto busyFrames = static_cast<double>(std::unique(busy.begin(), busy.end()) - busy.begin());
-        use.busyShare = busyFrames / static_cast<double>(last_ - first_ + 1);
-        return use;
-    }
-
-private:
-    struct Sample
-    {
-        Eigen::Vector2d position;
-        long long frame;
-        int id;
-    };
-    std::vector<Sample> samples_;
-    long long first_{std::numeric_limits<long long>::max()};
-    long long last_{std::numeric_limits<long long>::min()};
-};
-
-/** The boundary circle of a dataset by the shipped sequences' rule (docs/SEQUENCES.md): centred on the box of the
-    2nd-98th percentiles of the annotated positions (rounded to 1 cm), with the largest radius, a multiple of 0.1 m
-    and at most half the box's width, for which the start (centre - (R, 0)) and the goal (centre + (R, 0)) are
-    walkable and mostly free. *why gets the figures behind the choice. */
-Circle sequenceCircle(const std::vector<EthUcyReader::Annotation> &annotations, const ext::MovingObstacles &tracks,
-                      const std::string &path, std::string *why)
-{
-    std::vector<double> xs;
-    std::vector<double> ys;
-    xs.reserve(annotations.size());
-    ys.reserve(annotations.size());
-    for (const EthUcyReader::Annotation &a : annotations)
-    {
-        xs.push_back(a.position.x());
-        ys.push_back(a.position.y());
-    }
-    const Eigen::Vector2d lower(percentile(xs, 0.02), percentile(ys, 0.02));
-    const Eigen::Vector2d upper(percentile(xs, 0.98), percentile(ys, 0.98));
-    const Eigen::Vector2d center = (0.5 * (lower + upper) * 100.0).array().round() / 100.0;
-    const double halfWidth = 0.5 * (upper.x() - lower.x());
-    const std::string box = "[" + formatNumber(lower.x()) + ", " + formatNumber(upper.x()) + "] x [" +
-                            formatNumber(lower.y()) + ", " + formatNumber(upper.y()) + "]";
-    const Frames frames(tracks);
-    for (int k = static_cast<int>(std::floor(halfWidth / RADIUS_STEP + 1e-9)); k >= 1; --k)
-    {
-        const double radius = k * RADIUS_STEP;
-        const PointUse start = frames.use(center - Eigen::Vector2d(radius, 0.0));
-        if (!start.acceptable())
-            continue;
-        const PointUse goal = frames.use(center + Eigen::Vector2d(radius, 0.0));
-        if (!goal.acceptable())
-            continue;
-        const auto figures = [](const PointUse &u)
-        {
-            return std::to_string(u.pedestrians) + " pedestrians within " + formatNumber(WALKED_WITHIN) + " m, " +
-                   formatNumber(100.0 * u.busyShare, "%.0f") + " % of frames within " +
-                   formatNumber(DATASET_SAFE_DISTANCE) + " m";
-        };
-        *why = "the shipped sequences' rule (docs/SEQUENCES.md): centre of the 2nd-98th percentile box " + box +
-               ", the largest radius up to half its width (" + formatNumber(halfWidth) +
-               " m) with a walkable, mostly free start (" + figures(start) + ") and goal (" + figures(goal) + ")";
-        return Circle{center, radius};
-    }
-    throw InputError(path +
-                     ": no boundary circle by the sequences' rule: no radius up to half the width of the "
-                     "2nd-98th percentile box " +
-                     box + " has a start and a goal that at least " + std::to_string(WALKED_BY) +
-                     " pedestrians pass and that are free in " + formatNumber(100.0 * (1.0 - BUSY_SHARE), "%.0f") +
-                     " % of the frames; give one with --set circle=cx,cy,r");
-}
-
 /** A dataset file in the ETH/UCY layout, with its boundary circle chosen now by the sequences' rule (or given). */
 Scenario loadDatasetFile(const std::string &path, const ScenarioOptions &options)
 {
@@ -424,12 +289,15 @@ Scenario loadDatasetFile(const std::string &path, const ScenarioOptions &options
     const EthUcyReader reader = datasetReader(values, DEFAULT_PERIOD);
     const double vMax = checkedVMax(values, DATASET_V_MAX);
     const std::vector<EthUcyReader::Annotation> annotations = reader.parse(path);
+    ext::MovingObstacles tracks = reader.resample(annotations, path);
     std::string why = "given by --set circle";
-    const Circle circle = given ? *given : sequenceCircle(annotations, reader.resample(annotations, path), path, &why);
+    const Circle circle = given ? *given
+                                : detail::BoundaryCircleRule(DATASET_SAFE_DISTANCE, DATASET_SAMPLE_RATE)
+                                      .choose(annotations, tracks, path, &why);
     std::string description = "dataset " + path + ", " + formatNumber(reader.options().period, "%.3g") +
                               " s per annotation, boundary circle centre " + formatPoint(circle.center) + " radius " +
                               formatNumber(circle.radius) + " m, " + why;
-    return datasetScenario(std::filesystem::path(path).stem().string(), reader, annotations, path, circle.center,
+    return datasetScenario(std::filesystem::path(path).stem().string(), reader, std::move(tracks), circle.center,
                            circle.radius, vMax, std::move(description));
 }
 }  // namespace
