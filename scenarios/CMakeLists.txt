@@ -4,6 +4,7 @@ add_library(stplan_scenarios
     src/SimulationGenerator.cpp
     src/EthUcyReader.cpp
     src/YamlScenarioReader.cpp
+    src/YamlNesting.cpp
     src/ScenarioCatalog.cpp
     src/BoundaryCircleRule.cpp
     src/Text.cpp

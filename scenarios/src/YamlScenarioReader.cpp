@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "Text.h"
+#include "YamlNesting.h"
 #include "stplan/scenarios/InputLimits.h"
 #include "stplan/spaces/Exception.h"
 
@@ -499,6 +500,7 @@ Scenario YamlScenarioReader::read(const std::string &path) const
     Parser parser(path);
     try
     {
+        detail::checkYamlNesting(text, path);
         return parser.read(YAML::Load(text), options_);
     }
     catch (const YAML::Exception &e)

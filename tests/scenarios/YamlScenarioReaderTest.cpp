@@ -182,6 +182,21 @@ TEST(YamlScenarioReader, RejectsBadStaticPolygonsWithTheirLine)
         << startInside;
 }
 
+TEST(YamlScenarioReader, RefusesDeepNestingWithItsOwnMessage)
+{
+    // 33 nested sequences on line 2 pass the limit of 32 levels with the top-level mapping; 600 nested mappings go
+    // past yaml-cpp's own recursion limit too, and get the same message at the line where the limit is crossed.
+    const std::vector<std::tuple<std::string, int, std::string>> cases = {
+        {"bad_nesting.yaml", 2, "nested deeper than 32 levels"},
+        {"bad_nesting_beyond_parser.yaml", 35, "nested deeper than 32 levels"},
+    };
+    expectErrorsAt(cases);
+    // 32 levels are loaded and read by the schema, which finds the boundary of the wrong type.
+    const std::string atLimit = errorOf("bad_nesting_at_limit.yaml");
+    EXPECT_EQ(atLimit.find("nested deeper"), std::string::npos) << atLimit;
+    EXPECT_NE(atLimit.find("bad_nesting_at_limit.yaml:2: boundary"), std::string::npos) << atLimit;
+}
+
 /** Issue 11: values whose products overflowed later ("internal error") are out of range, with their line. */
 TEST(YamlScenarioReader, ValuesOutOfRangeNameFileAndLine)
 {

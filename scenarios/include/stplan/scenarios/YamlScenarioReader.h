@@ -36,7 +36,9 @@ namespace stplan::scenarios
     unknown or repeated key, a value of the wrong type, a number that is not finite, a radius, duration or limit
     that is not positive, an empty rectangle, trial_time or an obstacle's life that ends before it begins, a start
     or goal outside the boundary, and a start or goal inside an obstacle at the first trial start time,
-    trial_time[0]. A file that cannot be read throws InputError("FILE: cannot open").
+    trial_time[0]. A file that cannot be read throws InputError("FILE: cannot open"); one whose collections nest more
+    than 32 levels deep (the format needs 5) throws InputError("FILE:LINE: nested deeper than 32 levels") before it is
+    loaded.
 
     Ranges (InputLimits; a value outside throws InputError("FILE:LINE: WHAT must be at most/least ...")): every
     coordinate (boundary lower, upper and center, start, goal, obstacle start, polygon vertices) within +-1e6 m; an
