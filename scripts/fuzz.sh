@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer harness of tests/fuzz/ for MINUTES minutes (default 10), under ASan and UBSan, built with
-# Debian's clang in build-fuzz/. Usage: bash scripts/fuzz.sh [MINUTES] [--jobs N] [--only NAME]
+# Debian's clang in build-fuzz/. Usage: bash scripts/fuzz.sh [MINUTES] [--jobs N] [--only NAME[,NAME...]]
 #   --jobs N     run N harnesses at a time (default 1; each harness is one process)
-#   --only NAME  run one harness (EthUcyReader, YamlScenarioReader, Merge)
+#   --only NAMES run these harnesses (EthUcyReader, YamlScenarioReader, Merge), comma-separated
 # The corpus each run grows is kept in build-fuzz/corpus/<name>/ (seeded from tests/fuzz/corpus/<name>/, which it
-# does not change); a crash, leak, timeout (10 s) or out-of-memory (2 GB) input is written to
+# does not change); a crash, leak, slow input (more than STPLAN_FUZZ_TIMEOUT s under the sanitizers, default 5) or
+# out-of-memory (2 GB) input is written to
 # build-fuzz/artifacts/<name>/. Add such an input to tests/fuzz/corpus/<name>/ with the fix that it found, so that
 # the FuzzReplay tests of the normal build replay it from then on. Exit status 1 if any harness found anything.
 set -euo pipefail
@@ -12,11 +13,12 @@ cd "$(dirname "$0")/.."
 
 MINUTES=10
 JOBS=1
+TIMEOUT=${STPLAN_FUZZ_TIMEOUT:-5}
 ONLY=""
 while [ $# -gt 0 ]; do
     case "$1" in
         --jobs) JOBS=${2:?--jobs needs a number}; shift 2 ;;
-        --only) ONLY=${2:?--only needs a harness name}; shift 2 ;;
+        --only) ONLY=${2:?--only needs harness names}; shift 2 ;;
         *) MINUTES=$1; shift ;;
     esac
 done
@@ -39,7 +41,10 @@ HARNESSES=(EthUcyReader:eth_ucy YamlScenarioReader:yaml Merge:merge)
 targets=()
 for h in "${HARNESSES[@]}"; do
     name=${h%%:*}
-    [ -z "$ONLY" ] || [ "$ONLY" = "$name" ] && targets+=("${name}Fuzzer")
+    [ -z "$ONLY" ] || [[ ",$ONLY," == *",$name,"* ]] && targets+=("${name}Fuzzer")
+done
+for name in ${ONLY//,/ }; do
+    case "$name" in EthUcyReader|YamlScenarioReader|Merge) ;; *) targets=() ;; esac
 done
 [ ${#targets[@]} -gt 0 ] || { echo "fuzz.sh: --only $ONLY: no such harness (known: EthUcyReader, YamlScenarioReader, Merge)" >&2; exit 2; }
 
@@ -52,7 +57,7 @@ run_one() {
     local name=$1 corpus=$2
     local work="$BUILD_DIR/corpus/$name" artifacts="$BUILD_DIR/artifacts/$name" log="$BUILD_DIR/fuzz-$name.log"
     mkdir -p "$work" "$artifacts"
-    "$BUILD_DIR/tests/fuzz/${name}Fuzzer" -max_total_time=$((MINUTES * 60)) -timeout=10 -rss_limit_mb=2048 \
+    "$BUILD_DIR/tests/fuzz/${name}Fuzzer" -max_total_time=$((MINUTES * 60)) -timeout="$TIMEOUT" -rss_limit_mb=2048 \
         -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts/" "$work" "tests/fuzz/corpus/$corpus" \
         > "$log" 2>&1 || true
     local runs found
@@ -61,10 +66,10 @@ run_one() {
     echo "fuzz.sh: $name: $runs executions in $MINUTES min, corpus $(find "$work" -type f | wc -l) files, $found findings in $artifacts (log $log)"
 }
 export -f run_one
-export BUILD_DIR MINUTES
+export BUILD_DIR MINUTES TIMEOUT
 for h in "${HARNESSES[@]}"; do
     name=${h%%:*}
-    [ -z "$ONLY" ] || [ "$ONLY" = "$name" ] && echo "$name ${h##*:}"
+    [ -z "$ONLY" ] || [[ ",$ONLY," == *",$name,"* ]] && echo "$name ${h##*:}"
 done | xargs -P "$JOBS" -L 1 bash -c 'run_one "$0" "$1"'
 
 if [ -n "$(find "$BUILD_DIR/artifacts" -type f 2>/dev/null)" ]; then

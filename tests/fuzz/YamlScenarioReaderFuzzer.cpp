@@ -1,12 +1,12 @@
-// libFuzzer harness for the YAML scenario reader: any bytes either read into a Scenario or raise
-// stplan::InputError. Anything else (another exception, a crash, a sanitizer report, a hang, a track whose
-// motion is not finite) is a defect.
+// libFuzzer harness for a YAML scenario, read the way `stplan eval --scenario FILE.yaml` reads it (ScenarioCatalog,
+// then YamlScenarioReader): any bytes either become a scenario or raise stplan::InputError. Anything else (another
+// exception, a crash, a sanitizer report, a hang or a slow input, a track whose motion is not finite) is a defect.
 #include <cstddef>
 #include <cstdint>
 
 #include "CheckTracks.h"
 #include "FuzzInput.h"
-#include "stplan/scenarios/YamlScenarioReader.h"
+#include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/Exception.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     static const stplan::fuzz::FuzzInput input(".yaml");
     try
     {
-        const auto scenario = stplan::scenarios::YamlScenarioReader().read(input.write(data, size));
+        const auto scenario = stplan::scenarios::ScenarioCatalog("/nonexistent").load(input.write(data, size));
         stplan::fuzz::checkTracks(scenario.world.groundTruth());
     }
     catch (const stplan::InputError &)
