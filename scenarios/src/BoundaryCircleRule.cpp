@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -48,18 +49,14 @@ struct Sample
     int id;
 };
 
-/** The start (side -1) or goal (side +1) of radius index k, computed as the rule states it. */
-Eigen::Vector2d sidePoint(const Eigen::Vector2d &center, int side, long long k)
-{
-    const double radius = static_cast<double>(k) * RADIUS_STEP;
-    return side == START_SIDE ? Eigen::Vector2d(center - Eigen::Vector2d(radius, 0.0))
-                              : Eigen::Vector2d(center + Eigen::Vector2d(radius, 0.0));
-}
-
-/** Whether the point of index k on the side lies closer than `within` to p, by the rule's own arithmetic. */
+/** Whether the start (side -1: centre - (R, 0)) or goal (side +1: centre + (R, 0)) of radius R = k x RADIUS_STEP
+    lies closer than `within` to p: |p - point| < within, computed as Eigen's norm computes it. */
 bool covers(const Eigen::Vector2d &p, const Eigen::Vector2d &center, int side, double within, long long k)
 {
-    return (p - sidePoint(center, side, k)).norm() < within;
+    const double radius = static_cast<double>(k) * RADIUS_STEP;
+    const double dx = p.x() - (side == START_SIDE ? center.x() - radius : center.x() + radius);
+    const double dy = p.y() - center.y();
+    return std::sqrt(dx * dx + dy * dy) < within;
 }
 
 /** The indices in [1, kMax] whose point on the side lies closer than `within` to p: contiguous, as a disc meets a
@@ -88,13 +85,83 @@ std::optional<IndexRange> coveredIndices(const Eigen::Vector2d &p, const Eigen::
     return IndexRange{from, to};
 }
 
+using Cover = std::pair<long long, IndexRange>;
+
+/** Puts (key, range) pairs in increasing key order, keeping the order within a key: a pass when they come grouped
+    by increasing key (a pedestrian's samples), a counting sort when the keys span few values per pair (frames),
+    a sort otherwise. */
+void groupByKey(std::vector<Cover> &covers)
+{
+    if (std::is_sorted(covers.begin(), covers.end(), [](const Cover &a, const Cover &b) { return a.first < b.first; }))
+        return;
+    const auto [lowest, highest] = std::minmax_element(covers.begin(), covers.end(),
+                                                       [](const Cover &a, const Cover &b) { return a.first < b.first; });
+    const long long low = lowest->first;
+    const double span = static_cast<double>(highest->first) - static_cast<double>(low) + 1.0;
+    if (span > 4.0 * static_cast<double>(covers.size()) + 1024.0)
+    {
+        std::stable_sort(covers.begin(), covers.end(), [](const Cover &a, const Cover &b) { return a.first < b.first; });
+        return;
+    }
+    std::vector<std::size_t> begin(static_cast<std::size_t>(span) + 1, 0);
+    for (const Cover &c : covers)
+        ++begin[static_cast<std::size_t>(c.first - low) + 1];
+    for (std::size_t i = 1; i < begin.size(); ++i)
+        begin[i] += begin[i - 1];
+    std::vector<Cover> grouped(covers.size());
+    for (const Cover &c : covers)
+        grouped[begin[static_cast<std::size_t>(c.first - low)]++] = c;
+    covers.swap(grouped);
+}
+
+/** Sorts (key, range) pairs by key, then by the range's start: grouped by key first (groupByKey), then each group
+    sorted, or reversed when in decreasing order (a pedestrian walking the other way). */
+void sortByKeyAndStart(std::vector<Cover> &covers)
+{
+    const auto byStart = [](const Cover &a, const Cover &b) { return a.second.lo < b.second.lo; };
+    groupByKey(covers);
+    for (auto group = covers.begin(); group != covers.end();)
+    {
+        const auto end = std::find_if(group, covers.end(), [&](const Cover &c) { return c.first != group->first; });
+        if (std::is_sorted(group, end, [&](const Cover &a, const Cover &b) { return byStart(b, a); }))
+            std::reverse(group, end);
+        else if (!std::is_sorted(group, end, byStart))
+            std::sort(group, end, byStart);
+        group = end;
+    }
+}
+
+/** The pieces of positive count of the number of runs covering each index, from the runs' first indices and the
+    indices after their last (both sorted). */
+std::vector<CountPiece> coverPieces(const std::vector<long long> &starts, const std::vector<long long> &ends)
+{
+    std::vector<CountPiece> pieces;
+    long long count = 0;
+    std::size_t i = 0;
+    std::size_t j = 0;
+    while (i < starts.size() || j < ends.size())
+    {
+        const long long at = i < starts.size() && starts[i] < ends[j] ? starts[i] : ends[j];
+        for (; i < starts.size() && starts[i] == at; ++i)
+            ++count;
+        for (; j < ends.size() && ends[j] == at; ++j)
+            --count;
+        if (count > 0)
+        {
+            const long long next = i < starts.size() && starts[i] < ends[j] ? starts[i] : ends[j];
+            pieces.push_back({at, next - 1, count});
+        }
+    }
+    return pieces;
+}
+
 /** How many distinct keys cover each index, from (key, covered indices) pairs: the pieces of positive count, in
     increasing order. A key's overlapping ranges are merged first, so each key counts once per index. */
-std::vector<CountPiece> distinctCover(std::vector<std::pair<long long, IndexRange>> covers)
+std::vector<CountPiece> distinctCover(std::vector<Cover> covers)
 {
-    std::sort(covers.begin(), covers.end(),
-              [](const auto &a, const auto &b) { return a.first != b.first ? a.first < b.first : a.second.lo < b.second.lo; });
-    std::vector<std::pair<long long, int>> steps;  // (index, +1 where a key's run starts, -1 after it ends)
+    sortByKeyAndStart(covers);
+    std::vector<long long> starts;  // where a key's run of covered indices starts
+    std::vector<long long> ends;    // the index after it ends
     for (std::size_t i = 0; i < covers.size();)
     {
         const long long key = covers[i].first;
@@ -106,25 +173,16 @@ std::vector<CountPiece> distinctCover(std::vector<std::pair<long long, IndexRang
                 run.hi = std::max(run.hi, covers[i].second.hi);
                 continue;
             }
-            steps.emplace_back(run.lo, 1);
-            steps.emplace_back(run.hi + 1, -1);
+            starts.push_back(run.lo);
+            ends.push_back(run.hi + 1);
             run = covers[i].second;
         }
-        steps.emplace_back(run.lo, 1);
-        steps.emplace_back(run.hi + 1, -1);
+        starts.push_back(run.lo);
+        ends.push_back(run.hi + 1);
     }
-    std::sort(steps.begin(), steps.end());
-    std::vector<CountPiece> pieces;
-    long long count = 0;
-    for (std::size_t i = 0; i < steps.size();)
-    {
-        const long long at = steps[i].first;
-        for (; i < steps.size() && steps[i].first == at; ++i)
-            count += steps[i].second;
-        if (count > 0)
-            pieces.push_back({at, i < steps.size() ? steps[i].first - 1 : at, count});
-    }
-    return pieces;
+    std::sort(starts.begin(), starts.end());
+    std::sort(ends.begin(), ends.end());
+    return coverPieces(starts, ends);
 }
 
 /** The count of the piece holding index k, 0 where none does. */
@@ -148,7 +206,7 @@ struct SideUse
 std::vector<CountPiece> coverCounts(const std::vector<Sample> &samples, const Eigen::Vector2d &center, int side,
                                     double within, long long kMax, bool byFrame)
 {
-    std::vector<std::pair<long long, IndexRange>> covers;
+    std::vector<Cover> covers;
     for (const Sample &s : samples)
         if (const auto range = coveredIndices(s.position, center, side, within, kMax))
         {
@@ -248,19 +306,22 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> percentileBox(const std::vector<EthU
             Eigen::Vector2d(percentile(xs, 0.98), percentile(ys, 0.98))};
 }
 
-/** Every sample of the tracks with its frame (time x rate, rounded); *frames gets how many frames they span. */
-std::vector<Sample> samplesOf(const ext::MovingObstacles &tracks, double rate, double *frames)
+/** The samples of the tracks closer than `reach` to the centre's horizontal line (no other covers a start or goal),
+    with their frames (time x rate, rounded); *frames gets how many frames all samples span. */
+std::vector<Sample> samplesNear(const ext::MovingObstacles &tracks, double centerY, double reach, double rate,
+                                double *frames)
 {
     std::vector<Sample> samples;
-    long long first = 0;
-    long long last = -1;
+    long long first = std::numeric_limits<long long>::max();
+    long long last = std::numeric_limits<long long>::min();
     for (const ext::ObstacleTrack &track : tracks.tracks())
         for (std::size_t i = 0; i < track.times().size(); ++i)
         {
             const long long frame = std::llround(track.times()[i] * rate);
-            first = samples.empty() ? frame : std::min(first, frame);
-            last = samples.empty() ? frame : std::max(last, frame);
-            samples.push_back({track.positions()[i], frame, track.id()});
+            first = std::min(first, frame);
+            last = std::max(last, frame);
+            if (std::abs(track.positions()[i].y() - centerY) < reach)
+                samples.push_back({track.positions()[i], frame, track.id()});
         }
     *frames = static_cast<double>(last - first + 1);
     return samples;
@@ -307,7 +368,8 @@ Circle BoundaryCircleRule::choose(const std::vector<EthUcyReader::Annotation> &a
     if (tracks.size() >= static_cast<std::size_t>(WALKED_BY) && kMax >= 1)
     {
         double frames = 0.0;
-        const std::vector<Sample> samples = samplesOf(tracks, sampleRate_, &frames);
+        const double reach = std::max(WALKED_WITHIN, safeDistance_) + 1e-6;
+        const std::vector<Sample> samples = samplesNear(tracks, center.y(), reach, sampleRate_, &frames);
         SideUse start;
         SideUse goal;
         if (const auto k = largestAcceptable(samples, center, kMax, frames, safeDistance_, &start, &goal))
