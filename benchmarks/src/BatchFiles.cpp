@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -400,6 +401,29 @@ std::string plansText(const std::vector<TrialResult> &results)
     return plans.str();
 }
 
+/** The last step k of scenes.csv's 0.2 s grid with 0.2 k <= maxTime (+1e-9). */
+long long sceneSteps(double maxTime)
+{
+    auto steps = static_cast<long long>(std::floor(maxTime / 0.2));
+    while (static_cast<double>(steps + 1) * 0.2 <= maxTime + 1e-9)
+        ++steps;
+    while (steps >= 0 && static_cast<double>(steps) * 0.2 > maxTime + 1e-9)
+        --steps;
+    return steps;
+}
+
+/** The steps k in [0, steps] whose times t0 + 0.2 k may fall in the track's life (one step of slack at each end;
+    positionAt decides), so that the rows of a short-lived track cost nothing at the other steps. */
+std::pair<long long, long long> lifeSteps(const ext::ObstacleTrack &track, double t0, long long steps)
+{
+    if (track.times().empty())
+        return {0, -1};
+    const double first = std::floor((track.beginTime() - t0) / 0.2) - 1.0;
+    const double last = track.hasTail() ? static_cast<double>(steps) : std::ceil((track.endTime() - t0) / 0.2) + 1.0;
+    return {static_cast<long long>(std::max(0.0, first)),
+            static_cast<long long>(std::min(static_cast<double>(steps), last))};
+}
+
 /** scenes.csv: the true obstacles of the recorded trials (EvalOptions::recordedTrials) of every setting, every 0.2 s,
    written by the job of the setting's first planner (so by exactly one shard). */
 std::string scenesText(const TrialBatch &batch, const std::vector<TrialJob> &jobs,
@@ -416,8 +440,9 @@ std::string scenesText(const TrialBatch &batch, const std::vector<TrialJob> &job
         const auto &boundary = world.boundary();
         const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0);
         const double t0 = results[i].startTime;
+        const long long steps = sceneSteps(setting.options.maxTime);
         for (const auto &track : world.groundTruth().tracks())
-            for (long long k = 0; static_cast<double>(k) * 0.2 <= setting.options.maxTime + 1e-9; ++k)
+            for (auto [k, last] = lifeSteps(track, t0, steps); k <= last; ++k)
             {
                 Eigen::Vector2d p;
                 const double t = t0 + 0.2 * static_cast<double>(k);

@@ -215,6 +215,10 @@ BenchmarkRunner::BenchmarkRunner(const scenarios::Scenario &scenario, const plan
     if (options_.runs < 1)
         throw InputError("--runs: must be at least 1");
     requirePositive(options_.timeLimit, "--time-limit");
+    if (static_cast<double>(options_.runs) * options_.timeLimit > MAX_PLANNER_SECONDS)
+        throw InputError("--runs " + std::to_string(options_.runs) + ": " + std::to_string(options_.runs) +
+                         " runs x --time-limit " + ompl::toString(options_.timeLimit) + " s is more than " +
+                         ompl::toString(MAX_PLANNER_SECONDS) + " s per planner");
     requirePositive(options_.memoryLimit, "memory limit");
     EvalOptionTable::checkRange("horizon", options_.horizon);
     EvalOptionTable::checkRange("control_period", options_.observationPeriod);

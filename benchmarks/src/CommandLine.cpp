@@ -247,7 +247,7 @@ int runBatch(const BatchArguments &arguments, std::vector<EvalSetting> settings,
     const planners::PlannerRegistry registry = planners::PlannerRegistry::withDefaults();
     requireKnownPlanners(registry, arguments.planners);
     const TrialBatch batch(std::move(settings), arguments.planners, arguments.trials, arguments.seed, registry);
-    batch.check();
+    batch.check(arguments.jobs);
     BatchFiles::checkOutput(arguments.out);
     for (const auto &setting : batch.settings())
         std::cerr << command << ": " << (setting.value.empty() ? "" : parameter + "=" + setting.value + ": ")
@@ -440,8 +440,14 @@ int commandBench(const std::vector<std::string> &args)
         scenarios::ScenarioCatalog(dataDirectory()).load(scenarioName, scenarioOptions);
     // A one-shot query must be able to reach the goal inside the time window: twice the straight-line time.
     if (!hasSet(parsed.sets, "horizon"))
+    {
         options.horizon =
             std::max(5.0, 2.0 * (scenario.goal - scenario.start).cwiseAbs().maxCoeff() / scenario.limits.vMax);
+        if (options.horizon > BenchmarkRunner::MAX_DEFAULT_HORIZON)
+            throw InputError("--scenario " + scenarioName + ": bench's default horizon, twice the straight-line time "
+                             "to the goal at v_max, is " + ompl::toString(options.horizon) + " s, more than " +
+                             ompl::toString(BenchmarkRunner::MAX_DEFAULT_HORIZON) + " s; give one with --set horizon");
+    }
     if (const auto *runs = findOption(parsed, "--runs"))
         options.runs = static_cast<int>(parseInteger(*runs, "--runs", 1, MAX_RUNS));
     else

@@ -85,6 +85,10 @@ void EvalOptionTable::check(const EvalOptions &options)
     if (periods > MAX_CONTROL_PERIODS)
         throw InputError("--set max_time: max_time / control_period is " + detail::numberText(periods) +
                          " control periods per trial, more than " + detail::numberText(MAX_CONTROL_PERIODS));
+    if (options.ceiling && options.maxTime > MAX_CEILING_TIME)
+        throw InputError("--set ceiling: needs max_time <= " + detail::numberText(MAX_CEILING_TIME) +
+                         " s (the longest window of the ceiling's lattice search), got " +
+                         detail::numberText(options.maxTime));
 }
 
 void EvalOptionTable::checkRange(const std::string &key, double value)

@@ -1,6 +1,7 @@
 #include "stplan/benchmarks/TrialBatch.h"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <exception>
 #include <map>
@@ -8,6 +9,7 @@
 #include <thread>
 
 #include "stplan/benchmarks/ClosedLoopRunner.h"
+#include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/spaces/Exception.h"
 
 namespace stplan::benchmarks
@@ -31,6 +33,68 @@ int ceilingOf(const ClosedLoopRunner &runner, const TrialJob &job, std::uint64_t
     ceilings.emplace(key, feasible);
     return feasible;
 }
+
+/** Control periods a trial of the setting may run (the per-trial cap of EvalOptionTable::check keeps it finite). */
+double periodsPerTrial(const EvalSetting &setting)
+{
+    return std::ceil(setting.options.maxTime / setting.options.controlPeriod - 1e-9);
+}
+
+/** The trials of the setting whose plans and scenes are recorded. */
+double recordedTrials(const EvalSetting &setting, int trials)
+{
+    return std::min(setting.options.recordedTrials, static_cast<double>(trials));
+}
+
+/** Throws stplan::InputError when the batch would expand beyond what its files and memory may hold: control periods
+    in all (each keeps an executed state and a planning time), plans.csv's recorded planning calls and scenes.csv's
+    rows (every track of a recorded trial every 0.2 s). */
+void checkExpansion(const std::vector<EvalSetting> &settings, std::size_t planners, int trials)
+{
+    double periods = 0.0;
+    double recordedCalls = 0.0;
+    double sceneRows = 0.0;
+    for (const EvalSetting &setting : settings)
+    {
+        EvalOptionTable::check(setting.options);  // each trial's own bounds first
+        periods += static_cast<double>(planners) * trials * periodsPerTrial(setting);
+        recordedCalls += static_cast<double>(planners) * recordedTrials(setting, trials) * periodsPerTrial(setting);
+        sceneRows += recordedTrials(setting, trials) * static_cast<double>(setting.scenario.world.groundTruth().size()) *
+                     (std::floor(setting.options.maxTime / 0.2 + 1e-9) + 1.0);
+    }
+    const auto count = [](double value) { return std::to_string(static_cast<long long>(value)); };
+    if (periods > TrialBatch::MAX_CONTROL_PERIODS)
+        throw InputError("--trials " + std::to_string(trials) + ": the batch's trials may run " + count(periods) +
+                         " control periods (trials x max_time / control_period), more than " +
+                         count(TrialBatch::MAX_CONTROL_PERIODS));
+    if (recordedCalls > TrialBatch::MAX_RECORDED_CALLS)
+        throw InputError("--set recorded_trials: the recorded trials may make " + count(recordedCalls) +
+                         " planning calls for plans.csv, more than " + count(TrialBatch::MAX_RECORDED_CALLS));
+    if (sceneRows > TrialBatch::MAX_SCENE_ROWS)
+        throw InputError("--set recorded_trials: the recorded trials' obstacles would be " + count(sceneRows) +
+                         " rows of scenes.csv, more than " + count(TrialBatch::MAX_SCENE_ROWS));
+}
+
+/** Throws stplan::InputError when the settings' worlds and one world per thread would hold more than
+    TrialBatch::MAX_WORLD_SAMPLES track samples at once. */
+void checkWorldMemory(const std::vector<EvalSetting> &settings, int threads)
+{
+    std::size_t largest = 0;
+    double held = 0.0;
+    for (const EvalSetting &setting : settings)
+    {
+        std::size_t samples = 0;
+        for (const auto &track : setting.scenario.world.groundTruth().tracks())
+            samples += track.times().size();
+        largest = std::max(largest, samples);
+        held += static_cast<double>(samples);
+    }
+    held += static_cast<double>(threads) * static_cast<double>(largest);
+    if (held > TrialBatch::MAX_WORLD_SAMPLES)
+        throw InputError("--jobs " + std::to_string(threads) + ": the settings' worlds and one per thread would hold " +
+                         std::to_string(static_cast<long long>(held)) + " track samples at once, more than " +
+                         std::to_string(static_cast<long long>(TrialBatch::MAX_WORLD_SAMPLES)));
+}
 }  // namespace
 
 TrialBatch::TrialBatch(std::vector<EvalSetting> settings, std::vector<std::string> planners, int trials,
@@ -44,6 +108,7 @@ TrialBatch::TrialBatch(std::vector<EvalSetting> settings, std::vector<std::strin
         throw InputError("--trials " + std::to_string(trials_) + ": " + std::to_string(settings_.size()) +
                          " settings x " + std::to_string(planners_.size()) + " planners x " + std::to_string(trials_) +
                          " trials is more than " + std::to_string(MAX_TRIALS) + " trials in one batch");
+    checkExpansion(settings_, planners_.size(), trials_);
 }
 
 std::vector<TrialJob> TrialBatch::jobs(const Shard &shard) const
@@ -60,8 +125,10 @@ std::vector<TrialJob> TrialBatch::jobs(const Shard &shard) const
     return jobs;
 }
 
-void TrialBatch::check() const
+void TrialBatch::check(int threads) const
 {
+    const double trials = static_cast<double>(settings_.size() * planners_.size()) * trials_;
+    checkWorldMemory(settings_, static_cast<int>(std::clamp(static_cast<double>(threads), 1.0, trials)));
     for (const auto &setting : settings_)
     {
         const ClosedLoopRunner runner(setting.scenario, registry_, setting.options);
@@ -72,6 +139,7 @@ void TrialBatch::check() const
 
 std::vector<TrialResult> TrialBatch::run(const std::vector<TrialJob> &jobs, int threads, std::ostream *progress) const
 {
+    checkWorldMemory(settings_, std::max(1, std::min<int>(threads, static_cast<int>(jobs.size()))));
     std::vector<TrialResult> results(jobs.size());
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> done{0};

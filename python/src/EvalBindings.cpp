@@ -122,7 +122,7 @@ py::list evaluate(const py::object &scenarioValue, const py::object &plannersVal
     std::vector<TrialResult> results;
     {
         const py::gil_scoped_release release;
-        batch.check();
+        batch.check(jobs);
         results = batch.run(batch.jobs(), jobs, progress ? &std::cerr : nullptr);
     }
     py::list rows;

@@ -153,6 +153,19 @@ TEST(CommandLine, NumbersOutsideTheirRangeExitTwoNamingTheOption)
         {with({"--set", "max_time=86400", "--set", "control_period=0.01"}), "more than 1000000"},
         {{"eval", "--scenario", "sim", "--planner", "Straight,VO", "--trials", "600000", "--seed", "1", "--out", out},
          "more than 1000000 trials in one batch"},
+        // What a batch may expand to: control periods in all, recorded planning calls and scenes.csv rows, worlds in
+        // memory at once (the sim's 40 obstacles over 86400 s are about 1e6 samples), the ceiling's window, and
+        // bench's runs x time limit.
+        {with({"--set", "max_time=86400"}, "1000"), "--trials 1000: the batch's trials may run 864000000 control "
+                                                    "periods (trials x max_time / control_period), more than 50000000"},
+        {with({"--set", "max_time=86400", "--set", "recorded_trials=1000"}, "50"),
+         "--set recorded_trials: the recorded trials may make 43200000 planning calls for plans.csv, more than 5000000"},
+        {with({"--set", "max_time=86400"}, "3"), "--set recorded_trials: the recorded trials' obstacles would be "},
+        {with({"--set", "duration=86400", "--jobs", "256"}, "256"), "--jobs 256: the settings' worlds and one per thread"},
+        {with({"--set", "ceiling=true", "--set", "max_time=3601"}),
+         "--set ceiling: needs max_time <= 3600 s (the longest window of the ceiling's lattice search), got 3601"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "100000", "--time-limit", "1", "--out", log},
+         "--runs 100000: 100000 runs x --time-limit 1 s is more than 86400 s per planner"},
         {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "1", "--at", "1e300", "--out", log},
          "--at 1e300: must be in [0, 1000000]"},
         {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "100001", "--out", log},

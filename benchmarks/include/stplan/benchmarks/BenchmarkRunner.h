@@ -85,8 +85,14 @@ class BenchmarkRunner
 public:
     /** \brief The latest snapshot time (`--at`), s. */
     static constexpr double MAX_SNAPSHOT_TIME = 1e6;
+    /** \brief The most time one planner's runs may take together (runs x time limit), s. */
+    static constexpr double MAX_PLANNER_SECONDS = 86400.0;
+    /** \brief The longest horizon bench may choose by itself (twice the straight-line time to the goal), s: the
+        horizon setting's own bound. */
+    static constexpr double MAX_DEFAULT_HORIZON = 86400.0;
 
-    /** \brief Throws stplan::InputError for options out of range. */
+    /** \brief Throws stplan::InputError for options out of range, and for runs x time limit above
+        MAX_PLANNER_SECONDS ("--runs N: ..."). */
     BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
                     BenchmarkOptions options);
 

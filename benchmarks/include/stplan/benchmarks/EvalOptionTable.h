@@ -69,12 +69,16 @@ public:
 
     /** \brief Throws stplan::InputError ("--set key: must be a number in [0.001, 3600] s, got 0", ...) for the first
         setting out of its range: the positive settings first, then the non-negative ones, each in the table's
-        order; then if max_time / control_period is more than MAX_CONTROL_PERIODS. */
+        order; then if max_time / control_period is more than MAX_CONTROL_PERIODS, and if the ceiling is on with
+        max_time above MAX_CEILING_TIME. */
     static void check(const EvalOptions &options);
 
     /** \brief The most control periods one trial may have (max_time / control_period): what one trial may expand
         to. */
     static constexpr double MAX_CONTROL_PERIODS = 1e6;
+
+    /** \brief The longest max_time (s) with which ceiling=true may search a trial: the ceiling's SIPP window. */
+    static constexpr double MAX_CEILING_TIME = 3600.0;
 
     /** \brief Throws stplan::InputError as check() does if `value` is outside the range of the numeric setting
         `key` (for a runner whose options repeat an EvalOptions setting under another name). */
