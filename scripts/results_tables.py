@@ -51,14 +51,38 @@ def early_collisions(directory, info, runs):
 REFERENCE = "ST"  # the planner the paired comparison is about
 
 
+EXACT_SIGN_TEST_PAIRS = 1000
+
+
+def binomial_tail(n, k):
+    """P(X <= k) for X ~ Binomial(n, 1/2). Exactly, in integers, for n <= EXACT_SIGN_TEST_PAIRS; beyond, in log space
+    from the largest term down until the terms no longer change the sum, so that the cost stays a few thousand terms
+    away from the centre and at most k + 1 at it (big-integer binomials of n = 1e6 took hours)."""
+    if n <= EXACT_SIGN_TEST_PAIRS:
+        return sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n
+    log_half_n = n * math.log(2.0)
+
+    def log_term(i):
+        return math.lgamma(n + 1) - math.lgamma(i + 1) - math.lgamma(n - i + 1) - log_half_n
+
+    top = log_term(k)
+    total = 0.0
+    for i in range(k, -1, -1):
+        relative = math.exp(log_term(i) - top)
+        total += relative
+        if relative < 1e-17 * total:
+            break
+    return math.exp(top) * total
+
+
 def sign_test_p(b, c):
-    """Two-sided exact sign test (McNemar's test on the discordant pairs): the probability, if either planner is as
-    likely as the other to be the one that succeeds in a discordant pair, of a split at least as uneven as b : c."""
+    """Two-sided sign test (McNemar's test on the discordant pairs): the probability, if either planner is as likely
+    as the other to be the one that succeeds in a discordant pair, of a split at least as uneven as b : c. Exact up
+    to EXACT_SIGN_TEST_PAIRS discordant pairs, to double precision beyond (binomial_tail)."""
     n = b + c
     if n == 0:
         return 1.0
-    tail = sum(math.comb(n, i) for i in range(min(b, c) + 1)) / 2 ** n
-    return min(1.0, 2.0 * tail)
+    return min(1.0, 2.0 * binomial_tail(n, min(b, c)))
 
 
 def trial_successes(info, runs):
