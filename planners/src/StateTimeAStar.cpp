@@ -777,13 +777,17 @@ void StateTimeAStar::setTimeStep(double timeStep)
 {
     if (!(timeStep >= 0.01 && timeStep <= 1.0))
         throw Exception("ST-FE: time_step must be in [0.01, 1] s");
+    if (!(horizon_ / timeStep <= MAX_SLICES))
+        throw Exception("ST-FE: time_step must be at least horizon / 100000 s (100000 slices)");
     timeStep_ = timeStep;
 }
 
 void StateTimeAStar::setHorizon(double horizon)
 {
-    if (!(horizon > 0.0 && std::isfinite(horizon)))
-        throw Exception("ST-FE: horizon must be positive");
+    if (!(horizon > 0.0 && horizon <= MAX_HORIZON))
+        throw Exception("ST-FE: horizon must be in (0, 3600] s");
+    if (!(horizon / timeStep_ <= MAX_SLICES))
+        throw Exception("ST-FE: horizon must be at most 100000 x time_step s (100000 slices)");
     horizon_ = horizon;
 }
 
@@ -892,6 +896,13 @@ ompl::base::PlannerStatus StateTimeAStar::solve(const ompl::base::PlannerTermina
     const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
     const Eigen::Vector2d goal = query.goal->getGoalPosition();
     const auto *start = query.start->as<StateTimeSpace::StateType>();
+    // The setters bound both; this guards the slice count against values set any other way before it is allocated.
+    if (!(horizon_ > 0.0 && horizon_ <= MAX_HORIZON && horizon_ / timeStep_ <= MAX_SLICES))
+    {
+        OMPL_ERROR("%s: horizon %g s is out of (0, 3600] s or over %d slices of time_step %g s", getName().c_str(),
+                   horizon_, MAX_SLICES, timeStep_);
+        return ompl::base::PlannerStatus::ABORT;
+    }
     const int sliceCount = static_cast<int>(std::ceil(horizon_ / timeStep_ - 1e-9)) + 1;
     search_ = std::make_unique<Search>();
     search_->si = si_;

@@ -266,6 +266,56 @@ TEST(StateTimeAStar, ParametersPlannerDataAndClear)
     EXPECT_EQ(planner->as<StateTimeAStar>()->getNodeCount(), 0u);
 }
 
+/** The message of the stplan::Exception that call() throws, or "(no error)". */
+template <class Call>
+std::string exceptionOf(Call &&call)
+{
+    try
+    {
+        call();
+    }
+    catch (const stplan::Exception &e)
+    {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(StateTimeAStar, HorizonAndSliceCountAreBounded)
+{
+    const auto setup = squareSetup(MovingObstacles());
+    auto &params = setup->getPlanner()->params();
+    EXPECT_NE(exceptionOf([&] { params.setParam("horizon", "3601"); }).find("horizon must be in (0, 3600] s"),
+              std::string::npos);
+    EXPECT_NE(exceptionOf([&] { params.setParam("horizon", "2.1e8"); }).find("horizon"), std::string::npos);
+    // 3600 s at 0.01 s would be 360000 slices: whichever of the two is set last is refused.
+    ASSERT_TRUE(params.setParam("time_step", "0.01"));
+    EXPECT_NE(exceptionOf([&] { params.setParam("horizon", "3600"); }).find("horizon must be at most 100000"),
+              std::string::npos);
+    ASSERT_TRUE(params.setParam("horizon", "1000"));
+    EXPECT_NE(exceptionOf([&] { params.setParam("time_step", "0.005"); }).find("time_step"), std::string::npos);
+    EXPECT_EQ(setup->getPlanner()->as<StateTimeAStar>()->getHorizon(), 1000.0);
+    EXPECT_EQ(setup->getPlanner()->as<StateTimeAStar>()->getTimeStep(), 0.01);
+}
+
+TEST(StateTimeAStar, TheLongestHorizonStopsByTheTerminationCondition)
+{
+    std::mt19937_64 engine(5);
+    const auto setup = squareSetup(stplan::test::randomObstacles(engine, 30, 0.3));
+    auto &params = setup->getPlanner()->params();
+    ASSERT_TRUE(params.setParam("time_step", "0.04"));
+    ASSERT_TRUE(params.setParam("horizon", "3600"));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
+    if (!setup->getSpaceInformation()->isValid(setup->getProblemDefinition()->getStartState(0)))
+        GTEST_SKIP() << "start in collision for this seed";
+    setup->setup();
+    // 90001 slices are allocated; a termination condition that fires after a few checks ends the search.
+    int checks = 0;
+    const auto status = setup->getPlanner()->solve(ob::PlannerTerminationCondition([&] { return ++checks > 50; }));
+    EXPECT_TRUE(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GE(setup->getPlanner()->as<StateTimeAStar>()->getNodeCount(), 1u);
+}
+
 TEST(StateTimeAStar, RunsUnderOmplBenchmark)
 {
     std::mt19937_64 engine(8);

@@ -80,10 +80,18 @@ public:
     void clear() override;
     void setup() override;
 
-    /** \brief Slice spacing d_t, s, in [0.01, 1]. Smaller slices follow the obstacles more closely and cost more. */
+    /** \brief The longest horizon, s. */
+    static constexpr double MAX_HORIZON = 3600.0;
+    /** \brief The most slices past the start one (horizon / time_step): each call allocates them all up front. */
+    static constexpr int MAX_SLICES = 100000;
+
+    /** \brief Slice spacing d_t, s, in [0.01, 1] and at least horizon / MAX_SLICES. Smaller slices follow the
+        obstacles more closely and cost more. Throws stplan::Exception naming time_step otherwise. */
     void setTimeStep(double timeStep);
     double getTimeStep() const { return timeStep_; }
-    /** \brief Search horizon, s, positive: how far ahead the graph reaches. */
+    /** \brief Search horizon, s, in (0, MAX_HORIZON] and at most MAX_SLICES time steps: how far ahead the graph
+        reaches. Throws stplan::Exception naming horizon otherwise; solve() returns ABORT for values out of these
+        bounds. */
     void setHorizon(double horizon);
     double getHorizon() const { return horizon_; }
     /** \brief P, the number of headings tried per placement, 4..360. */
