@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "stplan/spaces/Exception.h"
 
@@ -95,6 +96,13 @@ GridTimedEsdf::GridTimedEsdf(const Eigen::Vector2d &lower, const Eigen::Vector2d
     columns_ = std::max(2, static_cast<int>(std::ceil(extent.x())));
     rows_ = std::max(2, static_cast<int>(std::ceil(extent.y())));
     const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
+    if (cells > MAX_CELLS_PER_SLICE)
+        throw Exception("GridTimedEsdf: " + std::to_string(cells) +
+                        " cells per slice, more than 4e6; use a coarser resolution or a smaller rectangle");
+    if (static_cast<double>(cells) * static_cast<double>(sliceTimes_.size()) > static_cast<double>(MAX_CELLS))
+        throw Exception("GridTimedEsdf: " + std::to_string(cells) + " cells times " +
+                        std::to_string(sliceTimes_.size()) +
+                        " slices, more than 2e8; use a coarser resolution, a smaller rectangle or fewer slices");
 
     auto centre = [&](int c, int r)
     { return Eigen::Vector2d(lower_.x() + (c + 0.5) * resolution_, lower_.y() + (r + 0.5) * resolution_); };

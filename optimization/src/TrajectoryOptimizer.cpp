@@ -4,6 +4,7 @@
 #include <ceres/manifold.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
+#include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <chrono>
@@ -173,10 +174,12 @@ bool resampleSupportStates(const TrajectoryOptimizer::Options &options, const Tr
     return false;
 }
 
-/** The summary of a call that failed with an exception (which must not leave optimize()). */
+/** The summary of a call that failed with an exception (which must not leave optimize()), logged as an OMPL
+    warning. */
 Summary failure(const TrajectoryOptimizer::Query &query, const char *what, ompl::geometric::PathGeometric *output,
                 Clock::time_point begin)
 {
+    OMPL_WARN("TESDF: %s; the front end's path is returned", what);
     Summary summary;
     summary.termination = Summary::Termination::FAILURE;
     summary.message = what;
@@ -604,8 +607,8 @@ bool TrajectoryOptimizer::Options::isValid(std::string *error) const
         return violated(error, "timeStep", timeStep, "in [0.01, 1]");
     if (!(qc > 0.0) || !std::isfinite(qc))
         return violated(error, "qc", qc, "> 0");
-    if (!(epsilon >= 0.0) || !std::isfinite(epsilon))
-        return violated(error, "epsilon", epsilon, ">= 0");
+    if (!(epsilon >= 0.0 && epsilon <= 10.0))
+        return violated(error, "epsilon", epsilon, "in [0, 10]");
     if (!(sigmaObstacle > 0.0) || !std::isfinite(sigmaObstacle))
         return violated(error, "sigmaObstacle", sigmaObstacle, "> 0");
     if (!(boundaryEpsilon >= 0.0) || !std::isfinite(boundaryEpsilon))

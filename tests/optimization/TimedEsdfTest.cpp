@@ -3,12 +3,14 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 #include "stplan/optimization/AnalyticTimedEsdf.h"
 #include "stplan/optimization/GridTimedEsdf.h"
+#include "stplan/spaces/Exception.h"
 
 using namespace stplan::optimization;
 namespace ext = stplan::ext;
@@ -132,6 +134,41 @@ TEST(GridTimedEsdf, InterpolatesLinearlyBetweenSlices)
     EXPECT_NEAR(grid.distance(p, 0.25, nullptr), 0.75 * d0 + 0.25 * d1, 1e-12);
     EXPECT_EQ(grid.distance(p, -3.0, nullptr), d0);  // held before the first slice
     EXPECT_EQ(grid.distance(p, 7.0, nullptr), d1);   // and after the last
+}
+
+/** The message of the stplan::Exception that call() throws, or "(no error)". */
+template <class Call>
+std::string exceptionOf(Call &&call)
+{
+    try
+    {
+        call();
+    }
+    catch (const stplan::Exception &e)
+    {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(GridTimedEsdf, RefusesMoreCellsThanItsCapsBeforeAllocatingThem)
+{
+    const ext::MovingObstacles none;
+    const ext::StaticObstacles noWalls;
+    // 300 m x 300 m at 0.1 m: 9e6 cells in one slice.
+    const std::string perSlice = exceptionOf(
+        [&] { GridTimedEsdf({0.0, 0.0}, {300.0, 300.0}, none, noWalls, {0.0}, GridTimedEsdf::Options()); });
+    EXPECT_NE(perSlice.find("cells per slice, more than 4e6"), std::string::npos) << perSlice;
+    // 100 m x 100 m (1e6 cells) is allowed in one slice, not in 201.
+    EXPECT_EQ(exceptionOf([&]
+                          { GridTimedEsdf({0.0, 0.0}, {100.0, 100.0}, none, noWalls, {0.0}, GridTimedEsdf::Options()); }),
+              "(no error)");
+    std::vector<double> times(201);
+    for (std::size_t k = 0; k < times.size(); ++k)
+        times[k] = 0.1 * static_cast<double>(k);
+    const std::string total = exceptionOf(
+        [&] { GridTimedEsdf({0.0, 0.0}, {100.0, 100.0}, none, noWalls, times, GridTimedEsdf::Options()); });
+    EXPECT_NE(total.find("slices, more than 2e8"), std::string::npos) << total;
 }
 
 TEST(AnalyticTimedEsdf, BoundedQueriesAgreeBelowTheBoundAndStayAtOrAboveItElsewhere)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -26,6 +27,7 @@
 #include "stplan/planners/StraightLinePlanner.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
+#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
 using stplan::optimization::TrajectoryOptimizer;
@@ -330,6 +332,53 @@ TEST(TrajectoryOptimizer, TheChainSolverReachesCeressOptimaOnSnapshots)
     EXPECT_GE(sameIterations, 0.6 * queries);
     EXPECT_LE(std::exp(meanLog), 1.02);
     EXPECT_LE(chainFallbacks, ceresFallbacks + queries / 50);
+}
+
+TEST(TrajectoryOptimizer, EpsilonIsAtMostTenMetres)
+{
+    TrajectoryOptimizer::Options options;
+    std::string error;
+    options.epsilon = 10.0;
+    EXPECT_TRUE(options.isValid(&error)) << error;
+    options.epsilon = 10.5;
+    EXPECT_FALSE(options.isValid(&error));
+    EXPECT_NE(error.find("epsilon = 10.5. Violated constraint: in [0, 10]"), std::string::npos) << error;
+    options.epsilon = std::numeric_limits<double>::infinity();
+    EXPECT_FALSE(options.isValid(&error));
+    // The planner's setter throws the same message, naming the option.
+    ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.0, 0.3});
+    const auto registry = stplan::planners::PlannerRegistry::withDefaults();
+    const ob::PlannerPtr planner = registry.create("Straight+TESDF", setup.getSpaceInformation());
+    EXPECT_THROW(planner->params().setParam("tesdf_epsilon", "11"), stplan::Exception);
+    EXPECT_TRUE(planner->params().setParam("tesdf_epsilon", "10"));
+}
+
+TEST(TrajectoryOptimizer, AGridFieldOverItsCellCapReturnsTheInput)
+{
+    // 180 s along a 200 m x 200 m workspace with eps = 10 m: the grid would hold 2000 x 244 cells in each of 1801
+    // slices (about 8.8e8 cells, 7 GB), over the cap of 2e8.
+    ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {200.0, 200.0}), {1.0, 0.3});
+    setup.setQuery({10.0, 100.0}, {0.0, 0.0}, 0.0, {190.0, 100.0});
+    og::PathGeometric input(setup.getSpaceInformation());
+    ob::ScopedState<StateTimeSpace> s(setup.getStateTimeSpace());
+    s->set({10.0, 100.0}, {1.0, 0.0}, 0.0);
+    input.append(s.get());
+    s->set({190.0, 100.0}, {0.0, 0.0}, 180.0);
+    input.append(s.get());
+    TrajectoryOptimizer::Options options;
+    options.field = TrajectoryOptimizer::Field::GRID;
+    options.epsilon = 10.0;
+    TrajectoryOptimizer::Query query;
+    query.path = &input;
+    og::PathGeometric output(setup.getSpaceInformation());
+    const auto summary = TrajectoryOptimizer(options).optimize(query, *setup.getEnvironment(),
+                                                               ob::plannerNonTerminatingCondition(), &output);
+    EXPECT_EQ(summary.termination, TrajectoryOptimizer::Summary::Termination::FAILURE);
+    EXPECT_TRUE(summary.fellBack);
+    EXPECT_NE(summary.message.find("more than 2e8"), std::string::npos) << summary.message;
+    ASSERT_EQ(output.getStateCount(), input.getStateCount());
+    for (std::size_t i = 0; i < input.getStateCount(); ++i)
+        EXPECT_TRUE(setup.getStateTimeSpace()->equalStates(output.getState(i), input.getState(i))) << i;
 }
 
 TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)

@@ -41,8 +41,15 @@ public:
         int sweptSamples{4};
     };
 
+    /** \brief The most cells of one slice (32 MB of values). */
+    static constexpr std::size_t MAX_CELLS_PER_SLICE = 4000000;
+    /** \brief The most cells of all slices together (1.6 GB of values). */
+    static constexpr std::size_t MAX_CELLS = 200000000;
+
     /** \brief Builds one slice per time in sliceTimes (s, increasing, at least one) over the rectangle [lower, upper]
-        (m, upper > lower). Throws stplan::Exception on bad input. */
+        (m, upper > lower). Throws stplan::Exception on bad input, and before allocating anything when a slice would
+        have more than MAX_CELLS_PER_SLICE cells or all slices more than MAX_CELLS (the optimizer then returns its
+        input). */
     GridTimedEsdf(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper, const ext::MovingObstacles &obstacles,
                   const ext::StaticObstacles &staticObstacles, std::vector<double> sliceTimes, const Options &options);
 

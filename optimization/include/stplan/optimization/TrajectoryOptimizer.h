@@ -100,8 +100,9 @@ public:
             sim, 100 of students003) qc = 1 gave the smoothest motion and qc = 3 the best success at the same time
             cost as ST-FE alone; see the README's back-end section. */
         double qc{3.0};
-        /** Safety margin eps beyond each obstacle's safe distance, m, >= 0. Larger margins keep more clearance
-            but can push the path off a narrow gap that the front end found. */
+        /** Safety margin eps beyond each obstacle's safe distance, m, in [0, 10]. Larger margins keep more
+            clearance but can push the path off a narrow gap that the front end found; the GRID field's box grows
+            with it. */
         double epsilon{0.2};
         /** Standard deviation sigma of the obstacle likelihood, m, positive. Smaller values enforce the margin
             more strictly against the prior. */
