@@ -43,7 +43,7 @@ bool isConstantVelocity(const ObstacleTrack &track)
 }
 }  // namespace
 
-MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles)
+MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles, std::size_t maxEntries)
 {
     const auto &tracks = obstacles.tracks();
     std::vector<std::uint32_t> indexed;
@@ -73,11 +73,15 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles)
             lower = lower.cwiseMin(boxes[slot].lower);
             upper = upper.cwiseMax(boxes[slot].upper);
         }
+    const auto leaveEveryTrackToThePlainScan = [&]
+    {
+        unindexed_.insert(unindexed_.end(), indexed.begin(), indexed.end());
+        std::sort(unindexed_.begin(), unindexed_.end());
+    };
     if (!lower.allFinite() || !upper.allFinite())
     {
         // Boxes beyond any double grid: leave every track to the plain scan.
-        unindexed_.insert(unindexed_.end(), indexed.begin(), indexed.end());
-        std::sort(unindexed_.begin(), unindexed_.end());
+        leaveEveryTrackToThePlainScan();
         return;
     }
     lower_ = lower;
@@ -108,6 +112,23 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles)
                               indexed[k]);
             }
     };
+    // Count the entries from each box's cell ranges before allocating any: many large discs close together enter
+    // nearly every cell of every bucket, and beyond maxEntries the plain scan is the cheaper answer.
+    std::size_t entryCount = 0;
+    for (const SweptBox &box : boxes)
+    {
+        if (box.empty())
+            continue;
+        int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+        cellRange(box.lower.x(), box.upper.x(), lower_.x(), columns_, &c0, &c1);
+        cellRange(box.lower.y(), box.upper.y(), lower_.y(), rows_, &r0, &r1);
+        entryCount += static_cast<std::size_t>(c1 - c0 + 1) * static_cast<std::size_t>(r1 - r0 + 1);
+    }
+    if (entryCount > maxEntries)
+    {
+        leaveEveryTrackToThePlainScan();
+        return;
+    }
     cellBegin_.assign(cellsPerBucket * BUCKETS + 1, 0);
     forEachEntry([&](std::size_t cell, std::uint32_t) { ++cellBegin_[cell + 1]; });
     for (std::size_t c = 1; c < cellBegin_.size(); ++c)

@@ -109,3 +109,53 @@ TEST(MovingObstacleGrid, WithoutConstantVelocityTracksEveryQueryIsThePlainScan)
     const MovingObstacleGrid empty{MovingObstacles()};
     EXPECT_TRUE(empty.isMotionClear(MovingObstacles(), {1.0, 1.0}, 0.0, {9.0, 9.0}, 3.0, &hint));
 }
+
+TEST(MovingObstacleGrid, PastItsEntryCapItIndexesNothingAndGivesTheIndexedAnswers)
+{
+    std::mt19937_64 engine(79);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const MovingObstacles obstacles = crowd(engine, 40, 10.0);
+    const MovingObstacleGrid indexedGrid(obstacles);
+    const MovingObstacleGrid cappedGrid(obstacles, 10);
+    ASSERT_TRUE(indexedGrid.indexed());
+    EXPECT_FALSE(cappedGrid.indexed());
+    int blocked = 0;
+    for (int k = 0; k < 2000; ++k)
+    {
+        const Eigen::Vector2d p0(10.0 * unit(engine), 10.0 * unit(engine));
+        const Eigen::Vector2d p1 = p0 + 2.0 * Eigen::Vector2d(unit(engine) - 0.5, unit(engine) - 0.5);
+        const double t0 = 6.0 * unit(engine);
+        const double t1 = t0 + 1.2 * unit(engine);
+        std::size_t indexedHint = obstacles.size();
+        std::size_t cappedHint = obstacles.size();
+        const bool expected = indexedGrid.isMotionClear(obstacles, p0, t0, p1, t1, &indexedHint);
+        ASSERT_EQ(cappedGrid.isMotionClear(obstacles, p0, t0, p1, t1, &cappedHint), expected) << k;
+        ASSERT_EQ(obstacles.isMotionClear(p0, t0, p1, t1), expected) << k;
+        if (!expected)
+        {
+            ASSERT_LT(cappedHint, obstacles.size());
+            EXPECT_FALSE(obstacles.isMotionClearOf(cappedHint, p0, t0, p1, t1));
+            ++blocked;
+        }
+    }
+    EXPECT_GT(blocked, 100);
+}
+
+TEST(MovingObstacleGrid, ManyLargeDiscsCloseTogetherAreLeftToThePlainScan)
+{
+    // 400 discs of radius 300 m within 1 m of each other: each meets nearly all 128 x 128 cells of every bucket, 7.7e7
+    // entries in all, over MAX_ENTRIES.
+    std::mt19937_64 engine(83);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    MovingObstacles obstacles;
+    for (int i = 0; i < 400; ++i)
+        obstacles.add(stplan::test::movingDisc(i, {unit(engine), unit(engine)}, {0.1, 0.0}, 300.0));
+    const MovingObstacleGrid grid(obstacles);
+    EXPECT_FALSE(grid.indexed());
+    std::size_t hint = obstacles.size();
+    EXPECT_FALSE(grid.isMotionClear(obstacles, {0.0, 0.0}, 0.0, {1.0, 0.0}, 1.0, &hint));
+    EXPECT_LT(hint, obstacles.size());
+    EXPECT_TRUE(grid.isMotionClear(obstacles, {2000.0, 0.0}, 0.0, {2001.0, 0.0}, 1.0, &hint));
+    EXPECT_EQ(grid.isMotionClear(obstacles, {350.0, 0.0}, 1.0, {250.0, 0.0}, 4.0, &hint),
+              obstacles.isMotionClear({350.0, 0.0}, 1.0, {250.0, 0.0}, 4.0));
+}

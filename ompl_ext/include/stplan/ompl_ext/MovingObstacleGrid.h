@@ -18,15 +18,23 @@ namespace stplan::ext
     and against the tracks of other shapes; every other disc is farther than its radius throughout. So
     isMotionClear gives exactly MovingObstacles::isMotionClear's answer, from the same exact test of each disc, and
     outside the buckets (or with non-finite input) it is that function. DynamicEnvironment builds one whenever its
-    obstacles change. */
+    obstacles change.
+
+    The grid holds one entry per (bucket, cell, disc) met, about tracks x BUCKETS x cells per disc: with thousands of
+    large discs close together that would be billions. Past maxEntries (MAX_ENTRIES, 5e7 entries or 200 MB, by
+    default) no track is entered, and every query is the plain scan, with the same answers. */
 class MovingObstacleGrid
 {
 public:
     static constexpr double BUCKET_SECONDS = 0.5;
     static constexpr int BUCKETS = 12;
+    /** The most entries a grid holds; beyond, it indexes nothing. */
+    static constexpr std::size_t MAX_ENTRIES = 50000000;
 
     MovingObstacleGrid() = default;
-    explicit MovingObstacleGrid(const MovingObstacles &obstacles);
+    /** \brief The grid of obstacles' constant-velocity tracks, or of none when it would hold more than maxEntries
+        entries (counted before any is allocated). */
+    explicit MovingObstacleGrid(const MovingObstacles &obstacles, std::size_t maxEntries = MAX_ENTRIES);
 
     /** \brief obstacles.isMotionClear(p0, t0, p1, t1, hint) for the obstacles the grid was built from: the same
         answer, and on a collision *hint names an obstacle the motion enters. */
