@@ -28,6 +28,11 @@ using spaces::StateTimeSpace;
 namespace
 {
 constexpr double INF = std::numeric_limits<double>::infinity();
+/** The most extensions of one greedy connect, and how many between two looks at the termination condition. */
+constexpr int MAX_CONNECT_STEPS = 10000;
+constexpr int CONNECT_STEPS_PER_CHECK = 64;
+/** The longest time bound, s after the start: growing it further only loses precision on the way to infinity. */
+constexpr double MAX_TIME_BOUND = 1e7;
 
 /** A tree vertex: a position at a time. In the start tree the parent is earlier; in the goal tree it is later, and
     `arrival` is the time of the goal state at the root. */
@@ -315,7 +320,7 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
             if (search.solutions == 0)
             {
                 const double previous = bound;
-                bound = t0 + (bound - t0) * timeBoundFactor_;
+                bound = std::min(t0 + (bound - t0) * timeBoundFactor_, std::max(previous, t0 + MAX_TIME_BOUND));
                 addGoalStates(previous, bound);
             }
             else
@@ -341,10 +346,14 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
         if (added < 0)
             continue;
         const Vertex target = search.trees[k][static_cast<std::size_t>(added)];
-        // Connect the other tree to the new vertex, greedily, for as long as each step gets closer.
+        // Connect the other tree to the new vertex, greedily, for as long as each step gets closer (a small range
+        // over a long way takes many steps: they are capped, and the termination condition is looked at meanwhile).
         const int other = 1 - k;
+        int steps = 0;
         for (double left = INF;;)
         {
+            if (++steps > MAX_CONNECT_STEPS || (steps % CONNECT_STEPS_PER_CHECK == 0 && ptc()))
+                break;
             const int joined = extend(other, target.position, target.time, &reached);
             if (joined < 0)
                 break;

@@ -4,6 +4,8 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "common/PlannerFixtures.h"
@@ -90,6 +92,49 @@ TEST(SpaceTimeRRTstar, AGoalHeldForEverGivesAnHonestApproximateSolution)
     EXPECT_TRUE(everySegmentValid(*setup, path));
     EXPECT_EQ(path.getState(0)->as<StateTimeSpace::StateType>()->velocity(), Eigen::Vector2d(0.3, 0.0));
     EXPECT_EQ(setup->getPlanner()->as<SpaceTimeRRTstar>()->getSolutionCount(), 0);
+}
+
+TEST(SpaceTimeRRTstar, ALongGreedyConnectStopsByTheTerminationCondition)
+{
+    // 1 km of free space at the smallest range: connecting the goal tree to a sample takes thousands of 5 cm steps.
+    ompl::RNG::setSeed(19);
+    const auto setup = withPlanner<SpaceTimeRRTstar>(makeStateTimeSetup(
+        WorkspaceBoundary::rectangle({0.0, 0.0}, {1000.0, 1000.0}), RobotLimits{1.8, 0.3}, MovingObstacles(), 10.0));
+    ASSERT_TRUE(setup->getPlanner()->params().setParam("range", "0.05"));
+    setup->setQuery({10.0, 500.0}, {0.0, 0.0}, 0.0, {990.0, 500.0});
+    // Ten looks at the condition: one per sample, and one every 64 steps of a connect.
+    const auto status = setup->solve(afterIterations(10));
+    EXPECT_TRUE(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::TIMEOUT)
+        << status.asString();
+    const std::size_t vertices = setup->getPlanner()->as<SpaceTimeRRTstar>()->getVertexCount();
+    EXPECT_GT(vertices, 64u);  // the connect did run past one check
+    EXPECT_LE(vertices, 10u * 64u + 16u);
+}
+
+TEST(SpaceTimeRRTstar, TheTimeBoundStopsGrowingAtTenMillionSeconds)
+{
+    // A goal held for ever, a new batch after every sample and the bound growing a hundredfold each time: without
+    // a cap it is infinite after about 150 samples, and an extension towards a sample at an infinite time gets a
+    // vertex at a NaN time.
+    ompl::RNG::setSeed(23);
+    const auto setup = withPlanner<SpaceTimeRRTstar>(
+        makeSquareSetup(MovingObstacles({movingDisc(0, {8.0, 5.0}, {0.0, 0.0}, 0.5)}), 10.0));
+    auto &params = setup->getPlanner()->params();
+    ASSERT_TRUE(params.setParam("batch_size", "1"));
+    ASSERT_TRUE(params.setParam("time_bound_factor", "100"));
+    setup->setQuery({1.0, 5.0}, {0.0, 0.0}, 0.0, {8.0, 5.0});
+    ASSERT_EQ(setup->solve(afterIterations(2000)), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_TRUE(everySegmentValid(*setup, setup->getSolutionPath()));
+    ob::PlannerData data(setup->getSpaceInformation());
+    setup->getPlannerData(data);
+    double latest = 0.0;
+    for (unsigned int i = 0; i < data.numVertices(); ++i)
+    {
+        const double t = data.getVertex(i).getState()->as<StateTimeSpace::StateType>()->time();
+        ASSERT_TRUE(std::isfinite(t)) << i;
+        latest = std::max(latest, t);
+    }
+    EXPECT_LE(latest, 1e7);
 }
 
 TEST(SpaceTimeRRTstar, ParametersAreSetByNameAndCheckedAndTheRegistryKnowsIt)

@@ -18,12 +18,12 @@ OMPL_CLASS_FORWARD(SpaceTimeRRTstar);
     Two trees grow towards each other: one forward in time from the start, one backward in time from goal states
     (the goal position at sampled arrival times). Samples are drawn in a time bound that grows in batches: the bound
     starts at `initial_time_bound_factor` times the shortest travel time after the start and is multiplied by
-    `time_bound_factor` after every `batch_size` samples without a solution, each new bound bringing new goal
-    states. A sample's time is drawn conditionally, within the times at which it can be reached from the start and
+    `time_bound_factor` after every `batch_size` samples without a solution, up to 1e7 s after the start, each new
+    bound bringing new goal states. A sample's time is drawn conditionally, within the times at which it can be reached from the start and
     can reach the goal by the bound, both at vMax per axis. Each iteration extends one tree towards the sample (at
     most `range`, in the space-time distance |dp| + vMax |dt|) from its nearest vertex that can reach it, or be
-    reached from it, within the per-axis speed limit, and then greedily connects the other tree to the new vertex;
-    the trees alternate. A connection is a solution; after the first, the bound is the best arrival time, the
+    reached from it, within the per-axis speed limit, and then greedily connects the other tree to the new vertex
+    (at most 10000 extensions, looking at the termination condition every 64); the trees alternate. A connection is a solution; after the first, the bound is the best arrival time, the
     vertices that cannot lead to an earlier arrival are pruned (in the start tree: time plus the shortest travel
     time to the goal; in the goal tree: the arrival of their goal state), and the search goes on improving until
     the termination condition.
