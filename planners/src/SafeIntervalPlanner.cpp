@@ -33,6 +33,10 @@ constexpr int START_POINT = 0;
 constexpr int GOAL_POINT = 1;
 /** How closely the earliest clear departure is bisected for, s. */
 constexpr double DEPARTURE_TOLERANCE = 1e-4;
+/** The most departures tried per (move, safe interval): the step widens to keep within it. */
+constexpr double MAX_DEPARTURES = 10000.0;
+/** Departures tried between two looks at the termination condition (a power of two). */
+constexpr std::size_t DEPARTURES_PER_CHECK = 64;
 /** Arrival times this close are equal (and the shorter path is kept), s. */
 constexpr double ARRIVAL_TIE = 1e-9;
 
@@ -315,8 +319,11 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
 
     // Moves from node n's point to point v, leaving within n's interval: one new node per safe interval of v that
     // a move reaches earlier than any found before.
+    std::size_t departuresTried = 0;
     const auto expandTo = [&](int n, int v)
     {
+        if (timedOut)
+            return;
         const Node node = search.nodes[static_cast<std::size_t>(n)];
         const Eigen::Vector2d pu = search.points[static_cast<std::size_t>(node.point)].position;
         const double departureEnd = std::min(
@@ -346,9 +353,15 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
             if (first > latestDeparture)
                 continue;
             double blocked = -INF;  // the latest departure found blocked
+            const double departureSpacing = std::max(departureStep_, (latestDeparture - first) / MAX_DEPARTURES);
             for (int step = 0;; ++step)
             {
-                double departure = std::min(first + step * departureStep_, latestDeparture);
+                if ((++departuresTried & (DEPARTURES_PER_CHECK - 1)) == 0 && ptc())
+                {
+                    timedOut = true;
+                    return;
+                }
+                double departure = std::min(first + step * departureSpacing, latestDeparture);
                 if (motionValid(pu, departure, pv, departure + duration))
                 {
                     // Between a blocked and a clear departure, bisect for the earliest clear one (to
@@ -391,7 +404,7 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
     std::size_t pops = 0;
     while (!open.empty())
     {
-        if ((++pops & 15u) == 0 && ptc())
+        if (timedOut || ((++pops & 15u) == 0 && ptc()))
         {
             timedOut = true;
             break;

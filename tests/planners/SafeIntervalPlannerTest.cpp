@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "common/PlannerFixtures.h"
@@ -208,6 +209,48 @@ TEST(SafeIntervalPlanner, GoalDiscReachesTheThresholdEarlier)
     EXPECT_LE((stateAt(path, path.getStateCount() - 1)->position() - Eigen::Vector2d(8.0, 5.0)).norm(),
               threshold + 1e-9);
     EXPECT_LT(arrivalOf(path), toPoint - 0.05);
+}
+
+namespace
+{
+/** A 1 m lattice in the 10 m square with a parked 0.1 m disc halfway between the start (0, 5) and its neighbour
+    (1, 5): the moves across it are blocked at every departure, the points themselves are safe for ever. SIPP's
+    longest horizon and finest departure step would try 3.6e6 departures per blocked move. */
+std::shared_ptr<StateTimeSetup> blockedMovesSetup()
+{
+    const auto setup =
+        withPlanner<SafeIntervalPlanner>(makeSquareSetup(MovingObstacles({movingDisc(0, {0.5, 5.0}, {0.0, 0.0}, 0.1)})));
+    auto &params = setup->getPlanner()->params();
+    EXPECT_TRUE(params.setParam("resolution", "1"));
+    EXPECT_TRUE(params.setParam("horizon", "3600"));
+    EXPECT_TRUE(params.setParam("departure_step", "0.001"));
+    setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0});
+    return setup;
+}
+}  // namespace
+
+TEST(SafeIntervalPlanner, DeparturesPerBlockedMoveAreCappedByWideningTheStep)
+{
+    const auto setup = blockedMovesSetup();
+    ASSERT_EQ(setup->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(everySegmentValid(*setup, setup->getSolutionPath()));
+    // At most 10001 departures for each of the few blocked moves out of the points near the disc.
+    const std::size_t checked = setup->getPlanner()->as<SafeIntervalPlanner>()->getCheckedMotionCount();
+    EXPECT_GT(checked, 10000u);
+    EXPECT_LT(checked, 400000u);
+}
+
+TEST(SafeIntervalPlanner, TheTerminationConditionStopsTheDeparturesOfOneMove)
+{
+    const auto setup = blockedMovesSetup();
+    auto checks = std::make_shared<int>(0);
+    const ob::PlannerTerminationCondition afterThreeChecks([checks] { return ++*checks > 3; });
+    const auto status = setup->solve(afterThreeChecks);
+    EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+    // The first expansion's blocked move stops at the fourth look, after 4 x 64 departures (not 10001).
+    const std::size_t checked = setup->getPlanner()->as<SafeIntervalPlanner>()->getCheckedMotionCount();
+    EXPECT_GE(checked, 3u * 64u);
+    EXPECT_LE(checked, 4u * 64u + 64u);
 }
 
 TEST(SafeIntervalPlanner, ParametersAreSetByNameAndCheckedAndTheRegistryKnowsIt)

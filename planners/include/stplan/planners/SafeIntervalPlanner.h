@@ -22,7 +22,9 @@ OMPL_CLASS_FORWARD(SafeIntervalPlanner);
     point's safe intervals are computed in closed form from the predicted discs (safeIntervals()); a move from a
     point may leave at any time of its interval: the earliest departure whose arrival falls in a safe interval of the
     next point is tried first with the exact motion validator, then later ones at `departure_step` spacing until the
-    interval ends. The search keeps the earliest arrival per (point, interval), expands by arrival time plus the
+    interval ends. At most 10000 departures are tried per (move, safe interval): over a longer stretch the spacing
+    widens to its length / 10000 (a 1 h horizon at 1 ms would otherwise be 3.6e6 checks per blocked move), and the
+    termination condition is looked at every 64 departures as well as every 16 expansions. The search keeps the earliest arrival per (point, interval), expands by arrival time plus the
     shortest admissible travel time to the goal (times `heuristic_weight`), and so returns the earliest arrival on
     its lattice of positions and departure times when the weight is 1.
 
@@ -56,7 +58,7 @@ public:
     void setHorizon(double horizon);
     double getHorizon() const { return horizon_; }
     /** \brief Spacing of the departure times tried when the earliest is blocked, s, in [0.001, 1]
-        (departure_step). */
+        (departure_step); wider where it would give more than 10000 departures for one move and safe interval. */
     void setDepartureStep(double step);
     double getDepartureStep() const { return departureStep_; }
     /** \brief w in f = g + w h, in [1, 5] (heuristic_weight); 1 gives the earliest arrival. */
