@@ -57,6 +57,9 @@ SupportTrajectory SupportTrajectory::fromPath(const ompl::geometric::PathGeometr
     const double t0 = path.getState(0)->as<StateTimeSpace::StateType>()->time();
     const double t1 = path.getState(n - 1)->as<StateTimeSpace::StateType>()->time();
     const double duration = t1 - t0;
+    if (duration > 0.0 && !(duration / timeStep + slackSteps + 2.0 <= static_cast<double>(MAX_STATES)))
+        throw Exception("SupportTrajectory: the path's duration over the time step, plus the slack, is more than "
+                        "100000 support states");
     support.times_.push_back(t0);
     if (duration > 0.0)
     {

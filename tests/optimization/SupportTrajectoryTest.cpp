@@ -2,10 +2,12 @@
 #include <ompl/base/ScopedState.h>
 
 #include <cmath>
+#include <limits>
 
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
+#include "stplan/spaces/Exception.h"
 
 using stplan::optimization::SupportTrajectory;
 using stplan::spaces::StateTimeSpace;
@@ -45,6 +47,26 @@ TEST(SupportTrajectory, ResamplesAtTheTimeStepAndEndsWhereTheInputEnds)
     EXPECT_TRUE(support.velocities()[3].isApprox(Eigen::Vector2d(1.0, 0.0), 1e-12));
     EXPECT_TRUE(support.velocities()[20].isApprox(Eigen::Vector2d(0.0, 1.0), 1e-12));
     EXPECT_TRUE(support.velocities()[27].isZero(1e-12));
+}
+
+TEST(SupportTrajectory, AtMostItsCapOfStatesAreResampled)
+{
+    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    og::PathGeometric path(setup.getSpaceInformation());
+    ompl::base::ScopedState<StateTimeSpace> s(setup.getStateTimeSpace());
+    s->set({0.0, 5.0}, {0.0, 0.0}, 0.0);
+    path.append(s.get());
+    s->set({10.0, 5.0}, {0.0, 0.0}, 9999.0);
+    path.append(s.get());
+    // 9999 s at 0.1 s: 99991 states, within the cap.
+    EXPECT_EQ(SupportTrajectory::fromPath(path, 0.1, 0).size(), 99991u);
+    EXPECT_THROW(SupportTrajectory::fromPath(path, 0.1, 100), stplan::Exception);
+    EXPECT_THROW(SupportTrajectory::fromPath(path, 0.01, 0), stplan::Exception);
+    s->set({10.0, 5.0}, {0.0, 0.0}, std::numeric_limits<double>::infinity());
+    og::PathGeometric endless(setup.getSpaceInformation());
+    endless.append(path.getState(0));
+    endless.append(s.get());
+    EXPECT_THROW(SupportTrajectory::fromPath(endless, 0.1, 0), stplan::Exception);
 }
 
 TEST(SupportTrajectory, ItsPathIsTheInputMotionWhenTheCornersLieOnTheGrid)

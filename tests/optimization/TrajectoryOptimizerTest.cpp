@@ -353,21 +353,21 @@ TEST(TrajectoryOptimizer, EpsilonIsAtMostTenMetres)
     EXPECT_TRUE(planner->params().setParam("tesdf_epsilon", "10"));
 }
 
-TEST(TrajectoryOptimizer, AGridFieldOverItsCellCapReturnsTheInput)
+namespace
 {
-    // 180 s along a 200 m x 200 m workspace with eps = 10 m: the grid would hold 2000 x 244 cells in each of 1801
-    // slices (about 8.8e8 cells, 7 GB), over the cap of 2e8.
+/** Optimizes, in the 200 m x 200 m square, the straight path from (10, 100) to (190, 100) that takes duration (s)
+    and expects the input back as a failure whose message holds what. */
+void expectTheInputBackOnAStraightPath(const TrajectoryOptimizer::Options &options, double duration,
+                                       const std::string &what)
+{
     ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {200.0, 200.0}), {1.0, 0.3});
     setup.setQuery({10.0, 100.0}, {0.0, 0.0}, 0.0, {190.0, 100.0});
     og::PathGeometric input(setup.getSpaceInformation());
     ob::ScopedState<StateTimeSpace> s(setup.getStateTimeSpace());
-    s->set({10.0, 100.0}, {1.0, 0.0}, 0.0);
+    s->set({10.0, 100.0}, {180.0 / duration, 0.0}, 0.0);
     input.append(s.get());
-    s->set({190.0, 100.0}, {0.0, 0.0}, 180.0);
+    s->set({190.0, 100.0}, {0.0, 0.0}, duration);
     input.append(s.get());
-    TrajectoryOptimizer::Options options;
-    options.field = TrajectoryOptimizer::Field::GRID;
-    options.epsilon = 10.0;
     TrajectoryOptimizer::Query query;
     query.path = &input;
     og::PathGeometric output(setup.getSpaceInformation());
@@ -375,10 +375,27 @@ TEST(TrajectoryOptimizer, AGridFieldOverItsCellCapReturnsTheInput)
                                                                ob::plannerNonTerminatingCondition(), &output);
     EXPECT_EQ(summary.termination, TrajectoryOptimizer::Summary::Termination::FAILURE);
     EXPECT_TRUE(summary.fellBack);
-    EXPECT_NE(summary.message.find("more than 2e8"), std::string::npos) << summary.message;
+    EXPECT_NE(summary.message.find(what), std::string::npos) << summary.message;
     ASSERT_EQ(output.getStateCount(), input.getStateCount());
     for (std::size_t i = 0; i < input.getStateCount(); ++i)
         EXPECT_TRUE(setup.getStateTimeSpace()->equalStates(output.getState(i), input.getState(i))) << i;
+}
+}  // namespace
+
+TEST(TrajectoryOptimizer, AGridFieldOverItsCellCapReturnsTheInput)
+{
+    // 180 s along the square with eps = 10 m: the grid would hold 2000 x 244 cells in each of 1801 slices (about
+    // 8.8e8 cells, 7 GB), over the cap of 2e8.
+    TrajectoryOptimizer::Options options;
+    options.field = TrajectoryOptimizer::Field::GRID;
+    options.epsilon = 10.0;
+    expectTheInputBackOnAStraightPath(options, 180.0, "more than 2e8");
+}
+
+TEST(TrajectoryOptimizer, MoreSupportStatesThanItsCapReturnTheInput)
+{
+    // 20000 s at 0.1 s: 200000 support states.
+    expectTheInputBackOnAStraightPath(TrajectoryOptimizer::Options(), 20000.0, "more than 100000 support states");
 }
 
 TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)

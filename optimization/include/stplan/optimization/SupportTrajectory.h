@@ -25,8 +25,14 @@ class SupportTrajectory
 public:
     SupportTrajectory() = default;
 
+    /** \brief The most support states: each is a variable block of the optimizer, and each costs a walk along the
+        input. */
+    static constexpr std::size_t MAX_STATES = 100000;
+
     /** \brief Resamples a state-time path (stplan::spaces::StateTimeSpace states, times increasing) at the nominal
-        spacing timeStep (s, positive), plus slackSteps >= 0 held states. A path of one state gives one state. */
+        spacing timeStep (s, positive), plus slackSteps >= 0 held states. A path of one state gives one state.
+        Throws stplan::Exception, before resampling, when that would be more than MAX_STATES states (a path over
+        10000 s at 0.1 s, or with a non-finite duration); the optimizer then returns its input. */
     static SupportTrajectory fromPath(const ompl::geometric::PathGeometric &path, double timeStep, int slackSteps);
 
     /** \brief The position a state-time path prescribes at time t (linear between states, held beyond its ends). */
