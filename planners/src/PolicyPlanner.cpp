@@ -23,8 +23,9 @@ PolicyPlanner::PolicyPlanner(const ompl::base::SpaceInformationPtr &si, const st
 
 void PolicyPlanner::setControlPeriod(double period)
 {
-    if (!(period > 0.0 && period <= 1.0))
-        throw Exception(getName() + ": control_period must be in (0, 1] s");
+    // The roll-out appends a state per period until the window's end: the floor bounds a call's states to 100 per s.
+    if (!(period >= 0.01 && period <= 1.0))
+        throw Exception(getName() + ": control_period must be in [0.01, 1] s");
     controlPeriod_ = period;
 }
 

@@ -146,7 +146,7 @@ TEST_F(PolicyPlannerTest, DeclaresAndValidatesTheControlPeriod)
     EXPECT_EQ(planner->params()["control_period"].getRangeSuggestion(), "0.01:0.01:1.0");
     EXPECT_TRUE(planner->params().setParam("control_period", "0.25"));
     EXPECT_DOUBLE_EQ(planner->getControlPeriod(), 0.25);
-    for (const double bad : {0.0, -0.1, 1.5, std::numeric_limits<double>::quiet_NaN()})
+    for (const double bad : {0.0, -0.1, 1e-12, 0.009, 1.5, std::numeric_limits<double>::quiet_NaN()})
     {
         try
         {
@@ -155,7 +155,7 @@ TEST_F(PolicyPlannerTest, DeclaresAndValidatesTheControlPeriod)
         }
         catch (const stplan::Exception &e)
         {
-            EXPECT_STREQ(e.what(), "GoalSeeking: control_period must be in (0, 1] s");
+            EXPECT_STREQ(e.what(), "GoalSeeking: control_period must be in [0.01, 1] s");
         }
     }
     EXPECT_THROW(planner->params().setParam("control_period", "2"), stplan::Exception);

@@ -27,8 +27,8 @@ OMPL_CLASS_FORWARD(PolicyPlanner);
     chain of vertices.
 
     Parameters (declareParam), declared first, before the subclass's own:
-    - `control_period` (s, (0, 1]): the period of the policy and of the path's waypoints. Shorter reacts sooner and
-      gives more waypoints.
+    - `control_period` (s, [0.01, 1], as declared): the period of the policy and of the path's waypoints. Shorter
+      reacts sooner and gives more waypoints (one per period up to the time window's end, so at most 100 per s).
 
     Requires a stplan::spaces::StateTimeSpace (the constructor throws otherwise), a
     stplan::ext::StateTimeValidityChecker (solve() returns CRASH otherwise) and a stplan::ext::StateTimeGoalRegion
