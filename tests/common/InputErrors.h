@@ -21,6 +21,21 @@ std::string inputErrorOf(Call &&call)
     return "(no error)";
 }
 
+/** The message of the stplan::Exception that call() throws, or "(no error)" when it throws none. */
+template <class Call>
+std::string exceptionOf(Call &&call)
+{
+    try
+    {
+        call();
+    }
+    catch (const Exception &e)
+    {
+        return e.what();
+    }
+    return "(no error)";
+}
+
 /** The setting named by the stplan::SettingError that call() throws, "(another error)" for another InputError and
     "(no error)" when it throws none. */
 template <class Call>

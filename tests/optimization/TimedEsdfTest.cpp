@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/InputErrors.h"
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 #include "stplan/optimization/AnalyticTimedEsdf.h"
@@ -13,6 +14,7 @@
 #include "stplan/spaces/Exception.h"
 
 using namespace stplan::optimization;
+using stplan::test::exceptionOf;
 namespace ext = stplan::ext;
 
 namespace
@@ -134,21 +136,6 @@ TEST(GridTimedEsdf, InterpolatesLinearlyBetweenSlices)
     EXPECT_NEAR(grid.distance(p, 0.25, nullptr), 0.75 * d0 + 0.25 * d1, 1e-12);
     EXPECT_EQ(grid.distance(p, -3.0, nullptr), d0);  // held before the first slice
     EXPECT_EQ(grid.distance(p, 7.0, nullptr), d1);   // and after the last
-}
-
-/** The message of the stplan::Exception that call() throws, or "(no error)". */
-template <class Call>
-std::string exceptionOf(Call &&call)
-{
-    try
-    {
-        call();
-    }
-    catch (const stplan::Exception &e)
-    {
-        return e.what();
-    }
-    return "(no error)";
 }
 
 TEST(GridTimedEsdf, RefusesMoreCellsThanItsCapsBeforeAllocatingThem)

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/InputErrors.h"
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
@@ -264,21 +265,6 @@ TEST(StateTimeAStar, ParametersPlannerDataAndClear)
     EXPECT_EQ(data.numEdges(), data.numVertices() - 1);  // a search tree
     planner->clear();
     EXPECT_EQ(planner->as<StateTimeAStar>()->getNodeCount(), 0u);
-}
-
-/** The message of the stplan::Exception that call() throws, or "(no error)". */
-template <class Call>
-std::string exceptionOf(Call &&call)
-{
-    try
-    {
-        call();
-    }
-    catch (const stplan::Exception &e)
-    {
-        return e.what();
-    }
-    return "(no error)";
 }
 
 TEST(StateTimeAStar, HorizonAndSliceCountAreBounded)
