@@ -30,7 +30,8 @@ from matplotlib.patches import Circle, Patch  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_eval import setting_of  # noqa: E402
 from plot_results import (SHORT, Tracks, batch_info, check_safe_distance, closest_approach,  # noqa: E402
-                          draw_scene, path_arrays, read_csv, robot_at, scene_box, scene_geometry, scene_limits)
+                          draw_scene, path_arrays, read_csv, robot_at, scene_box, scene_geometry, scene_limits,
+                          shrink_text)
 
 TRAIL = 0.6  # s of each obstacle's past drawn behind it
 DISC = "tab:blue"
@@ -78,6 +79,99 @@ def load_plans(directory, setting, parameter, planner, trial):
     return [(plan_t, *np.array(sorted(v)).T) for plan_t, v in sorted(by_cycle.items())]
 
 
+def load_trial(directory, planner, trial, setting_value=None):
+    """One trial of a result folder: (batch info, setting (value, scenario), executed path, recorded obstacles
+    (Tracks), scene geometry with C_s checked against the data, executed plans or None, outcome). Exits when the
+    folder has no executed path of the planner's trial (at the setting whose value is setting_value, if given)."""
+    info = batch_info(directory)
+    parameter = info.get("parameter", "")
+    paths = [r for r in read_csv(os.path.join(directory, "trajectories.csv"))
+             if r["planner"] == planner and int(r["trial"]) == trial]
+    settings = list(OrderedDict((setting_of(r, parameter), True) for r in paths))
+    if setting_value is not None:
+        settings = [s for s in settings if setting_value in s]
+    if not settings:
+        sys.exit(f"animate_trial: {directory}: no executed path of planner {planner}, trial {trial}"
+                 + (f", setting {setting_value}" if setting_value is not None else ""))
+    setting = settings[0]
+    value, scenario = setting
+    path = path_arrays([r for r in paths if setting_of(r, parameter) == setting])
+    scenes_file = os.path.join(directory, "scenes.csv")
+    scenes = [r for r in read_csv(scenes_file) if setting_of(r, parameter) == setting] if os.path.exists(
+        scenes_file) else []
+    runs = {(r["planner"], int(r["trial"])): r for r in read_csv(os.path.join(directory, "runs.csv"))
+            if setting_of(r, parameter) == setting}
+    run = runs.get((planner, trial))
+    outcome = run["outcome"] if run else "?"
+
+    by_trial = defaultdict(list)
+    for r in scenes:
+        by_trial[int(r["trial"])].append(r)
+    tracks = Tracks(by_trial.get(trial, []))
+    if not len(tracks):
+        print(f"animate_trial: trial {trial} has no recorded obstacles (scenes.csv holds trials "
+              f"{sorted(by_trial) or 'none'}); drawing the path alone", file=sys.stderr)
+    # C_s checked against every recorded trial of every planner of this setting (check_safe_distance).
+    all_paths = defaultdict(list)
+    for r in read_csv(os.path.join(directory, "trajectories.csv")):
+        if setting_of(r, parameter) == setting and int(r["trial"]) in by_trial:
+            all_paths[(r["planner"], int(r["trial"]))].append(r)
+    geometry = check_safe_distance(
+        scene_geometry(info, scenario, value),
+        [(float(runs[k]["min_clearance"]), closest_approach(path_arrays(v), Tracks(by_trial[k[1]])))
+         for k, v in all_paths.items() if k in runs], "animate_trial")
+    plans = load_plans(directory, setting, parameter, planner, trial)
+    if plans is None:
+        print("animate_trial: the folder has no plans.csv (written by stplan since plans.csv was added); "
+              "drawing the executed path only", file=sys.stderr)
+    return info, setting, path, tracks, geometry, plans, outcome
+
+
+def legend_handles(tracks, c_s, plans, geometry):
+    """The legend's entries: the robot, its path, the obstacles and their trails (when recorded), the current plan
+    (when plans.csv has some) and the goal."""
+    handles = [Line2D([], [], marker="o", color="black", markeredgecolor="white", linestyle="none", markersize=7,
+                      label="robot (a point)"),
+               Line2D([], [], color="crimson", linewidth=1.8, label="executed path")]
+    if len(tracks):
+        handles.append(Patch(facecolor=DISC, alpha=0.3, edgecolor=DISC, label=f"obstacle, safe distance "
+                                                                              f"C_s = {c_s:g} m"))
+        handles.append(Line2D([], [], color="0.55", linewidth=1.0, label=f"obstacle's last {TRAIL:g} s"))
+    if plans:
+        handles.append(Line2D([], [], color="black", linestyle="--", linewidth=1.0, label="current plan"))
+    if geometry["goal"] is not None:
+        handles.append(Line2D([], [], marker="*", color="white", markeredgecolor="black", linestyle="none",
+                              markersize=11, label=f"goal ({geometry['goal_tolerance']:g} m tolerance)"))
+    return handles
+
+
+def trial_figure(info, setting, path, geometry, handles, what):
+    """The animation's figure, laid out in inches: the axes 4.7 in wide, of the scene's aspect, with the workspace
+    (draw_scene); the title (the setting, then `what`: the planner, the trial and its outcome) and room for the
+    clock above, the x label and the legend below. Returns (fig, ax)."""
+    parameter = info.get("parameter", "")
+    value, scenario = setting
+    box = scene_box(geometry, path)
+    aspect = min(1.6, max(0.3, (box[3] - box[2]) / (box[1] - box[0]))) if box else 1.0
+    left, right, top, bottom = 0.7, 0.2, 0.65, 0.5 + 0.2 * math.ceil(len(handles) / 2)
+    width = 5.6
+    height = top + (width - left - right) * aspect + bottom
+    fig, ax = plt.subplots(figsize=(width, height))
+    fig.subplots_adjust(left=left / width, right=1 - right / width, top=1 - top / height, bottom=bottom / height)
+    draw_scene(ax, geometry, path)
+    scene_limits(ax, geometry, path)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(alpha=0.2)
+    where = scenario + (f", {parameter} = {value}" if parameter and parameter != "scenario" else "")
+    title = ax.set_title(f"{SHORT.get(scenario, scenario) if len(where) > 40 else where}: {what}", fontsize=11,
+                         pad=20)
+    # Centred over the axes: a long planner name is set smaller rather than cut at the figure's edge.
+    shrink_text(fig, title, width - left - right + 2 * min(left, right) - 0.1)
+    fig.legend(handles=handles, fontsize=8, loc="lower center", ncol=2, frameon=False)
+    return fig, ax
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("results", help="an stplan eval or sweep --out folder")
@@ -91,88 +185,18 @@ def main():
                                                                     "longer trial skips instants)")
     parser.add_argument("--dpi", type=int, default=82, help="resolution of the 5.6 in wide frames (default 82)")
     args = parser.parse_args()
-    directory = args.results
-    info = batch_info(directory)
-    parameter = info.get("parameter", "")
-
-    paths = [r for r in read_csv(os.path.join(directory, "trajectories.csv"))
-             if r["planner"] == args.planner and int(r["trial"]) == args.trial]
-    settings = list(OrderedDict((setting_of(r, parameter), True) for r in paths))
-    if args.setting is not None:
-        settings = [s for s in settings if args.setting in s]
-    if not settings:
-        sys.exit(f"animate_trial: {directory}: no executed path of planner {args.planner}, trial {args.trial}"
-                 + (f", setting {args.setting}" if args.setting is not None else ""))
-    setting = settings[0]
-    value, scenario = setting
-    path = path_arrays([r for r in paths if setting_of(r, parameter) == setting])
-    scenes_file = os.path.join(directory, "scenes.csv")
-    scenes = [r for r in read_csv(scenes_file) if setting_of(r, parameter) == setting] if os.path.exists(
-        scenes_file) else []
-    runs = {(r["planner"], int(r["trial"])): r for r in read_csv(os.path.join(directory, "runs.csv"))
-            if setting_of(r, parameter) == setting}
-    run = runs.get((args.planner, args.trial))
-    outcome = run["outcome"] if run else "?"
-
-    by_trial = defaultdict(list)
-    for r in scenes:
-        by_trial[int(r["trial"])].append(r)
-    tracks = Tracks(by_trial.get(args.trial, []))
-    if not len(tracks):
-        print(f"animate_trial: trial {args.trial} has no recorded obstacles (scenes.csv holds trials "
-              f"{sorted(by_trial) or 'none'}); drawing the path alone", file=sys.stderr)
-    # C_s checked against every recorded trial of every planner of this setting (check_safe_distance).
-    all_paths = defaultdict(list)
-    for r in read_csv(os.path.join(directory, "trajectories.csv")):
-        if setting_of(r, parameter) == setting and int(r["trial"]) in by_trial:
-            all_paths[(r["planner"], int(r["trial"]))].append(r)
-    geometry = check_safe_distance(
-        scene_geometry(info, scenario, value),
-        [(float(runs[k]["min_clearance"]), closest_approach(path_arrays(v), Tracks(by_trial[k[1]])))
-         for k, v in all_paths.items() if k in runs], "animate_trial")
+    trial = load_trial(args.results, args.planner, args.trial, args.setting)
+    info, setting, path, tracks, geometry, plans, outcome = trial
     c_s = geometry["safe_distance"] or 0.0
-    plans = load_plans(directory, setting, parameter, args.planner, args.trial)
-    if plans is None:
-        print("animate_trial: the folder has no plans.csv (written by stplan since plans.csv was added); "
-              "drawing the executed path only", file=sys.stderr)
-
     t, x, y = path
     t0, t1 = t[0], t[-1]
     times, step = frame_times(t0, t1, args.max_frames)
     hold = int(round(args.fps))  # the last frame is shown for a second
     frames = list(range(len(times))) + [len(times) - 1] * hold
 
-    handles = [Line2D([], [], marker="o", color="black", markeredgecolor="white", linestyle="none", markersize=7,
-                      label="robot (a point)"),
-               Line2D([], [], color="crimson", linewidth=1.8, label="executed path")]
-    if len(tracks):
-        handles.append(Patch(facecolor=DISC, alpha=0.3, edgecolor=DISC, label=f"obstacle, safe distance "
-                                                                              f"C_s = {c_s:g} m"))
-        handles.append(Line2D([], [], color="0.55", linewidth=1.0, label=f"obstacle's last {TRAIL:g} s"))
-    if plans:
-        handles.append(Line2D([], [], color="black", linestyle="--", linewidth=1.0, label="current plan"))
-    if geometry["goal"] is not None:
-        handles.append(Line2D([], [], marker="*", color="white", markeredgecolor="black", linestyle="none",
-                              markersize=11, label=f"goal ({geometry['goal_tolerance']:g} m tolerance)"))
-    box = scene_box(geometry, path)
-    aspect = min(1.6, max(0.3, (box[3] - box[2]) / (box[1] - box[0]))) if box else 1.0
-    # The layout in inches: the axes 4.7 in wide, of the scene's aspect; the title and the clock above, the x label
-    # and the legend below.
-    left, right, top, bottom = 0.7, 0.2, 0.65, 0.5 + 0.2 * math.ceil(len(handles) / 2)
-    width = 5.6
-    height = top + (width - left - right) * aspect + bottom
-    fig, ax = plt.subplots(figsize=(width, height))
-    fig.subplots_adjust(left=left / width, right=1 - right / width, top=1 - top / height, bottom=bottom / height)
-    draw_scene(ax, geometry, path)
-    scene_limits(ax, geometry, path)
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.grid(alpha=0.2)
-    where = scenario + (f", {parameter} = {value}" if parameter and parameter != "scenario" else "")
-    oracle = " (oracle)" if info.get("oracle") == "true" else ""
-    ax.set_title(f"{SHORT.get(scenario, scenario) if len(where) > 40 else where}: {args.planner}{oracle}, "
-                 f"trial {args.trial} ({outcome})", fontsize=11, pad=20)
-    fig.legend(handles=handles, fontsize=8, loc="lower center", ncol=2, frameon=False)
+    fig, ax = trial_figure(info, setting, path, geometry, legend_handles(tracks, c_s, plans, geometry),
+                           f"{args.planner}{' (oracle)' if info.get('oracle') == 'true' else ''}, trial {args.trial} "
+                           f"({outcome})")
     (trace,) = ax.plot([], [], color="crimson", linewidth=1.8, zorder=6)
     (robot,) = ax.plot([], [], marker="o", color="black", markeredgecolor="white", markersize=7, zorder=10)
     (plan_line,) = ax.plot([], [], color="black", linestyle="--", linewidth=1.0, marker=".", markersize=3, zorder=7)
@@ -215,7 +239,7 @@ def main():
         clock.set_color(HIT if frame == len(times) - 1 and outcome != "goal" else "black")
         return [trace, robot, clock]
 
-    out = args.out or os.path.join(directory, f"trial_{args.planner}_{args.trial}.gif")
+    out = args.out or os.path.join(args.results, f"trial_{args.planner}_{args.trial}.gif")
     animation = FuncAnimation(fig, draw, frames=frames, blit=False)
     animation.save(out, writer=PillowWriter(fps=args.fps), dpi=args.dpi)
     plt.close(fig)

@@ -30,9 +30,10 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_results import (SHORT, TIME_CMAP, Tracks, batch_info, check_safe_distance, closest_approach,  # noqa: E402
-                          draw_end, draw_path, draw_scene, draw_trial, matching_approach, path_arrays, read_csv,
-                          scene_box, scene_geometry, seconds, setting_descriptions, trial_legend_handles,
-                          with_settings)
+                          draw_end, draw_path, draw_scene, draw_trial, fit_legend, layout_above, legend_height,
+                          matching_approach, path_arrays, read_csv, scene_box, scene_geometry, seconds,
+                          setting_descriptions, shrink_text, tilt_crowded_ticks, trial_legend_handles,
+                          with_settings, wrap_text)
 
 
 PLURAL = {"goal": "goals", "collision": "collisions", "timeout": "timeouts", "planner_failure": "planner failures"}
@@ -72,6 +73,7 @@ def plot_summary(rows, info, out):
     width = 0.8 / (1 if one else len(planners))
     n_bars = len(planners) * len(settings)
     fig, (a, b) = plt.subplots(1, 2, figsize=(min(16, max(8.5, 0.75 * n_bars + 4)), 4.4))
+    count_texts = []
     for i, planner in enumerate(planners):
         by = {setting_of(r, parameter): r for r in rows if r["planner"] == planner}
         xs, rate, low, high, cost, half, counts = [], [], [], [], [], [], []
@@ -93,7 +95,7 @@ def plot_summary(rows, info, out):
         a.bar(xs, rate, width, yerr=[low, high] if full else None, color=colours[planner], label=label, **kw)
         b.bar(xs, cost, width, yerr=half if full else None, color=colours[planner], label=label, **kw)
         for x, p, h, text in zip(xs, rate, high, counts):
-            a.text(x, min(p + h, 100) + 1.5, text, ha="center", va="bottom", fontsize=7)
+            count_texts.append(a.text(x, min(p + h, 100) + 1.5, text, ha="center", va="bottom", fontsize=7))
     max_time = {float(r["max_time"]) for r in rows}
     for t in sorted(max_time):
         b.axhline(t, color="0.4", linestyle="--", linewidth=0.8, zorder=0)
@@ -121,16 +123,37 @@ def plot_summary(rows, info, out):
     where = setting_label(settings[0], parameter) if one else ", ".join(
         OrderedDict((SHORT.get(s[1], s[1]), True) for s in settings))
     oracle = ", ground-truth future (oracle)" if info.get("oracle") == "true" else ""
-    fig.suptitle(f"{where}: closed-loop evaluation{oracle}, {'/'.join(trials)} trials per planner", fontsize=11)
-    if one:
-        fig.tight_layout()
-    else:
-        handles, legend_labels = a.get_legend_handles_labels()
-        fig.legend(handles, legend_labels, fontsize=8, ncol=min(len(planners), 8), loc="lower center",
-                   frameon=False)
-        fig.tight_layout(rect=(0, 0.07, 1, 1))
+    title = fig.suptitle(f"{where}: closed-loop evaluation{oracle}, {'/'.join(trials)} trials per planner",
+                         fontsize=11)
+    wrap_text(fig, title, fig.get_figwidth() - 0.3)
+    # The planners' legend (for groups of bars) below the panels, in as many rows as it needs.
+    legend = None if one else fit_legend(fig, *a.get_legend_handles_labels(), frameon=False)
+    layout_above(fig, legend)
+    if tilt_crowded_ticks(fig, (a, b)):
+        layout_above(fig, legend)
+    upright_counts(fig, a, count_texts, 1.0 if one else width)
     fig.savefig(out, dpi=120)
     plt.close(fig)
+
+
+def upright_counts(fig, ax, texts, spacing):
+    """Turns the goals/trials labels above the bars upright when one is wider than the bars' spacing (data units)
+    and they would run into each other (many planners), and raises the axis' top to hold them."""
+    renderer = fig.canvas.get_renderer()
+    room = abs(ax.transData.transform((spacing, 0))[0] - ax.transData.transform((0, 0))[0])
+    if not texts or max(t.get_window_extent(renderer).width for t in texts) < 0.9 * room:
+        return
+    for t in texts:
+        t.set_rotation(90)
+    # Even upright thicker than the bars' spacing: a smaller font, down to 5 pt.
+    while max(t.get_window_extent(renderer).width for t in texts) > 0.9 * room and texts[0].get_fontsize() > 5:
+        for t in texts:
+            t.set_fontsize(max(5.0, 0.9 * t.get_fontsize()))
+    low, high = ax.get_ylim()
+    # The tallest label, and 3 px, above its bar's top (at most 100 + 1.5), in the axis' height.
+    share = (max(t.get_window_extent(renderer).height for t in texts) + 3) / ax.bbox.height
+    if share < 0.5:
+        ax.set_ylim(low, max(high, (101.5 - low * share) / (1 - share)))
 
 
 def outcome_text(run, path):
@@ -148,11 +171,10 @@ def outcome_text(run, path):
     return f"{outcome.replace('_', ' ')} at {end:.1f} s" + clear
 
 
-def plot_trajectories(info, setting, paths, scenes, runs, outs, max_trials=3):
-    """The small multiples of one setting (value, scenario): a column per planner, a row per recorded trial, saved
-    as every file of outs. False when the setting has no executed path."""
+def setting_records(info, setting, paths, scenes, runs):
+    """One setting's rows (value, scenario): the executed paths per (planner, trial), the recorded obstacles per
+    trial and the runs.csv row per (planner, trial); and its planners, in batch.info's order."""
     parameter = info.get("parameter", "")
-    value, scenario = setting
     path_of, scene_of, run_of = defaultdict(list), defaultdict(list), {}
     for r in paths:
         if setting_of(r, parameter) == setting:
@@ -166,6 +188,67 @@ def plot_trajectories(info, setting, paths, scenes, runs, outs, max_trials=3):
     listed = [p for p in info.get("batch.planners", "").split(",") if p]
     planners = [p for p in listed if any(k[0] == p for k in path_of)]
     planners += [p for p in OrderedDict((k[0], True) for k in path_of) if p not in planners]
+    return path_of, scene_of, run_of, planners
+
+
+def small_multiples(rows, cols, aspect, handles, title):
+    """The figure of plot_trajectories, laid out in inches: rows x cols panels (shared axes) of the scene's aspect
+    (height / width) with room for two title lines above each, the time colour bar's axes at the right, the legend
+    of the handles below in as many rows as it needs (fit_legend), and the title above, wrapped to the figure's
+    width. Returns the figure, the panels, the colour bar's axes and the width (in) a panel's title may take."""
+    panel, wgap, hgap, left, right = 2.9, 0.22, 0.62, 0.55, 1.1
+    width = left + cols * panel + (cols - 1) * wgap + right
+    if width < 7.5:  # room for the legend and the title: centre the panels
+        left, right, width = left + (7.5 - width) / 2, right + (7.5 - width) / 2, 7.5
+    fig = plt.figure(figsize=(width, 4.0))  # its height once the legend and the title are measured
+    legend = fit_legend(fig, handles, width=width - 0.2, frameon=False)
+    heading = fig.suptitle(title, fontsize=10.5, va="top")
+    wrap_text(fig, heading, width - 0.3)
+    # 0.12 in above the title and 0.62 in under it for the panels' titles; the last row's x labels above the legend.
+    top = 0.74 + heading.get_window_extent(fig.canvas.get_renderer()).height / fig.dpi
+    bottom = legend_height(fig, legend) + 0.52
+    height = top + rows * panel * aspect + (rows - 1) * hgap + bottom
+    fig.set_size_inches(width, height)
+    heading.set_y(1 - 0.12 / height)
+    axes = fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False)
+    fig.subplots_adjust(left=left / width, right=1 - right / width, top=1 - top / height, bottom=bottom / height,
+                        wspace=wgap / panel, hspace=hgap / (panel * aspect))
+    cax = fig.add_axes([1 - (right - 0.15) / width, bottom / height, 0.14 / width, 1 - (top + bottom) / height])
+    return fig, axes, cax, panel + wgap - 0.1
+
+
+def fit_upright(fig, text, height):
+    """Wraps a vertical Text (a colour bar's label), then scales its font down, to at most `height` inches."""
+    rotation = text.get_rotation()
+    text.set_rotation(0)
+    wrap_text(fig, text, height)
+    shrink_text(fig, text, height)
+    text.set_rotation(rotation)
+
+
+def draw_overview(axes, planners, every, run_of, arrays, geometry, norm):
+    """The last row: per planner (a panel of axes each), every trial's executed path and how it ended."""
+    for ax, planner in zip(axes, planners):
+        draw_scene(ax, geometry)
+        counts = OrderedDict()
+        for trial in every:
+            run = run_of.get((planner, trial))
+            outcome = run["outcome"] if run else "?"
+            counts[outcome] = counts.get(outcome, 0) + 1
+            path = arrays.get((planner, trial), path_arrays([]))
+            draw_path(ax, path, norm, linewidth=1.0, alpha=0.8)
+            draw_end(ax, path, outcome, scale=0.75)
+        ax.set_title(f"{planner}, all {len(every)} trials (obstacles not recorded)\n"
+                     + ", ".join(f"{n} {PLURAL.get(o, o) if n > 1 else o.replace('_', ' ')}"
+                                 for o, n in counts.items()), fontsize=8.5)
+
+
+def plot_trajectories(info, setting, paths, scenes, runs, outs, max_trials=3):
+    """The small multiples of one setting (value, scenario): a column per planner, a row per recorded trial, saved
+    as every file of outs. False when the setting has no executed path."""
+    parameter = info.get("parameter", "")
+    value, scenario = setting
+    path_of, scene_of, run_of, planners = setting_records(info, setting, paths, scenes, runs)
     trials = sorted(scene_of)[:max_trials] or sorted({k[1] for k in path_of})[:max_trials]
     if not planners or not trials:
         return False
@@ -177,6 +260,9 @@ def plot_trajectories(info, setting, paths, scenes, runs, outs, max_trials=3):
         scene_geometry(info, scenario, value),
         [(float(run_of[k]["min_clearance"]), a) for k, a in approach.items() if k in run_of],
         f"plot_eval: {setting_label(setting, parameter)}")
+    # The closest approach of each panel, where it matches runs.csv's min_clearance.
+    near = {k: matching_approach(a, geometry, float(run_of[k]["min_clearance"]) if k in run_of else None)
+            for k, a in approach.items()}
     # A last row with every trial's path when there are more than the recorded ones (their obstacles are not
     # recorded), so that every failure shows.
     every = sorted({k[1] for k in arrays})
@@ -184,55 +270,35 @@ def plot_trajectories(info, setting, paths, scenes, runs, outs, max_trials=3):
     drawn = [k for k in arrays if k[0] in planners and (overview or k[1] in trials) and len(arrays[k][0])]
     norm = matplotlib.colors.Normalize(vmin=0.0, vmax=max([1e-6] + [arrays[k][0][-1] - arrays[k][0][0]
                                                                      for k in drawn]))
-
-    rows, cols = len(trials) + overview, len(planners)
-    # One box for every panel (the workspace's, or all the paths'), and the layout in inches: panels of its aspect
-    # (square for the squares and circles), room for two title lines above each and for the legend below.
+    outcomes = {run_of[(p, t)]["outcome"] if (p, t) in run_of else "?"
+                for p in planners for t in set(trials) | set(every if overview else [])}
+    handles = trial_legend_handles(geometry, outcomes, approach=any(a is not None for a in near.values()),
+                                   obstacles=any(len(tr) for tr in tracks.values()))
+    c_s = geometry["safe_distance"]
+    scene = setting_label(setting, parameter) if parameter and parameter != "scenario" else scenario
+    oracle = ", ground-truth future (oracle)" if info.get("oracle") == "true" else ""
+    title = (f"{scene}: executed robot paths, trials {', '.join(map(str, trials))}"
+             + (f" with their obstacles, and all {len(every)}" if overview else "") + oracle
+             + (f"\nsafe distance C_s = {c_s:g} m ({geometry['safe_distance_note']}), goal tolerance "
+                f"{geometry['goal_tolerance']:g} m" if c_s is not None else ""))
+    # One box for every panel (the workspace's, or all the paths'): panels of its aspect (square for the squares and
+    # circles).
     box = scene_box(geometry, tuple(np.concatenate(a) for a in zip(*(arrays[k] for k in drawn))) if drawn else None)
     aspect = min(2.5, max(0.3, (box[3] - box[2]) / (box[1] - box[0]))) if box else 1.0
-    panel, wgap, hgap, left, right, top = 2.9, 0.22, 0.62, 0.55, 1.1, 1.1
-    width = left + cols * panel + (cols - 1) * wgap + right
-    if width < 7.5:  # room for the legend and the title: centre the panels
-        left, right, width = left + (7.5 - width) / 2, right + (7.5 - width) / 2, 7.5
-    ncol = max(2, min(7, int(width / 2.6)))
-    legend_rows = math.ceil(len(trial_legend_handles(geometry, {"collision", "timeout", "planner_failure"})) / ncol)
-    bottom = 0.6 + 0.2 * legend_rows
-    height = top + rows * panel * aspect + (rows - 1) * hgap + bottom
-    fig, axes = plt.subplots(rows, cols, figsize=(width, height), sharex=True, sharey=True, squeeze=False)
-    fig.subplots_adjust(left=left / width, right=1 - right / width, top=1 - top / height, bottom=bottom / height,
-                        wspace=wgap / panel, hspace=hgap / (panel * aspect))
-    outcomes, any_approach = set(), False
+    fig, axes, cax, title_room = small_multiples(len(trials) + overview, len(planners), aspect, handles, title)
     for i, trial in enumerate(trials):
         for j, planner in enumerate(planners):
-            ax = axes[i][j]
-            key = (planner, trial)
-            path = arrays.get(key, path_arrays([]))
-            run = run_of.get(key)
-            outcome = run["outcome"] if run else "?"
-            outcomes.add(outcome)
-            near = matching_approach(approach[key], geometry, float(run["min_clearance"]) if run else None)
-            any_approach |= near is not None
-            step = draw_trial(ax, geometry, path, tracks[trial], outcome, norm, approach=near)
+            ax, key = axes[i][j], (planner, trial)
+            path, run = arrays.get(key, path_arrays([])), run_of.get(key)
+            step = draw_trial(ax, geometry, path, tracks[trial], run["outcome"] if run else "?", norm,
+                              approach=near[key])
             ax.set_title(f"{planner}, trial {trial}\n{outcome_text(run, path)}", fontsize=8.5)
             if step is not None:
-                ax.text(0.02, 0.02, f"dots every {step:g} s", transform=ax.transAxes, fontsize=6.5, color="0.3",
-                        va="bottom")
+                # In the corner, under the workspace's boundary (for its default margin) and behind what is drawn.
+                ax.text(0.02, 0.006, f"dots every {step:g} s", transform=ax.transAxes, fontsize=6.5, color="0.3",
+                        va="bottom", zorder=0.5)
     if overview:
-        for j, planner in enumerate(planners):
-            ax = axes[-1][j]
-            draw_scene(ax, geometry)
-            counts = OrderedDict()
-            for trial in every:
-                run = run_of.get((planner, trial))
-                outcome = run["outcome"] if run else "?"
-                counts[outcome] = counts.get(outcome, 0) + 1
-                outcomes.add(outcome)
-                path = arrays.get((planner, trial), path_arrays([]))
-                draw_path(ax, path, norm, linewidth=1.0, alpha=0.8)
-                draw_end(ax, path, outcome, scale=0.75)
-            ax.set_title(f"{planner}, all {len(every)} trials (obstacles not recorded)\n"
-                         + ", ".join(f"{n} {PLURAL.get(o, o) if n > 1 else o.replace('_', ' ')}"
-                                     for o, n in counts.items()), fontsize=8.5)
+        draw_overview(axes[-1], planners, every, run_of, arrays, geometry, norm)
     for i, row in enumerate(axes):
         for j, ax in enumerate(row):
             if box is not None:
@@ -240,23 +306,14 @@ def plot_trajectories(info, setting, paths, scenes, runs, outs, max_trials=3):
                 ax.set_ylim(box[2], box[3])
             ax.set_aspect("equal")
             ax.tick_params(labelsize=7.5)
-            if i == rows - 1:
+            if i == len(axes) - 1:
                 ax.set_xlabel("x (m)", fontsize=8.5)
             if j == 0:
                 ax.set_ylabel("y (m)", fontsize=8.5)
-    cax = fig.add_axes([1 - (right - 0.15) / width, bottom / height, 0.14 / width, 1 - (top + bottom) / height])
-    fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=TIME_CMAP), cax=cax,
-                 label="time since the trial's start (s)")
-    handles = trial_legend_handles(geometry, outcomes, approach=any_approach,
-                                   obstacles=any(len(tr) for tr in tracks.values()))
-    fig.legend(handles=handles, fontsize=8, loc="lower center", ncol=ncol, frameon=False)
-    c_s = geometry["safe_distance"]
-    scene = setting_label(setting, parameter) if parameter and parameter != "scenario" else scenario
-    oracle = ", ground-truth future (oracle)" if info.get("oracle") == "true" else ""
-    fig.suptitle(f"{scene}: executed robot paths, trials {', '.join(map(str, trials))}"
-                 + (f" with their obstacles, and all {len(every)}" if overview else "") + oracle
-                 + (f"\nsafe distance C_s = {c_s:g} m ({geometry['safe_distance_note']}), goal tolerance "
-                    f"{geometry['goal_tolerance']:g} m" if c_s is not None else ""), fontsize=10.5)
+            shrink_text(fig, ax.title, title_room)  # a long planner name or outcome: not into the next title
+    bar = fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=TIME_CMAP), cax=cax,
+                       label="time since the trial's start (s)")
+    fit_upright(fig, bar.ax.yaxis.label, cax.get_position().height * fig.get_figheight())  # a single low row
     for out in outs:
         fig.savefig(out, dpi=110)
     plt.close(fig)

@@ -122,6 +122,98 @@ def feasible_rates(rows, point):
     return rates
 
 
+# Text that fits: figure-wide legends below the panels in as many columns as fit the figure's width (measured at the
+# legend's font, so that a legend of any number of entries wraps into rows instead of running past the figure's
+# edges), the panels laid out above them, tick labels tilted when they would run into each other, and titles
+# wrapped or scaled down to the room they have.
+LEGEND_GAP = 0.08  # in between a figure legend and the panels' labels above it
+
+
+def fit_legend(fig, handles, labels=None, width=None, **kwargs):
+    """A legend of fig at its bottom centre in the fewest rows whose width fits `width` inches (the figure's less
+    0.1 in by default), its entries spread evenly over the rows (11 entries in 3 rows: columns of 3, 3, 3, 2);
+    kwargs go to fig.legend (fontsize 8 unless given). Returns the legend."""
+    labels = [h.get_label() for h in handles] if labels is None else labels
+    kwargs = dict(dict(fontsize=8, loc="lower center"), **kwargs)
+    renderer = fig.canvas.get_renderer()
+    room = (width if width is not None else fig.get_figwidth() - 0.1) * fig.dpi
+    for rows in range(1, len(handles) + 1):
+        ncol = math.ceil(len(handles) / rows)
+        if math.ceil(len(handles) / ncol) < rows:
+            continue  # the same columns as fewer rows gave
+        legend = fig.legend(handles, labels, ncol=ncol, **kwargs)
+        if ncol == 1 or legend.get_window_extent(renderer).width <= room:
+            return legend
+        legend.remove()
+    return fig.legend(handles, labels, **kwargs)  # no entries
+
+
+def legend_height(fig, legend):
+    """How far a figure legend at the bottom (fit_legend) reaches up from the figure's bottom edge, in inches; 0 for
+    no legend."""
+    return legend.get_window_extent(fig.canvas.get_renderer()).y1 / fig.dpi if legend is not None else 0.0
+
+
+def layout_above(fig, legend=None, top=1.0):
+    """tight_layout of the panels above the figure legend at the bottom (None: over the whole height) and below
+    `top` (a fraction of the figure's height)."""
+    bottom = (legend_height(fig, legend) + LEGEND_GAP) / fig.get_figheight() if legend is not None else 0.0
+    fig.tight_layout(rect=(0, bottom, 1, top))
+
+
+def legend_below(fig, handles, labels=None, top=1.0, **kwargs):
+    """fit_legend at the bottom of fig, the panels laid out above it (layout_above) with their x tick labels tilted
+    where they would run into each other (tilt_crowded_ticks). Returns the legend."""
+    legend = fit_legend(fig, handles, labels, **kwargs)
+    layout_above(fig, legend, top)
+    if tilt_crowded_ticks(fig, fig.axes):
+        layout_above(fig, legend, top)
+    return legend
+
+
+def tilt_crowded_ticks(fig, axes, angle=30):
+    """Tilts the x tick labels of each of the axes whose neighbouring labels overlap or touch (long planner or
+    scenario names), anchored at their right end under the tick. True when it tilted any (the layout is then to be
+    done again)."""
+    fig.draw_without_rendering()  # the labels where the last layout put them
+    renderer = fig.canvas.get_renderer()
+    tilted = False
+    for ax in axes:
+        labels = [t for t in ax.get_xticklabels() if t.get_visible() and t.get_text()]
+        boxes = sorted((b for b in (t.get_window_extent(renderer) for t in labels)
+                        if ax.bbox.x0 - 1 <= (b.x0 + b.x1) / 2 <= ax.bbox.x1 + 1), key=lambda b: b.x0)
+        if any(b.x0 < a.x1 + 2 for a, b in zip(boxes, boxes[1:])):
+            for t in labels:
+                t.set(rotation=angle, ha="right", rotation_mode="anchor")
+            tilted = True
+    return tilted
+
+
+def wrap_text(fig, text, width):
+    """Breaks a Text's lines at spaces where they are wider than `width` inches (a title listing many settings)."""
+    renderer = fig.canvas.get_renderer()
+    room = width * fig.dpi
+    lines = []
+    for line in text.get_text().split("\n"):
+        current = ""
+        for word in line.split(" "):
+            text.set_text(f"{current} {word}" if current else word)
+            if current and text.get_window_extent(renderer).width > room:
+                lines.append(current)
+                current = word
+            else:
+                current = text.get_text()
+        lines.append(current)
+    text.set_text("\n".join(lines))
+
+
+def shrink_text(fig, text, width, smallest=6.0):
+    """Scales a Text's font down (to `smallest` pt at least) so that it is at most `width` inches wide."""
+    box = text.get_window_extent(fig.canvas.get_renderer())
+    if box.width > width * fig.dpi:
+        text.set_fontsize(max(smallest, text.get_fontsize() * width * fig.dpi / box.width))
+
+
 def plot_sweep(parameter, rows, out):
     planners = planner_order(rows)
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.8))
@@ -151,9 +243,8 @@ def plot_sweep(parameter, rows, out):
         ax.grid(alpha=0.3)
     # One legend for both panels, below them, where it hides no line.
     handles, labels = a.get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=8, ncol=min(len(handles), 8), loc="lower center")
     fig.suptitle(f"simulation, sweep of {LABELS.get(parameter, parameter)}")
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    legend_below(fig, handles, labels)
     fig.savefig(out, dpi=120)
     plt.close(fig)
 
@@ -197,8 +288,7 @@ def plot_sequences(rows, out):
     b.set_ylabel(f"mean time cost (s; a failure counts {seconds(rows, 'max_time')})")
     b.set_title("time cost (95 % interval)")
     handles, labels = a.get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=8, ncol=len(handles), loc="lower center")
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    legend_below(fig, handles, labels)
     fig.savefig(out, dpi=120)
     plt.close(fig)
 
@@ -599,12 +689,12 @@ def plot_trajectory(scenario, trial, outcome, scene_rows, path_rows, planner, ou
         details.append(f"min clearance {min_clearance:.3f} m")
     if step is not None:
         details.append(f"discs every {step:g} s")
-    ax.set_title(title + ("\n" + ", ".join(details) if details else ""), fontsize=11)
+    wrap_text(fig, ax.set_title(title + ("\n" + ", ".join(details) if details else ""), fontsize=11),
+              fig.get_figwidth() - 0.3)
     # At the bottom of the figure, so that it never hides the robot's path.
     handles = trial_legend_handles(geometry, {outcome}, pedestrians="samples", approach=approach is not None,
                                    obstacles=len(tracks) > 0)
-    fig.legend(handles=handles, fontsize=8, loc="lower center", ncol=2, frameon=False)
-    fig.tight_layout(rect=(0, 0.035 * math.ceil(len(handles) / 2), 1, 1))
+    legend_below(fig, handles, frameon=False)
     fig.savefig(out, dpi=120)
     plt.close(fig)
 
