@@ -172,6 +172,22 @@ def trial_figure(info, setting, path, geometry, handles, what):
     return fig, ax
 
 
+MAX_FPS = 60.0
+DPI_RANGE = (10, 300)
+MAX_FRAMES = 3000
+
+
+def check_frame_options(parser, args):
+    """What a GIF may cost is bounded: frames (--max-frames, and --fps for the held last frame) and pixels (--dpi).
+    Out of range is one line naming the option and exit 2 (argparse's error)."""
+    if not (0.0 < args.fps <= MAX_FPS):
+        parser.error(f"--fps must be in (0, {MAX_FPS:g}], got {args.fps:g}")
+    if not (DPI_RANGE[0] <= args.dpi <= DPI_RANGE[1]):
+        parser.error(f"--dpi must be in [{DPI_RANGE[0]}, {DPI_RANGE[1]}], got {args.dpi}")
+    if not (1 <= args.max_frames <= MAX_FRAMES):
+        parser.error(f"--max-frames must be in [1, {MAX_FRAMES}], got {args.max_frames}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("results", help="an stplan eval or sweep --out folder")
@@ -185,6 +201,7 @@ def main():
                                                                     "longer trial skips instants)")
     parser.add_argument("--dpi", type=int, default=82, help="resolution of the 5.6 in wide frames (default 82)")
     args = parser.parse_args()
+    check_frame_options(parser, args)
     trial = load_trial(args.results, args.planner, args.trial, args.setting)
     info, setting, path, tracks, geometry, plans, outcome = trial
     c_s = geometry["safe_distance"] or 0.0

@@ -429,11 +429,11 @@ class Tracks:
                 if len(part):
                     yield t[part], x[part], y[part]
 
-    def positions(self, times):
-        """Per obstacle id, its positions at the times: arrays x, y and present (False where it was not recorded
-        then, or the instant falls inside a gap or a jump)."""
+    def positions_each(self, times):
+        """Yields, obstacle by obstacle (so that only one obstacle's arrays are held at a time), its id and its
+        positions at the times: arrays x, y and present (False where it was not recorded then, or the instant falls
+        inside a gap or a jump); obstacles recorded at none of the times are left out."""
         times = np.atleast_1d(np.asarray(times, dtype=float))
-        out = {}
         for key, (t, x, y, joined) in self.tracks.items():
             i = np.clip(np.searchsorted(t, times, side="right") - 1, 0, len(t) - 1)
             present = np.abs(t[i] - times) <= 1e-9
@@ -441,24 +441,32 @@ class Tracks:
                 k = np.minimum(i, len(t) - 2)
                 present |= (times >= t[k]) & (times <= t[k + 1]) & joined[k]
             if present.any():
-                out[key] = (np.interp(times, t, x), np.interp(times, t, y), present)
-        return out
+                yield key, (np.interp(times, t, x), np.interp(times, t, y), present)
+
+    def positions(self, times):
+        """Per obstacle id, its positions at the times, as positions_each gives them."""
+        return dict(self.positions_each(times))
 
     def at(self, time):
         """The obstacles recorded at one instant: a list of (id, x, y)."""
         return [(key, x[0], y[0]) for key, (x, y, present) in self.positions([time]).items() if present[0]]
 
 
+MAX_APPROACH_TIMES = 100000
+
+
 def closest_approach(path, tracks, step=0.01):
     """The robot's closest approach to a recorded obstacle's centre along the executed path, sampled every step s
-    and at every waypoint: (time, robot (x, y), obstacle (x, y), distance), or None without a recorded obstacle."""
+    (widened so that a long path has at most MAX_APPROACH_TIMES sample times) and at every waypoint: (time, robot
+    (x, y), obstacle (x, y), distance), or None without a recorded obstacle."""
     t = path[0]
     if len(t) == 0 or not len(tracks):
         return None
+    step = max(step, (t[-1] - t[0]) / MAX_APPROACH_TIMES)
     times = np.union1d(np.arange(t[0], t[-1], step), t)
     rx, ry = robot_at(path, times)
     best = None
-    for x, y, present in tracks.positions(times).values():
+    for _, (x, y, present) in tracks.positions_each(times):
         d = np.where(present, np.hypot(x - rx, y - ry), np.inf)
         i = int(np.argmin(d))
         if np.isfinite(d[i]) and (best is None or d[i] < best[3]):

@@ -113,3 +113,8 @@ set_tests_properties(SweepParallel PROPERTIES TIMEOUT 300)
 # reproduction's scripts).
 add_test(NAME FailureTaxonomy COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/failure_taxonomy_test.py)
 set_tests_properties(FailureTaxonomy PROPERTIES TIMEOUT 120)
+
+# The scripts' bounds on what their work may grow to (docs/DESIGN.md 8.2.1): the sign test, the closest approach, the
+# GIF options.
+add_test(NAME ScriptBounds COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/script_bounds_test.py)
+set_tests_properties(ScriptBounds PROPERTIES TIMEOUT 120)
