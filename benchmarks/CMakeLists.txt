@@ -9,6 +9,7 @@ add_library(stplan_benchmarks
     src/TextValues.cpp
     src/ScenarioSnapshot.cpp
     src/TrialBatch.cpp
+    src/ProgressLine.cpp
     src/BatchFiles.cpp
     src/BenchmarkRunner.cpp
 )

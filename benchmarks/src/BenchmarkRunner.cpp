@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "ConfiguredPlanner.h"
+#include "ProgressLine.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/ompl_ext/ConstantVelocityPredictor.h"
@@ -300,6 +301,7 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
     std::size_t runIndex = 0;
     std::size_t plannersStarted = 0;
     std::string activePlanner;
+    detail::ProgressLine progress(&std::cerr, detail::stderrIsTerminal());
     benchmark.setPlannerSwitchEvent(
         [&](const ompl::base::PlannerPtr &planner)
         {
@@ -314,8 +316,9 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
         {
             applySnapshot(runIndex);
             planner->setProblemDefinition(setup.getProblemDefinition());
-            std::cerr << "\rbench: " << activePlanner << " run " << runIndex + 1 << "/" << options_.runs
-                      << "            " << std::flush;
+            progress.update("bench: " + activePlanner + " run " + std::to_string(runIndex + 1) + "/" +
+                                std::to_string(options_.runs),
+                            false);
         });
     const auto validator = std::dynamic_pointer_cast<ext::StateTimeMotionValidator>(si->getMotionValidator());
     benchmark.setPostRunEvent(
@@ -333,7 +336,7 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
     request.saveConsoleOutput = false;
     request.simplify = false;
     benchmark.benchmark(request);
-    std::cerr << '\n';
+    progress.finish();
 
     log << ExperimentLog(setup, benchmark.getRecordedExperimentData()).text();
     std::vector<BenchmarkSummaryRow> rows;

@@ -102,7 +102,9 @@ std::string dataDirectory()
     return STPLAN_DATA_DIR;
 }
 
-std::vector<std::string> splitList(const std::string &text, const std::string &option)
+/** The comma-separated items of an option's value; with distinct, an item named twice is an error (a planner or a
+    swept value would run twice over the same trials). */
+std::vector<std::string> splitList(const std::string &text, const std::string &option, bool distinct = false)
 {
     const std::vector<std::string> items = detail::splitFields(text, ',');
     for (const auto &item : items)
@@ -110,6 +112,10 @@ std::vector<std::string> splitList(const std::string &text, const std::string &o
             throw InputError(option + " " + text + ": empty name in the list");
     if (items.empty())
         throw InputError(option + ": needs at least one name");
+    for (std::size_t i = 0; distinct && i < items.size(); ++i)
+        if (std::find(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(i), items[i]) !=
+            items.begin() + static_cast<std::ptrdiff_t>(i))
+            throw InputError(option + " " + text + ": '" + items[i] + "' is named twice");
     return items;
 }
 
@@ -209,7 +215,7 @@ BatchArguments parseBatchArguments(const ParsedOptions &parsed)
 {
     BatchArguments arguments;
     arguments.scenario = require(parsed, "--scenario");
-    arguments.planners = splitList(require(parsed, "--planner"), "--planner");
+    arguments.planners = splitList(require(parsed, "--planner"), "--planner", true);
     arguments.trials = static_cast<int>(parseInteger(require(parsed, "--trials"), "--trials", 1, MAX_TRIALS));
     arguments.seed = static_cast<std::uint64_t>(parseInteger(require(parsed, "--seed"), "--seed", 0, MAX_SEED));
     arguments.out = require(parsed, "--out");
@@ -282,7 +288,7 @@ int commandSweep(const std::vector<std::string> &args)
     if (equals == std::string::npos || equals == 0 || equals + 1 == param.size())
         throw InputError("--param " + param + ": expected NAME=V1,V2,...");
     const std::string name = param.substr(0, equals);
-    const auto values = splitList(param.substr(equals + 1), "--param");
+    const auto values = splitList(param.substr(equals + 1), "--param", true);
     // "scenario" sweeps over scenarios; any other name is a --set key.
     ParsedOptions withScenario = parsed;
     if (name == "scenario")
@@ -429,7 +435,7 @@ int commandBench(const std::vector<std::string> &args)
     const ParsedOptions parsed = parseOptions(
         args, 1, {"--scenario", "--planner", "--runs", "--time-limit", "--seed", "--at", "--set", "--out"});
     const std::string scenarioName = require(parsed, "--scenario");
-    const auto plannerNames = splitList(require(parsed, "--planner"), "--planner");
+    const auto plannerNames = splitList(require(parsed, "--planner"), "--planner", true);
     const std::string out = require(parsed, "--out");
     scenarios::ScenarioOptions scenarioOptions;
     BenchmarkOptions options = readBenchmarkOptions(parsed, scenarioOptions);

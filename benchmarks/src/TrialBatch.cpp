@@ -4,10 +4,12 @@
 #include <cmath>
 #include <atomic>
 #include <exception>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <thread>
 
+#include "ProgressLine.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/spaces/Exception.h"
@@ -147,6 +149,8 @@ std::vector<TrialResult> TrialBatch::run(const std::vector<TrialJob> &jobs, int 
     std::exception_ptr error;
     // The ceiling of each (setting, trial), shared by the planners that run it: -1 while not known.
     std::map<std::pair<std::size_t, int>, int> ceilings;
+    // Only standard error can be a terminal among the streams a caller passes.
+    detail::ProgressLine line(progress, progress == &std::cerr && detail::stderrIsTerminal());
     const auto worker = [&]()
     {
         for (std::size_t i = next++; i < jobs.size(); i = next++)
@@ -161,13 +165,12 @@ std::vector<TrialResult> TrialBatch::run(const std::vector<TrialJob> &jobs, int 
                 if (setting.options.ceiling)
                     results[i].feasible = ceilingOf(runner, job, seed_, ceilings, mutex);
                 const std::size_t finished = ++done;
-                if (progress)
-                {
-                    const std::lock_guard<std::mutex> lock(mutex);
-                    *progress << "\r" << (setting.value.empty() ? "" : setting.value + " ") << planners_[job.planner]
-                              << " on " << setting.scenario.name << ": " << finished << "/" << jobs.size()
-                              << " trials done (" << outcomeName(results[i].outcome) << ")        " << std::flush;
-                }
+                const std::lock_guard<std::mutex> lock(mutex);
+                line.update((setting.value.empty() ? "" : setting.value + " ") + planners_[job.planner] + " on " +
+                                setting.scenario.name + ": " + std::to_string(finished) + "/" +
+                                std::to_string(jobs.size()) + " trials done (" + outcomeName(results[i].outcome) +
+                                ")",
+                            finished == jobs.size());
             }
             catch (...)
             {
@@ -185,8 +188,7 @@ std::vector<TrialResult> TrialBatch::run(const std::vector<TrialJob> &jobs, int 
     worker();
     for (auto &thread : pool)
         thread.join();
-    if (progress)
-        *progress << '\n';
+    line.finish();
     if (error)
         std::rethrow_exception(error);
     return results;

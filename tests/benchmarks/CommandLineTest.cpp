@@ -96,6 +96,14 @@ TEST(CommandLine, BadInputExitsWithCodeTwoAndOneLine)
          "--trials"},
         {{"eval", "--scenario", "sim", "--planner", "Straight", "--trials", "0", "--seed", "1", "--out", out},
          "--trials"},
+        // A planner or a swept value named twice would run twice over the same trials.
+        {{"eval", "--scenario", "sim", "--planner", "ST,VO,ST", "--trials", "1", "--seed", "1", "--out", out},
+         "--planner ST,VO,ST: 'ST' is named twice"},
+        {{"sweep", "--param", "obstacles=10,20,10", "--scenario", "sim", "--planner", "VO", "--trials", "1", "--seed",
+          "1", "--out", out},
+         "--param 10,20,10: '10' is named twice"},
+        {{"bench", "--scenario", "sim", "--planner", "VO,VO", "--runs", "1", "--out", out + ".log"},
+         "--planner VO,VO: 'VO' is named twice"},
         {evalWithSet("time_limit=nan"), "--set time_limit"},
         {evalWithSet("obstacles=inf"), "--set obstacles"},
         {evalWithSet("colour=blue"), "--set colour"},
@@ -153,9 +161,17 @@ TEST(CommandLine, NumbersOutsideTheirRangeExitTwoNamingTheOption)
         {with({"--set", "max_time=86400", "--set", "control_period=0.01"}), "more than 1000000"},
         {{"eval", "--scenario", "sim", "--planner", "Straight,VO", "--trials", "600000", "--seed", "1", "--out", out},
          "more than 1000000 trials in one batch"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "1", "--at", "1e300", "--out", log},
+         "--at 1e300: must be in [0, 1000000]"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "100001", "--out", log},
+         "--runs 100001: must be at most 100000"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--time-limit", "9e9", "--out", log},
+         "--time-limit 9e9: must be in [0.001, 3600]"},
+        {{"bench", "--scenario", "sim", "--planner", "VO", "--seed", "9223372036854775808", "--out", log}, "--seed"},
         // What a batch may expand to: control periods in all, recorded planning calls and scenes.csv rows, worlds in
         // memory at once (the sim's 40 obstacles over 86400 s are about 1e6 samples), the ceiling's window, and
-        // bench's runs x time limit.
+        // bench's runs x time limit. (After the other bench cases: drawing a simulated world starts OMPL's RNG,
+        // which bench's --seed then may not reseed.)
         {with({"--set", "max_time=86400"}, "1000"), "--trials 1000: the batch's trials may run 864000000 control "
                                                     "periods (trials x max_time / control_period), more than 50000000"},
         {with({"--set", "max_time=86400", "--set", "recorded_trials=1000"}, "50"),
@@ -166,13 +182,6 @@ TEST(CommandLine, NumbersOutsideTheirRangeExitTwoNamingTheOption)
          "--set ceiling: needs max_time <= 3600 s (the longest window of the ceiling's lattice search), got 3601"},
         {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "100000", "--time-limit", "1", "--out", log},
          "--runs 100000: 100000 runs x --time-limit 1 s is more than 86400 s per planner"},
-        {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "1", "--at", "1e300", "--out", log},
-         "--at 1e300: must be in [0, 1000000]"},
-        {{"bench", "--scenario", "sim", "--planner", "VO", "--runs", "100001", "--out", log},
-         "--runs 100001: must be at most 100000"},
-        {{"bench", "--scenario", "sim", "--planner", "VO", "--time-limit", "9e9", "--out", log},
-         "--time-limit 9e9: must be in [0.001, 3600]"},
-        {{"bench", "--scenario", "sim", "--planner", "VO", "--seed", "9223372036854775808", "--out", log}, "--seed"},
     };
     for (const auto &c : cases)
     {
@@ -211,4 +220,38 @@ TEST(CommandLine, BenchLogIsWrittenWholeOrNotAtAll)
     EXPECT_EQ(good.code, 0) << good.errors;
     EXPECT_NE(readFile(log).find("OMPL version"), std::string::npos);
     EXPECT_FALSE(std::filesystem::exists(partial));
+}
+
+// The last two tests run after the file's others: their runs start OMPL's RNG, which OMPL then refuses to reseed in
+// the same process (the bench runs above print an error when it has started).
+TEST(CommandLine, ProgressOffATerminalIsPlainLines)
+{
+    // The tests capture standard error into a file, as a log would: no carriage returns, every update its own line
+    // (the first and the last at least).
+    const auto run = runTool({"eval", "--scenario", "sim", "--planner", "VO,DC", "--trials", "3", "--seed", "1",
+                              "--out", scratch("progress").string()});
+    ASSERT_EQ(run.code, 0) << run.errors;
+    EXPECT_EQ(run.errors.find('\r'), std::string::npos) << run.errors;
+    EXPECT_NE(run.errors.find("on sim: 1/6 trials done"), std::string::npos) << run.errors;
+    EXPECT_NE(run.errors.find("on sim: 6/6 trials done"), std::string::npos) << run.errors;
+}
+
+TEST(CommandLine, BenchProgressOffATerminalIsPlainLines)
+{
+    const auto bench = runTool({"bench", "--scenario", "sim", "--planner", "VO", "--runs", "2", "--time-limit", "0.05",
+                                "--seed", "1", "--out", scratch("progress.log").string()});
+    ASSERT_EQ(bench.code, 0) << bench.errors;
+    EXPECT_EQ(bench.errors.find('\r'), std::string::npos) << bench.errors;
+    EXPECT_NE(bench.errors.find("bench: VO run 1/2\n"), std::string::npos) << bench.errors;
+}
+
+TEST(CommandLine, PlannerParametersOutsideTheirDeclaredRangeExitTwo)
+{
+    // OMPL's setters do not check the ranges their planners declare (RRT*'s range ran with -1); stplan does.
+    const auto run = runTool({"eval", "--scenario", "sim", "--planner", "RRTstar", "--trials", "1", "--seed", "1",
+                              "--out", scratch("declared").string(), "--set", "planner.range=-1"});
+    EXPECT_EQ(run.code, 2) << run.errors;
+    EXPECT_NE(run.errors.find("stplan: --set planner.range=-1: must be in [0, 10000], the range the planner declares"),
+              std::string::npos)
+        << run.errors;
 }
