@@ -35,6 +35,7 @@ target_compile_options(stplan_warnings INTERFACE -Wall -Wextra -Wpedantic
 # Where the shipped ETH/UCY sequences live, for the tool and the tests of a build tree.
 set(STPLAN_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
+add_subdirectory(world)
 add_subdirectory(spaces)
 add_subdirectory(ompl_ext)
 add_subdirectory(optimization)
@@ -45,7 +46,7 @@ add_subdirectory(scenarios)
 # The scenario sources are a target of their own, stplan::scenarios, for programs that load the datasets.
 add_library(stplan_all INTERFACE)
 add_library(stplan::stplan ALIAS stplan_all)
-target_link_libraries(stplan_all INTERFACE stplan::spaces stplan::ompl_ext stplan::optimization stplan::planners)
+target_link_libraries(stplan_all INTERFACE stplan::world stplan::spaces stplan::ompl_ext stplan::optimization stplan::planners)
 set_target_properties(stplan_all PROPERTIES EXPORT_NAME stplan)
 
 if(STPLAN_BUILD_BENCHMARKS)
@@ -81,13 +82,13 @@ if(STPLAN_BUILD_PYTHON)
 endif()
 
 # ---- install and export ----
-install(TARGETS stplan_all stplan_spaces stplan_ompl_ext stplan_optimization stplan_planners stplan_scenarios
+install(TARGETS stplan_all stplan_world stplan_spaces stplan_ompl_ext stplan_optimization stplan_planners stplan_scenarios
         EXPORT stplanTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(folder spaces ompl_ext optimization planners scenarios)
+foreach(folder world spaces ompl_ext optimization planners scenarios)
     install(DIRECTORY ${folder}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(DIRECTORY data/eth_ucy DESTINATION ${CMAKE_INSTALL_DATADIR}/stplan)

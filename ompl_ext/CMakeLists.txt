@@ -1,15 +1,5 @@
 add_library(stplan_ompl_ext
-    # geometry of moving obstacles
-    src/ObstacleTrack.cpp
-    src/MovingObstacles.cpp
-    src/MovingObstacleGrid.cpp
-    src/WorkspaceBoundary.cpp
-    src/SegmentDistance.cpp
-    src/StaticPolygon.cpp
-    src/StaticObstacles.cpp
-    src/World.cpp
-    src/ConstantVelocityPredictor.cpp
-    # OMPL interfaces
+    # OMPL interfaces over the world model (world/)
     src/StateTimeValidityChecker.cpp
     src/StateTimeMotionValidator.cpp
     src/StateTimeGoalRegion.cpp
@@ -22,4 +12,4 @@ set_target_properties(stplan_ompl_ext PROPERTIES EXPORT_NAME ompl_ext OUTPUT_NAM
 target_include_directories(stplan_ompl_ext PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(stplan_ompl_ext PUBLIC stplan::spaces ompl::ompl Eigen3::Eigen PRIVATE stplan_warnings)
+target_link_libraries(stplan_ompl_ext PUBLIC stplan::world stplan::spaces ompl::ompl Eigen3::Eigen PRIVATE stplan_warnings)

@@ -7,4 +7,4 @@ set_target_properties(stplan_spaces PROPERTIES EXPORT_NAME spaces OUTPUT_NAME st
 target_include_directories(stplan_spaces PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(stplan_spaces PUBLIC ompl::ompl Eigen3::Eigen PRIVATE stplan_warnings)
+target_link_libraries(stplan_spaces PUBLIC stplan::world ompl::ompl Eigen3::Eigen PRIVATE stplan_warnings)

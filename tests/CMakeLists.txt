@@ -11,19 +11,21 @@ function(stplan_add_test name file)
     stplan_link_sanitizer_defaults(${name})
 endfunction()
 
+# world (the moving-obstacle model; the broad phase and the static polygons are checked against ompl_ext's validators)
+stplan_add_test(RelativeMotionTest world/RelativeMotionTest.cpp LIBS stplan::world)
+stplan_add_test(ObstacleTrackTest world/ObstacleTrackTest.cpp LIBS stplan::world)
+stplan_add_test(WorkspaceBoundaryTest world/WorkspaceBoundaryTest.cpp LIBS stplan::world)
+stplan_add_test(WorldTest world/WorldTest.cpp LIBS stplan::world)
+stplan_add_test(MovingObstacleGridTest world/MovingObstacleGridTest.cpp LIBS stplan::ompl_ext)
+stplan_add_test(StaticObstaclesTest world/StaticObstaclesTest.cpp LIBS stplan::ompl_ext)
+
 # spaces
 stplan_add_test(StateTimeSpaceTest spaces/StateTimeSpaceTest.cpp LIBS stplan::spaces)
 stplan_add_test(StateTimeProjectionTest spaces/StateTimeProjectionTest.cpp LIBS stplan::spaces)
 
 # ompl_ext
-stplan_add_test(RelativeMotionTest ompl_ext/RelativeMotionTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(ObstacleTrackTest ompl_ext/ObstacleTrackTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(WorkspaceBoundaryTest ompl_ext/WorkspaceBoundaryTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(WorldTest ompl_ext/WorldTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StateTimeMotionValidatorTest ompl_ext/StateTimeMotionValidatorTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(MovingObstacleGridTest ompl_ext/MovingObstacleGridTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(StateTimeValidityCheckerTest ompl_ext/StateTimeValidityCheckerTest.cpp LIBS stplan::ompl_ext)
-stplan_add_test(StaticObstaclesTest ompl_ext/StaticObstaclesTest.cpp LIBS stplan::ompl_ext)
 stplan_add_test(ArrivalTimeObjectiveTest ompl_ext/ArrivalTimeObjectiveTest.cpp LIBS stplan::ompl_ext)
 # StateTimeSetup's guard: checked with OMPL's planners and with stplan's own (which it leaves alone)
 stplan_add_test(StateTimeSetupTest ompl_ext/StateTimeSetupTest.cpp LIBS stplan::planners)

@@ -13,7 +13,7 @@
 
 #include "TextValues.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks
 {
@@ -33,7 +33,7 @@ class StagedFolder
 {
 public:
     /** Checks that `target` can become the output folder (creating its parent folders) and creates the staging
-        folder; throws stplan::InputError naming --out otherwise. */
+        folder; throws stplan::world::InputError naming --out otherwise. */
     explicit StagedFolder(std::string target)
         : target_(std::move(target)),
           staging_(withoutTrailingSlashes(target_) + ".partial-" + std::to_string(::getpid()))
@@ -41,15 +41,15 @@ public:
         namespace fs = std::filesystem;
         std::error_code error;
         if (fs::exists(fs::symlink_status(target_, error)) && !fs::is_directory(target_, error))
-            throw InputError("--out " + target_ + ": exists and is not a folder");
+            throw world::InputError("--out " + target_ + ": exists and is not a folder");
         const fs::path parent = fs::path(withoutTrailingSlashes(target_)).parent_path();
         if (!parent.empty() && (fs::create_directories(parent, error), error))
-            throw InputError("--out " + target_ + ": cannot create the folder " + parent.string());
+            throw world::InputError("--out " + target_ + ": cannot create the folder " + parent.string());
         fs::remove_all(staging_, error);
         if (!fs::create_directory(staging_, error) || error)
-            throw InputError("--out " + target_ + ": cannot create the folder " + staging_.string());
+            throw world::InputError("--out " + target_ + ": cannot create the folder " + staging_.string());
         if (fs::exists(target_, error) && ::access(target_.c_str(), W_OK | X_OK) != 0)
-            throw InputError("--out " + target_ + ": cannot write into the folder");
+            throw world::InputError("--out " + target_ + ": cannot write into the folder");
     }
 
     ~StagedFolder()
@@ -78,18 +78,18 @@ public:
         {
             fs::rename(staging_, target_, error);
             if (error)
-                throw InputError("--out " + target_ + ": cannot rename " + staging_.string() + " to it");
+                throw world::InputError("--out " + target_ + ": cannot rename " + staging_.string() + " to it");
             committed_ = true;
             return;
         }
         for (const auto &file : files_)
             if (fs::is_directory(fs::symlink_status(fs::path(target_) / file, error)))
-                throw InputError("--out " + target_ + ": cannot replace " + file + ", a folder");
+                throw world::InputError("--out " + target_ + ": cannot replace " + file + ", a folder");
         for (const auto &file : files_)
         {
             fs::rename(staging_ / file, fs::path(target_) / file, error);
             if (error)
-                throw InputError("--out " + target_ + ": cannot move " + file + " into it");
+                throw world::InputError("--out " + target_ + ": cannot move " + file + " into it");
         }
         fs::remove(staging_, error);
         committed_ = true;
@@ -107,7 +107,7 @@ std::ifstream openForReading(const std::string &directory, const std::string &fi
     const std::string path = (std::filesystem::path(directory) / file).string();
     std::ifstream stream(path);
     if (!stream)
-        throw InputError(path + ": cannot open (is " + directory + " a shard's output folder?)");
+        throw world::InputError(path + ": cannot open (is " + directory + " a shard's output folder?)");
     return stream;
 }
 
@@ -234,7 +234,7 @@ BatchInformation readInformation(const std::string &shard)
     std::string line;
     std::getline(info, line);
     if (line.rfind("parameter=", 0) != 0)
-        throw InputError(name + ":1: expected parameter=NAME");
+        throw world::InputError(name + ":1: expected parameter=NAME");
     BatchInformation information;
     information.parameter = line.substr(10);
     for (int lineNumber = 2; std::getline(info, line); ++lineNumber)
@@ -244,9 +244,9 @@ BatchInformation readInformation(const std::string &shard)
         information.settings += line + '\n';
     }
     if (information.trials < 1 || information.planners.empty() || information.values.empty())
-        throw InputError(name +
-                         ": does not say which batch it is (batch.trials, batch.planners, "
-                         "batch.setting.N lines; written by a stplan before issue 11?)");
+        throw world::InputError(name +
+                                ": does not say which batch it is (batch.trials, batch.planners, "
+                                "batch.setting.N lines; written by a stplan before issue 11?)");
     return information;
 }
 
@@ -261,8 +261,8 @@ void requireSameBatch(const std::string &first, const std::string &firstText, co
         const std::string a = i < firstLines.size() ? firstLines[i] : "(no line)";
         const std::string b = i < lines.size() ? lines[i] : "(no line)";
         if (a != b)
-            throw InputError("merge: " + shard + "/batch.info:" + std::to_string(i + 2) + ": " + b + " where " + first +
-                             "/batch.info has " + a + " (not shards of one batch)");
+            throw world::InputError("merge: " + shard + "/batch.info:" + std::to_string(i + 2) + ": " + b + " where " +
+                                    first + "/batch.info has " + a + " (not shards of one batch)");
     }
 }
 
@@ -281,14 +281,14 @@ void requireTrialOfBatch(const PlacedTrial &trial, const BatchInformation &infor
 {
     const std::string where = name + ":" + std::to_string(index + 2) + ": ";
     if (trial.setting >= information.values.size() || trial.planner >= information.planners.size())
-        throw InputError(where + "setting or planner index outside the batch");
+        throw world::InputError(where + "setting or planner index outside the batch");
     const auto &[value, scenario] = information.values[trial.setting];
     const TrialResult &r = trial.result;
     if (r.planner != information.planners[trial.planner] || r.scenario != scenario || r.sweepValue != value)
-        throw InputError(where + "planner, scenario or sweep value is not the batch's at that position");
+        throw world::InputError(where + "planner, scenario or sweep value is not the batch's at that position");
     if (r.trial < 0 || r.trial >= information.trials)
-        throw InputError(where + "trial " + std::to_string(r.trial) + " outside the batch's " +
-                         std::to_string(information.trials) + " trials");
+        throw world::InputError(where + "trial " + std::to_string(r.trial) + " outside the batch's " +
+                                std::to_string(information.trials) + " trials");
 }
 
 /** Every shard's trials in canonical order (by setting, planner, trial); throws if a trial is in two shards. */
@@ -311,8 +311,8 @@ std::vector<PlacedTrial> readTrials(const std::vector<std::string> &shards, cons
     std::sort(all.begin(), all.end(), [&key](const PlacedTrial &a, const PlacedTrial &b) { return key(a) < key(b); });
     for (std::size_t i = 1; i < all.size(); ++i)
         if (key(all[i]) == key(all[i - 1]))
-            throw InputError("merge: trial " + std::to_string(all[i].result.trial) + " of " + all[i].result.planner +
-                             " appears in two shards");
+            throw world::InputError("merge: trial " + std::to_string(all[i].result.trial) + " of " +
+                                    all[i].result.planner + " appears in two shards");
     return all;
 }
 
@@ -345,15 +345,15 @@ void readKeyedLines(const std::string &shard, const LineFile &file, const LineRa
     auto in = openForReading(shard, file.name);
     std::string line;
     if (!std::getline(in, line) || line != file.header)
-        throw InputError(shard + "/" + file.name + ":1: unexpected header");
+        throw world::InputError(shard + "/" + file.name + ":1: unexpected header");
     for (int lineNumber = 2; std::getline(in, line); ++lineNumber)
     {
         if (line.empty())
             continue;
         const auto fields = detail::splitFields(line, ',');
         if (fields.size() != file.fields)
-            throw InputError(shard + "/" + file.name + ":" + std::to_string(lineNumber) + ": expected " +
-                             std::to_string(file.fields) + " fields, found " + std::to_string(fields.size()));
+            throw world::InputError(shard + "/" + file.name + ":" + std::to_string(lineNumber) + ": expected " +
+                                    std::to_string(file.fields) + " fields, found " + std::to_string(fields.size()));
         const auto &rank = file.scene ? ranks.scene : ranks.trajectory;
         const auto it = rank.find(joinFields(fields, file.keyFields));
         lines.push_back({it == rank.end() ? 0 : it->second, order++, line});
@@ -412,7 +412,7 @@ std::string scenesText(const TrialBatch &batch, const std::vector<TrialJob> &job
         const EvalSetting &setting = batch.settings()[jobs[i].setting];
         if (static_cast<double>(jobs[i].trial) >= setting.options.recordedTrials || jobs[i].planner != 0)
             continue;
-        const ext::World world = setting.scenario.worldForTrial(results[i].seed);
+        const world::World world = setting.scenario.worldForTrial(results[i].seed);
         const auto &boundary = world.boundary();
         const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0);
         const double t0 = results[i].startTime;
@@ -460,7 +460,7 @@ std::vector<SummaryRow> BatchFiles::write(const std::string &directory, const st
 std::vector<SummaryRow> BatchFiles::merge(const std::vector<std::string> &shards, const std::string &directory)
 {
     if (shards.empty())
-        throw InputError("merge: needs at least one shard folder");
+        throw world::InputError("merge: needs at least one shard folder");
     StagedFolder folder(directory);
     const BatchInformation information = readInformation(shards.front());
     for (std::size_t i = 1; i < shards.size(); ++i)

@@ -16,12 +16,12 @@
 #include "ConfiguredPlanner.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/OptimizingPlanner.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks
 {
@@ -45,7 +45,7 @@ std::string oneToken(std::string text)
 void requirePositive(double value, const char *option)
 {
     if (!std::isfinite(value) || value <= 0.0)
-        throw InputError(std::string(option) + ": must be a positive number");
+        throw world::InputError(std::string(option) + ": must be a positive number");
 }
 
 void addExperimentParameters(ompl::tools::Benchmark &benchmark, const scenarios::Scenario &scenario,
@@ -85,7 +85,7 @@ void addSnapshotProperties(const ompl::base::PlannerPtr &planner, std::size_t sn
 constexpr double FIRST_SECOND = 1.0;
 
 void addPathProperties(const ext::StateTimeSetup &setup, const ext::StateTimeMotionValidator *validator,
-                       const ext::World &world, double t, ompl::tools::Benchmark::RunProperties &run)
+                       const world::World &world, double t, ompl::tools::Benchmark::RunProperties &run)
 {
     double length = 0.0;
     double clearance = std::numeric_limits<double>::infinity();
@@ -100,7 +100,7 @@ void addPathProperties(const ext::StateTimeSetup &setup, const ext::StateTimeMot
         std::set<int> seen;  // the obstacles the planner was given (predicted, or the oracle's true window)
         for (const auto &track : setup.getEnvironment()->obstacles().tracks())
             seen.insert(track.id());
-        ext::MovingObstacles seenTruth;
+        world::MovingObstacles seenTruth;
         for (const auto &track : truth.tracks())
             if (seen.count(track.id()) != 0)
                 seenTruth.add(track);
@@ -158,7 +158,7 @@ public:
     {
         std::ostringstream buffer;
         if (!saveResultsToStream(buffer))
-            throw Exception("bench: OMPL's Benchmark recorded no data");
+            throw world::Exception("bench: OMPL's Benchmark recorded no data");
         const std::string log = buffer.str();
         const std::size_t endOfLine = log.find('\n');
         return BenchmarkRunner::omplVersionLine() + log.substr(endOfLine == std::string::npos ? log.size() : endOfLine);
@@ -213,7 +213,7 @@ BenchmarkRunner::BenchmarkRunner(const scenarios::Scenario &scenario, const plan
     : scenario_(scenario), registry_(registry), options_(std::move(options))
 {
     if (options_.runs < 1)
-        throw InputError("--runs: must be at least 1");
+        throw world::InputError("--runs: must be at least 1");
     requirePositive(options_.timeLimit, "--time-limit");
     requirePositive(options_.memoryLimit, "memory limit");
     EvalOptionTable::checkRange("horizon", options_.horizon);
@@ -231,17 +231,17 @@ BenchmarkRunner::BenchmarkRunner(const scenarios::Scenario &scenario, const plan
     }
     for (const double t : snapshotTimes_)
         if (!(t >= 0.0 && t <= MAX_SNAPSHOT_TIME))
-            throw InputError("--at " + ompl::toString(t) + ": must be in [0, 1000000]");
+            throw world::InputError("--at " + ompl::toString(t) + ": must be in [0, 1000000]");
     for (const double t : snapshotTimes_)
         if (scenario_.world.groundTruth().clearance(scenario_.start, t) < 0.0)
-            throw InputError("--at " + ompl::toString(t) + ": not a time at which the start of scenario " +
-                             scenario_.name + " is clear");
+            throw world::InputError("--at " + ompl::toString(t) + ": not a time at which the start of scenario " +
+                                    scenario_.name + " is clear");
 }
 
 void BenchmarkRunner::check(const std::vector<std::string> &plannerNames) const
 {
     if (plannerNames.empty())
-        throw InputError("--planner: needs at least one name");
+        throw world::InputError("--planner: needs at least one name");
     const ext::StateTimeSetup setup(scenario_.world.boundary(), scenario_.limits);
     const auto si = setup.getSpaceInformation();
     // Parameters may belong to some of the planners only, but each must belong to one of them.
@@ -251,7 +251,8 @@ void BenchmarkRunner::check(const std::vector<std::string> &plannerNames) const
         for (const auto &plannerName : plannerNames)
             known = known || registry_.create(plannerName, si)->params().hasParam(name);
         if (!known)
-            throw InputError("--set planner." + name + "=" + value + ": none of the planners has such a parameter");
+            throw world::InputError("--set planner." + name + "=" + value +
+                                    ": none of the planners has such a parameter");
     }
     for (const auto &plannerName : plannerNames)
         detail::createConfiguredPlanner(registry_, plannerName, si, options_.plannerParameters,
@@ -275,7 +276,7 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
         planners.push_back(detail::createConfiguredPlanner(registry_, plannerName, si, options_.plannerParameters,
                                                            detail::UndeclaredParameter::SKIP));
 
-    const ext::ConstantVelocityPredictor predictor;
+    const world::ConstantVelocityPredictor predictor;
     const auto applySnapshot = [&](std::size_t k)
     {
         const double t = snapshotTimes_[k % snapshotTimes_.size()];

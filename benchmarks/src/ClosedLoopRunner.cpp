@@ -14,13 +14,13 @@
 #include "ConfiguredPlanner.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/benchmarks/FeasibilityCeiling.h"
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
-#include "stplan/ompl_ext/RelativeMotion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/SupportTrajectory.h"
 #include "stplan/planners/OptimizingPlanner.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
+#include "stplan/world/Exception.h"
+#include "stplan/world/RelativeMotion.h"
 
 namespace stplan::benchmarks
 {
@@ -62,7 +62,7 @@ struct PlanningCall
 class TrialLoop
 {
 public:
-    TrialLoop(const EvalOptions &options, const ext::World &world, const scenarios::Scenario &scenario,
+    TrialLoop(const EvalOptions &options, const world::World &world, const scenarios::Scenario &scenario,
               ext::StateTimeSetup &setup, ompl::base::PlannerPtr planner, TrialResult &result)
         : options_(options),
           world_(world),
@@ -105,9 +105,9 @@ public:
         the robot's current state. */
     void observe()
     {
-        ext::MovingObstacles believed = options_.oracle
-                                            ? world_.groundTruthWindow(t_, deadline_ + options_.horizon)
-                                            : predictor_.predict(world_.observe(t_, options_.controlPeriod));
+        world::MovingObstacles believed = options_.oracle
+                                              ? world_.groundTruthWindow(t_, deadline_ + options_.horizon)
+                                              : predictor_.predict(world_.observe(t_, options_.controlPeriod));
         if (options_.safetyMargin > 0.0)
             addSafetyMargin(believed);
         setup_.setObstacles(std::move(believed));
@@ -201,7 +201,7 @@ private:
     bool recorded() const { return static_cast<double>(result_.trial) < options_.recordedTrials; }
 
     /** The margin never puts the robot inside a disc it is outside of now: near obstacles get less. */
-    void addSafetyMargin(ext::MovingObstacles &believed) const
+    void addSafetyMargin(world::MovingObstacles &believed) const
     {
         for (auto &track : believed.tracks())
         {
@@ -238,7 +238,8 @@ private:
         const auto &truth = world_.groundTruth();
         const auto &staticObstacles = world_.staticObstacles();
         const auto &boundary = world_.boundary();
-        const double goalTau = ext::relative_motion::firstTimeWithin(position_ - goal_, v, dt, options_.goalTolerance);
+        const double goalTau =
+            world::relative_motion::firstTimeWithin(position_ - goal_, v, dt, options_.goalTolerance);
         const double contact = std::min(truth.firstContactTime(position_, t_, target.position, target.time),
                                         t_ + dt * staticObstacles.firstContactFraction(position_, target.position));
         const double outside = boundary.contains(target.position)
@@ -307,11 +308,11 @@ private:
     }
 
     const EvalOptions &options_;
-    const ext::World &world_;
+    const world::World &world_;
     ext::StateTimeSetup &setup_;
     const ompl::base::PlannerPtr planner_;
     const planners::OptimizingPlanner *const optimizing_;
-    const ext::ConstantVelocityPredictor predictor_{};
+    const world::ConstantVelocityPredictor predictor_{};
     const Eigen::Vector2d goal_;
     const double t0_;
     const double deadline_;
@@ -362,7 +363,7 @@ double ClosedLoopRunner::drawStartTime(std::uint64_t trialSeed) const
     return drawStartTime(trialSeed, scenario_.world);
 }
 
-double ClosedLoopRunner::drawStartTime(std::uint64_t trialSeed, const ext::World &world) const
+double ClosedLoopRunner::drawStartTime(std::uint64_t trialSeed, const world::World &world) const
 {
     std::uint64_t state = trialSeed;
     const double begin = scenario_.trialTimeBegin;
@@ -374,8 +375,8 @@ double ClosedLoopRunner::drawStartTime(std::uint64_t trialSeed, const ext::World
         if (truth.clearance(scenario_.start, t) >= 0.0)
             return t;
     }
-    throw InputError("scenario " + scenario_.name +
-                     ": no trial start time found with the start clear of every obstacle");
+    throw world::InputError("scenario " + scenario_.name +
+                            ": no trial start time found with the start clear of every obstacle");
 }
 
 ompl::base::PlannerPtr ClosedLoopRunner::makePlanner(const std::string &plannerName,
@@ -385,7 +386,7 @@ ompl::base::PlannerPtr ClosedLoopRunner::makePlanner(const std::string &plannerN
                                            detail::UndeclaredParameter::REJECT);
 }
 
-const ext::World &ClosedLoopRunner::worldOf(std::uint64_t trialSeed, std::optional<ext::World> *drawn) const
+const world::World &ClosedLoopRunner::worldOf(std::uint64_t trialSeed, std::optional<world::World> *drawn) const
 {
     if (!scenario_.trialWorld)
         return scenario_.world;
@@ -396,8 +397,8 @@ const ext::World &ClosedLoopRunner::worldOf(std::uint64_t trialSeed, std::option
 bool ClosedLoopRunner::isFeasible(int trial, std::uint64_t seed) const
 {
     const std::uint64_t trialSeed = ClosedLoopRunner::trialSeed(seed, trial);
-    std::optional<ext::World> drawnWorld;
-    const ext::World &world = worldOf(trialSeed, &drawnWorld);
+    std::optional<world::World> drawnWorld;
+    const world::World &world = worldOf(trialSeed, &drawnWorld);
     return FeasibilityCeiling(scenario_, options_).search(world, drawStartTime(trialSeed, world)).feasible;
 }
 
@@ -414,8 +415,8 @@ TrialResult ClosedLoopRunner::runTrial(const std::string &plannerName, int trial
     result.scenario = scenario_.name;
     result.trial = trial;
     result.seed = trialSeed(seed, trial);
-    std::optional<ext::World> drawnWorld;
-    const ext::World &world = worldOf(result.seed, &drawnWorld);
+    std::optional<world::World> drawnWorld;
+    const world::World &world = worldOf(result.seed, &drawnWorld);
     result.startTime = drawStartTime(result.seed, world);
 
     ext::StateTimeSetup::Options setupOptions;

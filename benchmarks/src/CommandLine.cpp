@@ -24,7 +24,7 @@
 #include "stplan/benchmarks/TrialBatch.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 #ifndef STPLAN_DATA_DIR
 #define STPLAN_DATA_DIR "data"
@@ -107,9 +107,9 @@ std::vector<std::string> splitList(const std::string &text, const std::string &o
     const std::vector<std::string> items = detail::splitFields(text, ',');
     for (const auto &item : items)
         if (item.empty())
-            throw InputError(option + " " + text + ": empty name in the list");
+            throw world::InputError(option + " " + text + ": empty name in the list");
     if (items.empty())
-        throw InputError(option + ": needs at least one name");
+        throw world::InputError(option + ": needs at least one name");
     return items;
 }
 
@@ -128,14 +128,14 @@ ParsedOptions parseOptions(const std::vector<std::string> &args, std::size_t fir
     {
         const std::string &name = args[i];
         if (allowed.count(name) == 0)
-            throw InputError(name + ": unknown option (see stplan --help)");
+            throw world::InputError(name + ": unknown option (see stplan --help)");
         if (i + 1 >= args.size())
-            throw InputError(name + ": needs a value");
+            throw world::InputError(name + ": needs a value");
         const std::string &value = args[++i];
         if (name == "--set")
             parsed.sets.push_back(value);
         else if (!parsed.single.emplace(name, value).second)
-            throw InputError(name + ": given twice");
+            throw world::InputError(name + ": given twice");
     }
     return parsed;
 }
@@ -144,7 +144,7 @@ std::string require(const ParsedOptions &parsed, const std::string &name)
 {
     const auto it = parsed.single.find(name);
     if (it == parsed.single.end())
-        throw InputError(name + ": missing (see stplan --help)");
+        throw world::InputError(name + ": missing (see stplan --help)");
     return it->second;
 }
 
@@ -170,7 +170,7 @@ void applySets(const std::vector<std::string> &sets, EvalOptions &eval, scenario
     {
         const auto equals = set.find('=');
         if (equals == std::string::npos || equals == 0)
-            throw InputError("--set " + set + ": expected key=value");
+            throw world::InputError("--set " + set + ": expected key=value");
         const std::string key = set.substr(0, equals);
         const std::string value = set.substr(equals + 1);
         if (!EvalOptionTable::set(key, value, eval))
@@ -182,7 +182,7 @@ int commandPlanners(const std::vector<std::string> &args)
 {
     const bool describe = args.size() == 2 && args[1] == "--describe";
     if (args.size() > 1 && !describe)
-        throw InputError(args[1] + ": unknown option (stplan planners [--describe])");
+        throw world::InputError(args[1] + ": unknown option (stplan planners [--describe])");
     const auto registry = planners::PlannerRegistry::withDefaults();
     for (const auto &name : registry.names())
         if (describe)
@@ -220,11 +220,11 @@ BatchArguments parseBatchArguments(const ParsedOptions &parsed)
     {
         const auto slash = shard->find('/');
         if (slash == std::string::npos)
-            throw InputError("--shard " + *shard + ": expected i/n, with 0 <= i < n");
+            throw world::InputError("--shard " + *shard + ": expected i/n, with 0 <= i < n");
         arguments.shard.count = static_cast<int>(parseInteger(shard->substr(slash + 1), "--shard", 1, MAX_SHARDS));
         arguments.shard.index = static_cast<int>(parseInteger(shard->substr(0, slash), "--shard", 0, MAX_SHARDS));
         if (arguments.shard.index >= arguments.shard.count)
-            throw InputError("--shard " + *shard + ": expected i/n, with 0 <= i < n");
+            throw world::InputError("--shard " + *shard + ": expected i/n, with 0 <= i < n");
     }
     return arguments;
 }
@@ -280,7 +280,7 @@ int commandSweep(const std::vector<std::string> &args)
     const std::string param = require(parsed, "--param");
     const auto equals = param.find('=');
     if (equals == std::string::npos || equals == 0 || equals + 1 == param.size())
-        throw InputError("--param " + param + ": expected NAME=V1,V2,...");
+        throw world::InputError("--param " + param + ": expected NAME=V1,V2,...");
     const std::string name = param.substr(0, equals);
     const auto values = splitList(param.substr(equals + 1), "--param");
     // "scenario" sweeps over scenarios; any other name is a --set key.
@@ -308,16 +308,16 @@ int commandMerge(const std::vector<std::string> &args)
         if (args[i] == "--out")
         {
             if (i + 1 >= args.size())
-                throw InputError("--out: needs a value");
+                throw world::InputError("--out: needs a value");
             out = args[++i];
         }
         else if (args[i].rfind("--", 0) == 0)
-            throw InputError(args[i] + ": unknown option (stplan merge --out DIR SHARD_DIR...)");
+            throw world::InputError(args[i] + ": unknown option (stplan merge --out DIR SHARD_DIR...)");
         else
             shards.push_back(args[i]);
     }
     if (out.empty())
-        throw InputError("--out: missing (stplan merge --out DIR SHARD_DIR...)");
+        throw world::InputError("--out: missing (stplan merge --out DIR SHARD_DIR...)");
     const auto rows = BatchFiles::merge(shards, out);
     EvalReport::printTable(std::cout, rows);
     std::cerr << "merge: wrote " << out << " from " << shards.size() << " shards\n";
@@ -338,7 +338,8 @@ BenchmarkOptions readBenchmarkOptions(const ParsedOptions &parsed, scenarios::Sc
 {
     for (const auto &row : EvalOptionTable::rows())
         if (row.closedLoopOnly && hasSet(parsed.sets, row.key))
-            throw InputError(std::string("--set ") + row.key + ": a closed-loop setting, not used by stplan bench");
+            throw world::InputError(std::string("--set ") + row.key +
+                                    ": a closed-loop setting, not used by stplan bench");
     BenchmarkOptions options;
     if (const auto *seed = findOption(parsed, "--seed"))
         options.seed = static_cast<std::uint64_t>(parseInteger(*seed, "--seed", 0, MAX_SEED));
@@ -359,7 +360,7 @@ BenchmarkOptions readBenchmarkOptions(const ParsedOptions &parsed, scenarios::Sc
     else if (hasSet(parsed.sets, "time_limit"))
         options.timeLimit = eval.timeLimit;
     if (!(options.timeLimit > 0.0))
-        throw InputError("--time-limit: must be a positive number of seconds");
+        throw world::InputError("--time-limit: must be a positive number of seconds");
     if (const auto *at = findOption(parsed, "--at"))
         for (const auto &time : splitList(*at, "--at"))
             options.snapshotTimes.push_back(parseNumberIn(time, "--at", 0.0, BenchmarkRunner::MAX_SNAPSHOT_TIME));
@@ -395,7 +396,7 @@ std::vector<BenchmarkSummaryRow> writeBenchmarkLog(const BenchmarkRunner &runner
     const std::string partial = out + ".tmp";
     const std::string option = "--out " + out;
     if (std::filesystem::is_directory(out))
-        throw InputError(option + ": is a folder, not a file");
+        throw world::InputError(option + ": is a folder, not a file");
     bool saved = false;
     try
     {
@@ -411,7 +412,7 @@ std::vector<BenchmarkSummaryRow> writeBenchmarkLog(const BenchmarkRunner &runner
         std::error_code error;
         std::filesystem::rename(partial, out, error);
         if (error)
-            throw InputError(option + ": cannot rename " + partial + " to it");
+            throw world::InputError(option + ": cannot rename " + partial + " to it");
         return rows;
     }
     catch (...)
@@ -483,22 +484,22 @@ int runCommandLine(const std::vector<std::string> &arguments)
             return commandMerge(arguments);
         if (command == "bench")
             return commandBench(arguments);
-        throw InputError(command + ": unknown command (planners, eval, sweep, merge, bench)");
+        throw world::InputError(command + ": unknown command (planners, eval, sweep, merge, bench)");
     }
     // The libraries name the setting or the unknown name; the tool adds how it was given: `--set KEY=VALUE`, and
     // `--KIND NAME` for a name of a kind (`--planner NAME`).
-    catch (const SettingError &e)
+    catch (const world::SettingError &e)
     {
         std::cerr << "stplan: --set " << e.setting() << ": " << e.problem() << '\n';
         return 2;
     }
-    catch (const UnknownNameError &e)
+    catch (const world::UnknownNameError &e)
     {
         std::cerr << "stplan: --" << e.kind() << " " << e.name() << ": unknown " << e.kind() << " (known: " << e.known()
                   << ")\n";
         return 2;
     }
-    catch (const InputError &e)
+    catch (const world::InputError &e)
     {
         std::cerr << "stplan: " << e.what() << '\n';
         return 2;

@@ -2,7 +2,7 @@
 
 #include <exception>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks::detail
 {
@@ -19,21 +19,21 @@ ompl::base::PlannerPtr createConfiguredPlanner(const planners::PlannerRegistry &
         if (!planner->params().hasParam(name))
         {
             if (undeclared == UndeclaredParameter::REJECT)
-                throw InputError(option + ": " + plannerName + " has no such parameter");
+                throw world::InputError(option + ": " + plannerName + " has no such parameter");
             continue;
         }
         try
         {
             if (!planner->params().setParam(name, value))
-                throw InputError(option + ": not a valid value");
+                throw world::InputError(option + ": not a valid value");
         }
-        catch (const InputError &)
+        catch (const world::InputError &)
         {
             throw;
         }
         catch (const std::exception &e)
         {
-            throw InputError(option + ": " + e.what());
+            throw world::InputError(option + ": " + e.what());
         }
     }
     return planner;

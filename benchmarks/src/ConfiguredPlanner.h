@@ -19,8 +19,8 @@ enum class UndeclaredParameter
 };
 
 /** \brief The named planner from the registry, with the parameters set by name through its declareParam table.
-    Throws stplan::InputError ("--set planner.NAME=VALUE: ...") for an unknown planner, a value the planner rejects,
-    and, with UndeclaredParameter::REJECT, a parameter it does not declare. */
+    Throws stplan::world::InputError ("--set planner.NAME=VALUE: ...") for an unknown planner, a value the planner
+   rejects, and, with UndeclaredParameter::REJECT, a parameter it does not declare. */
 ompl::base::PlannerPtr createConfiguredPlanner(const planners::PlannerRegistry &registry,
                                                const std::string &plannerName,
                                                const ompl::base::SpaceInformationPtr &si,

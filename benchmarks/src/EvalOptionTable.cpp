@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "TextValues.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks
 {
@@ -23,9 +23,9 @@ void requireInRange(const char *key, double value, const NumberField &field)
     if (std::isfinite(value) && value >= minimum && value <= field.maximum &&
         (!field.whole || std::floor(value) == value))
         return;
-    throw InputError(std::string("--set ") + key + ": must be a " + (field.whole ? "whole " : "") + "number in [" +
-                     detail::numberText(minimum) + ", " + detail::numberText(field.maximum) + "] " + field.unit +
-                     ", got " + detail::numberText(value));
+    throw world::InputError(std::string("--set ") + key + ": must be a " + (field.whole ? "whole " : "") +
+                            "number in [" + detail::numberText(minimum) + ", " + detail::numberText(field.maximum) +
+                            "] " + field.unit + ", got " + detail::numberText(value));
 }
 }  // namespace
 
@@ -54,7 +54,7 @@ bool EvalOptionTable::set(const std::string &key, const std::string &value, Eval
     if (key.rfind(PLANNER_PREFIX, 0) == 0)
     {
         if (key.size() == PLANNER_PREFIX.size())
-            throw InputError(option + ": needs a parameter name after planner.");
+            throw world::InputError(option + ": needs a parameter name after planner.");
         options.plannerParameters[key.substr(PLANNER_PREFIX.size())] = value;
         return true;
     }
@@ -83,8 +83,8 @@ void EvalOptionTable::check(const EvalOptions &options)
                 requireInRange(row.key, options.*(number->member), *number);
     const double periods = options.maxTime / options.controlPeriod;
     if (periods > MAX_CONTROL_PERIODS)
-        throw InputError("--set max_time: max_time / control_period is " + detail::numberText(periods) +
-                         " control periods per trial, more than " + detail::numberText(MAX_CONTROL_PERIODS));
+        throw world::InputError("--set max_time: max_time / control_period is " + detail::numberText(periods) +
+                                " control periods per trial, more than " + detail::numberText(MAX_CONTROL_PERIODS));
 }
 
 void EvalOptionTable::checkRange(const std::string &key, double value)
@@ -92,7 +92,7 @@ void EvalOptionTable::checkRange(const std::string &key, double value)
     for (const auto &row : rows())
         if (const auto *number = std::get_if<NumberField>(&row.field); number && key == row.key)
             return requireInRange(row.key, value, *number);
-    throw Exception("EvalOptionTable: " + key + " is not a numeric setting");
+    throw world::Exception("EvalOptionTable: " + key + " is not a numeric setting");
 }
 
 std::string EvalOptionTable::record(const EvalOptions &options)

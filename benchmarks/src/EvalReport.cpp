@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "TextValues.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks
 {
@@ -321,7 +321,7 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
     std::string line;
     const std::string ceilingHeader = std::string(DETAIL_HEADER) + ",feasible";
     if (!std::getline(in, line) || (line != DETAIL_HEADER && line != ceilingHeader))
-        throw InputError(name + ":1: not a runs_detail.csv (unexpected header)");
+        throw world::InputError(name + ":1: not a runs_detail.csv (unexpected header)");
     const bool ceiling = line == ceilingHeader;
     const std::size_t fieldCount = ceiling ? 19 : 18;
     std::vector<TrialResult> trials;
@@ -334,8 +334,8 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
         const auto fields = splitCsvLine(line);
         const std::string where = name + ":" + std::to_string(lineNumber) + ": ";
         if (fields.size() != fieldCount)
-            throw InputError(where + "expected " + std::to_string(fieldCount) + " fields, found " +
-                             std::to_string(fields.size()));
+            throw world::InputError(where + "expected " + std::to_string(fieldCount) + " fields, found " +
+                                    std::to_string(fields.size()));
         try
         {
             TrialResult r;
@@ -361,7 +361,7 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
             else if (outcome == "planner_failure")
                 r.outcome = Outcome::PLANNER_FAILURE;
             else
-                throw InputError(where + "unknown outcome " + outcome);
+                throw world::InputError(where + "unknown outcome " + outcome);
             r.timeCost = std::stod(fields[10]);
             r.pathLength = std::stod(fields[11]);
             r.minClearance = std::stod(fields[12]);
@@ -386,13 +386,13 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
                 positions->emplace_back(setting, planner);
             trials.push_back(std::move(r));
         }
-        catch (const InputError &)
+        catch (const world::InputError &)
         {
             throw;
         }
         catch (const std::exception &)
         {
-            throw InputError(where + "a field is not a number");
+            throw world::InputError(where + "a field is not a number");
         }
     }
     return trials;

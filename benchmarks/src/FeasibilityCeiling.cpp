@@ -20,7 +20,7 @@ FeasibilityCeiling::FeasibilityCeiling(const scenarios::Scenario &scenario, cons
 {
 }
 
-FeasibilityCeiling::Witness FeasibilityCeiling::search(const ext::World &world, double startTime) const
+FeasibilityCeiling::Witness FeasibilityCeiling::search(const world::World &world, double startTime) const
 {
     for (const double resolution : settings_.resolutions)
     {
@@ -31,7 +31,7 @@ FeasibilityCeiling::Witness FeasibilityCeiling::search(const ext::World &world, 
     return {};
 }
 
-FeasibilityCeiling::Witness FeasibilityCeiling::searchOnLattice(const ext::World &world, double startTime,
+FeasibilityCeiling::Witness FeasibilityCeiling::searchOnLattice(const world::World &world, double startTime,
                                                                 double resolution) const
 {
     ext::StateTimeSetup::Options setupOptions;

@@ -28,7 +28,6 @@
 #include <vector>
 
 #include "IndependentSegmentCheck.h"
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
@@ -36,8 +35,9 @@
 #include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks
 {
@@ -107,8 +107,8 @@ long long parseWhole(const std::string &option, const std::string &text, long lo
         used = 0;
     }
     if (used != text.size() || text.empty() || value < low || value > high)
-        throw InputError(option + ": must be a whole number in [" + std::to_string(low) + ", " + std::to_string(high) +
-                         "], got '" + text + "'");
+        throw world::InputError(option + ": must be a whole number in [" + std::to_string(low) + ", " +
+                                std::to_string(high) + "], got '" + text + "'");
     return value;
 }
 
@@ -125,7 +125,7 @@ std::uint64_t parseSeed(const std::string &option, const std::string &text)
         used = 0;
     }
     if (used != text.size() || text.empty() || text[0] == '-')
-        throw InputError(option + ": must be an unsigned 64-bit number, got '" + text + "'");
+        throw world::InputError(option + ": must be an unsigned 64-bit number, got '" + text + "'");
     return value;
 }
 
@@ -143,7 +143,7 @@ double parsePositive(const std::string &option, const std::string &text, double 
         used = 0;
     }
     if (used != text.size() || !std::isfinite(value) || value <= 0.0 || value > high)
-        throw InputError(option + ": must be a number in (0, " + std::to_string(high) + "], got '" + text + "'");
+        throw world::InputError(option + ": must be a number in (0, " + std::to_string(high) + "], got '" + text + "'");
     return value;
 }
 
@@ -169,7 +169,7 @@ ToolOptions parseOptions(const std::vector<std::string> &arguments)
             continue;
         }
         if (i + 1 >= arguments.size())
-            throw InputError(key + ": needs a value (or is unknown)\n" + USAGE);
+            throw world::InputError(key + ": needs a value (or is unknown)\n" + USAGE);
         const std::string &value = arguments[++i];
         if (key == "--scenario")
             options.scenario = value;
@@ -200,7 +200,7 @@ ToolOptions parseOptions(const std::vector<std::string> &arguments)
         else if (key == "--data")
             options.data = value;
         else
-            throw InputError(key + ": unknown option\n" + USAGE);
+            throw world::InputError(key + ": unknown option\n" + USAGE);
     }
     return options;
 }
@@ -233,8 +233,8 @@ struct Query
     Eigen::Vector2d start{0.0, 0.0};
     Eigen::Vector2d velocity{0.0, 0.0};
     Eigen::Vector2d goal{0.0, 0.0};
-    ext::MovingObstacles predicted;
-    ext::StaticObstacles polygons;
+    world::MovingObstacles predicted;
+    world::StaticObstacles polygons;
 };
 
 /** The least clearance of p to the static polygons, m (+inf without any). */
@@ -258,7 +258,7 @@ double clearanceAt(const Check &check, const Eigen::Vector2d &p, double t)
 }
 
 /** A uniformly random point of the workspace (rejection from its bounding box for a circle). */
-Eigen::Vector2d randomPoint(std::mt19937_64 &engine, const ext::WorkspaceBoundary &boundary)
+Eigen::Vector2d randomPoint(std::mt19937_64 &engine, const world::WorkspaceBoundary &boundary)
 {
     const Eigen::Vector2d lower = boundary.lowerCorner();
     const Eigen::Vector2d upper = boundary.upperCorner();
@@ -266,7 +266,7 @@ Eigen::Vector2d randomPoint(std::mt19937_64 &engine, const ext::WorkspaceBoundar
     {
         const Eigen::Vector2d p(lower.x() + uniform01(engine) * (upper.x() - lower.x()),
                                 lower.y() + uniform01(engine) * (upper.y() - lower.y()));
-        if (boundary.shape() == ext::WorkspaceBoundary::Shape::RECTANGLE ||
+        if (boundary.shape() == world::WorkspaceBoundary::Shape::RECTANGLE ||
             (p - boundary.center()).norm() <= boundary.radius())
             return p;
     }
@@ -280,15 +280,15 @@ Eigen::Vector2d randomPoint(std::mt19937_64 &engine, const ext::WorkspaceBoundar
 std::optional<Query> drawQuery(const scenarios::Scenario &scenario, std::uint64_t seed, double goalTolerance)
 {
     std::mt19937_64 engine(seed);
-    std::optional<ext::World> drawnWorld;
+    std::optional<world::World> drawnWorld;
     if (scenario.trialWorld)
         drawnWorld = scenario.trialWorld(seed);
-    const ext::World &world = drawnWorld ? *drawnWorld : scenario.world;
+    const world::World &world = drawnWorld ? *drawnWorld : scenario.world;
     Query query;
     query.seed = seed;
     const double end = std::max(scenario.trialTimeBegin, scenario.trialTimeEnd);
     query.time = scenario.trialTimeBegin + uniform01(engine) * (end - scenario.trialTimeBegin);
-    query.predicted = ext::ConstantVelocityPredictor().predict(world.observe(query.time, 0.1));
+    query.predicted = world::ConstantVelocityPredictor().predict(world.observe(query.time, 0.1));
     query.polygons = world.staticObstacles();
     const Check check(world.boundary(), scenario.limits.vMax, query.predicted, query.polygons, Check::Options());
     bool found = false;
@@ -645,7 +645,7 @@ void writeRejections(const std::string &path, const std::vector<Rejection> &reje
             << number(r.validatorClearance) << '\n';
     }
     if (!out.flush())
-        throw InputError("--rejections " + path + ": could not write");
+        throw world::InputError("--rejections " + path + ": could not write");
 }
 
 void writeSummary(const std::string &path, const std::vector<PlannerUnderTest> &planners, const ToolOptions &options)
@@ -659,7 +659,7 @@ void writeSummary(const std::string &path, const std::vector<PlannerUnderTest> &
             writeTallyRow(out, entry, "raw", entry.rawTally, options);
     }
     if (!out.flush())
-        throw InputError("--csv " + path + ": could not write");
+        throw world::InputError("--csv " + path + ": could not write");
 }
 
 int run(const ToolOptions &options)
@@ -719,7 +719,7 @@ int main(int argc, char **argv)
         return stplan::benchmarks::run(
             stplan::benchmarks::parseOptions(std::vector<std::string>(argv + 1, argv + argc)));
     }
-    catch (const stplan::InputError &e)
+    catch (const stplan::world::InputError &e)
     {
         std::cerr << "stplan_path_check: " << e.what() << "\n";
         return 2;

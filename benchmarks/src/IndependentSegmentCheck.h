@@ -7,9 +7,9 @@
 #include <limits>
 #include <vector>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
-#include "stplan/ompl_ext/StaticObstacles.h"
-#include "stplan/ompl_ext/WorkspaceBoundary.h"
+#include "stplan/world/MovingObstacles.h"
+#include "stplan/world/StaticObstacles.h"
+#include "stplan/world/WorkspaceBoundary.h"
 
 namespace stplan::benchmarks
 {
@@ -119,9 +119,9 @@ public:
         double margin{0.0};
     };
 
-    IndependentSegmentCheck(const ext::WorkspaceBoundary &boundary, double vMax, const ext::MovingObstacles &discs,
-                            const ext::StaticObstacles &polygons, const Options &options)
-        : circle_(boundary.shape() == ext::WorkspaceBoundary::Shape::CIRCLE),
+    IndependentSegmentCheck(const world::WorkspaceBoundary &boundary, double vMax, const world::MovingObstacles &discs,
+                            const world::StaticObstacles &polygons, const Options &options)
+        : circle_(boundary.shape() == world::WorkspaceBoundary::Shape::CIRCLE),
           lower_(boundary.lowerCorner()),
           upper_(boundary.upperCorner()),
           center_(boundary.center()),

@@ -1,8 +1,8 @@
 #include "stplan/benchmarks/ScenarioSnapshot.h"
 
 #include "stplan/benchmarks/ClosedLoopRunner.h"
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
 
 namespace stplan::benchmarks
 {
@@ -11,7 +11,7 @@ std::vector<ScenarioSnapshot> drawSnapshots(const scenarios::Scenario &scenario,
 {
     const planners::PlannerRegistry registry;
     const ClosedLoopRunner runner(scenario, registry, EvalOptions());
-    const ext::ConstantVelocityPredictor predictor;
+    const world::ConstantVelocityPredictor predictor;
     std::vector<ScenarioSnapshot> snapshots;
     snapshots.reserve(static_cast<std::size_t>(count));
     for (int i = 0; i < count; ++i)

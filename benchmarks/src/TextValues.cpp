@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks::detail
 {
@@ -18,7 +18,7 @@ double parseNumber(const std::string &text, const std::string &option)
     errno = 0;
     const double value = std::strtod(text.c_str(), &end);
     if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-        throw InputError(option + " " + text + ": not a finite number");
+        throw world::InputError(option + " " + text + ": not a finite number");
     return value;
 }
 
@@ -28,11 +28,11 @@ long long parseInteger(const std::string &text, const std::string &option, long 
     errno = 0;
     const long long value = std::strtoll(text.c_str(), &end, 10);
     if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-        throw InputError(option + " " + text + ": not a whole number");
+        throw world::InputError(option + " " + text + ": not a whole number");
     if (value < minimum)
-        throw InputError(option + " " + text + ": must be at least " + std::to_string(minimum));
+        throw world::InputError(option + " " + text + ": must be at least " + std::to_string(minimum));
     if (value > maximum)
-        throw InputError(option + " " + text + ": must be at most " + std::to_string(maximum));
+        throw world::InputError(option + " " + text + ": must be at most " + std::to_string(maximum));
     return value;
 }
 
@@ -40,8 +40,8 @@ double parseNumberIn(const std::string &text, const std::string &option, double 
 {
     const double value = parseNumber(text, option);
     if (value < minimum || value > maximum)
-        throw InputError(option + " " + text + ": must be in [" + numberText(minimum) + ", " + numberText(maximum) +
-                         "]");
+        throw world::InputError(option + " " + text + ": must be in [" + numberText(minimum) + ", " +
+                                numberText(maximum) + "]");
     return value;
 }
 
@@ -60,7 +60,7 @@ void writeTextFile(const std::string &path, const std::string &text, const std::
     const bool written = static_cast<bool>(out);
     out.close();
     if (!written || out.fail())
-        throw InputError(option + ": cannot write " + path);
+        throw world::InputError(option + ": cannot write " + path);
 }
 
 bool parseBool(const std::string &text, const std::string &option)
@@ -69,7 +69,7 @@ bool parseBool(const std::string &text, const std::string &option)
         return true;
     if (text == "false" || text == "0" || text == "no")
         return false;
-    throw InputError(option + " " + text + ": must be true or false");
+    throw world::InputError(option + " " + text + ": must be true or false");
 }
 
 std::vector<std::string> splitFields(const std::string &text, char separator)

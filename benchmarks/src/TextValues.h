@@ -5,14 +5,14 @@
 
 namespace stplan::benchmarks::detail
 {
-/** \brief The number `text` spells, finite; throws stplan::InputError "OPTION TEXT: not a finite number". */
+/** \brief The number `text` spells, finite; throws stplan::world::InputError "OPTION TEXT: not a finite number". */
 double parseNumber(const std::string &text, const std::string &option);
 
-/** \brief The whole number `text` spells, in [minimum, maximum]; throws stplan::InputError naming the option for
+/** \brief The whole number `text` spells, in [minimum, maximum]; throws stplan::world::InputError naming the option for
     anything else (no digits, trailing characters, a value out of range: nothing is cut to fit). */
 long long parseInteger(const std::string &text, const std::string &option, long long minimum, long long maximum);
 
-/** \brief The number `text` spells, in [minimum, maximum]; throws stplan::InputError naming the option and the
+/** \brief The number `text` spells, in [minimum, maximum]; throws stplan::world::InputError naming the option and the
     range otherwise. */
 double parseNumberIn(const std::string &text, const std::string &option, double minimum, double maximum);
 
@@ -21,10 +21,10 @@ double parseNumberIn(const std::string &text, const std::string &option, double 
 std::string numberText(double value);
 
 /** \brief Writes text to the file at path (replacing it) and checks every step: open, write, flush, close. Throws
-    stplan::InputError "OPTION: cannot write PATH" on any failure (a full disk, a folder in the way, ...). */
+    stplan::world::InputError "OPTION: cannot write PATH" on any failure (a full disk, a folder in the way, ...). */
 void writeTextFile(const std::string &path, const std::string &text, const std::string &option);
 
-/** \brief true for true/1/yes, false for false/0/no; throws stplan::InputError "OPTION TEXT: must be true or
+/** \brief true for true/1/yes, false for false/0/no; throws stplan::world::InputError "OPTION TEXT: must be true or
     false". */
 bool parseBool(const std::string &text, const std::string &option);
 

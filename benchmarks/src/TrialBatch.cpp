@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "stplan/benchmarks/ClosedLoopRunner.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks
 {
@@ -38,18 +38,19 @@ TrialBatch::TrialBatch(std::vector<EvalSetting> settings, std::vector<std::strin
     : settings_(std::move(settings)), planners_(std::move(planners)), trials_(trials), seed_(seed), registry_(registry)
 {
     if (settings_.empty() || planners_.empty() || trials_ < 1)
-        throw Exception("TrialBatch: needs at least one setting, one planner and one trial");
+        throw world::Exception("TrialBatch: needs at least one setting, one planner and one trial");
     const double trialCount = static_cast<double>(settings_.size()) * static_cast<double>(planners_.size()) * trials_;
     if (trialCount > MAX_TRIALS)
-        throw InputError("--trials " + std::to_string(trials_) + ": " + std::to_string(settings_.size()) +
-                         " settings x " + std::to_string(planners_.size()) + " planners x " + std::to_string(trials_) +
-                         " trials is more than " + std::to_string(MAX_TRIALS) + " trials in one batch");
+        throw world::InputError("--trials " + std::to_string(trials_) + ": " + std::to_string(settings_.size()) +
+                                " settings x " + std::to_string(planners_.size()) + " planners x " +
+                                std::to_string(trials_) + " trials is more than " + std::to_string(MAX_TRIALS) +
+                                " trials in one batch");
 }
 
 std::vector<TrialJob> TrialBatch::jobs(const Shard &shard) const
 {
     if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
-        throw InputError("--shard: the index must be in [0, count)");
+        throw world::InputError("--shard: the index must be in [0, count)");
     std::vector<TrialJob> jobs;
     std::size_t k = 0;
     for (std::size_t s = 0; s < settings_.size(); ++s)

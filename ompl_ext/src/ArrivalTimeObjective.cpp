@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::ext
 {
@@ -28,7 +28,7 @@ ArrivalTimeObjective::ArrivalTimeObjective(const ompl::base::SpaceInformationPtr
     : ompl::base::OptimizationObjective(si)
 {
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("ArrivalTimeObjective: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("ArrivalTimeObjective: the state space must be a stplan::spaces::StateTimeSpace");
     description_ = "Arrival time";
     setCostThreshold(identityCost());
     setCostToGoHeuristic([this](const ompl::base::State *state, const ompl::base::Goal *goal)

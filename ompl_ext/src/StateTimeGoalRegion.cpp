@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::ext
 {
@@ -18,9 +18,9 @@ StateTimeGoalRegion::StateTimeGoalRegion(const ompl::base::SpaceInformationPtr &
     : ompl::base::GoalSampleableRegion(si), goal_(goal), earliestTime_(-std::numeric_limits<double>::infinity())
 {
     if (!goal.allFinite() || !std::isfinite(threshold) || threshold < 0.0)
-        throw Exception("StateTimeGoalRegion: the goal must be finite and the threshold non-negative");
+        throw world::Exception("StateTimeGoalRegion: the goal must be finite and the threshold non-negative");
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("StateTimeGoalRegion: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("StateTimeGoalRegion: the state space must be a stplan::spaces::StateTimeSpace");
     setThreshold(threshold);
 }
 
@@ -51,7 +51,7 @@ unsigned int StateTimeGoalRegion::maxSampleCount() const
 void StateTimeGoalRegion::setMaxSampleCount(unsigned int count)
 {
     if (count < 1)
-        throw Exception("StateTimeGoalRegion: the goal sample count must be at least 1");
+        throw world::Exception("StateTimeGoalRegion: the goal sample count must be at least 1");
     maxSampleCount_ = count;
 }
 }  // namespace stplan::ext

@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::ext
 {
@@ -21,13 +21,13 @@ constexpr double SPEED_SLACK = 1e-9;
 }  // namespace
 
 StateTimeMotionValidator::StateTimeMotionValidator(const ompl::base::SpaceInformationPtr &si,
-                                                   DynamicEnvironmentPtr environment)
+                                                   world::DynamicEnvironmentPtr environment)
     : ompl::base::MotionValidator(si), environment_(std::move(environment))
 {
     if (!environment_)
-        throw Exception("StateTimeMotionValidator: no environment");
+        throw world::Exception("StateTimeMotionValidator: no environment");
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("StateTimeMotionValidator: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("StateTimeMotionValidator: the state space must be a stplan::spaces::StateTimeSpace");
 }
 
 bool StateTimeMotionValidator::isAdmissible(const ompl::base::State *s1, const ompl::base::State *s2) const

@@ -8,19 +8,19 @@
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/ompl_ext/ValidatedPlanner.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::ext
 {
 namespace
 {
-spaces::StateTimeSpacePtr makeSpace(const WorkspaceBoundary &boundary, const RobotLimits &limits,
+spaces::StateTimeSpacePtr makeSpace(const world::WorkspaceBoundary &boundary, const world::RobotLimits &limits,
                                     const StateTimeSetup::Options &options)
 {
     if (!std::isfinite(options.horizon) || options.horizon <= 0.0)
-        throw Exception("StateTimeSetup: the horizon must be positive");
+        throw world::Exception("StateTimeSetup: the horizon must be positive");
     if (!std::isfinite(options.goalTolerance) || options.goalTolerance < 0.0)
-        throw Exception("StateTimeSetup: the goal tolerance must not be negative");
+        throw world::Exception("StateTimeSetup: the goal tolerance must not be negative");
     spaces::StateTimeSpace::Options spaceOptions;
     spaceOptions.positionMin = boundary.lowerCorner();
     spaceOptions.positionMax = boundary.upperCorner();
@@ -31,10 +31,11 @@ spaces::StateTimeSpacePtr makeSpace(const WorkspaceBoundary &boundary, const Rob
 }
 }  // namespace
 
-StateTimeSetup::StateTimeSetup(const WorkspaceBoundary &boundary, const RobotLimits &limits, const Options &options)
+StateTimeSetup::StateTimeSetup(const world::WorkspaceBoundary &boundary, const world::RobotLimits &limits,
+                               const Options &options)
     : ompl::geometric::SimpleSetup(makeSpace(boundary, limits, options)),
       space_(std::static_pointer_cast<spaces::StateTimeSpace>(getStateSpace())),
-      environment_(std::make_shared<DynamicEnvironment>(boundary, MovingObstacles())),
+      environment_(std::make_shared<world::DynamicEnvironment>(boundary, world::MovingObstacles())),
       limits_(limits),
       options_(options)
 {
@@ -63,7 +64,7 @@ void StateTimeSetup::setup()
     ompl::geometric::SimpleSetup::setup();
 }
 
-void StateTimeSetup::setObstacles(MovingObstacles obstacles)
+void StateTimeSetup::setObstacles(world::MovingObstacles obstacles)
 {
     environment_->setObstacles(std::move(obstacles));
 }
@@ -72,7 +73,7 @@ void StateTimeSetup::setQuery(const Eigen::Vector2d &position, const Eigen::Vect
                               const Eigen::Vector2d &goal)
 {
     if (!position.allFinite() || !velocity.allFinite() || !std::isfinite(time) || !goal.allFinite())
-        throw Exception("StateTimeSetup: the query has a non-finite value");
+        throw world::Exception("StateTimeSetup: the query has a non-finite value");
     space_->setTimeBounds(time, time + options_.horizon);
     ompl::base::ScopedState<spaces::StateTimeSpace> start(space_);
     // The start's velocity annotates the motion that arrives there; clamp it to the bounds so that rounding in a

@@ -5,21 +5,21 @@
 #include <algorithm>
 #include <cmath>
 
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::ext
 {
 using spaces::StateTimeSpace;
 
 StateTimeValidityChecker::StateTimeValidityChecker(const ompl::base::SpaceInformationPtr &si,
-                                                   DynamicEnvironmentPtr environment)
+                                                   world::DynamicEnvironmentPtr environment)
     : ompl::base::StateValidityChecker(si), environment_(std::move(environment))
 {
     if (!environment_)
-        throw Exception("StateTimeValidityChecker: no environment");
+        throw world::Exception("StateTimeValidityChecker: no environment");
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("StateTimeValidityChecker: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("StateTimeValidityChecker: the state space must be a stplan::spaces::StateTimeSpace");
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 }
 

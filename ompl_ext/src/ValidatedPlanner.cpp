@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "stplan/ompl_ext/ArrivalTimeObjective.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::ext
 {
@@ -28,7 +28,7 @@ constexpr int MAX_BRANCH_CHECKS = 20000;
 std::string innerName(const ompl::base::PlannerPtr &inner)
 {
     if (!inner)
-        throw Exception("ValidatedPlanner: no inner planner");
+        throw world::Exception("ValidatedPlanner: no inner planner");
     return inner->getName();
 }
 }  // namespace
@@ -43,11 +43,11 @@ ValidatedPlanner::ValidatedPlanner(const ompl::base::SpaceInformationPtr &si, om
     : ompl::base::Planner(si, name), inner_(std::move(inner))
 {
     if (!inner_)
-        throw Exception("ValidatedPlanner: no inner planner");
+        throw world::Exception("ValidatedPlanner: no inner planner");
     if (inner_->getSpaceInformation() != si)
-        throw Exception("ValidatedPlanner: " + getName() + " must use the same SpaceInformation");
+        throw world::Exception("ValidatedPlanner: " + getName() + " must use the same SpaceInformation");
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("ValidatedPlanner: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("ValidatedPlanner: the state space must be a stplan::spaces::StateTimeSpace");
     specs_ = inner_->getSpecs();
     specs_.approximateSolutions = true;
     params_.include(inner_->params());
@@ -58,7 +58,7 @@ void ValidatedPlanner::hideProgressProperties(const std::vector<std::string> &na
 {
     for (const auto &name : names)
         if (plannerProgressProperties_.erase(name) == 0)
-            throw Exception("ValidatedPlanner: " + getName() + " has no progress property '" + name + "'");
+            throw world::Exception("ValidatedPlanner: " + getName() + " has no progress property '" + name + "'");
 }
 
 bool ValidatedPlanner::startsAtAStart(const ompl::base::State *state) const
@@ -122,6 +122,11 @@ ompl::base::PlannerStatus ValidatedPlanner::solve(const ompl::base::PlannerTermi
     {
         // OMPL 1.5.2's LazyPRM throws "Could not find solution path" when start and goal share a roadmap component
         // that only infinite-cost (backward-in-time) edges connect. A planning outcome, not an error.
+        OMPL_DEBUG("%s: %s", getName().c_str(), e.what());
+    }
+    catch (const world::Exception &e)
+    {
+        // stplan's errors were ompl::Exceptions before the world model left OMPL: still a failed query here.
         OMPL_DEBUG("%s: %s", getName().c_str(), e.what());
     }
     const std::vector<ompl::base::PlannerSolution> solutions = pdef_->getSolutions();

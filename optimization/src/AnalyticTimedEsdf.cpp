@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "stplan/ompl_ext/RelativeMotion.h"
-#include "stplan/ompl_ext/SegmentDistance.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
+#include "stplan/world/RelativeMotion.h"
+#include "stplan/world/SegmentDistance.h"
 
 namespace stplan::optimization
 {
@@ -47,7 +47,7 @@ struct Minimum
 };
 }  // namespace
 
-AnalyticTimedEsdf::AnalyticTimedEsdf(ext::MovingObstacles obstacles, ext::StaticObstacles staticObstacles,
+AnalyticTimedEsdf::AnalyticTimedEsdf(world::MovingObstacles obstacles, world::StaticObstacles staticObstacles,
                                      const Options &options)
     : obstacles_(std::move(obstacles)), staticObstacles_(std::move(staticObstacles)), options_(options)
 {
@@ -56,12 +56,12 @@ AnalyticTimedEsdf::AnalyticTimedEsdf(ext::MovingObstacles obstacles, ext::Static
 void AnalyticTimedEsdf::setSlices(const std::vector<double> &times, const std::vector<double> &durations)
 {
     if (times.size() != durations.size())
-        throw Exception("AnalyticTimedEsdf: one duration per slice time is needed");
+        throw world::Exception("AnalyticTimedEsdf: one duration per slice time is needed");
     for (std::size_t k = 0; k < times.size(); ++k)
     {
         if (!std::isfinite(times[k]) || !std::isfinite(durations[k]) || durations[k] < 0.0 ||
             (k > 0 && !(times[k] > times[k - 1])))
-            throw Exception("AnalyticTimedEsdf: slice times must be finite and increasing, durations >= 0");
+            throw world::Exception("AnalyticTimedEsdf: slice times must be finite and increasing, durations >= 0");
     }
     slices_.clear();
     slices_.reserve(times.size());
@@ -179,7 +179,7 @@ void AnalyticTimedEsdf::collectPieces(double t, double duration, std::vector<Pie
 {
     for (const auto &track : obstacles_.tracks())
         track.forEachMotion(t, t + duration,
-                            [&](const ext::LinearMotion &motion) { pieces->emplace_back(motion, track.radius()); });
+                            [&](const world::LinearMotion &motion) { pieces->emplace_back(motion, track.radius()); });
 }
 
 double AnalyticTimedEsdf::distance(const Eigen::Vector2d &p, double t, Eigen::Vector2d *gradient) const
@@ -252,7 +252,7 @@ double AnalyticTimedEsdf::staticSwept(const Eigen::Vector2d &p, const Eigen::Vec
         {
             const Eigen::Vector2d &a = vertices[i];
             const Eigen::Vector2d &b = vertices[(i + 1) % n];
-            const auto c = ext::segment_distance::closestPoints(p, end, a, b);
+            const auto c = world::segment_distance::closestPoints(p, end, a, b);
             if (c.distance < closest)
             {
                 closest = c.distance;
@@ -299,7 +299,7 @@ double AnalyticTimedEsdf::sweptDistanceBelow(const Eigen::Vector2d &p, const Eig
     const double robotHalf = 0.5 * v.norm() * duration;
     auto visit = [&](const Piece &piece)
     {
-        const ext::LinearMotion &m = piece.motion;
+        const world::LinearMotion &m = piece.motion;
         const Eigen::Vector2d &b0 = m.position;
         const Eigen::Vector2d &b1 = piece.end;
         // Exact pruning: no two points of the segments are closer than their midpoints minus both half-lengths (this
@@ -309,7 +309,7 @@ double AnalyticTimedEsdf::sweptDistanceBelow(const Eigen::Vector2d &p, const Eig
             return;
         if (segment)
         {
-            const auto c = ext::segment_distance::closestPoints(p, robotEnd, b0, b1);
+            const auto c = world::segment_distance::closestPoints(p, robotEnd, b0, b1);
             const double value = c.distance - piece.radius;
             if (value < best.value)
             {
@@ -327,7 +327,7 @@ double AnalyticTimedEsdf::sweptDistanceBelow(const Eigen::Vector2d &p, const Eig
             const double offsetTime = m.timeBegin - t;
             const Eigen::Vector2d r = p + v * offsetTime - m.position;
             const Eigen::Vector2d w = v - m.velocity;
-            const double tau = ext::relative_motion::closestApproachTime(r, w, m.timeEnd - m.timeBegin);
+            const double tau = world::relative_motion::closestApproachTime(r, w, m.timeEnd - m.timeBegin);
             const Eigen::Vector2d d = r + w * tau;
             const double norm = d.norm();
             const double value = norm - piece.radius;

@@ -4,17 +4,17 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::optimization
 {
 GpPrior::GpPrior(const Eigen::Matrix2d &qc) : qc_(qc)
 {
     if (!qc.allFinite() || std::abs(qc(0, 1) - qc(1, 0)) > 1e-12 * qc.cwiseAbs().maxCoeff())
-        throw Exception("GpPrior: Qc must be finite and symmetric");
+        throw world::Exception("GpPrior: Qc must be finite and symmetric");
     Eigen::LLT<Eigen::Matrix2d> llt(qc);
     if (llt.info() != Eigen::Success || !(qc(0, 0) > 0.0) || !(qc.determinant() > 0.0))
-        throw Exception("GpPrior: Qc must be positive definite");
+        throw world::Exception("GpPrior: Qc must be positive definite");
     qcInverse_ = qc.inverse();
 }
 

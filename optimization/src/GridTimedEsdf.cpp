@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::optimization
 {
@@ -71,7 +71,7 @@ std::vector<double> squaredDistanceTo(const std::vector<char> &site, bool siteVa
 }  // namespace
 
 GridTimedEsdf::GridTimedEsdf(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper,
-                             const ext::MovingObstacles &obstacles, const ext::StaticObstacles &staticObstacles,
+                             const world::MovingObstacles &obstacles, const world::StaticObstacles &staticObstacles,
                              std::vector<double> sliceTimes, const Options &options)
     : lower_(lower),
       resolution_(options.resolution),
@@ -79,19 +79,19 @@ GridTimedEsdf::GridTimedEsdf(const Eigen::Vector2d &lower, const Eigen::Vector2d
       sliceTimes_(std::move(sliceTimes))
 {
     if (!lower.allFinite() || !upper.allFinite() || !(upper.x() > lower.x()) || !(upper.y() > lower.y()))
-        throw Exception("GridTimedEsdf: the rectangle needs finite corners with upper > lower");
+        throw world::Exception("GridTimedEsdf: the rectangle needs finite corners with upper > lower");
     if (!std::isfinite(resolution_) || resolution_ <= 0.0)
-        throw Exception("GridTimedEsdf: the resolution must be positive");
+        throw world::Exception("GridTimedEsdf: the resolution must be positive");
     if (sweptSamples_ < 1)
-        throw Exception("GridTimedEsdf: sweptSamples must be at least 1");
+        throw world::Exception("GridTimedEsdf: sweptSamples must be at least 1");
     if (sliceTimes_.empty())
-        throw Exception("GridTimedEsdf: at least one slice time is needed");
+        throw world::Exception("GridTimedEsdf: at least one slice time is needed");
     for (std::size_t k = 0; k < sliceTimes_.size(); ++k)
         if (!std::isfinite(sliceTimes_[k]) || (k > 0 && !(sliceTimes_[k] > sliceTimes_[k - 1])))
-            throw Exception("GridTimedEsdf: slice times must be finite and increasing");
+            throw world::Exception("GridTimedEsdf: slice times must be finite and increasing");
     const Eigen::Vector2d extent = (upper - lower) / resolution_;
     if (extent.maxCoeff() > 1e5)
-        throw Exception("GridTimedEsdf: more than 1e5 cells per axis; use a coarser resolution");
+        throw world::Exception("GridTimedEsdf: more than 1e5 cells per axis; use a coarser resolution");
     columns_ = std::max(2, static_cast<int>(std::ceil(extent.x())));
     rows_ = std::max(2, static_cast<int>(std::ceil(extent.y())));
     const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::optimization
 {
@@ -49,7 +49,7 @@ SupportTrajectory SupportTrajectory::fromPath(const ompl::geometric::PathGeometr
                                               int slackSteps)
 {
     if (!(timeStep > 0.0) || slackSteps < 0)
-        throw Exception("SupportTrajectory: the time step must be positive and the slack steps >= 0");
+        throw world::Exception("SupportTrajectory: the time step must be positive and the slack steps >= 0");
     SupportTrajectory support;
     const std::size_t n = path.getStateCount();
     if (n == 0)

@@ -31,8 +31,8 @@
 #include "stplan/optimization/GridTimedEsdf.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::optimization
 {
@@ -226,7 +226,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> fieldRegion(const TrajectoryOptimize
 
 /** The GRID field over fieldRegion within the workspace's box. */
 GridTimedEsdf gridField(const TrajectoryOptimizer::Options &options, const SupportTrajectory &support,
-                        const ext::DynamicEnvironment &environment)
+                        const world::DynamicEnvironment &environment)
 {
     GridTimedEsdf::Options gridOptions;
     gridOptions.resolution = options.gridResolution;
@@ -240,7 +240,7 @@ GridTimedEsdf gridField(const TrajectoryOptimizer::Options &options, const Suppo
     GRID_PADDING of the states' box finds every obstacle its hinge can see (within eps of it), and with hundreds of
     obstacles the field's per-slice tables hold only these. */
 AnalyticTimedEsdf analyticField(const TrajectoryOptimizer::Options &options, const SupportTrajectory &support,
-                                const ext::DynamicEnvironment &environment)
+                                const world::DynamicEnvironment &environment)
 {
     AnalyticTimedEsdf::Options fieldOptions;
     fieldOptions.sweptQuery =
@@ -336,7 +336,7 @@ class MapProblem
 
 public:
     MapProblem(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query, double speedLimit,
-               const TimedEsdf &field, const ext::WorkspaceBoundary &boundary, const SupportTrajectory &support)
+               const TimedEsdf &field, const world::WorkspaceBoundary &boundary, const SupportTrajectory &support)
         : options_(options),
           holdExactly_(query.endCondition == TrajectoryOptimizer::EndCondition::HOLD_EXACTLY),
           speedLimit_(speedLimit),
@@ -509,7 +509,7 @@ private:
     const bool holdExactly_;
     const double speedLimit_;
     const TimedEsdf &field_;
-    const ext::WorkspaceBoundary &boundary_;
+    const world::WorkspaceBoundary &boundary_;
     /** The signed distances of the first and last support positions to the border, m. */
     const double startClearance_;
     const double endClearance_;
@@ -557,7 +557,7 @@ void unpackAndValidate(const TrajectoryOptimizer::Options &options, const Trajec
 /** Builds the MAP problem on the support states, solves it, and unpacks and re-validates the result, for any
     field. */
 Summary optimizeSupport(const TrajectoryOptimizer::Options &options, const TrajectoryOptimizer::Query &query,
-                        SupportTrajectory support, const TimedEsdf &field, const ext::WorkspaceBoundary &boundary,
+                        SupportTrajectory support, const TimedEsdf &field, const world::WorkspaceBoundary &boundary,
                         const ompl::base::PlannerTerminationCondition &ptc, ompl::geometric::PathGeometric *output,
                         Clock::time_point begin)
 {
@@ -679,12 +679,12 @@ TrajectoryOptimizer::TrajectoryOptimizer(const Options &options) : options_(opti
 {
     std::string error;
     if (!options_.isValid(&error))
-        throw Exception(error);
+        throw world::Exception(error);
 }
 
 TrajectoryOptimizer::TrajectoryOptimizer() : TrajectoryOptimizer(Options()) {}
 
-Summary TrajectoryOptimizer::optimize(const Query &query, const ext::DynamicEnvironment &environment,
+Summary TrajectoryOptimizer::optimize(const Query &query, const world::DynamicEnvironment &environment,
                                       const ompl::base::PlannerTerminationCondition &ptc,
                                       ompl::geometric::PathGeometric *output) const
 {
@@ -704,7 +704,7 @@ Summary TrajectoryOptimizer::optimize(const Query &query, const ext::DynamicEnvi
 }
 
 Summary TrajectoryOptimizer::optimize(const Query &query, const TimedEsdf &field,
-                                      const ext::WorkspaceBoundary &boundary,
+                                      const world::WorkspaceBoundary &boundary,
                                       const ompl::base::PlannerTerminationCondition &ptc,
                                       ompl::geometric::PathGeometric *output) const
 {

@@ -10,8 +10,8 @@
 #include "PolicyRollout.h"
 #include "TimedTriangleGraph.h"
 #include "VelocitySelection.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -24,13 +24,13 @@ constexpr double INF = std::numeric_limits<double>::infinity();
 constexpr double OPENING_SCAN_STEP = 0.05;
 
 /** The parameter interval [s0, s1] of the segment a + s (b - a), s in [0, 1], inside the convex workspace. */
-bool insideInterval(const ext::WorkspaceBoundary &boundary, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+bool insideInterval(const world::WorkspaceBoundary &boundary, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
                     double *s0, double *s1)
 {
     const Eigen::Vector2d d = b - a;
     double lo = 0.0;
     double hi = 1.0;
-    if (boundary.shape() == ext::WorkspaceBoundary::Shape::CIRCLE)
+    if (boundary.shape() == world::WorkspaceBoundary::Shape::CIRCLE)
     {
         const Eigen::Vector2d f = a - boundary.center();
         const double qa = d.squaredNorm();
@@ -92,7 +92,7 @@ struct GateEnd
 class ChannelSearch
 {
 public:
-    ChannelSearch(const ext::DynamicEnvironment &environment, double t0, double margin, double maxWait, double vMax,
+    ChannelSearch(const world::DynamicEnvironment &environment, double t0, double margin, double maxWait, double vMax,
                   double horizon)
         : environment_(environment),
           graph_(environment.obstacles(), environment.boundary(), t0, 0.1, 1),
@@ -190,7 +190,7 @@ private:
             e.radius = track.radius();
             bool first = true;
             track.forEachMotion(t0_, t0_ + 0.1,
-                                [&](const ext::LinearMotion &motion)
+                                [&](const world::LinearMotion &motion)
                                 {
                                     if (first)
                                         e.velocity = motion.velocity;
@@ -285,7 +285,7 @@ private:
         return true;
     }
 
-    const ext::DynamicEnvironment &environment_;
+    const world::DynamicEnvironment &environment_;
     detail::TimedTriangleGraph graph_;
     const detail::TriangleSlice &slice_;
     double t0_;
@@ -302,7 +302,7 @@ private:
 class ChannelFollower
 {
 public:
-    ChannelFollower(const ext::DynamicEnvironment &environment,
+    ChannelFollower(const world::DynamicEnvironment &environment,
                     std::vector<DynamicChannelPlanner::ChannelWaypoint> channel, const Eigen::Vector2d &target,
                     double margin, const detail::VelocitySelection::Options &options)
         : environment_(environment), channel_(std::move(channel)), target_(target), margin_(margin), options_(options)
@@ -346,7 +346,7 @@ private:
                                                        : detail::PolicyRollout::fastestToward(p, c, vMax, duration);
     }
 
-    const ext::DynamicEnvironment &environment_;
+    const world::DynamicEnvironment &environment_;
     std::vector<DynamicChannelPlanner::ChannelWaypoint> channel_;
     Eigen::Vector2d target_;
     double margin_;
@@ -399,21 +399,21 @@ DynamicChannelPlanner::DynamicChannelPlanner(const ompl::base::SpaceInformationP
 void DynamicChannelPlanner::setGateMargin(double margin)
 {
     if (!(margin >= 0.0 && margin <= 1.0))
-        throw Exception("DC: gate_margin must be in [0, 1] m");
+        throw world::Exception("DC: gate_margin must be in [0, 1] m");
     gateMargin_ = margin;
 }
 
 void DynamicChannelPlanner::setMaxWait(double wait)
 {
     if (!(wait >= 0.0 && wait <= 10.0))
-        throw Exception("DC: max_wait must be in [0, 10] s");
+        throw world::Exception("DC: max_wait must be in [0, 10] s");
     maxWait_ = wait;
 }
 
 void DynamicChannelPlanner::setLocalHorizon(double horizon)
 {
     if (!(horizon >= 0.1 && horizon <= 10.0))
-        throw Exception("DC: local_horizon must be in [0.1, 10] s");
+        throw world::Exception("DC: local_horizon must be in [0.1, 10] s");
     localHorizon_ = horizon;
 }
 
@@ -426,7 +426,7 @@ void DynamicChannelPlanner::clear()
 
 PolicyPlanner::Policy DynamicChannelPlanner::makePolicy(const PlanningQuery &query)
 {
-    const ext::DynamicEnvironment &environment = *query.checker->getEnvironment();
+    const world::DynamicEnvironment &environment = *query.checker->getEnvironment();
     const auto *space = si_->getStateSpace()->as<StateTimeSpace>();
     const double vMax = space->getVMax();
     const auto *start = query.start->as<StateTimeSpace::StateType>();

@@ -13,8 +13,8 @@
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
 #include "stplan/planners/PlanningQuery.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -64,11 +64,11 @@ OptimizingPlanner::OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, 
     : ompl::base::Planner(si, name), inner_(std::move(inner)), optimizer_(options)
 {
     if (!inner_)
-        throw Exception(name + ": no inner planner");
+        throw world::Exception(name + ": no inner planner");
     if (inner_->getSpaceInformation() != si)
-        throw Exception(name + ": the inner planner must use the same SpaceInformation");
+        throw world::Exception(name + ": the inner planner must use the same SpaceInformation");
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception(name + ": the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception(name + ": the state space must be a stplan::spaces::StateTimeSpace");
     // The back end falls back to the inner path when its own result is not valid, so that path must be valid.
     if (!ext::isSelfValidating(inner_))
         inner_ = std::make_shared<ext::ValidatedPlanner>(si, inner_);
@@ -117,7 +117,7 @@ void OptimizingPlanner::updateOptions(Setter &&setter)
     setter(options);
     std::string error;
     if (!options.isValid(&error))
-        throw Exception(getName() + ": " + error);
+        throw world::Exception(getName() + ": " + error);
     optimizer_ = TrajectoryOptimizer(options);
 }
 
@@ -137,7 +137,7 @@ void OptimizingPlanner::setOptimizerOptions(const TrajectoryOptimizer::Options &
 void OptimizingPlanner::setSweptQuery(const std::string &query)
 {
     if (query != "segment" && query != "synchronized")
-        throw Exception(getName() + ": tesdf_swept must be segment or synchronized, got '" + query + "'");
+        throw world::Exception(getName() + ": tesdf_swept must be segment or synchronized, got '" + query + "'");
     updateOptions([&](TrajectoryOptimizer::Options &o) { o.sweptSegment = query == "segment"; });
 }
 
@@ -149,7 +149,7 @@ std::string OptimizingPlanner::getSweptQuery() const
 void OptimizingPlanner::setSweptMotion(const std::string &motion)
 {
     if (motion != "velocity" && motion != "chord")
-        throw Exception(getName() + ": tesdf_swept_motion must be velocity or chord, got '" + motion + "'");
+        throw world::Exception(getName() + ": tesdf_swept_motion must be velocity or chord, got '" + motion + "'");
     updateOptions([&](TrajectoryOptimizer::Options &o) { o.sweptChord = motion == "chord"; });
 }
 
@@ -161,7 +161,7 @@ std::string OptimizingPlanner::getSweptMotion() const
 void OptimizingPlanner::setField(const std::string &field)
 {
     if (field != "analytic" && field != "grid")
-        throw Exception(getName() + ": tesdf_field must be analytic or grid, got '" + field + "'");
+        throw world::Exception(getName() + ": tesdf_field must be analytic or grid, got '" + field + "'");
     updateOptions(
         [&](TrajectoryOptimizer::Options &o)
         { o.field = field == "grid" ? TrajectoryOptimizer::Field::GRID : TrajectoryOptimizer::Field::ANALYTIC; });
@@ -175,7 +175,7 @@ std::string OptimizingPlanner::getField() const
 void OptimizingPlanner::setSolver(const std::string &solver)
 {
     if (solver != "chain" && solver != "ceres")
-        throw Exception(getName() + ": tesdf_solver must be chain or ceres, got '" + solver + "'");
+        throw world::Exception(getName() + ": tesdf_solver must be chain or ceres, got '" + solver + "'");
     updateOptions(
         [&](TrajectoryOptimizer::Options &o)
         { o.solver = solver == "ceres" ? TrajectoryOptimizer::Solver::CERES : TrajectoryOptimizer::Solver::CHAIN; });

@@ -11,7 +11,7 @@
 #include "stplan/planners/StraightLinePlanner.h"
 #include "stplan/planners/VelocityObstaclePlanner.h"
 #include "stplan/planners/WaitAndGoPlanner.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -81,9 +81,9 @@ void PlannerRegistry::addOptimizedVariants()
 void PlannerRegistry::add(const std::string &name, Allocator allocator, const std::string &description)
 {
     if (name.empty() || !allocator)
-        throw Exception("PlannerRegistry: a planner needs a name and an allocator");
+        throw world::Exception("PlannerRegistry: a planner needs a name and an allocator");
     if (contains(name))
-        throw Exception("PlannerRegistry: the name " + name + " is already registered");
+        throw world::Exception("PlannerRegistry: the name " + name + " is already registered");
     order_.push_back(name);
     entries_.emplace(name, Entry{std::move(allocator), description});
 }
@@ -97,7 +97,7 @@ ompl::base::PlannerPtr PlannerRegistry::create(const std::string &name, const om
 {
     const auto it = entries_.find(name);
     if (it == entries_.end())
-        throw UnknownNameError("planner", name, order_);
+        throw world::UnknownNameError("planner", name, order_);
     return it->second.allocator(si);
 }
 
@@ -110,7 +110,7 @@ const std::string &PlannerRegistry::description(const std::string &name) const
 {
     const auto it = entries_.find(name);
     if (it == entries_.end())
-        throw UnknownNameError("planner", name, order_);
+        throw world::UnknownNameError("planner", name, order_);
     return it->second.description;
 }
 }  // namespace stplan::planners

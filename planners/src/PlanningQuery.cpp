@@ -2,7 +2,7 @@
 
 #include <ompl/util/Console.h>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -46,7 +46,8 @@ const ext::StateTimeValidityChecker &PlanningQuery::requireChecker(const ompl::b
     const auto *checker = dynamic_cast<const ext::StateTimeValidityChecker *>(
         planner.getSpaceInformation()->getStateValidityChecker().get());
     if (checker == nullptr)
-        throw Exception(planner.getName() + ": the validity checker must be a stplan::ext::StateTimeValidityChecker");
+        throw world::Exception(planner.getName() +
+                               ": the validity checker must be a stplan::ext::StateTimeValidityChecker");
     return *checker;
 }
 }  // namespace stplan::planners

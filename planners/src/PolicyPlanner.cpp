@@ -3,8 +3,8 @@
 #include <ompl/base/PlannerData.h>
 
 #include "PolicyRollout.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -14,7 +14,7 @@ PolicyPlanner::PolicyPlanner(const ompl::base::SpaceInformationPtr &si, const st
     : ompl::base::Planner(si, name)
 {
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception(name + ": the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception(name + ": the state space must be a stplan::spaces::StateTimeSpace");
     specs_.approximateSolutions = true;
     specs_.directed = true;
     declareParam<double>("control_period", this, &PolicyPlanner::setControlPeriod, &PolicyPlanner::getControlPeriod,
@@ -24,7 +24,7 @@ PolicyPlanner::PolicyPlanner(const ompl::base::SpaceInformationPtr &si, const st
 void PolicyPlanner::setControlPeriod(double period)
 {
     if (!(period > 0.0 && period <= 1.0))
-        throw Exception(getName() + ": control_period must be in (0, 1] s");
+        throw world::Exception(getName() + ": control_period must be in (0, 1] s");
     controlPeriod_ = period;
 }
 

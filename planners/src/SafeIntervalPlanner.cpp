@@ -15,11 +15,11 @@
 
 #include "SearchTreeData.h"
 #include "StraightMotionCheck.h"
-#include "stplan/ompl_ext/DynamicEnvironment.h"
 #include "stplan/planners/PlanningQuery.h"
 #include "stplan/planners/SafeIntervals.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/DynamicEnvironment.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -126,7 +126,7 @@ struct SafeIntervalPlanner::Search
 SafeIntervalPlanner::SafeIntervalPlanner(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "SIPP")
 {
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("SIPP: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("SIPP: the state space must be a stplan::spaces::StateTimeSpace");
     specs_.approximateSolutions = true;
     specs_.directed = true;
     declareParam<double>("resolution", this, &SafeIntervalPlanner::setResolution, &SafeIntervalPlanner::getResolution,
@@ -148,35 +148,35 @@ SafeIntervalPlanner::~SafeIntervalPlanner() = default;
 void SafeIntervalPlanner::setResolution(double resolution)
 {
     if (!(resolution >= 0.01 && resolution <= 1.0))
-        throw Exception("SIPP: resolution must be in [0.01, 1] m");
+        throw world::Exception("SIPP: resolution must be in [0.01, 1] m");
     resolution_ = resolution;
 }
 
 void SafeIntervalPlanner::setConnectivity(int connectivity)
 {
     if (connectivity != 4 && connectivity != 8 && connectivity != 16)
-        throw Exception("SIPP: connectivity must be 4, 8 or 16");
+        throw world::Exception("SIPP: connectivity must be 4, 8 or 16");
     connectivity_ = connectivity;
 }
 
 void SafeIntervalPlanner::setHorizon(double horizon)
 {
     if (!(horizon >= 0.0 && horizon <= 3600.0))
-        throw Exception("SIPP: horizon must be in [0, 3600] s");
+        throw world::Exception("SIPP: horizon must be in [0, 3600] s");
     horizon_ = horizon;
 }
 
 void SafeIntervalPlanner::setDepartureStep(double step)
 {
     if (!(step >= 0.001 && step <= 1.0))
-        throw Exception("SIPP: departure_step must be in [0.001, 1] s");
+        throw world::Exception("SIPP: departure_step must be in [0.001, 1] s");
     departureStep_ = step;
 }
 
 void SafeIntervalPlanner::setHeuristicWeight(double weight)
 {
     if (!(weight >= 1.0 && weight <= 5.0))
-        throw Exception("SIPP: heuristic_weight must be in [1, 5]");
+        throw world::Exception("SIPP: heuristic_weight must be in [1, 5]");
     heuristicWeight_ = weight;
 }
 
@@ -184,7 +184,7 @@ void SafeIntervalPlanner::setGoalReach(const std::string &reach)
 {
     const auto it = std::find(GOAL_REACHES.begin(), GOAL_REACHES.end(), reach);
     if (it == GOAL_REACHES.end())
-        throw Exception("SIPP: goal_reach must be \"point\" or \"disc\", not \"" + reach + "\"");
+        throw world::Exception("SIPP: goal_reach must be \"point\" or \"disc\", not \"" + reach + "\"");
     goalReachDisc_ = it != GOAL_REACHES.begin();
 }
 
@@ -227,7 +227,7 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
     if (query.status != ompl::base::PlannerStatus::UNKNOWN)
         return query.status;
 
-    const ext::DynamicEnvironment &environment = *query.checker->getEnvironment();
+    const world::DynamicEnvironment &environment = *query.checker->getEnvironment();
     const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
     const auto *start = query.start->as<StateTimeSpace::StateType>();
     const Eigen::Vector2d origin = start->position();

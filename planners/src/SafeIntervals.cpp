@@ -6,7 +6,7 @@
 
 namespace stplan::planners
 {
-std::vector<TimeInterval> safeIntervals(const ext::MovingObstacles &obstacles, const Eigen::Vector2d &p,
+std::vector<TimeInterval> safeIntervals(const world::MovingObstacles &obstacles, const Eigen::Vector2d &p,
                                         double timeBegin, double timeEnd)
 {
     constexpr double INF = std::numeric_limits<double>::infinity();
@@ -17,7 +17,7 @@ std::vector<TimeInterval> safeIntervals(const ext::MovingObstacles &obstacles, c
     {
         const double r2 = track.radius() * track.radius();
         track.forEachMotion(timeBegin, timeEnd,
-                            [&](const ext::LinearMotion &piece)
+                            [&](const world::LinearMotion &piece)
                             {
                                 const Eigen::Vector2d d = p - piece.position;
                                 const double length = piece.timeEnd - piece.timeBegin;

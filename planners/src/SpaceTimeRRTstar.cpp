@@ -18,8 +18,8 @@
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/planners/PlanningQuery.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -81,7 +81,7 @@ struct SpaceTimeRRTstar::Search
 SpaceTimeRRTstar::SpaceTimeRRTstar(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "STRRTstar")
 {
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("STRRTstar: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("STRRTstar: the state space must be a stplan::spaces::StateTimeSpace");
     specs_.approximateSolutions = true;
     specs_.optimizingPaths = true;
     specs_.directed = true;
@@ -99,28 +99,28 @@ SpaceTimeRRTstar::~SpaceTimeRRTstar() = default;
 void SpaceTimeRRTstar::setRange(double range)
 {
     if (!(range >= 0.05 && range <= 1000.0))
-        throw Exception("STRRTstar: range must be in [0.05, 1000] m");
+        throw world::Exception("STRRTstar: range must be in [0.05, 1000] m");
     range_ = range;
 }
 
 void SpaceTimeRRTstar::setBatchSize(int size)
 {
     if (size < 1 || size > 1000000)
-        throw Exception("STRRTstar: batch_size must be in [1, 1000000]");
+        throw world::Exception("STRRTstar: batch_size must be in [1, 1000000]");
     batchSize_ = size;
 }
 
 void SpaceTimeRRTstar::setTimeBoundFactor(double factor)
 {
     if (!(factor > 1.0 && factor <= 100.0))
-        throw Exception("STRRTstar: time_bound_factor must be in (1, 100]");
+        throw world::Exception("STRRTstar: time_bound_factor must be in (1, 100]");
     timeBoundFactor_ = factor;
 }
 
 void SpaceTimeRRTstar::setInitialTimeBoundFactor(double factor)
 {
     if (!(factor >= 1.0 && factor <= 100.0))
-        throw Exception("STRRTstar: initial_time_bound_factor must be in [1, 100]");
+        throw world::Exception("STRRTstar: initial_time_bound_factor must be in [1, 100]");
     initialTimeBoundFactor_ = factor;
 }
 

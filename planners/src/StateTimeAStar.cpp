@@ -17,8 +17,8 @@
 #include "TimedTriangleGraph.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/planners/PlanningQuery.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -143,7 +143,8 @@ const Choices<PlacementScore, 2> PLACEMENT_SCORES{
 /** goal_reach: whether GoalReached may aim at the goal disc. */
 const Choices<bool, 2> GOAL_REACHES{{{"point", false}, {"disc", true}}};
 
-/** The value text names among choices; throws stplan::Exception "ST-FE: PARAMETER must be A, B or C, not TEXT". */
+/** The value text names among choices; throws stplan::world::Exception "ST-FE: PARAMETER must be A, B or C, not TEXT".
+ */
 template <typename T, std::size_t N>
 T parseChoice(const char *parameter, const std::string &text, const Choices<T, N> &choices)
 {
@@ -154,7 +155,7 @@ T parseChoice(const char *parameter, const std::string &text, const Choices<T, N
             return choices[i].second;
         names += (i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + std::string(choices[i].first);
     }
-    throw Exception(std::string("ST-FE: ") + parameter + " must be " + names + ", not " + text);
+    throw world::Exception(std::string("ST-FE: ") + parameter + " must be " + names + ", not " + text);
 }
 
 /** The name of value among choices. */
@@ -209,7 +210,7 @@ public:
         int last() const { return reached >= 0 ? reached : (horizonNode >= 0 ? horizonNode : nearest); }
     };
 
-    TimedGraphAStar(const ompl::base::SpaceInformationPtr &si, const ext::DynamicEnvironment &environment,
+    TimedGraphAStar(const ompl::base::SpaceInformationPtr &si, const world::DynamicEnvironment &environment,
                     const SearchSettings &settings, const StateTimeSpace::StateType &start, const Eigen::Vector2d &goal,
                     std::vector<Primitive> primitives, std::vector<Node> *nodes, const detail::SliceArchive *archive)
         : si_(si),
@@ -638,7 +639,7 @@ private:
     }
 
     const ompl::base::SpaceInformationPtr si_;
-    const ext::DynamicEnvironment &environment_;
+    const world::DynamicEnvironment &environment_;
     const SearchSettings settings_;
     const double t0_;
     const Eigen::Vector2d goal_;
@@ -738,7 +739,7 @@ StateTimeAStar::StateTimeAStar(const ompl::base::SpaceInformationPtr &si)
     : ompl::base::Planner(si, "ST-FE"), sliceArchive_(std::make_unique<detail::SliceArchive>())
 {
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("ST-FE: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("ST-FE: the state space must be a stplan::spaces::StateTimeSpace");
     specs_.approximateSolutions = true;
     specs_.directed = true;
     specs_.optimizingPaths = false;
@@ -776,35 +777,35 @@ void StateTimeAStar::setReuseSlices(bool reuse)
 void StateTimeAStar::setTimeStep(double timeStep)
 {
     if (!(timeStep >= 0.01 && timeStep <= 1.0))
-        throw Exception("ST-FE: time_step must be in [0.01, 1] s");
+        throw world::Exception("ST-FE: time_step must be in [0.01, 1] s");
     timeStep_ = timeStep;
 }
 
 void StateTimeAStar::setHorizon(double horizon)
 {
     if (!(horizon > 0.0 && std::isfinite(horizon)))
-        throw Exception("ST-FE: horizon must be positive");
+        throw world::Exception("ST-FE: horizon must be positive");
     horizon_ = horizon;
 }
 
 void StateTimeAStar::setHeadings(int headings)
 {
     if (headings < 4 || headings > 360)
-        throw Exception("ST-FE: headings must be in [4, 360]");
+        throw world::Exception("ST-FE: headings must be in [4, 360]");
     headings_ = headings;
 }
 
 void StateTimeAStar::setDurations(int durations)
 {
     if (durations < 1 || durations > 100)
-        throw Exception("ST-FE: durations must be in [1, 100]");
+        throw world::Exception("ST-FE: durations must be in [1, 100]");
     durations_ = durations;
 }
 
 void StateTimeAStar::setMaxDuration(double maxDuration)
 {
     if (!(maxDuration > 0.0 && std::isfinite(maxDuration)))
-        throw Exception("ST-FE: max_duration must be positive");
+        throw world::Exception("ST-FE: max_duration must be positive");
     maxDuration_ = maxDuration;
 }
 
@@ -836,21 +837,21 @@ std::string StateTimeAStar::getPlacementScore() const
 void StateTimeAStar::setTimeWeight(double weight)
 {
     if (!(weight >= 0.0 && weight <= 100.0))
-        throw Exception("ST-FE: time_weight must be in [0, 100] m/s");
+        throw world::Exception("ST-FE: time_weight must be in [0, 100] m/s");
     timeWeight_ = weight;
 }
 
 void StateTimeAStar::setHeuristicWeight(double weight)
 {
     if (!(weight >= 1.0 && weight <= 5.0))
-        throw Exception("ST-FE: heuristic_weight must be in [1, 5]");
+        throw world::Exception("ST-FE: heuristic_weight must be in [1, 5]");
     heuristicWeight_ = weight;
 }
 
 void StateTimeAStar::setSpeeds(int speeds)
 {
     if (speeds < 1 || speeds > 10)
-        throw Exception("ST-FE: speeds must be in [1, 10]");
+        throw world::Exception("ST-FE: speeds must be in [1, 10]");
     speeds_ = speeds;
 }
 

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "stplan/planners/PlanningQuery.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -17,7 +17,7 @@ StraightLinePlanner::StraightLinePlanner(const ompl::base::SpaceInformationPtr &
     : ompl::base::Planner(si, "Straight")
 {
     if (!dynamic_cast<const StateTimeSpace *>(si->getStateSpace().get()))
-        throw Exception("Straight: the state space must be a stplan::spaces::StateTimeSpace");
+        throw world::Exception("Straight: the state space must be a stplan::spaces::StateTimeSpace");
     specs_.approximateSolutions = false;
     specs_.directed = true;
     declareParam<double>("speed_fraction", this, &StraightLinePlanner::setSpeedFraction,
@@ -41,7 +41,7 @@ void StraightLinePlanner::freeStates()
 void StraightLinePlanner::setSpeedFraction(double fraction)
 {
     if (!(fraction > 0.0 && fraction <= 1.0))
-        throw Exception("Straight: speed_fraction must be in (0, 1]");
+        throw world::Exception("Straight: speed_fraction must be in (0, 1]");
     speedFraction_ = fraction;
 }
 

@@ -561,11 +561,11 @@ int TriangleSlice::locate(const Eigen::Vector2d &p, int hint) const
     return -1;
 }
 
-TimedTriangleGraph::TimedTriangleGraph(const ext::MovingObstacles &prediction, const ext::WorkspaceBoundary &boundary,
-                                       double t0, double dt, int sliceCount)
+TimedTriangleGraph::TimedTriangleGraph(const world::MovingObstacles &prediction,
+                                       const world::WorkspaceBoundary &boundary, double t0, double dt, int sliceCount)
     : prediction_(prediction), t0_(t0), dt_(dt), slices_(std::max(1, sliceCount)), positions_(slices_.size())
 {
-    if (boundary.shape() == ext::WorkspaceBoundary::Shape::CIRCLE)
+    if (boundary.shape() == world::WorkspaceBoundary::Shape::CIRCLE)
     {
         const double pi = std::acos(-1.0);
         const double r = (boundary.radius() + HULL_MARGIN) / std::cos(pi / CIRCLE_VERTICES);

@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
-#include "stplan/ompl_ext/WorkspaceBoundary.h"
+#include "stplan/world/MovingObstacles.h"
+#include "stplan/world/WorkspaceBoundary.h"
 
 namespace stplan::planners::detail
 {
@@ -137,7 +137,7 @@ class TimedTriangleGraph
 public:
     /** \brief Obstacles whose predicted position at a slice's time lies outside the hull of the boundary vertices
         are left out of that slice (they cannot split the workspace). */
-    TimedTriangleGraph(const ext::MovingObstacles &prediction, const ext::WorkspaceBoundary &boundary, double t0,
+    TimedTriangleGraph(const world::MovingObstacles &prediction, const world::WorkspaceBoundary &boundary, double t0,
                        double dt, int sliceCount);
 
     int sliceCount() const { return static_cast<int>(slices_.size()); }
@@ -211,7 +211,7 @@ public:
     const std::vector<Eigen::Vector2d> &boundaryVertices() const { return boundaryVertices_; }
 
 private:
-    const ext::MovingObstacles &prediction_;
+    const world::MovingObstacles &prediction_;
     double t0_;
     double dt_;
     std::vector<Eigen::Vector2d> boundaryVertices_;

@@ -2,8 +2,8 @@
 
 #include "PolicyRollout.h"
 #include "VelocitySelection.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -20,20 +20,20 @@ VelocityObstaclePlanner::VelocityObstaclePlanner(const ompl::base::SpaceInformat
 void VelocityObstaclePlanner::setTimeHorizon(double horizon)
 {
     if (!(horizon >= 0.1 && horizon <= 10.0))
-        throw Exception("VO: time_horizon must be in [0.1, 10] s");
+        throw world::Exception("VO: time_horizon must be in [0.1, 10] s");
     timeHorizon_ = horizon;
 }
 
 void VelocityObstaclePlanner::setSafetyMargin(double margin)
 {
     if (!(margin >= 0.0 && margin <= 1.0))
-        throw Exception("VO: safety_margin must be in [0, 1] m");
+        throw world::Exception("VO: safety_margin must be in [0, 1] m");
     safetyMargin_ = margin;
 }
 
 PolicyPlanner::Policy VelocityObstaclePlanner::makePolicy(const PlanningQuery &query)
 {
-    const ext::DynamicEnvironment &environment = *query.checker->getEnvironment();
+    const world::DynamicEnvironment &environment = *query.checker->getEnvironment();
     detail::VelocitySelection::Options options;
     options.vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
     options.timeHorizon = timeHorizon_;

@@ -5,7 +5,7 @@
 #include <limits>
 #include <utility>
 
-#include "stplan/ompl_ext/RelativeMotion.h"
+#include "stplan/world/RelativeMotion.h"
 
 namespace stplan::planners::detail
 {
@@ -166,8 +166,9 @@ using RankedVelocities = std::vector<std::pair<double, Eigen::Vector2d>>;
 /** The candidates that respect the box and keep the next control period inside the workspace and clear of the
     static polygons, nearest to the preferred velocity first. */
 RankedVelocities rankWithinLimits(const std::vector<Eigen::Vector2d> &candidates, const Eigen::Vector2d &preferred,
-                                  const ext::WorkspaceBoundary &boundary, const ext::StaticObstacles &staticObstacles,
-                                  const Eigen::Vector2d &p, const VelocitySelection::Options &options)
+                                  const world::WorkspaceBoundary &boundary,
+                                  const world::StaticObstacles &staticObstacles, const Eigen::Vector2d &p,
+                                  const VelocitySelection::Options &options)
 {
     RankedVelocities ranked;
     ranked.reserve(candidates.size());
@@ -188,7 +189,7 @@ RankedVelocities rankWithinLimits(const std::vector<Eigen::Vector2d> &candidates
 
 /** Whether v is outside every velocity obstacle, the static polygons' included, over the horizon tau (s). */
 bool isFree(const Eigen::Vector2d &v, const std::vector<VelocityObstacle> &obstacles,
-            const ext::StaticObstacles &staticObstacles, const Eigen::Vector2d &p, double tau)
+            const world::StaticObstacles &staticObstacles, const Eigen::Vector2d &p, double tau)
 {
     bool free = staticObstacles.empty() || !std::isfinite(staticObstacles.firstContactFraction(p, p + v * tau));
     for (std::size_t i = 0; free && i < obstacles.size(); ++i)
@@ -208,7 +209,7 @@ Eigen::Vector2d leastPenalised(const RankedVelocities &ranked, const std::vector
         double collision = std::numeric_limits<double>::infinity();
         for (const auto &o : obstacles)
             collision = std::min(
-                collision, ext::relative_motion::firstTimeWithin(-o.relativePosition, v - o.velocity, tau, o.radius));
+                collision, world::relative_motion::firstTimeWithin(-o.relativePosition, v - o.velocity, tau, o.radius));
         const double penalty = 1.0 / std::max(collision, 1e-6) + distance / options.vMax;
         if (penalty < bestPenalty)
         {
@@ -220,7 +221,7 @@ Eigen::Vector2d leastPenalised(const RankedVelocities &ranked, const std::vector
 }
 }  // namespace
 
-std::vector<VelocityObstacle> VelocitySelection::collect(const ext::MovingObstacles &obstacles,
+std::vector<VelocityObstacle> VelocitySelection::collect(const world::MovingObstacles &obstacles,
                                                          const Eigen::Vector2d &p, double t, double margin,
                                                          double window, const Options &options)
 {
@@ -234,7 +235,7 @@ std::vector<VelocityObstacle> VelocitySelection::collect(const ext::MovingObstac
         Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
         bool first = true;
         track.forEachMotion(t, t + window,
-                            [&](const ext::LinearMotion &motion)
+                            [&](const world::LinearMotion &motion)
                             {
                                 if (first)
                                     velocity = motion.velocity;
@@ -260,13 +261,13 @@ std::vector<VelocityObstacle> VelocitySelection::collect(const ext::MovingObstac
 
 bool VelocitySelection::inside(const VelocityObstacle &obstacle, const Eigen::Vector2d &v, double horizon)
 {
-    return ext::relative_motion::minimumDistance(-obstacle.relativePosition, v - obstacle.velocity, horizon) <
+    return world::relative_motion::minimumDistance(-obstacle.relativePosition, v - obstacle.velocity, horizon) <
            obstacle.radius;
 }
 
 Eigen::Vector2d VelocitySelection::select(const std::vector<VelocityObstacle> &obstacles,
-                                          const Eigen::Vector2d &preferred, const ext::WorkspaceBoundary &boundary,
-                                          const ext::StaticObstacles &staticObstacles, const Eigen::Vector2d &p,
+                                          const Eigen::Vector2d &preferred, const world::WorkspaceBoundary &boundary,
+                                          const world::StaticObstacles &staticObstacles, const Eigen::Vector2d &p,
                                           const Options &options, bool *admissible)
 {
     const std::vector<Eigen::Vector2d> candidates = candidateVelocities(obstacles, preferred, options);
@@ -281,7 +282,7 @@ Eigen::Vector2d VelocitySelection::select(const std::vector<VelocityObstacle> &o
     return leastPenalised(ranked, obstacles, options);
 }
 
-Eigen::Vector2d VelocitySelection::selectAvoiding(const ext::DynamicEnvironment &environment,
+Eigen::Vector2d VelocitySelection::selectAvoiding(const world::DynamicEnvironment &environment,
                                                   const Eigen::Vector2d &preferred, const Eigen::Vector2d &p, double t,
                                                   double duration, double margin, const Options &options)
 {

@@ -3,10 +3,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "stplan/ompl_ext/DynamicEnvironment.h"
-#include "stplan/ompl_ext/MovingObstacles.h"
-#include "stplan/ompl_ext/StaticObstacles.h"
-#include "stplan/ompl_ext/WorkspaceBoundary.h"
+#include "stplan/world/DynamicEnvironment.h"
+#include "stplan/world/MovingObstacles.h"
+#include "stplan/world/StaticObstacles.h"
+#include "stplan/world/WorkspaceBoundary.h"
 
 namespace stplan::planners::detail
 {
@@ -55,7 +55,7 @@ public:
     /** \brief The obstacles present at time t as seen from position p, with their velocities over [t, t + window]
         (s, positive) and radius plus margin (m). Obstacles whose velocity obstacle cannot meet the speed box within
         the time horizon are left out. */
-    static std::vector<VelocityObstacle> collect(const ext::MovingObstacles &obstacles, const Eigen::Vector2d &p,
+    static std::vector<VelocityObstacle> collect(const world::MovingObstacles &obstacles, const Eigen::Vector2d &p,
                                                  double t, double margin, double window, const Options &options);
 
     /** \brief True when v lies inside the obstacle's velocity obstacle over the horizon (s). */
@@ -65,14 +65,15 @@ public:
         polygons are velocity obstacles too: v is admissible only if the straight motion p + v s, s in [0, tau],
         stays clear of them (and, with the other candidates, the next control period must at least be clear). */
     static Eigen::Vector2d select(const std::vector<VelocityObstacle> &obstacles, const Eigen::Vector2d &preferred,
-                                  const ext::WorkspaceBoundary &boundary, const ext::StaticObstacles &staticObstacles,
-                                  const Eigen::Vector2d &p, const Options &options, bool *admissible);
+                                  const world::WorkspaceBoundary &boundary,
+                                  const world::StaticObstacles &staticObstacles, const Eigen::Vector2d &p,
+                                  const Options &options, bool *admissible);
 
     /** \brief One step of a velocity-obstacle follower (VO, DC's channel follower): the velocity select() chooses
         from p at time t (s) among the environment's obstacles, collected over duration (s, the control period,
         also the options' stepDuration) with their radii plus margin (m), closest to preferred (m/s). */
-    static Eigen::Vector2d selectAvoiding(const ext::DynamicEnvironment &environment, const Eigen::Vector2d &preferred,
-                                          const Eigen::Vector2d &p, double t, double duration, double margin,
-                                          const Options &options);
+    static Eigen::Vector2d selectAvoiding(const world::DynamicEnvironment &environment,
+                                          const Eigen::Vector2d &preferred, const Eigen::Vector2d &p, double t,
+                                          double duration, double margin, const Options &options);
 };
 }  // namespace stplan::planners::detail

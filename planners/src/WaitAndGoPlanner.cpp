@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "PolicyRollout.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -20,13 +20,13 @@ WaitAndGoPlanner::WaitAndGoPlanner(const ompl::base::SpaceInformationPtr &si) : 
 void WaitAndGoPlanner::setLookahead(double lookahead)
 {
     if (!(lookahead > 0.0 && lookahead <= 30.0))
-        throw Exception("WG: lookahead must be in (0, 30] s");
+        throw world::Exception("WG: lookahead must be in (0, 30] s");
     lookahead_ = lookahead;
 }
 
 PolicyPlanner::Policy WaitAndGoPlanner::makePolicy(const PlanningQuery &query)
 {
-    const ext::DynamicEnvironment &environment = *query.checker->getEnvironment();
+    const world::DynamicEnvironment &environment = *query.checker->getEnvironment();
     const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
     const Eigen::Vector2d target = query.goal->getGoalPosition();
     const double lookahead = lookahead_;

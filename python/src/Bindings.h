@@ -25,17 +25,17 @@ void defineEval(py::module_ &module);
 
 /** \brief The scenario a Python argument names: a stplan.Scenario as it is, or a name or path, loaded with the
     scenario's defaults (seed 1) into holder, which keeps it alive; the result refers to the argument or to holder.
-    Throws stplan::InputError for anything else. */
+    Throws stplan::world::InputError for anything else. */
 const scenarios::Scenario &scenarioArgument(const py::handle &value, std::optional<scenarios::Scenario> &holder);
 
-/** \brief Sets the planner's parameters by name through its declareParam table. Throws stplan::InputError naming
+/** \brief Sets the planner's parameters by name through its declareParam table. Throws stplan::world::InputError naming
     the planner: "ST has no parameter 'x' (its parameters: ...)" for one it does not declare, "ST parameter
     time_step=5: ..." for a value it rejects. */
 void setPlannerParameters(ompl::base::Planner &planner, const std::string &plannerName,
                           const std::map<std::string, std::string> &parameters);
 
 /** \brief The named planner from the registry on si, with the parameters set (setPlannerParameters); throws
-    stplan::UnknownNameError for a name the registry does not hold. */
+    stplan::world::UnknownNameError for a name the registry does not hold. */
 ompl::base::PlannerPtr createPlanner(const planners::PlannerRegistry &registry, const std::string &plannerName,
                                      const ompl::base::SpaceInformationPtr &si,
                                      const std::map<std::string, std::string> &parameters);

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "stplan/benchmarks/EvalOptionTable.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 #ifndef STPLAN_DATA_DIR
 #define STPLAN_DATA_DIR "data"
@@ -66,10 +66,10 @@ Eigen::Vector2d toPoint(const py::handle &value, const std::string &what)
 {
     const DoubleArray array = asArray(value);
     if (!array || array.ndim() != 1 || array.size() != 2)
-        throw InputError(what + ": expected two numbers (x, y), got " + shortRepr(value));
+        throw world::InputError(what + ": expected two numbers (x, y), got " + shortRepr(value));
     const Eigen::Vector2d point(array.at(0), array.at(1));
     if (!point.allFinite())
-        throw InputError(what + ": expected two finite numbers (x, y), got " + shortRepr(value));
+        throw world::InputError(what + ": expected two finite numbers (x, y), got " + shortRepr(value));
     return point;
 }
 
@@ -77,20 +77,20 @@ DoubleArray toMatrix(const py::handle &value, py::ssize_t columns, const std::st
 {
     DoubleArray array = asArray(value);
     if (!array)
-        throw InputError(what + ": expected " + layout + ", got " + shortRepr(value));
+        throw world::InputError(what + ": expected " + layout + ", got " + shortRepr(value));
     // [] (shape (0,)) and np.empty((0, columns)) are no rows.
     const bool noRows = array.size() == 0 && (array.ndim() == 1 || (array.ndim() == 2 && array.shape(0) == 0));
     if (noRows)
         return DoubleArray(std::vector<py::ssize_t>{0, columns});
     if (array.ndim() != 2 || array.shape(1) != columns)
-        throw InputError(what + ": expected " + layout + ", got shape " + shapeText(array));
+        throw world::InputError(what + ": expected " + layout + ", got shape " + shapeText(array));
     const double *data = array.data();
     for (py::ssize_t i = 0; i < array.size(); ++i)
         if (!std::isfinite(data[i]))
         {
             const py::ssize_t row = i / columns;
-            throw InputError(what + " row " + std::to_string(row) + ": not a finite number in column " +
-                             std::to_string(i % columns));
+            throw world::InputError(what + " row " + std::to_string(row) + ": not a finite number in column " +
+                                    std::to_string(i % columns));
         }
     return array;
 }
@@ -121,7 +121,7 @@ std::string settingText(const py::handle &value, const std::string &what)
         for (const py::handle item : py::iter(value))
         {
             if (!isNumber(item))
-                throw InputError(what + ": a sequence must hold numbers only, got " + shortRepr(value));
+                throw world::InputError(what + ": a sequence must hold numbers only, got " + shortRepr(value));
             joined += (joined.empty() ? "" : ",") + settingText(item, what);
         }
         return joined;
@@ -130,7 +130,7 @@ std::string settingText(const py::handle &value, const std::string &what)
         return py::str(indexOf(value)).cast<std::string>();
     if (py::hasattr(value, "__float__"))
         return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
-    throw InputError(what + ": expected a number, a bool or a string, got " + shortRepr(value));
+    throw world::InputError(what + ": expected a number, a bool or a string, got " + shortRepr(value));
 }
 
 std::map<std::string, std::string> settingsMap(const py::handle &settings, const std::string &what)
@@ -139,12 +139,12 @@ std::map<std::string, std::string> settingsMap(const py::handle &settings, const
     if (settings.is_none())
         return map;
     if (!py::hasattr(settings, "items"))
-        throw InputError(what + ": expected a dict of key: value, got " + shortRepr(settings));
+        throw world::InputError(what + ": expected a dict of key: value, got " + shortRepr(settings));
     for (const py::handle item : settings.attr("items")())
     {
         const py::tuple pair = py::reinterpret_borrow<py::tuple>(item);
         if (!py::isinstance<py::str>(pair[0]))
-            throw InputError(what + ": keys must be strings, got " + shortRepr(pair[0]));
+            throw world::InputError(what + ": keys must be strings, got " + shortRepr(pair[0]));
         const std::string key = pair[0].cast<std::string>();
         map[key] = settingText(pair[1], what + "['" + key + "']");
     }
@@ -173,12 +173,12 @@ long long toInteger(const py::handle &value, const std::string &what, long long 
 {
     const std::string range = "[" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]";
     if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__"))
-        throw InputError(what + ": must be a whole number in " + range + ", got " + shortRepr(value));
+        throw world::InputError(what + ": must be a whole number in " + range + ", got " + shortRepr(value));
     const py::int_ index = indexOf(value);
     int overflow = 0;
     const long long number = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
     if (overflow != 0 || number < minimum || number > maximum)
-        throw InputError(what + ": must be a whole number in " + range + ", got " + shortRepr(value));
+        throw world::InputError(what + ": must be a whole number in " + range + ", got " + shortRepr(value));
     return number;
 }
 
@@ -199,18 +199,18 @@ std::vector<std::string> toNameList(const py::handle &value, const std::string &
         for (const py::handle item : value)
         {
             if (!py::isinstance<py::str>(item))
-                throw InputError(what + ": expected names (strings), got " + shortRepr(item));
+                throw world::InputError(what + ": expected names (strings), got " + shortRepr(item));
             names.push_back(item.cast<std::string>());
         }
     }
     else
-        throw InputError(what + ": expected a name, a comma-separated list or a list of names, got " +
-                         shortRepr(value));
+        throw world::InputError(what + ": expected a name, a comma-separated list or a list of names, got " +
+                                shortRepr(value));
     if (names.empty())
-        throw InputError(what + ": needs at least one name");
+        throw world::InputError(what + ": needs at least one name");
     for (const auto &name : names)
         if (name.empty())
-            throw InputError(what + ": empty name in " + shortRepr(value));
+            throw world::InputError(what + ": empty name in " + shortRepr(value));
     return names;
 }
 

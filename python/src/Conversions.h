@@ -1,8 +1,8 @@
 #pragma once
 
 // Conversions between Python values and the C++ types of stplan, shared by the binding files. Every conversion
-// that meets bad input throws stplan::InputError with one line naming the argument, which the module turns into a
-// Python ValueError (Module.cpp).
+// that meets bad input throws stplan::world::InputError with one line naming the argument, which the module turns into
+// a Python ValueError (Module.cpp).
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -39,7 +39,7 @@ DoubleArray pointArray(const Eigen::Vector2d &point);
 
 /** \brief A setting's value as `--set key=value` would spell it: a bool as 1 or 0 (what the flags, the planner
     parameters and world_per_trial all accept), an integer in full, a float in Python's shortest round-trip form, a
-    string as it is, a sequence of numbers joined by commas (circle=cx,cy,r). Throws InputError naming what for
+    string as it is, a sequence of numbers joined by commas (circle=cx,cy,r). Throws world::InputError naming what for
     anything else. */
 std::string settingText(const py::handle &value, const std::string &what);
 
@@ -56,7 +56,7 @@ void splitSettings(const std::map<std::string, std::string> &settings, benchmark
 bool isClosedLoopKey(const std::string &key);
 
 /** \brief A whole number in [minimum, maximum] from a Python int (or any object with __index__); throws
-    InputError "what: must be a whole number in [minimum, maximum], got VALUE" otherwise. */
+    world::InputError "what: must be a whole number in [minimum, maximum], got VALUE" otherwise. */
 long long toInteger(const py::handle &value, const std::string &what, long long minimum, long long maximum);
 
 /** \brief A list of names from a comma-separated string ("ST,VO") or a sequence of strings; what names the

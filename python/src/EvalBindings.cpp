@@ -14,7 +14,7 @@
 #include "stplan/benchmarks/TrialBatch.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::python
 {
@@ -23,10 +23,10 @@ namespace
 using benchmarks::TrialResult;
 
 /** The columns of runs.csv (docs/DESIGN.md Section 8.4), the keys of every dict evaluate() returns. */
-const std::vector<std::string> RUNS_COLUMNS = {
-    "planner",       "scenario",      "trial",        "seed",         "start_time",
-    "success",       "outcome",       "time_cost",    "path_length",  "min_clearance",
-    "mean_sq_accel", "mean_plan_ms",  "p95_plan_ms",  "mean_front_ms", "mean_back_ms"};
+const std::vector<std::string> RUNS_COLUMNS = {"planner",     "scenario",      "trial",         "seed",
+                                               "start_time",  "success",       "outcome",       "time_cost",
+                                               "path_length", "min_clearance", "mean_sq_accel", "mean_plan_ms",
+                                               "p95_plan_ms", "mean_front_ms", "mean_back_ms"};
 
 double mean(const std::vector<double> &values)
 {
@@ -105,9 +105,10 @@ py::list evaluate(const py::object &scenarioValue, const py::object &plannersVal
         std::optional<scenarios::Scenario> unused;
         scenario = scenarioArgument(scenarioValue, unused);
         if (!scenarioOptions.overrides.empty())
-            throw InputError(scenarioOptions.overrides.begin()->first +
-                             ": a scenario setting, and this scenario is already built (give it to load_scenario(), "
-                             "or pass the scenario by name)");
+            throw world::InputError(
+                scenarioOptions.overrides.begin()->first +
+                ": a scenario setting, and this scenario is already built (give it to load_scenario(), "
+                "or pass the scenario by name)");
     }
     // Every planner with the parameters, before any trial: the messages name the planner and the parameter.
     {
@@ -135,9 +136,9 @@ py::list evaluate(const py::object &scenarioValue, const py::object &plannersVal
 void defineEval(py::module_ &module)
 {
     module.attr("RUNS_COLUMNS") = py::tuple(py::cast(RUNS_COLUMNS));
-    module.def("evaluate", &evaluate, py::arg("scenario"), py::arg("planners"), py::kw_only(),
-               py::arg("trials") = 10, py::arg("seed") = 1, py::arg("settings") = py::none(), py::arg("jobs") = 1,
-               py::arg("details") = false, py::arg("progress") = false,
+    module.def("evaluate", &evaluate, py::arg("scenario"), py::arg("planners"), py::kw_only(), py::arg("trials") = 10,
+               py::arg("seed") = 1, py::arg("settings") = py::none(), py::arg("jobs") = 1, py::arg("details") = false,
+               py::arg("progress") = false,
                "Runs the closed-loop evaluation of `stplan eval` and returns its trials as a list of dicts.\n\n"
                "scenario: a name or path (then settings may hold its keys, as --set does), or a Scenario.\n"
                "planners: a name, a comma-separated list ('ST,VO') or a list of names.\n"

@@ -10,7 +10,7 @@
 #include "Conversions.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 #ifndef STPLAN_VERSION
 #define STPLAN_VERSION "unknown"
@@ -30,9 +30,9 @@ std::string pythonMessage(const std::string &message)
     return message;
 }
 
-/** stplan::InputError (bad input: an unknown name, a setting out of range, a malformed file) and stplan::Exception
-    (a bad configuration) become ValueError with the library's one-line message; OMPL's own errors stay
-    RuntimeError (pybind11's default for std::exception). */
+/** stplan::world::InputError (bad input: an unknown name, a setting out of range, a malformed file) and
+   stplan::world::Exception (a bad configuration) become ValueError with the library's one-line message; OMPL's own
+   errors stay RuntimeError (pybind11's default for std::exception). */
 void translateErrors(std::exception_ptr error)
 {
     try
@@ -40,7 +40,7 @@ void translateErrors(std::exception_ptr error)
         if (error)
             std::rethrow_exception(error);
     }
-    catch (const stplan::Exception &e)
+    catch (const stplan::world::Exception &e)
     {
         PyErr_SetString(PyExc_ValueError, pythonMessage(e.what()).c_str());
     }
@@ -61,7 +61,8 @@ py::object plannerNames(bool describe)
 py::dict plannerParameters(const std::string &name)
 {
     const auto registry = planners::PlannerRegistry::withDefaults();
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), ext::RobotLimits());
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
+                                    world::RobotLimits());
     const ompl::base::PlannerPtr planner = registry.create(name, setup.getSpaceInformation());
     std::vector<std::string> names;
     std::vector<std::string> values;
@@ -92,22 +93,22 @@ void setPlannerParameters(ompl::base::Planner &planner, const std::string &plann
         {
             std::vector<std::string> known;
             planner.params().getParamNames(known);
-            throw InputError(plannerName + " has no parameter '" + name + "' (its parameters: " + joinedNames(known) +
-                             ")");
+            throw world::InputError(plannerName + " has no parameter '" + name +
+                                    "' (its parameters: " + joinedNames(known) + ")");
         }
         const std::string setting = plannerName + " parameter " + name + "=" + value;
         try
         {
             if (!planner.params().setParam(name, value))
-                throw InputError(setting + ": not a valid value");
+                throw world::InputError(setting + ": not a valid value");
         }
-        catch (const InputError &)
+        catch (const world::InputError &)
         {
             throw;
         }
         catch (const std::exception &e)
         {
-            throw InputError(setting + ": " + e.what());
+            throw world::InputError(setting + ": " + e.what());
         }
     }
 }

@@ -15,12 +15,12 @@
 #include "Conversions.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/scenarios/InputLimits.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::python
 {
@@ -73,7 +73,7 @@ struct Answer
 
 Answer solve(const Scenario &scenario, const Query &query)
 {
-    const ext::World &world = scenario.world;
+    const world::World &world = scenario.world;
     ext::StateTimeSetup::Options setupOptions;
     setupOptions.goalTolerance = query.goalTolerance;
     setupOptions.horizon = query.horizon;
@@ -85,9 +85,9 @@ Answer solve(const Scenario &scenario, const Query &query)
     setup.getEnvironment()->setStaticObstacles(world.staticObstacles());
     // As the closed loop's cycle and `stplan bench`: the obstacles observed at t and predicted at constant
     // velocity, or their true future.
-    setup.setObstacles(query.oracle ? world.groundTruthWindow(query.time, query.time + query.horizon + 1.0)
-                                    : ext::ConstantVelocityPredictor().predict(
-                                          world.observe(query.time, query.observationPeriod)));
+    setup.setObstacles(
+        query.oracle ? world.groundTruthWindow(query.time, query.time + query.horizon + 1.0)
+                     : world::ConstantVelocityPredictor().predict(world.observe(query.time, query.observationPeriod)));
     setup.setQuery(query.start, query.velocity, query.time, query.goal);
     planner->setProblemDefinition(setup.getProblemDefinition());
 
@@ -120,15 +120,15 @@ double numberIn(const py::handle &value, const std::string &what, double minimum
 {
     const double number = py::float_(py::reinterpret_borrow<py::object>(value));
     if (!(std::isfinite(number) && number >= minimum && number <= maximum))
-        throw SettingError(what, "must be a number in [" + py::repr(py::float_(minimum)).cast<std::string>() + ", " +
-                                     py::repr(py::float_(maximum)).cast<std::string>() + "] " + unit + ", got " +
-                                     py::repr(value).cast<std::string>());
+        throw world::SettingError(what, "must be a number in [" + py::repr(py::float_(minimum)).cast<std::string>() +
+                                            ", " + py::repr(py::float_(maximum)).cast<std::string>() + "] " + unit +
+                                            ", got " + py::repr(value).cast<std::string>());
     return number;
 }
 
-Plan plan(const py::object &scenarioValue, const std::string &plannerName, const py::object &t,
-          const py::object &start, const py::object &velocity, const py::object &goal, const py::object &parameters,
-          double timeLimit, bool oracle, const py::object &horizon, double goalTolerance, double observationPeriod)
+Plan plan(const py::object &scenarioValue, const std::string &plannerName, const py::object &t, const py::object &start,
+          const py::object &velocity, const py::object &goal, const py::object &parameters, double timeLimit,
+          bool oracle, const py::object &horizon, double goalTolerance, double observationPeriod)
 {
     std::optional<Scenario> loaded;
     const Scenario &scenario = scenarioArgument(scenarioValue, loaded);
@@ -153,9 +153,9 @@ Plan plan(const py::object &scenarioValue, const std::string &plannerName, const
     query.timeLimit = timeLimit;
     query.goalTolerance = goalTolerance;
     // The bench's window: twice the straight-line travel time, at least 5 s.
-    query.horizon = horizon.is_none() ? std::max(5.0, 2.0 * (query.goal - query.start).cwiseAbs().maxCoeff() /
-                                                          scenario.limits.vMax)
-                                      : py::float_(horizon).cast<double>();
+    query.horizon = horizon.is_none()
+                        ? std::max(5.0, 2.0 * (query.goal - query.start).cwiseAbs().maxCoeff() / scenario.limits.vMax)
+                        : py::float_(horizon).cast<double>();
     EvalOptionTable::checkRange("horizon", query.horizon);
     query.observationPeriod = numberIn(py::float_(observationPeriod), "observation_period", 1e-3, 3600.0, "s");
     query.oracle = oracle;
@@ -199,32 +199,33 @@ void definePlan(py::module_ &module)
                       "The front end's share of it, ms (an X+TESDF planner's X; the whole call otherwise).")
         .def_readonly("back_end_ms", &Plan::backEndMs,
                       "The Timed-ESDF back end's share of it, ms (0 for a planner without it).")
-        .def("__repr__",
-             [](const Plan &p)
-             {
-                 return "<stplan.Plan " + p.planner + " at t=" + py::repr(py::float_(p.time)).cast<std::string>() +
-                        ": " + p.status + ", " + std::to_string(p.path.shape(0)) + " states, " +
-                        py::repr(py::float_(std::round(p.planningMs * 100.0) / 100.0)).cast<std::string>() + " ms>";
-             },
-             "The planner, the time, the status, the number of states and the planning time.");
+        .def(
+            "__repr__",
+            [](const Plan &p)
+            {
+                return "<stplan.Plan " + p.planner + " at t=" + py::repr(py::float_(p.time)).cast<std::string>() +
+                       ": " + p.status + ", " + std::to_string(p.path.shape(0)) + " states, " +
+                       py::repr(py::float_(std::round(p.planningMs * 100.0) / 100.0)).cast<std::string>() + " ms>";
+            },
+            "The planner, the time, the status, the number of states and the planning time.");
 
-    module.def("plan", &plan, py::arg("scenario"), py::arg("planner") = "ST", py::kw_only(), py::arg("t") = py::none(),
-               py::arg("start") = py::none(), py::arg("velocity") = py::make_tuple(0.0, 0.0),
-               py::arg("goal") = py::none(), py::arg("parameters") = py::none(), py::arg("time_limit") = 0.5,
-               py::arg("oracle") = false, py::arg("horizon") = py::none(), py::arg("goal_tolerance") = 0.3,
-               py::arg("observation_period") = 0.1,
-               "Plans one query with a registered planner (see planners()) and returns a Plan.\n\n"
-               "scenario: a Scenario, or a name or path (loaded with its defaults).\n"
-               "planner: a registered name, e.g. 'ST', 'VO', 'RRTstar+TESDF'.\n"
-               "t: the time of the query, s; default the first snapshot of `stplan bench` (trial 0's start time,\n"
-               "  seed 1). start, velocity, goal: the robot's position and velocity at t and the goal (defaults: the\n"
-               "  scenario's start, at rest, and its goal).\n"
-               "parameters: a dict of the planner's parameters (as `--set planner.NAME=VALUE`; see\n"
-               "  planner_parameters()).\n"
-               "time_limit: the wall-clock budget, s. oracle: plan against the true future instead of the\n"
-               "  constant-velocity prediction of the obstacles observed at t (velocities from t - observation_period).\n"
-               "horizon: the space's time window after t, s (default max(5, 2 x straight travel time), as bench).\n"
-               "goal_tolerance: the goal region's radius, m.\n"
-               "The GIL is released while planning. Raises ValueError for an unknown planner, parameter or value.");
+    module.def(
+        "plan", &plan, py::arg("scenario"), py::arg("planner") = "ST", py::kw_only(), py::arg("t") = py::none(),
+        py::arg("start") = py::none(), py::arg("velocity") = py::make_tuple(0.0, 0.0), py::arg("goal") = py::none(),
+        py::arg("parameters") = py::none(), py::arg("time_limit") = 0.5, py::arg("oracle") = false,
+        py::arg("horizon") = py::none(), py::arg("goal_tolerance") = 0.3, py::arg("observation_period") = 0.1,
+        "Plans one query with a registered planner (see planners()) and returns a Plan.\n\n"
+        "scenario: a Scenario, or a name or path (loaded with its defaults).\n"
+        "planner: a registered name, e.g. 'ST', 'VO', 'RRTstar+TESDF'.\n"
+        "t: the time of the query, s; default the first snapshot of `stplan bench` (trial 0's start time,\n"
+        "  seed 1). start, velocity, goal: the robot's position and velocity at t and the goal (defaults: the\n"
+        "  scenario's start, at rest, and its goal).\n"
+        "parameters: a dict of the planner's parameters (as `--set planner.NAME=VALUE`; see\n"
+        "  planner_parameters()).\n"
+        "time_limit: the wall-clock budget, s. oracle: plan against the true future instead of the\n"
+        "  constant-velocity prediction of the obstacles observed at t (velocities from t - observation_period).\n"
+        "horizon: the space's time window after t, s (default max(5, 2 x straight travel time), as bench).\n"
+        "goal_tolerance: the goal region's radius, m.\n"
+        "The GIL is released while planning. Raises ValueError for an unknown planner, parameter or value.");
 }
 }  // namespace stplan::python

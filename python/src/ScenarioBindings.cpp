@@ -16,7 +16,7 @@
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/scenarios/InputLimits.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::python
 {
@@ -42,8 +42,8 @@ std::string pointText(const Eigen::Vector2d &p)
 double requireIn(double value, double minimum, double maximum, const std::string &what, const std::string &unit)
 {
     if (!(std::isfinite(value) && value >= minimum && value <= maximum))
-        throw SettingError(what, "must be a number in [" + number(minimum) + ", " + number(maximum) + "] " + unit +
-                                     ", got " + number(value));
+        throw world::SettingError(what, "must be a number in [" + number(minimum) + ", " + number(maximum) + "] " +
+                                            unit + ", got " + number(value));
     return value;
 }
 
@@ -51,24 +51,24 @@ Eigen::Vector2d coordinate(const py::handle &value, const std::string &what)
 {
     const Eigen::Vector2d p = toPoint(value, what);
     if (p.cwiseAbs().maxCoeff() > InputLimits::MAX_COORDINATE)
-        throw SettingError(what, "coordinates must be within +-" + number(InputLimits::MAX_COORDINATE) + " m, got " +
-                                     pointText(p));
+        throw world::SettingError(
+            what, "coordinates must be within +-" + number(InputLimits::MAX_COORDINATE) + " m, got " + pointText(p));
     return p;
 }
 
 /** {"lower": (x0, y0), "upper": (x1, y1)} or {"center": (x, y), "radius": r} ("centre" also; "shape" optional). */
-ext::WorkspaceBoundary toBoundary(const py::handle &value)
+world::WorkspaceBoundary toBoundary(const py::handle &value)
 {
     if (!py::isinstance<py::dict>(value))
-        throw InputError("boundary: expected a dict {'lower': (x0, y0), 'upper': (x1, y1)} or {'center': (x, y), "
-                         "'radius': r}");
+        throw world::InputError(
+            "boundary: expected a dict {'lower': (x0, y0), 'upper': (x1, y1)} or {'center': (x, y), "
+            "'radius': r}");
     const py::dict fields = py::reinterpret_borrow<py::dict>(value);
     for (const auto &item : fields)
     {
         const std::string key = py::str(item.first).cast<std::string>();
-        if (key != "shape" && key != "lower" && key != "upper" && key != "center" && key != "centre" &&
-            key != "radius")
-            throw InputError("boundary: unknown key '" + key + "' (known: shape, lower, upper, center, radius)");
+        if (key != "shape" && key != "lower" && key != "upper" && key != "center" && key != "centre" && key != "radius")
+            throw world::InputError("boundary: unknown key '" + key + "' (known: shape, lower, upper, center, radius)");
     }
     const bool rectangle = fields.contains("lower") || fields.contains("upper");
     const bool circle = fields.contains("center") || fields.contains("centre") || fields.contains("radius");
@@ -77,39 +77,39 @@ ext::WorkspaceBoundary toBoundary(const py::handle &value)
     {
         const std::string given = py::str(fields["shape"]).cast<std::string>();
         if (given != "rectangle" && given != "circle")
-            throw InputError("boundary: unknown shape '" + given + "' (expected rectangle or circle)");
+            throw world::InputError("boundary: unknown shape '" + given + "' (expected rectangle or circle)");
         if (!shape.empty() && given != shape)
-            throw InputError("boundary: shape " + given + " does not match its keys");
+            throw world::InputError("boundary: shape " + given + " does not match its keys");
         shape = given;
     }
     if (shape == "rectangle")
     {
         if (!fields.contains("lower") || !fields.contains("upper"))
-            throw InputError("boundary: a rectangle needs 'lower' and 'upper'");
+            throw world::InputError("boundary: a rectangle needs 'lower' and 'upper'");
         const Eigen::Vector2d lower = coordinate(fields["lower"], "boundary lower");
         const Eigen::Vector2d upper = coordinate(fields["upper"], "boundary upper");
         if (!(upper.x() > lower.x() && upper.y() > lower.y()))
-            throw InputError("boundary: upper " + pointText(upper) + " must exceed lower " + pointText(lower) +
-                             " on both axes");
-        return ext::WorkspaceBoundary::rectangle(lower, upper);
+            throw world::InputError("boundary: upper " + pointText(upper) + " must exceed lower " + pointText(lower) +
+                                    " on both axes");
+        return world::WorkspaceBoundary::rectangle(lower, upper);
     }
     if (shape == "circle")
     {
         const char *centerKey = fields.contains("centre") ? "centre" : "center";
         if (!fields.contains(centerKey) || !fields.contains("radius"))
-            throw InputError("boundary: a circle needs 'center' and 'radius'");
+            throw world::InputError("boundary: a circle needs 'center' and 'radius'");
         const Eigen::Vector2d center = coordinate(fields[centerKey], "boundary center");
-        const double radius = requireIn(py::float_(fields["radius"]), InputLimits::MIN_LENGTH,
-                                        InputLimits::MAX_LENGTH, "boundary radius", "m");
-        return ext::WorkspaceBoundary::circle(center, radius);
+        const double radius = requireIn(py::float_(fields["radius"]), InputLimits::MIN_LENGTH, InputLimits::MAX_LENGTH,
+                                        "boundary radius", "m");
+        return world::WorkspaceBoundary::circle(center, radius);
     }
-    throw InputError("boundary: give either lower and upper (a rectangle) or center and radius (a circle)");
+    throw world::InputError("boundary: give either lower and upper (a rectangle) or center and radius (a circle)");
 }
 
-py::dict boundaryDict(const ext::WorkspaceBoundary &boundary)
+py::dict boundaryDict(const world::WorkspaceBoundary &boundary)
 {
     py::dict dict;
-    if (boundary.shape() == ext::WorkspaceBoundary::Shape::RECTANGLE)
+    if (boundary.shape() == world::WorkspaceBoundary::Shape::RECTANGLE)
     {
         dict["shape"] = "rectangle";
         dict["lower"] = pointArray(boundary.lowerCorner());
@@ -136,19 +136,17 @@ std::map<int, double> toRadii(const py::handle &value, const std::vector<int> &i
     {
         for (const auto &item : py::reinterpret_borrow<py::dict>(value))
         {
-            const int id = static_cast<int>(toInteger(item.first, "radius key", std::numeric_limits<int>::min(),
-                                                      std::numeric_limits<int>::max()));
+            const int id = static_cast<int>(
+                toInteger(item.first, "radius key", std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
             if (radii.count(id) == 0)
-                throw InputError("radius: no track has id " + std::to_string(id));
-            radii[id] = requireIn(py::float_(py::reinterpret_borrow<py::object>(item.second)),
-                                  InputLimits::MIN_LENGTH, InputLimits::MAX_LENGTH,
-                                  "radius of id " + std::to_string(id), "m");
+                throw world::InputError("radius: no track has id " + std::to_string(id));
+            radii[id] = requireIn(py::float_(py::reinterpret_borrow<py::object>(item.second)), InputLimits::MIN_LENGTH,
+                                  InputLimits::MAX_LENGTH, "radius of id " + std::to_string(id), "m");
         }
         return radii;
     }
-    const double radius =
-        requireIn(py::float_(py::reinterpret_borrow<py::object>(value)), InputLimits::MIN_LENGTH,
-                  InputLimits::MAX_LENGTH, "radius", "m");
+    const double radius = requireIn(py::float_(py::reinterpret_borrow<py::object>(value)), InputLimits::MIN_LENGTH,
+                                    InputLimits::MAX_LENGTH, "radius", "m");
     for (auto &entry : radii)
         entry.second = radius;
     return radii;
@@ -156,7 +154,7 @@ std::map<int, double> toRadii(const py::handle &value, const std::vector<int> &i
 
 /** The tracks of an (m, 4) array of id, t, x, y: one track per id, in the order of its first row, its samples in
     time order (rows of equal time keep their order: a jump). */
-ext::MovingObstacles toTracks(const DoubleArray &rows, const py::handle &radiusValue, double defaultRadius)
+world::MovingObstacles toTracks(const DoubleArray &rows, const py::handle &radiusValue, double defaultRadius)
 {
     const auto table = rows.unchecked<2>();
     std::vector<int> ids;
@@ -165,32 +163,33 @@ ext::MovingObstacles toTracks(const DoubleArray &rows, const py::handle &radiusV
     {
         const double id = table(i, 0);
         if (id != std::floor(id) || std::abs(id) > std::numeric_limits<int>::max())
-            throw InputError("tracks row " + std::to_string(i) + ": the id " + number(id) + " is not a whole number");
+            throw world::InputError("tracks row " + std::to_string(i) + ": the id " + number(id) +
+                                    " is not a whole number");
         if (std::abs(table(i, 1)) > InputLimits::MAX_TIME)
-            throw InputError("tracks row " + std::to_string(i) + ": the time " + number(table(i, 1)) +
-                             " s is outside +-" + number(InputLimits::MAX_TIME) + " s");
+            throw world::InputError("tracks row " + std::to_string(i) + ": the time " + number(table(i, 1)) +
+                                    " s is outside +-" + number(InputLimits::MAX_TIME) + " s");
         if (std::max(std::abs(table(i, 2)), std::abs(table(i, 3))) > InputLimits::MAX_COORDINATE)
-            throw InputError("tracks row " + std::to_string(i) + ": the position is outside +-" +
-                             number(InputLimits::MAX_COORDINATE) + " m");
+            throw world::InputError("tracks row " + std::to_string(i) + ": the position is outside +-" +
+                                    number(InputLimits::MAX_COORDINATE) + " m");
         auto &list = rowsOf[static_cast<int>(id)];
         if (list.empty())
             ids.push_back(static_cast<int>(id));
         list.push_back(i);
     }
     if (ids.size() > InputLimits::MAX_TRACKS)
-        throw InputError("tracks: " + std::to_string(ids.size()) + " ids, more than the limit of " +
-                         std::to_string(InputLimits::MAX_TRACKS));
+        throw world::InputError("tracks: " + std::to_string(ids.size()) + " ids, more than the limit of " +
+                                std::to_string(InputLimits::MAX_TRACKS));
     if (static_cast<std::size_t>(table.shape(0)) > InputLimits::MAX_SAMPLES)
-        throw InputError("tracks: " + std::to_string(table.shape(0)) + " rows, more than the limit of " +
-                         std::to_string(InputLimits::MAX_SAMPLES));
+        throw world::InputError("tracks: " + std::to_string(table.shape(0)) + " rows, more than the limit of " +
+                                std::to_string(InputLimits::MAX_SAMPLES));
     const std::map<int, double> radii = toRadii(radiusValue, ids, defaultRadius);
-    ext::MovingObstacles obstacles;
+    world::MovingObstacles obstacles;
     for (const int id : ids)
     {
         std::vector<py::ssize_t> &list = rowsOf[id];
         std::stable_sort(list.begin(), list.end(),
                          [&](py::ssize_t a, py::ssize_t b) { return table(a, 1) < table(b, 1); });
-        ext::ObstacleTrack track(id, radii.at(id));
+        world::ObstacleTrack track(id, radii.at(id));
         for (std::size_t k = 0; k < list.size(); ++k)
         {
             const py::ssize_t i = list[k];
@@ -201,10 +200,10 @@ ext::MovingObstacles toTracks(const DoubleArray &rows, const py::handle &radiusV
                 const double dt = table(i, 1) - table(previous, 1);
                 const Eigen::Vector2d step = position - Eigen::Vector2d(table(previous, 2), table(previous, 3));
                 if (dt > 0.0 && step.norm() / dt > InputLimits::MAX_SPEED)
-                    throw InputError("tracks: id " + std::to_string(id) + " moves at " + number(step.norm() / dt) +
-                                     " m/s between t = " + number(table(previous, 1)) + " and " +
-                                     number(table(i, 1)) + " s, more than " + number(InputLimits::MAX_SPEED) +
-                                     " m/s");
+                    throw world::InputError(
+                        "tracks: id " + std::to_string(id) + " moves at " + number(step.norm() / dt) +
+                        " m/s between t = " + number(table(previous, 1)) + " and " + number(table(i, 1)) +
+                        " s, more than " + number(InputLimits::MAX_SPEED) + " m/s");
             }
             track.addSample(table(i, 1), position);
         }
@@ -214,18 +213,18 @@ ext::MovingObstacles toTracks(const DoubleArray &rows, const py::handle &radiusV
 }
 
 /** Static polygons from a list of (k, 2) vertex arrays, each with its margin (one number for all, or a list). */
-ext::StaticObstacles toPolygons(const py::handle &polygonsValue, const py::handle &marginsValue)
+world::StaticObstacles toPolygons(const py::handle &polygonsValue, const py::handle &marginsValue)
 {
-    ext::StaticObstacles polygons;
+    world::StaticObstacles polygons;
     if (polygonsValue.is_none())
         return polygons;
     if (!py::isinstance<py::sequence>(polygonsValue) || py::isinstance<py::array>(polygonsValue))
-        throw InputError("polygons: expected a list of (k, 2) arrays of x, y vertices");
+        throw world::InputError("polygons: expected a list of (k, 2) arrays of x, y vertices");
     const py::sequence list = py::reinterpret_borrow<py::sequence>(polygonsValue);
     const bool perPolygon = !marginsValue.is_none() && py::isinstance<py::sequence>(marginsValue);
     if (perPolygon && py::len(marginsValue) != py::len(list))
-        throw InputError("margins: " + std::to_string(py::len(marginsValue)) + " margins for " +
-                         std::to_string(py::len(list)) + " polygons");
+        throw world::InputError("margins: " + std::to_string(py::len(marginsValue)) + " margins for " +
+                                std::to_string(py::len(list)) + " polygons");
     std::size_t vertexCount = 0;
     for (std::size_t i = 0; i < py::len(list); ++i)
     {
@@ -234,8 +233,8 @@ ext::StaticObstacles toPolygons(const py::handle &polygonsValue, const py::handl
         const auto table = array.unchecked<2>();
         vertexCount += static_cast<std::size_t>(table.shape(0));
         if (vertexCount > InputLimits::MAX_POLYGON_VERTICES)
-            throw InputError("polygons: more than the limit of " + std::to_string(InputLimits::MAX_POLYGON_VERTICES) +
-                             " vertices in all");
+            throw world::InputError("polygons: more than the limit of " +
+                                    std::to_string(InputLimits::MAX_POLYGON_VERTICES) + " vertices in all");
         std::vector<Eigen::Vector2d> vertices;
         for (py::ssize_t k = 0; k < table.shape(0); ++k)
             vertices.emplace_back(table(k, 0), table(k, 1));
@@ -247,72 +246,72 @@ ext::StaticObstacles toPolygons(const py::handle &polygonsValue, const py::handl
         requireIn(margin, 0.0, InputLimits::MAX_LENGTH, "margin of " + what, "m");
         try
         {
-            polygons.add(ext::StaticPolygon(std::move(vertices), margin));
+            polygons.add(world::StaticPolygon(std::move(vertices), margin));
         }
-        catch (const Exception &e)
+        catch (const world::Exception &e)
         {
             // "StaticPolygon: the polygon intersects itself" -> "polygons[2]: the polygon intersects itself"
             std::string reason = e.what();
             const std::string prefix = "StaticPolygon: ";
             if (reason.rfind(prefix, 0) == 0)
                 reason = reason.substr(prefix.size());
-            throw InputError(what + ": " + reason);
+            throw world::InputError(what + ": " + reason);
         }
     }
     return polygons;
 }
 
 Scenario scenarioFromArrays(const py::object &tracks, const py::object &radius, const py::object &boundaryValue,
-                            const py::object &startValue, const py::object &goalValue, double vMax,
-                            double safeDistance, const py::object &polygonsValue, const py::object &margins,
-                            const py::object &trialTime, const std::string &name)
+                            const py::object &startValue, const py::object &goalValue, double vMax, double safeDistance,
+                            const py::object &polygonsValue, const py::object &margins, const py::object &trialTime,
+                            const std::string &name)
 {
     if (name.empty())
-        throw InputError("name: must not be empty");
+        throw world::InputError("name: must not be empty");
     requireIn(vMax, InputLimits::MIN_V_MAX, InputLimits::MAX_SPEED, "v_max", "m/s");
     requireIn(safeDistance, InputLimits::MIN_LENGTH, InputLimits::MAX_LENGTH, "safe_distance", "m");
-    const ext::WorkspaceBoundary boundary = toBoundary(boundaryValue);
+    const world::WorkspaceBoundary boundary = toBoundary(boundaryValue);
     const Eigen::Vector2d start = coordinate(startValue, "start");
     const Eigen::Vector2d goal = coordinate(goalValue, "goal");
     if (!boundary.contains(start))
-        throw InputError("start " + pointText(start) + " is outside the boundary (" + boundary.describe() + ")");
+        throw world::InputError("start " + pointText(start) + " is outside the boundary (" + boundary.describe() + ")");
     if (!boundary.contains(goal))
-        throw InputError("goal " + pointText(goal) + " is outside the boundary (" + boundary.describe() + ")");
+        throw world::InputError("goal " + pointText(goal) + " is outside the boundary (" + boundary.describe() + ")");
     const Eigen::Vector2d window = toPoint(trialTime, "trial_time");
     if (window.cwiseAbs().maxCoeff() > InputLimits::MAX_TIME || window[1] < window[0])
-        throw InputError("trial_time: expected (begin, end) with begin <= end, within +-" +
-                         number(InputLimits::MAX_TIME) + " s, got " + pointText(window));
+        throw world::InputError("trial_time: expected (begin, end) with begin <= end, within +-" +
+                                number(InputLimits::MAX_TIME) + " s, got " + pointText(window));
 
     const DoubleArray rows = toMatrix(tracks, 4, "tracks", "an (m, 4) array of id, t, x, y");
-    ext::MovingObstacles obstacles = toTracks(rows, radius, safeDistance);
-    ext::StaticObstacles polygons = toPolygons(polygonsValue, margins);
+    world::MovingObstacles obstacles = toTracks(rows, radius, safeDistance);
+    world::StaticObstacles polygons = toPolygons(polygonsValue, margins);
     for (std::size_t i = 0; i < polygons.size(); ++i)
     {
         if (polygons.polygons()[i].clearance(start) < 0.0)
-            throw InputError("start " + pointText(start) + " is inside polygons[" + std::to_string(i) + "]");
+            throw world::InputError("start " + pointText(start) + " is inside polygons[" + std::to_string(i) + "]");
         if (polygons.polygons()[i].clearance(goal) < 0.0)
-            throw InputError("goal " + pointText(goal) + " is inside polygons[" + std::to_string(i) + "]");
+            throw world::InputError("goal " + pointText(goal) + " is inside polygons[" + std::to_string(i) + "]");
     }
 
-    std::string description = "arrays scenario " + name + ", " + std::to_string(obstacles.size()) +
-                              " obstacles, " + boundary.describe();
+    std::string description =
+        "arrays scenario " + name + ", " + std::to_string(obstacles.size()) + " obstacles, " + boundary.describe();
     if (!polygons.empty())
         description += ", " + std::to_string(polygons.size()) + " static polygons";
-    ext::World world(boundary, std::move(obstacles));
+    world::World world(boundary, std::move(obstacles));
     world.setStaticObstacles(std::move(polygons));
-    return Scenario{name, std::move(world), start, goal, ext::RobotLimits{vMax, safeDistance},
-                    window[0], window[1], std::move(description), {}};
+    return Scenario{name,      std::move(world),       start, goal, world::RobotLimits{vMax, safeDistance}, window[0],
+                    window[1], std::move(description), {}};
 }
 
 Scenario loadScenario(const std::string &name, const py::object &settings, const py::object &seedValue)
 {
     scenarios::ScenarioOptions options;
-    options.seed = static_cast<std::uint64_t>(
-        toInteger(seedValue, "seed", 0, std::numeric_limits<long long>::max()));
+    options.seed = static_cast<std::uint64_t>(toInteger(seedValue, "seed", 0, std::numeric_limits<long long>::max()));
     for (const auto &[key, value] : settingsMap(settings, "settings"))
     {
         if (isClosedLoopKey(key))
-            throw InputError(key + ": a closed-loop setting, not a scenario's (give it to plan() or evaluate())");
+            throw world::InputError(key +
+                                    ": a closed-loop setting, not a scenario's (give it to plan() or evaluate())");
         options.overrides[key] = value;
     }
     const std::string directory = dataDirectory();
@@ -368,9 +367,9 @@ DoubleArray obstaclesAt(const Scenario &scenario, double t)
 DoubleArray observe(const Scenario &scenario, double t, double period)
 {
     if (!std::isfinite(t))
-        throw InputError("t: must be a finite time, s");
+        throw world::InputError("t: must be a finite time, s");
     requireIn(period, 1e-3, 3600.0, "period", "s");
-    const ext::Observation observation = scenario.world.observe(t, period);
+    const world::Observation observation = scenario.world.observe(t, period);
     DoubleArray rows = newMatrix(observation.obstacles.size(), 6);
     double *out = rows.mutable_data();
     for (const auto &o : observation.obstacles)
@@ -385,8 +384,7 @@ DoubleArray observe(const Scenario &scenario, double t, double period)
     return rows;
 }
 
-std::vector<double> snapshotTimes(const Scenario &scenario, const py::object &countValue,
-                                  const py::object &seedValue)
+std::vector<double> snapshotTimes(const Scenario &scenario, const py::object &countValue, const py::object &seedValue)
 {
     const int count = static_cast<int>(toInteger(countValue, "count", 1, 100000));
     const auto seed =
@@ -426,7 +424,7 @@ const Scenario &scenarioArgument(const py::handle &value, std::optional<Scenario
         holder = loadScenario(value.cast<std::string>(), py::none(), py::int_(1));
         return *holder;
     }
-    throw InputError("scenario: expected a stplan.Scenario, or a scenario name or path");
+    throw world::InputError("scenario: expected a stplan.Scenario, or a scenario name or path");
 }
 
 void defineScenario(py::module_ &module)
@@ -486,8 +484,7 @@ void defineScenario(py::module_ &module)
             "__repr__", [](const Scenario &s) { return "<stplan.Scenario " + s.name + ": " + s.description + ">"; },
             "The name and the description.");
 
-    module.def("load_scenario", &loadScenario, py::arg("name"), py::arg("settings") = py::none(),
-               py::arg("seed") = 1,
+    module.def("load_scenario", &loadScenario, py::arg("name"), py::arg("settings") = py::none(), py::arg("seed") = 1,
                "Loads a scenario by name ('sim', 'students003', ...; see scenario_names()) or path (an ETH/UCY\n"
                "dataset .txt or a .yaml scenario), as `stplan eval --scenario NAME` does.\n\n"
                "settings: a dict of the scenario keys of `--set` (sim: obstacles, speed_min, speed_max,\n"

@@ -11,7 +11,7 @@
 
 #include "Text.h"
 #include "stplan/scenarios/InputLimits.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::scenarios
 {
@@ -78,22 +78,23 @@ TimedPositions timedPositions(int id, const std::vector<const EthUcyReader::Anno
     {
         const std::string where = source + ":" + std::to_string(list[i]->line) + ": ";
         if (i > 0 && list[i]->frame == list[i - 1]->frame)
-            throw InputError(where + "pedestrian " + std::to_string(id) + " already has a line for frame " +
-                             formatNumber(list[i]->frame) + " (line " + std::to_string(list[i - 1]->line) + ")");
+            throw world::InputError(where + "pedestrian " + std::to_string(id) + " already has a line for frame " +
+                                    formatNumber(list[i]->frame) + " (line " + std::to_string(list[i - 1]->line) + ")");
         const double t = (list[i]->frame - firstFrame) / step * period;
         if (!(t <= InputLimits::MAX_TIME))
-            throw InputError(where + "frame " + formatNumber(list[i]->frame) + " gives the time " + formatNumber(t) +
-                             " s, beyond the limit of " + formatNumber(InputLimits::MAX_TIME) + " s (frame step " +
-                             formatNumber(step) + " from the first frame " + formatNumber(firstFrame) + ")");
+            throw world::InputError(where + "frame " + formatNumber(list[i]->frame) + " gives the time " +
+                                    formatNumber(t) + " s, beyond the limit of " + formatNumber(InputLimits::MAX_TIME) +
+                                    " s (frame step " + formatNumber(step) + " from the first frame " +
+                                    formatNumber(firstFrame) + ")");
         if (i > 0)
         {
             const double distance = (list[i]->position - timed.positions.back()).norm();
             const double duration = t - timed.times.back();
             if (distance > InputLimits::MAX_SPEED * duration)
-                throw InputError(where + "pedestrian " + std::to_string(id) + " moves " + formatNumber(distance) +
-                                 " m in " + formatNumber(duration) + " s since line " +
-                                 std::to_string(list[i - 1]->line) + ", faster than the limit of " +
-                                 formatNumber(InputLimits::MAX_SPEED) + " m/s");
+                throw world::InputError(where + "pedestrian " + std::to_string(id) + " moves " +
+                                        formatNumber(distance) + " m in " + formatNumber(duration) + " s since line " +
+                                        std::to_string(list[i - 1]->line) + ", faster than the limit of " +
+                                        formatNumber(InputLimits::MAX_SPEED) + " m/s");
         }
         timed.times.push_back(t);
         timed.positions.push_back(list[i]->position);
@@ -105,22 +106,24 @@ TimedPositions timedPositions(int id, const std::vector<const EthUcyReader::Anno
 EthUcyReader::EthUcyReader(const Options &options) : options_(options)
 {
     if (!std::isfinite(options_.period) || options_.period <= 0.0)
-        throw SettingError("period",
-                           "must be a positive number (s per annotation), got " + formatNumber(options_.period));
+        throw world::SettingError("period",
+                                  "must be a positive number (s per annotation), got " + formatNumber(options_.period));
     if (options_.period < InputLimits::MIN_PERIOD || options_.period > InputLimits::MAX_PERIOD)
-        throw SettingError("period", "must be between " + formatNumber(InputLimits::MIN_PERIOD) + " and " +
-                                         formatNumber(InputLimits::MAX_PERIOD) + " (s per annotation), got " +
-                                         formatNumber(options_.period));
+        throw world::SettingError("period", "must be between " + formatNumber(InputLimits::MIN_PERIOD) + " and " +
+                                                formatNumber(InputLimits::MAX_PERIOD) + " (s per annotation), got " +
+                                                formatNumber(options_.period));
     if (!std::isfinite(options_.radius) || options_.radius <= 0.0)
-        throw SettingError("safe_distance", "must be a positive number (m), got " + formatNumber(options_.radius));
+        throw world::SettingError("safe_distance",
+                                  "must be a positive number (m), got " + formatNumber(options_.radius));
     if (options_.radius < InputLimits::MIN_LENGTH || options_.radius > InputLimits::MAX_LENGTH)
-        throw SettingError("safe_distance", "must be between " + formatNumber(InputLimits::MIN_LENGTH) + " and " +
-                                                formatNumber(InputLimits::MAX_LENGTH) + " (m), got " +
-                                                formatNumber(options_.radius));
+        throw world::SettingError("safe_distance", "must be between " + formatNumber(InputLimits::MIN_LENGTH) +
+                                                       " and " + formatNumber(InputLimits::MAX_LENGTH) + " (m), got " +
+                                                       formatNumber(options_.radius));
     if (!std::isfinite(options_.sampleRate) || options_.sampleRate <= 0.0 ||
         options_.sampleRate > InputLimits::MAX_SAMPLE_RATE)
-        throw Exception("EthUcyReader: the sample rate must be a positive number (Hz) up to " +
-                        formatNumber(InputLimits::MAX_SAMPLE_RATE) + ", got " + formatNumber(options_.sampleRate));
+        throw world::Exception("EthUcyReader: the sample rate must be a positive number (Hz) up to " +
+                               formatNumber(InputLimits::MAX_SAMPLE_RATE) + ", got " +
+                               formatNumber(options_.sampleRate));
 }
 
 std::vector<EthUcyReader::Annotation> EthUcyReader::parse(const std::string &path) const
@@ -162,24 +165,27 @@ std::vector<EthUcyReader::Annotation> EthUcyReader::parse(const std::string &pat
             continue;
         const std::string where = path + ":" + std::to_string(lineNumber) + ": ";
         if (count != 4)
-            throw InputError(where + "expected 4 fields (frame, pedestrian id, x, y), found " + std::to_string(count));
+            throw world::InputError(where + "expected 4 fields (frame, pedestrian id, x, y), found " +
+                                    std::to_string(count));
 
         double values[4];
         for (std::size_t k = 0; k < 4; ++k)
         {
             bool finite = false;
             if (!parseDouble(fields[k], &values[k], &finite))
-                throw InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is not a number");
+                throw world::InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is not a number");
             if (!finite)
-                throw InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is not a finite number");
+                throw world::InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) +
+                                        "' is not a finite number");
             if (k != 1 && std::abs(values[k]) > FIELD_LIMITS[k])
-                throw InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) + "' is out of range (|" +
-                                 FIELD_NAMES[k] + "| <= " + formatNumber(FIELD_LIMITS[k]) + FIELD_UNITS[k] + ")");
+                throw world::InputError(where + FIELD_NAMES[k] + " '" + std::string(fields[k]) +
+                                        "' is out of range (|" + FIELD_NAMES[k] +
+                                        "| <= " + formatNumber(FIELD_LIMITS[k]) + FIELD_UNITS[k] + ")");
         }
         if (values[1] != std::floor(values[1]))
-            throw InputError(where + "pedestrian id '" + std::string(fields[1]) + "' is not a whole number");
+            throw world::InputError(where + "pedestrian id '" + std::string(fields[1]) + "' is not a whole number");
         if (values[1] < static_cast<double>(INT_MIN) || values[1] > static_cast<double>(INT_MAX))
-            throw InputError(where + "pedestrian id '" + std::string(fields[1]) + "' is out of range");
+            throw world::InputError(where + "pedestrian id '" + std::string(fields[1]) + "' is out of range");
 
         Annotation annotation;
         annotation.frame = values[0];
@@ -189,7 +195,7 @@ std::vector<EthUcyReader::Annotation> EthUcyReader::parse(const std::string &pat
         annotations.push_back(annotation);
     }
     if (annotations.empty())
-        throw InputError(path + ": no observations");
+        throw world::InputError(path + ": no observations");
     return annotations;
 }
 
@@ -230,10 +236,11 @@ double EthUcyReader::frameStep(const std::vector<Annotation> &annotations)
     return best;
 }
 
-ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annotations, const std::string &source) const
+world::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annotations,
+                                              const std::string &source) const
 {
     if (annotations.empty())
-        throw InputError(source + ": no observations");
+        throw world::InputError(source + ": no observations");
     const double step = frameStep(annotations);
     double firstFrame = annotations.front().frame;
     for (const Annotation &a : annotations)
@@ -244,12 +251,12 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
         byId[a.id].push_back(&a);
 
     if (byId.size() > InputLimits::MAX_TRACKS)
-        throw InputError(source + ": " + std::to_string(byId.size()) + " pedestrians, more than the limit of " +
-                         std::to_string(InputLimits::MAX_TRACKS) + " tracks for one input");
+        throw world::InputError(source + ": " + std::to_string(byId.size()) + " pedestrians, more than the limit of " +
+                                std::to_string(InputLimits::MAX_TRACKS) + " tracks for one input");
 
     const double rate = options_.sampleRate;
     std::size_t totalSamples = 0;
-    ext::MovingObstacles obstacles;
+    world::MovingObstacles obstacles;
     for (auto &[id, list] : byId)
     {
         std::stable_sort(list.begin(), list.end(),
@@ -262,11 +269,12 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
         const double t1 = times.back();
         const double span = (t1 - t0) * rate + 2.0;
         if (span > static_cast<double>(InputLimits::MAX_SAMPLES - totalSamples))
-            throw InputError(source + ": too long to resample at " + formatNumber(rate) + " Hz (pedestrian " +
-                             std::to_string(id) + " spans " + formatNumber(t1 - t0) + " s): more than the limit of " +
-                             std::to_string(InputLimits::MAX_SAMPLES) + " samples for one input");
+            throw world::InputError(source + ": too long to resample at " + formatNumber(rate) + " Hz (pedestrian " +
+                                    std::to_string(id) + " spans " + formatNumber(t1 - t0) +
+                                    " s): more than the limit of " + std::to_string(InputLimits::MAX_SAMPLES) +
+                                    " samples for one input");
 
-        ext::ObstacleTrack track(id, options_.radius);
+        world::ObstacleTrack track(id, options_.radius);
         track.addSample(t0, positions.front());
         std::size_t segment = 0;  // times[segment] <= t <= times[segment + 1]
         for (long long k = static_cast<long long>(std::ceil(t0 * rate)); true; ++k)
@@ -291,7 +299,7 @@ ext::MovingObstacles EthUcyReader::resample(const std::vector<Annotation> &annot
     return obstacles;
 }
 
-ext::MovingObstacles EthUcyReader::read(const std::string &path) const
+world::MovingObstacles EthUcyReader::read(const std::string &path) const
 {
     return resample(parse(path), path);
 }

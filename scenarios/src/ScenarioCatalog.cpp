@@ -18,7 +18,7 @@
 #include "stplan/scenarios/InputLimits.h"
 #include "stplan/scenarios/SimulationGenerator.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::scenarios
 {
@@ -103,14 +103,14 @@ std::map<std::string, double> parseOverrides(const ScenarioOptions &options, con
     {
         if (std::find_if(std::begin(known), std::end(known), [&](const char *k) { return entry.first == k; }) ==
             std::end(known))
-            throw SettingError(entry.first, "not an option of scenario " + scenario + " (known: " + list + ")");
+            throw world::SettingError(entry.first, "not an option of scenario " + scenario + " (known: " + list + ")");
     }
     std::map<std::string, double> values;
     for (const auto &[key, raw] : options.overrides)
     {
         const std::optional<double> value = finiteNumber(raw);
         if (!value)
-            throw SettingError(key, "'" + raw + "' is not a finite number");
+            throw world::SettingError(key, "'" + raw + "' is not a finite number");
         values[key] = *value;
     }
     return values;
@@ -144,14 +144,14 @@ Scenario datasetScenario(std::string name, const EthUcyReader &reader,
                          const std::vector<EthUcyReader::Annotation> &annotations, const std::string &source,
                          const Eigen::Vector2d &center, double radius, double vMax, std::string description)
 {
-    ext::World world(ext::WorkspaceBoundary::circle(center, radius), reader.resample(annotations, source));
+    world::World world(world::WorkspaceBoundary::circle(center, radius), reader.resample(annotations, source));
     const double begin = world.timeBegin();
     const double end = std::max(begin, world.timeEnd() - DATASET_TRIAL_MARGIN);
     return Scenario{std::move(name),
                     std::move(world),
                     center - Eigen::Vector2d(radius, 0.0),
                     center + Eigen::Vector2d(radius, 0.0),
-                    ext::RobotLimits{vMax, reader.options().radius},
+                    world::RobotLimits{vMax, reader.options().radius},
                     begin,
                     end,
                     std::move(description),
@@ -162,10 +162,11 @@ double checkedVMax(const std::map<std::string, double> &values, double fallback)
 {
     const double vMax = valueOr(values, "v_max", fallback);
     if (vMax <= 0.0)
-        throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(vMax));
+        throw world::SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(vMax));
     if (vMax < InputLimits::MIN_V_MAX || vMax > InputLimits::MAX_SPEED)
-        throw SettingError("v_max", "must be between " + formatNumber(InputLimits::MIN_V_MAX) + " and " +
-                                        formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " + formatNumber(vMax));
+        throw world::SettingError("v_max", "must be between " + formatNumber(InputLimits::MIN_V_MAX) + " and " +
+                                               formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " +
+                                               formatNumber(vMax));
     return vMax;
 }
 
@@ -177,8 +178,8 @@ Scenario loadSimulation(const ScenarioOptions &options)
     if (const auto it = values.find("obstacles"); it != values.end())
     {
         if (it->second != std::floor(it->second) || it->second < 0.0 || it->second > 1e9)
-            throw SettingError("obstacles",
-                               "must be a whole number >= 0, got '" + options.overrides.at("obstacles") + "'");
+            throw world::SettingError("obstacles",
+                                      "must be a whole number >= 0, got '" + options.overrides.at("obstacles") + "'");
         o.obstacles = static_cast<int>(it->second);
     }
     o.speedMin = valueOr(values, "speed_min", o.speedMin);
@@ -190,9 +191,9 @@ Scenario loadSimulation(const ScenarioOptions &options)
     if (const auto it = values.find("world_per_trial"); it != values.end())
     {
         if (it->second != 0.0 && it->second != 1.0)
-            throw SettingError("world_per_trial",
-                               "must be 1 (an obstacle process per trial) or 0 (one for all trials), got '" +
-                                   options.overrides.at("world_per_trial") + "'");
+            throw world::SettingError("world_per_trial",
+                                      "must be 1 (an obstacle process per trial) or 0 (one for all trials), got '" +
+                                          options.overrides.at("world_per_trial") + "'");
         o.worldPerTrial = it->second == 1.0;
     }
     o.seed = options.seed;
@@ -248,20 +249,21 @@ std::optional<Circle> circleOverride(std::map<std::string, std::string> *overrid
         const std::optional<double> value =
             finiteNumber(std::string_view(raw.data() + from, (comma == std::string::npos ? raw.size() : comma) - from));
         if (!value)
-            throw SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
+            throw world::SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
         values.push_back(*value);
         if (comma == std::string::npos)
             break;
         from = comma + 1;
     }
     if (values.size() != 3)
-        throw SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
+        throw world::SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
     if (std::abs(values[0]) > InputLimits::MAX_COORDINATE || std::abs(values[1]) > InputLimits::MAX_COORDINATE)
-        throw SettingError("circle", "the centre's coordinates must be within +-" +
-                                         formatNumber(InputLimits::MAX_COORDINATE) + " m, got '" + raw + "'");
+        throw world::SettingError("circle", "the centre's coordinates must be within +-" +
+                                                formatNumber(InputLimits::MAX_COORDINATE) + " m, got '" + raw + "'");
     if (!(values[2] > 0.0) || values[2] > InputLimits::MAX_LENGTH)
-        throw SettingError("circle", "the radius must be positive and at most " +
-                                         formatNumber(InputLimits::MAX_LENGTH) + " m, got " + formatNumber(values[2]));
+        throw world::SettingError("circle", "the radius must be positive and at most " +
+                                                formatNumber(InputLimits::MAX_LENGTH) + " m, got " +
+                                                formatNumber(values[2]));
     return Circle{Eigen::Vector2d(values[0], values[1]), values[2]};
 }
 
@@ -317,9 +319,9 @@ struct PointUse
 class Frames
 {
 public:
-    explicit Frames(const ext::MovingObstacles &tracks)
+    explicit Frames(const world::MovingObstacles &tracks)
     {
-        for (const ext::ObstacleTrack &track : tracks.tracks())
+        for (const world::ObstacleTrack &track : tracks.tracks())
             for (std::size_t i = 0; i < track.times().size(); ++i)
             {
                 const long long frame = std::llround(track.times()[i] * DATASET_SAMPLE_RATE);
@@ -368,7 +370,7 @@ private:
     2nd-98th percentiles of the annotated positions (rounded to 1 cm), with the largest radius, a multiple of 0.1 m
     and at most half the box's width, for which the start (centre - (R, 0)) and the goal (centre + (R, 0)) are
     walkable and mostly free. *why gets the figures behind the choice. */
-Circle sequenceCircle(const std::vector<EthUcyReader::Annotation> &annotations, const ext::MovingObstacles &tracks,
+Circle sequenceCircle(const std::vector<EthUcyReader::Annotation> &annotations, const world::MovingObstacles &tracks,
                       const std::string &path, std::string *why)
 {
     std::vector<double> xs;
@@ -407,12 +409,13 @@ Circle sequenceCircle(const std::vector<EthUcyReader::Annotation> &annotations, 
                " m) with a walkable, mostly free start (" + figures(start) + ") and goal (" + figures(goal) + ")";
         return Circle{center, radius};
     }
-    throw InputError(path +
-                     ": no boundary circle by the sequences' rule: no radius up to half the width of the "
-                     "2nd-98th percentile box " +
-                     box + " has a start and a goal that at least " + std::to_string(WALKED_BY) +
-                     " pedestrians pass and that are free in " + formatNumber(100.0 * (1.0 - BUSY_SHARE), "%.0f") +
-                     " % of the frames; give one with --set circle=cx,cy,r");
+    throw world::InputError(path +
+                            ": no boundary circle by the sequences' rule: no radius up to half the width of the "
+                            "2nd-98th percentile box " +
+                            box + " has a start and a goal that at least " + std::to_string(WALKED_BY) +
+                            " pedestrians pass and that are free in " +
+                            formatNumber(100.0 * (1.0 - BUSY_SHARE), "%.0f") +
+                            " % of the frames; give one with --set circle=cx,cy,r");
 }
 
 /** A dataset file in the ETH/UCY layout, with its boundary circle chosen now by the sequences' rule (or given). */
@@ -458,7 +461,8 @@ Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOpti
         std::string known;
         for (const std::string &n : names())
             known += (known.empty() ? "" : ", ") + n;
-        throw InputError("--scenario " + nameOrPath + ": unknown scenario (known: " + known + ") and no such file");
+        throw world::InputError("--scenario " + nameOrPath + ": unknown scenario (known: " + known +
+                                ") and no such file");
     }
     if (endsWithYaml(nameOrPath))
         return loadYamlFile(nameOrPath, options);

@@ -9,7 +9,7 @@
 
 #include "Text.h"
 #include "stplan/scenarios/InputLimits.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::scenarios
 {
@@ -86,9 +86,9 @@ ObstacleDraw drawObstacle(std::mt19937_64 &engine, const Options &o)
 }
 
 /** The track of an obstacle that does not move: its position at both ends of the obstacle process. */
-ext::ObstacleTrack standingTrack(int id, const ObstacleDraw &draw, const Options &o)
+world::ObstacleTrack standingTrack(int id, const ObstacleDraw &draw, const Options &o)
 {
-    ext::ObstacleTrack track(id, o.safeDistance);
+    world::ObstacleTrack track(id, o.safeDistance);
     track.addSample(0.0, draw.position);
     track.addSample(o.duration, draw.position);
     return track;
@@ -105,7 +105,7 @@ double sampleCount(const ObstacleDraw &draw, double duration)
 
 /** The track of a moving obstacle over [0, duration]: the start, an exit and a re-entry (a jump) at every exit
     time, and the position at the end. */
-ext::ObstacleTrack periodicTrack(int id, const ObstacleDraw &draw, const Options &o)
+world::ObstacleTrack periodicTrack(int id, const ObstacleDraw &draw, const Options &o)
 {
     const double size = o.size;
     const Eigen::Vector2d centre(0.5 * size, 0.5 * size);
@@ -117,7 +117,7 @@ ext::ObstacleTrack periodicTrack(int id, const ObstacleDraw &draw, const Options
     const Eigen::Vector2d b1 = 2.0 * centre - a0;
     const double period = draw.forward + draw.backward;
 
-    ext::ObstacleTrack track(id, o.safeDistance);
+    world::ObstacleTrack track(id, o.safeDistance);
     track.addSample(0.0, draw.position);
     Eigen::Vector2d entry = draw.position;  // where the current chord was entered (or the start)
     Eigen::Vector2d exit = a1;
@@ -156,37 +156,40 @@ SimulationGenerator::SimulationGenerator(const Options &options) : options_(opti
 {
     const Options &o = options_;
     if (o.obstacles < 0 || o.obstacles > MAX_OBSTACLES)
-        throw SettingError("obstacles", "must be a whole number >= 0 (and at most " + std::to_string(MAX_OBSTACLES) +
-                                            "), got " + std::to_string(o.obstacles));
+        throw world::SettingError("obstacles", "must be a whole number >= 0 (and at most " +
+                                                   std::to_string(MAX_OBSTACLES) + "), got " +
+                                                   std::to_string(o.obstacles));
     if (!std::isfinite(o.speedMin) || o.speedMin < 0.0)
-        throw SettingError("speed_min", "must be a finite number >= 0 (m/s), got " + formatNumber(o.speedMin));
+        throw world::SettingError("speed_min", "must be a finite number >= 0 (m/s), got " + formatNumber(o.speedMin));
     if (!std::isfinite(o.speedMax) || o.speedMax < o.speedMin)
-        throw SettingError("speed_max", "must be a finite number >= speed_min (" + formatNumber(o.speedMin) +
-                                            " m/s), got " + formatNumber(o.speedMax));
+        throw world::SettingError("speed_max", "must be a finite number >= speed_min (" + formatNumber(o.speedMin) +
+                                                   " m/s), got " + formatNumber(o.speedMax));
     if (o.speedMax > InputLimits::MAX_SPEED)
-        throw SettingError("speed_max", "must be at most " + formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " +
-                                            formatNumber(o.speedMax));
+        throw world::SettingError("speed_max", "must be at most " + formatNumber(InputLimits::MAX_SPEED) +
+                                                   " (m/s), got " + formatNumber(o.speedMax));
     if (!std::isfinite(o.size) || o.size < MIN_SIZE)
-        throw SettingError("size",
-                           "must be a number >= " + formatNumber(MIN_SIZE) + " (m), got " + formatNumber(o.size));
+        throw world::SettingError(
+            "size", "must be a number >= " + formatNumber(MIN_SIZE) + " (m), got " + formatNumber(o.size));
     if (o.size > InputLimits::MAX_LENGTH)
-        throw SettingError(
+        throw world::SettingError(
             "size", "must be at most " + formatNumber(InputLimits::MAX_LENGTH) + " (m), got " + formatNumber(o.size));
     if (!std::isfinite(o.duration) || o.duration < MIN_DURATION || o.duration > MAX_DURATION)
-        throw SettingError("duration", "must be between " + formatNumber(MIN_DURATION) + " and " +
-                                           formatNumber(MAX_DURATION) + " s (trials start up to duration - " +
-                                           formatNumber(TRIAL_MARGIN) + " s), got " + formatNumber(o.duration));
+        throw world::SettingError("duration", "must be between " + formatNumber(MIN_DURATION) + " and " +
+                                                  formatNumber(MAX_DURATION) + " s (trials start up to duration - " +
+                                                  formatNumber(TRIAL_MARGIN) + " s), got " + formatNumber(o.duration));
     if (!std::isfinite(o.safeDistance) || o.safeDistance <= 0.0)
-        throw SettingError("safe_distance", "must be a positive number (m), got " + formatNumber(o.safeDistance));
+        throw world::SettingError("safe_distance",
+                                  "must be a positive number (m), got " + formatNumber(o.safeDistance));
     if (o.safeDistance < InputLimits::MIN_LENGTH || o.safeDistance > InputLimits::MAX_LENGTH)
-        throw SettingError("safe_distance", "must be between " + formatNumber(InputLimits::MIN_LENGTH) + " and " +
-                                                formatNumber(InputLimits::MAX_LENGTH) + " (m), got " +
-                                                formatNumber(o.safeDistance));
+        throw world::SettingError("safe_distance", "must be between " + formatNumber(InputLimits::MIN_LENGTH) +
+                                                       " and " + formatNumber(InputLimits::MAX_LENGTH) + " (m), got " +
+                                                       formatNumber(o.safeDistance));
     if (!std::isfinite(o.vMax) || o.vMax <= 0.0)
-        throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(o.vMax));
+        throw world::SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(o.vMax));
     if (o.vMax < InputLimits::MIN_V_MAX || o.vMax > InputLimits::MAX_SPEED)
-        throw SettingError("v_max", "must be between " + formatNumber(InputLimits::MIN_V_MAX) + " and " +
-                                        formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " + formatNumber(o.vMax));
+        throw world::SettingError("v_max", "must be between " + formatNumber(InputLimits::MIN_V_MAX) + " and " +
+                                               formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " +
+                                               formatNumber(o.vMax));
 }
 
 double SimulationGenerator::exitTime(const Eigen::Vector2d &position, const Eigen::Vector2d &velocity, double size)
@@ -207,7 +210,7 @@ Scenario SimulationGenerator::generate() const
 {
     const Options &o = options_;
     std::mt19937_64 engine(o.seed);
-    ext::MovingObstacles obstacles;
+    world::MovingObstacles obstacles;
     double totalSamples = 0.0;
     for (int i = 0; i < o.obstacles; ++i)
     {
@@ -219,20 +222,20 @@ Scenario SimulationGenerator::generate() const
         }
         totalSamples += sampleCount(draw, o.duration);
         if (totalSamples > MAX_SAMPLES)
-            throw SettingError("speed_max", "the obstacles would re-enter the square too often (more than " +
-                                                formatNumber(MAX_SAMPLES) +
-                                                " track samples); lower speed_max or duration, or raise size");
+            throw world::SettingError("speed_max", "the obstacles would re-enter the square too often (more than " +
+                                                       formatNumber(MAX_SAMPLES) +
+                                                       " track samples); lower speed_max or duration, or raise size");
         obstacles.add(periodicTrack(i + 1, draw, o));
     }
 
     const double size = o.size;
-    const ext::WorkspaceBoundary boundary =
-        ext::WorkspaceBoundary::rectangle(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(size, size));
+    const world::WorkspaceBoundary boundary =
+        world::WorkspaceBoundary::rectangle(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(size, size));
     Scenario scenario{"sim",
-                      ext::World(boundary, std::move(obstacles)),
+                      world::World(boundary, std::move(obstacles)),
                       Eigen::Vector2d(0.0, 0.5 * size),
                       Eigen::Vector2d(size, 0.5 * size),
-                      ext::RobotLimits{o.vMax, o.safeDistance},
+                      world::RobotLimits{o.vMax, o.safeDistance},
                       0.0,
                       o.duration - TRIAL_MARGIN,
                       describe(o),

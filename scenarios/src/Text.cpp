@@ -7,7 +7,7 @@
 #include <system_error>
 
 #include "stplan/scenarios/InputLimits.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::scenarios::detail
 {
@@ -15,10 +15,10 @@ std::string readFile(const std::string &path)
 {
     std::error_code error;
     if (std::filesystem::is_directory(path, error))
-        throw InputError(path + ": cannot open (it is a directory)");
+        throw world::InputError(path + ": cannot open (it is a directory)");
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        throw InputError(path + ": cannot open");
+        throw world::InputError(path + ": cannot open");
     // Read at most one byte more than the limit, so that a device or pipe without end (/dev/zero) stops too.
     constexpr std::size_t LIMIT = InputLimits::MAX_FILE_BYTES;
     std::string text;
@@ -26,9 +26,10 @@ std::string readFile(const std::string &path)
     while (text.size() <= LIMIT && in.read(chunk, sizeof(chunk)).gcount() > 0)
         text.append(chunk, static_cast<std::size_t>(in.gcount()));
     if (in.bad())
-        throw InputError(path + ": cannot read");
+        throw world::InputError(path + ": cannot read");
     if (text.size() > LIMIT)
-        throw InputError(path + ": larger than the limit of " + std::to_string(LIMIT >> 20) + " MiB for an input file");
+        throw world::InputError(path + ": larger than the limit of " + std::to_string(LIMIT >> 20) +
+                                " MiB for an input file");
     return text;
 }
 

@@ -12,7 +12,7 @@
 
 #include "Text.h"
 #include "stplan/scenarios/InputLimits.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::scenarios
 {
@@ -74,7 +74,7 @@ public:
 
     [[noreturn]] void fail(int line, const std::string &reason) const
     {
-        throw InputError(path_ + ":" + std::to_string(line) + ": " + reason);
+        throw world::InputError(path_ + ":" + std::to_string(line) + ": " + reason);
     }
 
     static int lineOf(const YAML::Node &node)
@@ -207,7 +207,7 @@ public:
             {"name", "boundary", "start", "goal", "limits", "duration", "trial_time", "obstacles", "static_obstacles"});
 
         std::string name = readName(top);
-        const ext::WorkspaceBoundary boundary = readBoundary(require(top, "boundary", rootLine, "scenario"));
+        const world::WorkspaceBoundary boundary = readBoundary(require(top, "boundary", rootLine, "scenario"));
         const Field &startField = require(top, "start", rootLine, "scenario");
         const Field &goalField = require(top, "goal", rootLine, "scenario");
         const Eigen::Vector2d start = pair(startField, "start", POSITION);
@@ -219,20 +219,20 @@ public:
             fail(lineOf(goalField),
                  "goal " + formatPoint(goal) + " is outside the boundary (" + boundary.describe() + ")");
 
-        const ext::RobotLimits limits = readLimits(top, overrides);
+        const world::RobotLimits limits = readLimits(top, overrides);
         double duration = DEFAULT_DURATION;
         if (const Field *f = find(top, "duration"))
             duration = positive(*f, "duration", DURATION);
         const Eigen::Vector2d trial = readTrialTime(top);
         const std::vector<ObstacleSpec> specs = readObstacles(top, limits.safeDistance, duration);
-        ext::StaticObstacles staticObstacles = readStaticObstacles(top);
+        world::StaticObstacles staticObstacles = readStaticObstacles(top);
         checkClearOfStaticObstacles(staticObstacles, startField, start, goalField, goal);
         checkClearOfObstacles(specs, trial[0], startField, start, goalField, goal);
 
         std::string description = "YAML scenario " + path_ + ", " + std::to_string(specs.size()) + " obstacles";
         if (!staticObstacles.empty())
             description += ", " + std::to_string(staticObstacles.size()) + " static polygons";
-        ext::World world(boundary, movingObstacles(specs));
+        world::World world(boundary, movingObstacles(specs));
         world.setStaticObstacles(std::move(staticObstacles));
         return Scenario{std::move(name), std::move(world),       start, goal, limits, trial[0],
                         trial[1],        std::move(description), {}};
@@ -253,7 +253,7 @@ private:
     }
 
     /** boundary: a rectangle with lower < upper on both axes, or a circle with a positive radius. */
-    ext::WorkspaceBoundary readBoundary(const Field &boundaryField) const
+    world::WorkspaceBoundary readBoundary(const Field &boundaryField) const
     {
         const int boundaryLine = lineOf(boundaryField);
         if (!boundaryField.value.IsMap())
@@ -275,7 +275,7 @@ private:
             if (!(upper.x() > lower.x() && upper.y() > lower.y()))
                 fail(boundaryLine, "boundary: upper " + formatPoint(upper) + " must exceed lower " +
                                        formatPoint(lower) + " on both axes");
-            return ext::WorkspaceBoundary::rectangle(lower, upper);
+            return world::WorkspaceBoundary::rectangle(lower, upper);
         }
         if (shape == "circle")
         {
@@ -285,16 +285,16 @@ private:
                 pair(require(fields, "center", boundaryLine, "circle boundary"), "boundary center", POSITION);
             const double radius =
                 positive(require(fields, "radius", boundaryLine, "circle boundary"), "boundary radius", LENGTH);
-            return ext::WorkspaceBoundary::circle(center, radius);
+            return world::WorkspaceBoundary::circle(center, radius);
         }
         fail(lineOf(*shapeField), "unknown boundary shape '" + shape + "' (expected rectangle or circle)");
     }
 
     /** limits: the file's v_max and safe_distance (positive), then the reader's overrides. */
-    ext::RobotLimits readLimits(const std::map<std::string, Field> &top,
-                                const YamlScenarioReader::Options &overrides) const
+    world::RobotLimits readLimits(const std::map<std::string, Field> &top,
+                                  const YamlScenarioReader::Options &overrides) const
     {
-        ext::RobotLimits limits;
+        world::RobotLimits limits;
         if (const Field *f = find(top, "limits"))
         {
             const auto fields = mapping(f->value, lineOf(*f), "limits", {"v_max", "safe_distance"});
@@ -376,9 +376,9 @@ private:
     }
 
     /** static_obstacles: simple polygons with an optional margin. */
-    ext::StaticObstacles readStaticObstacles(const std::map<std::string, Field> &top) const
+    world::StaticObstacles readStaticObstacles(const std::map<std::string, Field> &top) const
     {
-        ext::StaticObstacles staticObstacles;
+        world::StaticObstacles staticObstacles;
         const std::vector<YAML::Node> items = listItems(top, "static_obstacles");
         std::size_t vertexCount = 0;
         for (std::size_t i = 0; i < items.size(); ++i)
@@ -409,9 +409,9 @@ private:
             }
             try
             {
-                staticObstacles.add(ext::StaticPolygon(std::move(vertices), margin));
+                staticObstacles.add(world::StaticPolygon(std::move(vertices), margin));
             }
-            catch (const Exception &e)
+            catch (const world::Exception &e)
             {
                 // "StaticPolygon: the polygon intersects itself" -> "static obstacle 2: ..."
                 std::string reason = e.what();
@@ -425,7 +425,7 @@ private:
     }
 
     /** Start and goal must keep every static polygon's margin. */
-    void checkClearOfStaticObstacles(const ext::StaticObstacles &staticObstacles, const Field &startField,
+    void checkClearOfStaticObstacles(const world::StaticObstacles &staticObstacles, const Field &startField,
                                      const Eigen::Vector2d &start, const Field &goalField,
                                      const Eigen::Vector2d &goal) const
     {
@@ -461,13 +461,13 @@ private:
     }
 
     /** The tracks: an obstacle's track runs straight from its start at appear to its position at disappear. */
-    static ext::MovingObstacles movingObstacles(const std::vector<ObstacleSpec> &specs)
+    static world::MovingObstacles movingObstacles(const std::vector<ObstacleSpec> &specs)
     {
-        ext::MovingObstacles obstacles;
+        world::MovingObstacles obstacles;
         for (std::size_t i = 0; i < specs.size(); ++i)
         {
             const ObstacleSpec &s = specs[i];
-            ext::ObstacleTrack track(static_cast<int>(i + 1), s.radius);
+            world::ObstacleTrack track(static_cast<int>(i + 1), s.radius);
             track.addSample(s.appear, s.start);
             if (s.disappear > s.appear)
                 track.addSample(s.disappear, s.start + s.velocity * (s.disappear - s.appear));
@@ -483,14 +483,14 @@ private:
 YamlScenarioReader::YamlScenarioReader(const Options &options) : options_(options)
 {
     if (options_.safeDistance && (!std::isfinite(*options_.safeDistance) || *options_.safeDistance <= 0.0))
-        throw SettingError("safe_distance",
-                           "must be a positive number (m), got " + formatNumber(*options_.safeDistance));
+        throw world::SettingError("safe_distance",
+                                  "must be a positive number (m), got " + formatNumber(*options_.safeDistance));
     if (options_.safeDistance && !outOfRange(*options_.safeDistance, LENGTH).empty())
-        throw SettingError("safe_distance", outOfRange(*options_.safeDistance, LENGTH));
+        throw world::SettingError("safe_distance", outOfRange(*options_.safeDistance, LENGTH));
     if (options_.vMax && (!std::isfinite(*options_.vMax) || *options_.vMax <= 0.0))
-        throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(*options_.vMax));
+        throw world::SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(*options_.vMax));
     if (options_.vMax && !outOfRange(*options_.vMax, V_MAX).empty())
-        throw SettingError("v_max", outOfRange(*options_.vMax, V_MAX));
+        throw world::SettingError("v_max", outOfRange(*options_.vMax, V_MAX));
 }
 
 Scenario YamlScenarioReader::read(const std::string &path) const
@@ -504,8 +504,8 @@ Scenario YamlScenarioReader::read(const std::string &path) const
     catch (const YAML::Exception &e)
     {
         if (e.mark.is_null())
-            throw InputError(path + ": " + e.msg);
-        throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+            throw world::InputError(path + ": " + e.msg);
+        throw world::InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
 }
 }  // namespace stplan::scenarios

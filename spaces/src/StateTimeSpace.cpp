@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeProjection.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::spaces
 {
@@ -14,7 +14,7 @@ namespace
 void requireFinite(double value, const char *name)
 {
     if (!std::isfinite(value))
-        throw Exception(std::string("StateTimeSpace: ") + name + " must be finite");
+        throw world::Exception(std::string("StateTimeSpace: ") + name + " must be finite");
 }
 }  // namespace
 
@@ -28,7 +28,7 @@ StateTimeSpace::StateTimeSpace(const Options &options) : vMax_(options.vMax)
     requireFinite(options.velocityWeight, "velocityWeight");
     requireFinite(options.timeWeight, "timeWeight");
     if (options.velocityWeight < 0.0 || options.timeWeight < 0.0)
-        throw Exception("StateTimeSpace: distance weights must not be negative");
+        throw world::Exception("StateTimeSpace: distance weights must not be negative");
 
     auto position = std::make_shared<ompl::base::RealVectorStateSpace>(2);
     position->setName("position");
@@ -55,7 +55,7 @@ void StateTimeSpace::setVMax(double vMax)
 {
     requireFinite(vMax, "vMax");
     if (vMax <= 0.0)
-        throw Exception("StateTimeSpace: vMax must be positive, got " + std::to_string(vMax));
+        throw world::Exception("StateTimeSpace: vMax must be positive, got " + std::to_string(vMax));
     vMax_ = vMax;
     ompl::base::RealVectorBounds bounds(2);
     bounds.setLow(-vMax);
@@ -68,7 +68,7 @@ void StateTimeSpace::setTimeBounds(double timeMin, double timeMax)
     requireFinite(timeMin, "timeMin");
     requireFinite(timeMax, "timeMax");
     if (!(timeMax > timeMin))
-        throw Exception("StateTimeSpace: the time window must have timeMax > timeMin");
+        throw world::Exception("StateTimeSpace: the time window must have timeMax > timeMin");
     getTimeSpace()->setBounds(timeMin, timeMax);
 }
 
@@ -89,7 +89,7 @@ void StateTimeSpace::setPositionBounds(const Eigen::Vector2d &lower, const Eigen
         requireFinite(lower[i], "position bound");
         requireFinite(upper[i], "position bound");
         if (!(upper[i] > lower[i]))
-            throw Exception("StateTimeSpace: position bounds must have upper > lower on every axis");
+            throw world::Exception("StateTimeSpace: position bounds must have upper > lower on every axis");
     }
     ompl::base::RealVectorBounds bounds(2);
     bounds.setLow(0, lower.x());

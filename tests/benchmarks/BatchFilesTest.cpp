@@ -9,7 +9,7 @@
 #include "stplan/benchmarks/BatchFiles.h"
 #include "stplan/benchmarks/CommandLine.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan;
 using namespace stplan::benchmarks;

@@ -14,7 +14,7 @@
 #include "stplan/benchmarks/CommandLine.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using stplan::benchmarks::BenchmarkOptions;
 using stplan::benchmarks::BenchmarkRunner;
@@ -79,7 +79,7 @@ TEST(BenchmarkRunner, DrawsTheSnapshotsOfTheEvalTrials)
     options.snapshotTimes = {12.5};
     EXPECT_EQ(BenchmarkRunner(sim(), registry, options).snapshotTimes(), std::vector<double>{12.5});
     options.runs = 0;
-    EXPECT_THROW(BenchmarkRunner(sim(), registry, options), stplan::InputError);
+    EXPECT_THROW(BenchmarkRunner(sim(), registry, options), stplan::world::InputError);
 }
 
 // Issue 11, finding 4: a snapshot time of 1e300 was an internal error (exit 1) in the clearance check.
@@ -96,7 +96,7 @@ TEST(BenchmarkRunner, RejectsSnapshotTimesOutsideTheirRange)
             BenchmarkRunner(sim(), registry, options);
             ADD_FAILURE() << t << " was accepted";
         }
-        catch (const stplan::InputError &e)
+        catch (const stplan::world::InputError &e)
         {
             EXPECT_NE(std::string(e.what()).find("must be in [0, 1000000]"), std::string::npos) << e.what();
         }

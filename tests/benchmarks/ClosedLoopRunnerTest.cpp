@@ -10,8 +10,8 @@
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan;
 using stplan::benchmarks::ClosedLoopRunner;
@@ -23,7 +23,7 @@ namespace
 scenarios::Scenario emptySquare()
 {
     scenarios::Scenario scenario{
-        "empty",    ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles()),
+        "empty",    world::World(world::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), world::MovingObstacles()),
         {0.0, 0.0}, {0.0, 0.0},
         {},         0.0,
         0.0,        "empty square",
@@ -95,13 +95,14 @@ namespace
     constant-velocity prediction cannot see it coming. */
 scenarios::Scenario suddenStep()
 {
-    ext::ObstacleTrack walker(7, 0.3);
+    world::ObstacleTrack walker(7, 0.3);
     walker.addSample(0.0, {5.0, 6.0});
     walker.addSample(2.7, {5.0, 6.0});
     walker.addSample(2.75, {5.0, 5.0});
     walker.addSample(40.0, {5.0, 5.0});
     scenarios::Scenario scenario = emptySquare();
-    scenario.world = ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles({walker}));
+    scenario.world =
+        world::World(world::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), world::MovingObstacles({walker}));
     return scenario;
 }
 }  // namespace
@@ -150,12 +151,13 @@ private:
 TEST(ClosedLoopRunner, OracleGivesThePlannerTheTrueFuture)
 {
     // The pedestrian walks right at 1 m/s, then turns up at 0.5 s.
-    ext::ObstacleTrack walker(7, 0.3);
+    world::ObstacleTrack walker(7, 0.3);
     walker.addSample(-1.0, {1.0, 8.0});
     walker.addSample(0.5, {2.5, 8.0});
     walker.addSample(5.0, {2.5, 9.5});
     scenarios::Scenario scenario = emptySquare();
-    scenario.world = ext::World(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::MovingObstacles({walker}));
+    scenario.world =
+        world::World(world::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), world::MovingObstacles({walker}));
     std::vector<Eigen::Vector2d> seen;
     auto registry = planners::PlannerRegistry::withDefaults();
     registry.add(
@@ -266,7 +268,7 @@ TEST(ClosedLoopRunner, ATrialPlaysInTheWorldItsScenarioDrawsForIt)
 {
     // The shared world is empty; the world drawn for every trial has the sudden step onto the robot's line.
     scenarios::Scenario scenario = emptySquare();
-    const ext::World stepped = suddenStep().world;
+    const world::World stepped = suddenStep().world;
     std::vector<std::uint64_t> seeds;
     scenario.trialWorld = [&](std::uint64_t trialSeed)
     {
@@ -310,10 +312,10 @@ TEST(ClosedLoopRunner, RejectsBadOptionsAndParameters)
     const auto registry = planners::PlannerRegistry::withDefaults();
     EvalOptions options;
     options.controlPeriod = 0.0;
-    EXPECT_THROW(ClosedLoopRunner(scenario, registry, options), InputError);
+    EXPECT_THROW(ClosedLoopRunner(scenario, registry, options), world::InputError);
     options = EvalOptions();
     options.plannerParameters["no_such_parameter"] = "1";
-    EXPECT_THROW(ClosedLoopRunner(scenario, registry, options).runTrial("Straight", 0, 1), InputError);
+    EXPECT_THROW(ClosedLoopRunner(scenario, registry, options).runTrial("Straight", 0, 1), world::InputError);
 }
 
 TEST(EvalReport, QuantileInterpolates)

@@ -12,7 +12,7 @@
 
 #include "ToolRun.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using stplan::benchmarks::EvalOptions;
 using stplan::benchmarks::EvalOptionTable;
@@ -103,15 +103,15 @@ TEST(EvalOptionTable, EachKeySetsItsField)
         EvalOptions options;
         ASSERT_TRUE(EvalOptionTable::set("recorded_trials", "100", options));
         EXPECT_EQ(options.recordedTrials, 100.0);
-        EXPECT_THROW(EvalOptionTable::set("recorded_trials", "2.5", options), stplan::InputError);
-        EXPECT_THROW(EvalOptionTable::set("recorded_trials", "-1", options), stplan::InputError);
+        EXPECT_THROW(EvalOptionTable::set("recorded_trials", "2.5", options), stplan::world::InputError);
+        EXPECT_THROW(EvalOptionTable::set("recorded_trials", "-1", options), stplan::world::InputError);
     }
     for (const auto &[key, member] : numbers)
     {
         EvalOptions options;
         ASSERT_TRUE(EvalOptionTable::set(key, "0.25", options)) << key;
         EXPECT_EQ(options.*member, 0.25) << key;
-        EXPECT_THROW(EvalOptionTable::set(key, "fast", options), stplan::InputError) << key;
+        EXPECT_THROW(EvalOptionTable::set(key, "fast", options), stplan::world::InputError) << key;
     }
     for (const auto &[key, member] :
          std::vector<std::pair<std::string, bool EvalOptions::*>>{{"oracle", &EvalOptions::oracle},
@@ -124,14 +124,14 @@ TEST(EvalOptionTable, EachKeySetsItsField)
         EXPECT_TRUE(options.*member) << key;
         ASSERT_TRUE(EvalOptionTable::set(key, "0", options)) << key;
         EXPECT_FALSE(options.*member) << key;
-        EXPECT_THROW(EvalOptionTable::set(key, "maybe", options), stplan::InputError) << key;
+        EXPECT_THROW(EvalOptionTable::set(key, "maybe", options), stplan::world::InputError) << key;
     }
     EXPECT_EQ(numbers.size() + 5, EvalOptionTable::rows().size());
 
     EvalOptions options;
     EXPECT_TRUE(EvalOptionTable::set("planner.time_horizon", "3", options));
     EXPECT_EQ(options.plannerParameters.at("time_horizon"), "3");
-    EXPECT_THROW(EvalOptionTable::set("planner.", "3", options), stplan::InputError);
+    EXPECT_THROW(EvalOptionTable::set("planner.", "3", options), stplan::world::InputError);
     EXPECT_FALSE(EvalOptionTable::set("obstacles", "10", options));  // a scenario's key
 }
 
@@ -153,7 +153,7 @@ TEST(EvalOptionTable, CheckRejectsEverySettingOutsideItsRange)
                 EvalOptionTable::check(options);
                 ADD_FAILURE() << row.key << " = " << bad << " passed the check";
             }
-            catch (const stplan::InputError &e)
+            catch (const stplan::world::InputError &e)
             {
                 EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
             }
@@ -161,7 +161,7 @@ TEST(EvalOptionTable, CheckRejectsEverySettingOutsideItsRange)
         EvalOptions zero;
         zero.*(number->member) = 0.0;
         if (number->range == EvalOptionTable::Range::POSITIVE)
-            EXPECT_THROW(EvalOptionTable::check(zero), stplan::InputError) << row.key;
+            EXPECT_THROW(EvalOptionTable::check(zero), stplan::world::InputError) << row.key;
         else
             EXPECT_NO_THROW(EvalOptionTable::check(zero)) << row.key;
     }

@@ -14,26 +14,28 @@
 
 using stplan::benchmarks::IndependentSegmentCheck;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 
 namespace
 {
 using Check = IndependentSegmentCheck;
 
-const ext::WorkspaceBoundary SQUARE = ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0});
+const world::WorkspaceBoundary SQUARE = world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0});
 
-ext::MovingObstacles oneDisc(double t, const Eigen::Vector2d &position, const Eigen::Vector2d &velocity, double radius)
+world::MovingObstacles oneDisc(double t, const Eigen::Vector2d &position, const Eigen::Vector2d &velocity,
+                               double radius)
 {
-    ext::ObstacleTrack track(7, radius);
+    world::ObstacleTrack track(7, radius);
     track.addSample(t, position);
     track.setTailVelocity(velocity);
-    return ext::MovingObstacles({track});
+    return world::MovingObstacles({track});
 }
 
 /** The tracks without a jump at their first or last time: there the disc is at a position for one instant only,
     which the exact test counts and sampling at 1 ms steps almost never meets. */
-ext::MovingObstacles withoutEndJumps(const ext::MovingObstacles &obstacles)
+world::MovingObstacles withoutEndJumps(const world::MovingObstacles &obstacles)
 {
-    ext::MovingObstacles result;
+    world::MovingObstacles result;
     for (const auto &track : obstacles.tracks())
     {
         const auto &times = track.times();
@@ -43,7 +45,7 @@ ext::MovingObstacles withoutEndJumps(const ext::MovingObstacles &obstacles)
             begin = 1;
         if (end >= 2 && times[end - 1] == times[end - 2])
             end -= 1;
-        ext::ObstacleTrack copy(track.id(), track.radius());
+        world::ObstacleTrack copy(track.id(), track.radius());
         for (std::size_t k = begin; k < end; ++k)
             copy.addSample(times[k], track.positions()[k]);
         if (track.hasTail())
@@ -66,8 +68,8 @@ Check::Segment randomSegment(std::mt19937_64 &engine, double latestStart, double
     return {p0, t0, p1, t0 + dt};
 }
 
-Check checkOf(const ext::MovingObstacles &discs, const ext::StaticObstacles &polygons = ext::StaticObstacles(),
-              const ext::WorkspaceBoundary &boundary = SQUARE)
+Check checkOf(const world::MovingObstacles &discs, const world::StaticObstacles &polygons = world::StaticObstacles(),
+              const world::WorkspaceBoundary &boundary = SQUARE)
 {
     return Check(boundary, 1.8, discs, polygons, Check::Options());
 }
@@ -146,7 +148,7 @@ TEST(IndependentSegmentCheck, ExactFindsAContactShorterThanTheDenseStep)
 
 TEST(IndependentSegmentCheck, RejectsBackwardTimeExcessSpeedAndLeavingTheWorkspace)
 {
-    const Check check = checkOf(ext::MovingObstacles());
+    const Check check = checkOf(world::MovingObstacles());
     EXPECT_TRUE(check.check({{1.0, 1.0}, 2.0, {1.5, 1.0}, 1.0}).rejected[Check::TIME]);
     EXPECT_TRUE(check.check({{1.0, 1.0}, 2.0, {1.0, 1.0}, 2.0}).rejected[Check::TIME]);
     const Check::Verdict atLimit = check.check({{1.0, 1.0}, 2.0, {2.8, 2.8}, 3.0});
@@ -157,7 +159,7 @@ TEST(IndependentSegmentCheck, RejectsBackwardTimeExcessSpeedAndLeavingTheWorkspa
     EXPECT_FALSE(check.check({{9.5, 1.0}, 2.0, {10.0, 1.0}, 3.0}).any());
 
     const Check disc =
-        checkOf(ext::MovingObstacles(), ext::StaticObstacles(), ext::WorkspaceBoundary::circle({0.0, 0.0}, 2.0));
+        checkOf(world::MovingObstacles(), world::StaticObstacles(), world::WorkspaceBoundary::circle({0.0, 0.0}, 2.0));
     EXPECT_FALSE(disc.check({{0.0, 0.0}, 0.0, {2.0, 0.0}, 2.0}).any());
     EXPECT_TRUE(disc.check({{0.0, 0.0}, 0.0, {1.5, 1.5}, 2.0}).rejected[Check::WORKSPACE]);
 }
@@ -165,7 +167,7 @@ TEST(IndependentSegmentCheck, RejectsBackwardTimeExcessSpeedAndLeavingTheWorkspa
 TEST(IndependentSegmentCheck, PolygonsAreCheckedExactlyAndDensely)
 {
     const std::vector<Eigen::Vector2d> square{{4.0, 4.0}, {6.0, 4.0}, {6.0, 6.0}, {4.0, 6.0}};
-    const Check bare = checkOf(ext::MovingObstacles(), ext::StaticObstacles({ext::StaticPolygon(square, 0.0)}));
+    const Check bare = checkOf(world::MovingObstacles(), world::StaticObstacles({world::StaticPolygon(square, 0.0)}));
     // Through the square.
     const Check::Verdict through = bare.check({{3.0, 5.0}, 0.0, {7.0, 5.0}, 4.0});
     EXPECT_TRUE(through.rejected[Check::POLYGON_EXACT]);
@@ -178,7 +180,7 @@ TEST(IndependentSegmentCheck, PolygonsAreCheckedExactlyAndDensely)
     EXPECT_NEAR(past.polygonExact.value, 0.1, 1e-12);
     EXPECT_FALSE(past.any());
     // The same with a margin of 0.2 m: too close.
-    const Check margin = checkOf(ext::MovingObstacles(), ext::StaticObstacles({ext::StaticPolygon(square, 0.2)}));
+    const Check margin = checkOf(world::MovingObstacles(), world::StaticObstacles({world::StaticPolygon(square, 0.2)}));
     const Check::Verdict near = margin.check({{6.1, 3.0}, 0.0, {6.1, 7.0}, 4.0});
     EXPECT_NEAR(near.polygonExact.value, -0.1, 1e-12);
     EXPECT_TRUE(near.rejected[Check::POLYGON_EXACT]);
@@ -211,7 +213,7 @@ TEST(IndependentSegmentCheck, DenseNeverGoesBelowExactAndStaysWithinTheSamplingE
 TEST(IndependentSegmentCheck, AgreesWithTheExactMotionValidatorAwayFromTouching)
 {
     std::mt19937_64 engine(5);
-    ext::StateTimeSetup setup(SQUARE, ext::RobotLimits{1.8, 0.4});
+    ext::StateTimeSetup setup(SQUARE, world::RobotLimits{1.8, 0.4});
     const auto si = setup.getSpaceInformation();
     ompl::base::ScopedState<stplan::spaces::StateTimeSpace> a(setup.getStateTimeSpace());
     ompl::base::ScopedState<stplan::spaces::StateTimeSpace> b(setup.getStateTimeSpace());
@@ -219,7 +221,7 @@ TEST(IndependentSegmentCheck, AgreesWithTheExactMotionValidatorAwayFromTouching)
     int invalid = 0;
     for (int world = 0; world < 20; ++world)
     {
-        const ext::MovingObstacles discs = stplan::test::randomObstacles(engine, 20, 0.4);
+        const world::MovingObstacles discs = stplan::test::randomObstacles(engine, 20, 0.4);
         setup.setObstacles(discs);
         setup.getStateTimeSpace()->setTimeBounds(0.0, 6.0);
         const Check check = checkOf(discs);

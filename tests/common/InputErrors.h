@@ -2,11 +2,11 @@
 
 #include <string>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::test
 {
-/** The message of the stplan::InputError that call() throws, or "(no error)" when it throws none. */
+/** The message of the stplan::world::InputError that call() throws, or "(no error)" when it throws none. */
 template <class Call>
 std::string inputErrorOf(Call &&call)
 {
@@ -14,14 +14,15 @@ std::string inputErrorOf(Call &&call)
     {
         call();
     }
-    catch (const InputError &e)
+    catch (const world::InputError &e)
     {
         return e.what();
     }
     return "(no error)";
 }
 
-/** The setting named by the stplan::SettingError that call() throws, "(another error)" for another InputError and
+/** The setting named by the stplan::world::SettingError that call() throws, "(another error)" for another InputError
+   and
     "(no error)" when it throws none. */
 template <class Call>
 std::string settingOf(Call &&call)
@@ -30,11 +31,11 @@ std::string settingOf(Call &&call)
     {
         call();
     }
-    catch (const SettingError &e)
+    catch (const world::SettingError &e)
     {
         return e.setting();
     }
-    catch (const InputError &)
+    catch (const world::InputError &)
     {
         return "(another error)";
     }

@@ -8,11 +8,11 @@
 #include <limits>
 #include <memory>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
-#include "stplan/ompl_ext/ObstacleTrack.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/MovingObstacles.h"
+#include "stplan/world/ObstacleTrack.h"
 
 namespace stplan::test
 {
@@ -23,9 +23,9 @@ inline double defaultHorizon()
 }
 
 /** A setup of boundary and limits among obstacles, planning over horizon (s), without a planner. */
-inline std::shared_ptr<ext::StateTimeSetup> makeStateTimeSetup(const ext::WorkspaceBoundary &boundary,
-                                                               const ext::RobotLimits &limits,
-                                                               const ext::MovingObstacles &obstacles,
+inline std::shared_ptr<ext::StateTimeSetup> makeStateTimeSetup(const world::WorkspaceBoundary &boundary,
+                                                               const world::RobotLimits &limits,
+                                                               const world::MovingObstacles &obstacles,
                                                                double horizon = defaultHorizon())
 {
     ext::StateTimeSetup::Options options;
@@ -37,11 +37,11 @@ inline std::shared_ptr<ext::StateTimeSetup> makeStateTimeSetup(const ext::Worksp
 
 /** The world of most planner tests: the 10 x 10 m square, a robot of vMax 1.8 m/s per axis and safe distance
     0.3 m, among obstacles, planning over horizon (s), without a planner. */
-inline std::shared_ptr<ext::StateTimeSetup> makeSquareSetup(const ext::MovingObstacles &obstacles,
+inline std::shared_ptr<ext::StateTimeSetup> makeSquareSetup(const world::MovingObstacles &obstacles,
                                                             double horizon = defaultHorizon())
 {
-    return makeStateTimeSetup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), ext::RobotLimits{1.8, 0.3},
-                              obstacles, horizon);
+    return makeStateTimeSetup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
+                              world::RobotLimits{1.8, 0.3}, obstacles, horizon);
 }
 
 /** Gives setup a PlannerType on its SpaceInformation; returns setup. */
@@ -53,10 +53,10 @@ std::shared_ptr<ext::StateTimeSetup> withPlanner(std::shared_ptr<ext::StateTimeS
 }
 
 /** A disc of the given radius (m) at position at t = 0 that moves on at a constant velocity (m/s) forever. */
-inline ext::ObstacleTrack movingDisc(int id, const Eigen::Vector2d &position, const Eigen::Vector2d &velocity,
-                                     double radius = 0.3)
+inline world::ObstacleTrack movingDisc(int id, const Eigen::Vector2d &position, const Eigen::Vector2d &velocity,
+                                       double radius = 0.3)
 {
-    ext::ObstacleTrack track(id, radius);
+    world::ObstacleTrack track(id, radius);
     track.addSample(0.0, position);
     track.setTailVelocity(velocity);
     return track;

@@ -2,21 +2,21 @@
 
 #include <random>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
+#include "stplan/world/MovingObstacles.h"
 
 namespace stplan::test
 {
 /** Random moving discs in [0, 10]^2 over [0, 6] s: half are constant-velocity predictions (one sample and a tail),
     half are piecewise-linear tracks with a turn every 0.4 s, some with a jump, some appearing late. */
-inline ext::MovingObstacles randomObstacles(std::mt19937_64 &engine, int count, double radius)
+inline world::MovingObstacles randomObstacles(std::mt19937_64 &engine, int count, double radius)
 {
     std::uniform_real_distribution<double> position(0.0, 10.0);
     std::uniform_real_distribution<double> velocity(-1.5, 1.5);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    ext::MovingObstacles obstacles;
+    world::MovingObstacles obstacles;
     for (int i = 0; i < count; ++i)
     {
-        ext::ObstacleTrack track(i, radius);
+        world::ObstacleTrack track(i, radius);
         if (i % 2 == 0)
         {
             track.addSample(0.0, {position(engine), position(engine)});

@@ -1,6 +1,6 @@
 // libFuzzer harness for `stplan merge`'s reading of shard folders: two shards of one batch are written once (a small
 // eval of Straight on sim, shards 0/2 and 1/2), then every input replaces files of the second shard and the two are
-// merged. Any input either merges or raises stplan::InputError; anything else (another exception, a crash, a
+// merged. Any input either merges or raises stplan::world::InputError; anything else (another exception, a crash, a
 // sanitizer report, a hang) is a defect.
 //
 // An input is up to five parts separated by a form feed (0x0C): the second shard's runs_detail.csv, batch.info,
@@ -17,7 +17,7 @@
 
 #include "stplan/benchmarks/BatchFiles.h"
 #include "stplan/benchmarks/CommandLine.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace
 {
@@ -95,7 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
                                                                 shards.merged().string());
         (void)rows.size();
     }
-    catch (const stplan::InputError &)
+    catch (const stplan::world::InputError &)
     {
     }
     return 0;

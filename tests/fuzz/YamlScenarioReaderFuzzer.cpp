@@ -1,5 +1,5 @@
 // libFuzzer harness for the YAML scenario reader: any bytes either read into a Scenario or raise
-// stplan::InputError. Anything else (another exception, a crash, a sanitizer report, a hang, a track whose
+// stplan::world::InputError. Anything else (another exception, a crash, a sanitizer report, a hang, a track whose
 // motion is not finite) is a defect.
 #include <cstddef>
 #include <cstdint>
@@ -7,7 +7,7 @@
 #include "CheckTracks.h"
 #include "FuzzInput.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         const auto scenario = stplan::scenarios::YamlScenarioReader().read(input.write(data, size));
         stplan::fuzz::checkTracks(scenario.world.groundTruth());
     }
-    catch (const stplan::InputError &)
+    catch (const stplan::world::InputError &)
     {
     }
     return 0;

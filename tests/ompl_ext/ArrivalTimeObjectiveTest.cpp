@@ -8,9 +8,10 @@
 #include "stplan/ompl_ext/ArrivalTimeObjective.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;
 
@@ -93,5 +94,5 @@ TEST(ArrivalTimeObjective, RejectsSpacesThatAreNotStateTime)
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     space->setBounds(0.0, 1.0);
     auto si = std::make_shared<ob::SpaceInformation>(space);
-    EXPECT_THROW(ArrivalTimeObjective objective(si), stplan::Exception);
+    EXPECT_THROW(ArrivalTimeObjective objective(si), stplan::world::Exception);
 }

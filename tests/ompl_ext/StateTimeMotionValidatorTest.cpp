@@ -11,6 +11,7 @@
 #include "stplan/ompl_ext/StateTimeSetup.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;

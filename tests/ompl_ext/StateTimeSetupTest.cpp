@@ -17,6 +17,7 @@
 #include "stplan/planners/StraightLinePlanner.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

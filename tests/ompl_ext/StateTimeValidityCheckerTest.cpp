@@ -4,9 +4,10 @@
 
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/ompl_ext/StateTimeValidityChecker.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using stplan::spaces::StateTimeSpace;
 namespace ob = ompl::base;
 
@@ -46,5 +47,5 @@ TEST(StateTimeValidityChecker, RequiresAStateTimeSpace)
 {
     auto plain = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(2));
     auto environment = std::make_shared<DynamicEnvironment>(WorkspaceBoundary::circle({0, 0}, 1.0), MovingObstacles());
-    EXPECT_THROW(StateTimeValidityChecker(plain, environment), stplan::Exception);
+    EXPECT_THROW(StateTimeValidityChecker(plain, environment), stplan::world::Exception);
 }

@@ -23,10 +23,10 @@
 #include "stplan/optimization/AnalyticTimedEsdf.h"
 #include "stplan/optimization/GpPrior.h"
 #include "stplan/optimization/GridTimedEsdf.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::optimization;
-namespace ext = stplan::ext;
+namespace world = stplan::world;
 
 namespace
 {
@@ -155,20 +155,20 @@ std::vector<double> vec2(const Eigen::Vector2d &v)
 }
 
 /** A few random convex and non-convex static polygons in [0, 10]^2. */
-ext::StaticObstacles randomPolygons(std::mt19937_64 &engine)
+world::StaticObstacles randomPolygons(std::mt19937_64 &engine)
 {
     std::uniform_real_distribution<double> position(1.0, 9.0);
     std::uniform_real_distribution<double> size(0.3, 1.2);
-    ext::StaticObstacles polygons;
+    world::StaticObstacles polygons;
     for (int k = 0; k < 2; ++k)
     {
         const Eigen::Vector2d c(position(engine), position(engine));
         const double a = size(engine);
         const double b = size(engine);
         polygons.add(
-            ext::StaticPolygon({c + Eigen::Vector2d(-a, -b), c + Eigen::Vector2d(a, -b), c + Eigen::Vector2d(a, b),
-                                c + Eigen::Vector2d(0.0, 0.2 * b), c + Eigen::Vector2d(-a, b)},
-                               0.1 * k));
+            world::StaticPolygon({c + Eigen::Vector2d(-a, -b), c + Eigen::Vector2d(a, -b), c + Eigen::Vector2d(a, b),
+                                  c + Eigen::Vector2d(0.0, 0.2 * b), c + Eigen::Vector2d(-a, b)},
+                                 0.1 * k));
     }
     return polygons;
 }
@@ -425,8 +425,8 @@ TEST(BoundaryFactor, JacobiansMatchCentralDifferencesForRectangleAndCircle)
 {
     std::mt19937_64 engine(8);
     std::uniform_real_distribution<double> position(-1.0, 11.0);
-    const ext::WorkspaceBoundary boundaries[] = {ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
-                                                 ext::WorkspaceBoundary::circle({5.0, 5.0}, 5.0)};
+    const world::WorkspaceBoundary boundaries[] = {world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
+                                                   world::WorkspaceBoundary::circle({5.0, 5.0}, 5.0)};
     for (const auto &boundary : boundaries)
     {
         const std::unique_ptr<ceres::CostFunction> cost(BoundaryFactor::create(boundary, 1.0, 0.01));
@@ -440,7 +440,7 @@ TEST(BoundaryFactor, JacobiansMatchCentralDifferencesForRectangleAndCircle)
             if (std::abs(b - 1.0) < 1e-4 || std::abs(b - 2.0) < 1e-4)
                 continue;
             const Eigen::Vector2d q = (p - Eigen::Vector2d(5.0, 5.0)).cwiseAbs();
-            if (boundary.shape() == ext::WorkspaceBoundary::Shape::RECTANGLE &&
+            if (boundary.shape() == world::WorkspaceBoundary::Shape::RECTANGLE &&
                 (std::abs(q.x() - q.y()) < 1e-3 || (q.x() > 5.0 - 1e-3 && q.y() > 5.0 - 1e-3) ||
                  std::abs(q.x() - 5.0) < 1e-3 || std::abs(q.y() - 5.0) < 1e-3))
                 continue;
@@ -600,9 +600,9 @@ TEST(StackedFactor, IsItsPartsSideBySideOnTheTwoStateBlocks)
 TEST(StackedFactor, RejectsAnInputThatDoesNotFitItsBlock)
 {
     StackedFactor factor({4});
-    EXPECT_THROW(factor.add(SegmentSpeedFactor::create(0.1, 1.5, 0.003), {{0, 3}, {0, 0}}), stplan::Exception);
-    EXPECT_THROW(factor.add(EndPointFactor::create(Eigen::Vector2d::Zero(), 0.1), {{1, 0}}), stplan::Exception);
-    EXPECT_THROW(factor.add(EndPointFactor::create(Eigen::Vector2d::Zero(), 0.1), {}), stplan::Exception);
+    EXPECT_THROW(factor.add(SegmentSpeedFactor::create(0.1, 1.5, 0.003), {{0, 3}, {0, 0}}), stplan::world::Exception);
+    EXPECT_THROW(factor.add(EndPointFactor::create(Eigen::Vector2d::Zero(), 0.1), {{1, 0}}), stplan::world::Exception);
+    EXPECT_THROW(factor.add(EndPointFactor::create(Eigen::Vector2d::Zero(), 0.1), {}), stplan::world::Exception);
     EXPECT_EQ(factor.size(), 0U);
     EXPECT_EQ(factor.num_residuals(), 0);
 }

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "stplan/optimization/GpPrior.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using stplan::optimization::GpPrior;
 
@@ -61,12 +61,12 @@ TEST(GpPrior, CostIsZeroAtConstantVelocityAndHalfSquaredAccelerationOverQcWhenAc
 
 TEST(GpPrior, RejectsADensityThatIsNotPositiveDefinite)
 {
-    EXPECT_THROW(GpPrior(0.0), stplan::Exception);
-    EXPECT_THROW(GpPrior(-1.0), stplan::Exception);
+    EXPECT_THROW(GpPrior(0.0), stplan::world::Exception);
+    EXPECT_THROW(GpPrior(-1.0), stplan::world::Exception);
     Eigen::Matrix2d indefinite;
     indefinite << 1.0, 2.0, 2.0, 1.0;
-    EXPECT_THROW(GpPrior{indefinite}, stplan::Exception);
+    EXPECT_THROW(GpPrior{indefinite}, stplan::world::Exception);
     Eigen::Matrix2d asymmetric;
     asymmetric << 1.0, 0.1, 0.0, 1.0;
-    EXPECT_THROW(GpPrior{asymmetric}, stplan::Exception);
+    EXPECT_THROW(GpPrior{asymmetric}, stplan::world::Exception);
 }

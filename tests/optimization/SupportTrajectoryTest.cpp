@@ -10,6 +10,7 @@
 using stplan::optimization::SupportTrajectory;
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace og = ompl::geometric;
 
 namespace
@@ -31,7 +32,7 @@ og::PathGeometric cornerPath(const ext::StateTimeSetup &setup)
 
 TEST(SupportTrajectory, ResamplesAtTheTimeStepAndEndsWhereTheInputEnds)
 {
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     const og::PathGeometric path = cornerPath(setup);
     const SupportTrajectory support = SupportTrajectory::fromPath(path, 0.1, 3);
     // 2.53 s: 24 intervals of 0.1 s and a last one of 0.13 s, then three slack states.
@@ -49,7 +50,7 @@ TEST(SupportTrajectory, ResamplesAtTheTimeStepAndEndsWhereTheInputEnds)
 
 TEST(SupportTrajectory, ItsPathIsTheInputMotionWhenTheCornersLieOnTheGrid)
 {
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     const og::PathGeometric path = cornerPath(setup);
     const og::PathGeometric resampled = SupportTrajectory::fromPath(path, 0.1, 0).toPath(setup.getSpaceInformation());
     for (double t = 1.0; t <= 3.53; t += 0.01)
@@ -64,7 +65,7 @@ TEST(SupportTrajectory, ItsPathIsTheInputMotionWhenTheCornersLieOnTheGrid)
 TEST(SupportTrajectory, ItsPathCarriesTheSupportVelocitiesWithinTheBounds)
 {
     // What the back end optimized, not the chords: the closed loop's planned_velocity hand-off reads it.
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     SupportTrajectory support = SupportTrajectory::fromPath(cornerPath(setup), 0.1, 0);
     support.velocities()[7] = Eigen::Vector2d(0.8, 0.3);
     support.velocities()[8] = Eigen::Vector2d(2.5, -2.0);
@@ -78,7 +79,7 @@ TEST(SupportTrajectory, ItsPathCarriesTheSupportVelocitiesWithinTheBounds)
 TEST(SupportTrajectory, AnnotatedVelocityInterpolatesTheStatesVelocitiesAndHoldsThemBeyondTheEnds)
 {
     // What a warm start begins from: the velocities the path's states carry, not its chords'.
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     const og::PathGeometric path = cornerPath(setup);  // annotated (1, 0), (0, 1), (0, 1)
     EXPECT_TRUE(SupportTrajectory::annotatedVelocityAt(path, 0.5).isApprox(Eigen::Vector2d(1.0, 0.0)));
     EXPECT_TRUE(SupportTrajectory::annotatedVelocityAt(path, 1.75).isApprox(Eigen::Vector2d(0.5, 0.5)));
@@ -90,7 +91,7 @@ TEST(SupportTrajectory, AnnotatedVelocityInterpolatesTheStatesVelocitiesAndHolds
 
 TEST(PathMetrics, MeanSquaredAccelerationCountsTheCornerAndTheStart)
 {
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     const og::PathGeometric path = cornerPath(setup);
     // Starting at the path's own velocity: one corner, |(0, 1) - (1, 0)|^2 / 0.1^2 = 200, over 26 steps.
     EXPECT_NEAR(stplan::optimization::meanSquaredAcceleration(path, {1.0, 0.0}, 0.1), 200.0 / 26.0, 1e-9);

@@ -11,14 +11,14 @@
 #include "stplan/optimization/GridTimedEsdf.h"
 
 using namespace stplan::optimization;
-namespace ext = stplan::ext;
+namespace world = stplan::world;
 
 namespace
 {
-ext::StaticObstacles onePillar()
+world::StaticObstacles onePillar()
 {
-    ext::StaticObstacles pillars;
-    pillars.add(ext::StaticPolygon({{4.0, 4.0}, {5.0, 4.0}, {5.0, 5.0}, {4.0, 5.0}}, 0.1));
+    world::StaticObstacles pillars;
+    pillars.add(world::StaticPolygon({{4.0, 4.0}, {5.0, 4.0}, {5.0, 5.0}, {4.0, 5.0}}, 0.1));
     return pillars;
 }
 }  // namespace
@@ -28,8 +28,8 @@ TEST(AnalyticTimedEsdf, DistanceIsTheClearanceOfTheObstacles)
     std::mt19937_64 engine(1);
     std::uniform_real_distribution<double> position(0.0, 10.0);
     std::uniform_real_distribution<double> time(0.0, 6.0);
-    const ext::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
-    const ext::StaticObstacles pillars = onePillar();
+    const world::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
+    const world::StaticObstacles pillars = onePillar();
     AnalyticTimedEsdf field(obstacles, pillars);
     field.setSlices({0.0, 0.1, 0.2}, {0.1, 0.1, 0.0});
     for (int trial = 0; trial < 1000; ++trial)
@@ -49,11 +49,11 @@ TEST(AnalyticTimedEsdf, SynchronizedSweptDistanceIsTheMotionValidatorsClearance)
     std::uniform_real_distribution<double> position(0.0, 10.0);
     std::uniform_real_distribution<double> velocity(-1.8, 1.8);
     std::uniform_real_distribution<double> time(0.0, 5.0);
-    const ext::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
+    const world::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
     AnalyticTimedEsdf::Options synchronized;
     synchronized.sweptQuery = AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED;
-    const AnalyticTimedEsdf exact(obstacles, ext::StaticObstacles(), synchronized);
-    const AnalyticTimedEsdf segment(obstacles, ext::StaticObstacles());
+    const AnalyticTimedEsdf exact(obstacles, world::StaticObstacles(), synchronized);
+    const AnalyticTimedEsdf segment(obstacles, world::StaticObstacles());
     for (int trial = 0; trial < 1000; ++trial)
     {
         const Eigen::Vector2d p(position(engine), position(engine));
@@ -70,7 +70,7 @@ TEST(AnalyticTimedEsdf, SynchronizedSweptDistanceIsTheMotionValidatorsClearance)
 
 TEST(AnalyticTimedEsdf, SweptDistanceToAPolygonIsTheSegmentDistance)
 {
-    const AnalyticTimedEsdf field(ext::MovingObstacles(), onePillar());
+    const AnalyticTimedEsdf field(world::MovingObstacles(), onePillar());
     Eigen::Vector2d gp;
     Eigen::Vector2d gv;
     // Passing under the pillar at y = 3.5, 0.5 below it: 0.4 clear beyond its margin.
@@ -80,7 +80,7 @@ TEST(AnalyticTimedEsdf, SweptDistanceToAPolygonIsTheSegmentDistance)
     EXPECT_LT(field.sweptDistance({3.0, 4.5}, {10.0, 0.0}, 0.0, 0.3, &gp, &gv), -0.1);
     EXPECT_GT(gp.norm(), 0.5);
     // No obstacle at all: +inf, and a hinge on it is inactive.
-    const AnalyticTimedEsdf empty{ext::MovingObstacles(), ext::StaticObstacles()};
+    const AnalyticTimedEsdf empty{world::MovingObstacles(), world::StaticObstacles()};
     EXPECT_TRUE(std::isinf(empty.distance({1.0, 1.0}, 0.0, &gp)));
     EXPECT_EQ(gp.norm(), 0.0);
 }
@@ -89,8 +89,8 @@ TEST(GridTimedEsdf, AgreesWithTheAnalyticFieldWithinTheResolution)
 {
     std::mt19937_64 engine(3);
     std::uniform_real_distribution<double> position(0.5, 9.5);
-    const ext::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
-    const ext::StaticObstacles pillars = onePillar();
+    const world::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 12, 0.4);
+    const world::StaticObstacles pillars = onePillar();
     const std::vector<double> times{0.0, 0.5, 1.0};
     GridTimedEsdf::Options options;
     options.resolution = 0.05;
@@ -119,10 +119,10 @@ TEST(GridTimedEsdf, AgreesWithTheAnalyticFieldWithinTheResolution)
 
 TEST(GridTimedEsdf, InterpolatesLinearlyBetweenSlices)
 {
-    ext::ObstacleTrack walker(1, 0.5);
+    world::ObstacleTrack walker(1, 0.5);
     walker.addSample(0.0, {2.0, 5.0});
     walker.setTailVelocity({1.0, 0.0});
-    const GridTimedEsdf grid({0.0, 0.0}, {10.0, 10.0}, ext::MovingObstacles({walker}), ext::StaticObstacles(),
+    const GridTimedEsdf grid({0.0, 0.0}, {10.0, 10.0}, world::MovingObstacles({walker}), world::StaticObstacles(),
                              {0.0, 1.0}, GridTimedEsdf::Options());
     const Eigen::Vector2d p(6.0, 5.0);
     const double d0 = grid.distance(p, 0.0, nullptr);
@@ -141,7 +141,7 @@ TEST(AnalyticTimedEsdf, BoundedQueriesAgreeBelowTheBoundAndStayAtOrAboveItElsewh
     std::uniform_real_distribution<double> velocity(-1.8, 1.8);
     std::uniform_real_distribution<double> time(0.0, 5.0);
     std::uniform_real_distribution<double> bound(-0.2, 1.0);
-    const ext::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 20, 0.4);
+    const world::MovingObstacles obstacles = stplan::test::randomObstacles(engine, 20, 0.4);
     for (const auto query : {AnalyticTimedEsdf::SweptQuery::SEGMENT, AnalyticTimedEsdf::SweptQuery::SYNCHRONIZED})
     {
         AnalyticTimedEsdf::Options options;
@@ -206,7 +206,7 @@ TEST(AnalyticTimedEsdf, CachedBoundedQueriesReadOnlyNearbyCellsAndAgreeWithUncac
     std::uniform_real_distribution<double> spot(0.0, 40.0);
     std::uniform_real_distribution<double> velocity(-1.5, 1.5);
     std::uniform_real_distribution<double> bound(-0.3, 1.5);
-    ext::MovingObstacles obstacles;
+    world::MovingObstacles obstacles;
     for (int i = 0; i < 300; ++i)
         obstacles.add(stplan::test::movingDisc(i, {spot(engine), spot(engine)}, {velocity(engine), velocity(engine)},
                                                0.2 + 0.1 * (i % 4)));
@@ -214,8 +214,8 @@ TEST(AnalyticTimedEsdf, CachedBoundedQueriesReadOnlyNearbyCellsAndAgreeWithUncac
     {
         AnalyticTimedEsdf::Options options;
         options.sweptQuery = query;
-        AnalyticTimedEsdf cached(obstacles, ext::StaticObstacles(), options);
-        const AnalyticTimedEsdf direct(obstacles, ext::StaticObstacles(), options);
+        AnalyticTimedEsdf cached(obstacles, world::StaticObstacles(), options);
+        const AnalyticTimedEsdf direct(obstacles, world::StaticObstacles(), options);
         cached.setSlices({0.0, 0.2, 0.4}, {0.2, 0.2, 0.2});
         int belowBound = 0;
         for (int trial = 0; trial < 3000; ++trial)

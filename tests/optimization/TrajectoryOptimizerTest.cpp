@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "common/SanitizerScale.h"
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
@@ -27,10 +26,12 @@
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
 
 using stplan::optimization::TrajectoryOptimizer;
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace scenarios = stplan::scenarios;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -99,7 +100,7 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
     const std::string plannerName = inputPlanner(registry);
     const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
     const TrajectoryOptimizer optimizer;
-    const ext::ConstantVelocityPredictor predictor;
+    const world::ConstantVelocityPredictor predictor;
     const std::vector<std::pair<std::string, int>> scenarios = {{"sim", stplan::test::repetitions(300)},
                                                                 {"students001", stplan::test::repetitions(250)},
                                                                 {"students003", stplan::test::repetitions(250)},
@@ -238,7 +239,7 @@ TEST(TrajectoryOptimizer, TheChainSolverReachesCeressOptimaOnSnapshots)
     const TrajectoryOptimizer chain;
     const TrajectoryOptimizer ceres(ceresOptions);
     ASSERT_EQ(chain.options().solver, TrajectoryOptimizer::Solver::CHAIN);
-    const ext::ConstantVelocityPredictor predictor;
+    const world::ConstantVelocityPredictor predictor;
     std::mt19937_64 engine(99);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int queries = 0;
@@ -342,7 +343,7 @@ TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)
     setup.getEnvironment()->setStaticObstacles(scenario.world.staticObstacles());
     const auto &si = setup.getSpaceInformation();
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
-    const ext::StaticObstacles &walls = scenario.world.staticObstacles();
+    const world::StaticObstacles &walls = scenario.world.staticObstacles();
     const double eps = TrajectoryOptimizer::Options().epsilon;
     for (const double speed : {0.0, 1.0})
     {
@@ -380,7 +381,7 @@ TEST(TrajectoryOptimizer, BoundaryClearanceLeavesTheBorderAndComesBackOnlyAtTheG
     const scenarios::Scenario scenario =
         scenarios::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/along_the_border.yaml");
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
-    setup.setObstacles(ext::ConstantVelocityPredictor().predict(scenario.world.observe(0.0)));
+    setup.setObstacles(world::ConstantVelocityPredictor().predict(scenario.world.observe(0.0)));
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
     const double clearance = TrajectoryOptimizer::Options().boundaryClearance;
     ASSERT_GT(clearance, 0.1);

@@ -13,15 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
 
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace scenarios = stplan::scenarios;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -48,7 +49,7 @@ const std::vector<scenarios::Scenario> &scenarios()
     return loaded;
 }
 
-Eigen::Vector2d randomInside(std::mt19937_64 &engine, const ext::WorkspaceBoundary &boundary)
+Eigen::Vector2d randomInside(std::mt19937_64 &engine, const world::WorkspaceBoundary &boundary)
 {
     const Eigen::Vector2d lower = boundary.lowerCorner();
     const Eigen::Vector2d upper = boundary.upperCorner();
@@ -100,7 +101,7 @@ TEST_P(AllPlanners, EveryReturnedSegmentPassesTheExactMotionValidator)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(7);
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
-    const ext::ConstantVelocityPredictor predictor;
+    const world::ConstantVelocityPredictor predictor;
     int answered = 0;
     int exact = 0;
     int invalidSegments = 0;

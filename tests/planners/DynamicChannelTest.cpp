@@ -10,9 +10,10 @@
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/DynamicChannelPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::planners::DynamicChannelPlanner;
 using stplan::spaces::StateTimeSpace;
@@ -159,9 +160,9 @@ TEST(DynamicChannelPlanner, ParametersAreSetByNameAndRejectedOutOfRange)
     EXPECT_TRUE(planner->params().setParam("control_period", "0.2"));
     EXPECT_DOUBLE_EQ(planner->as<DynamicChannelPlanner>()->getGateMargin(), 0.1);
     EXPECT_DOUBLE_EQ(planner->as<DynamicChannelPlanner>()->getMaxWait(), 0.0);
-    EXPECT_THROW(planner->params().setParam("max_wait", "-1"), stplan::Exception);
-    EXPECT_THROW(planner->params().setParam("gate_margin", "2"), stplan::Exception);
-    EXPECT_THROW(planner->params().setParam("local_horizon", "0"), stplan::Exception);
+    EXPECT_THROW(planner->params().setParam("max_wait", "-1"), stplan::world::Exception);
+    EXPECT_THROW(planner->params().setParam("gate_margin", "2"), stplan::world::Exception);
+    EXPECT_THROW(planner->params().setParam("local_horizon", "0"), stplan::world::Exception);
     EXPECT_DOUBLE_EQ(planner->as<DynamicChannelPlanner>()->getGateMargin(), 0.1);
     EXPECT_TRUE(stplan::planners::PlannerRegistry::withDefaults().contains("DC"));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});

@@ -15,9 +15,10 @@
 #include "stplan/ompl_ext/ValidatedPlanner.h"
 #include "stplan/planners/OmplPlanners.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::ext::ValidatedPlanner;
 using stplan::planners::OmplPlanners;
@@ -198,7 +199,7 @@ TEST(ValidatedPlanner, RejectsAnInnerPlannerOnAnotherSpaceInformation)
     auto a = makeSetup();
     auto b = makeSetup();
     EXPECT_THROW(ValidatedPlanner(a->getSpaceInformation(), std::make_shared<og::RRT>(b->getSpaceInformation())),
-                 stplan::Exception);
+                 stplan::world::Exception);
 }
 
 TEST(ValidatedPlanner, FallsBackToTheBestValidBranchOfTheExploration)
@@ -242,7 +243,7 @@ TEST(OmplPlanners, Issue11BITstarHidesTheProgressPropertiesThatRaceWithPruning)
     EXPECT_EQ(properties.count("state collision checks INTEGER"), 1u);
 
     ValidatedPlanner rrt(setup->getSpaceInformation(), std::make_shared<og::RRT>(setup->getSpaceInformation()));
-    EXPECT_THROW(rrt.hideProgressProperties({"no such property INTEGER"}), stplan::Exception);
+    EXPECT_THROW(rrt.hideProgressProperties({"no such property INTEGER"}), stplan::world::Exception);
 }
 
 // Regression (issue 5): OMPL 1.5.2's FMT dereferenced a missing (or stale, after clear()) goal state when no valid

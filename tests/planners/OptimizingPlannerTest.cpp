@@ -15,13 +15,14 @@
 #include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/StraightLinePlanner.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::test;
 using stplan::planners::OptimizingPlanner;
 using stplan::planners::PlannerRegistry;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -35,7 +36,7 @@ bool endsWith(const std::string &text, const std::string &suffix)
 std::shared_ptr<ext::StateTimeSetup> crossingSetup()
 {
     // An obstacle that crosses the straight line well behind the robot: the straight motion is valid.
-    auto setup = makeSquareSetup(ext::MovingObstacles({movingDisc(1, {2.0, 9.0}, {0.0, -1.0})}));
+    auto setup = makeSquareSetup(world::MovingObstacles({movingDisc(1, {2.0, 9.0}, {0.0, -1.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     return setup;
 }
@@ -104,8 +105,8 @@ TEST(OptimizingPlanner, ForwardsTheInnerParametersAndDeclaresItsOwn)
             EXPECT_TRUE(optimized->params().hasParam(name)) << name;
         EXPECT_TRUE(optimized->params().setParam("tesdf_epsilon", "0.35"));
         EXPECT_EQ(dynamic_cast<OptimizingPlanner &>(*optimized).getEpsilon(), 0.35);
-        EXPECT_THROW(dynamic_cast<OptimizingPlanner &>(*optimized).setQc(-1.0), stplan::Exception);
-        EXPECT_THROW(dynamic_cast<OptimizingPlanner &>(*optimized).setField("voxels"), stplan::Exception);
+        EXPECT_THROW(dynamic_cast<OptimizingPlanner &>(*optimized).setQc(-1.0), stplan::world::Exception);
+        EXPECT_THROW(dynamic_cast<OptimizingPlanner &>(*optimized).setField("voxels"), stplan::world::Exception);
         EXPECT_EQ(dynamic_cast<OptimizingPlanner &>(*optimized).getEpsilon(),
                   0.35);  // a rejected value changes nothing
     }
@@ -147,7 +148,7 @@ TEST(OptimizingPlanner, SolveRunsTheInnerPlannerThenTheBackEndAndReportsBoth)
 TEST(OptimizingPlanner, ReturnsTheInnerStatusWhenItFindsNothing)
 {
     const auto setup = crossingSetup();
-    setup->setObstacles(ext::MovingObstacles({movingDisc(2, {5.0, 5.0}, {0.0, 0.0})}));
+    setup->setObstacles(world::MovingObstacles({movingDisc(2, {5.0, 5.0}, {0.0, 0.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     const auto &si = setup->getSpaceInformation();
     auto planner = std::make_shared<OptimizingPlanner>(si, std::make_shared<stplan::planners::StraightLinePlanner>(si),
@@ -216,7 +217,7 @@ TEST(OptimizingPlanner, AWarmStartContinuesThePreviousTrajectoryInFewerIteration
 {
     // Two discs the straight line meets: the back end has work to do, and the previous optimum is a good guess.
     auto setup = makeSquareSetup(
-        ext::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0}), movingDisc(2, {7.0, 2.0}, {0.0, 1.0})}));
+        world::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0}), movingDisc(2, {7.0, 2.0}, {0.0, 1.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     const PlannerRegistry registry = PlannerRegistry::withDefaults();
     const auto &si = setup->getSpaceInformation();
@@ -257,7 +258,7 @@ TEST(OptimizingPlanner, AWarmStartContinuesThePreviousTrajectoryInFewerIteration
 
 TEST(OptimizingPlanner, AQueryThatDoesNotContinueTheTrajectoryStartsCold)
 {
-    auto setup = makeSquareSetup(ext::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0})}));
+    auto setup = makeSquareSetup(world::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0})}));
     const PlannerRegistry registry = PlannerRegistry::withDefaults();
     const auto planner =
         std::dynamic_pointer_cast<OptimizingPlanner>(registry.create("ST", setup->getSpaceInformation()));
@@ -284,7 +285,7 @@ TEST(OptimizingPlanner, AQueryThatDoesNotContinueTheTrajectoryStartsCold)
     const auto *d = third.getState(1)->as<State>();
     const auto *later = third.getState(third.getStateCount() / 2)->as<State>();
     setup->setObstacles(
-        ext::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0}), movingDisc(2, later->position(), {0.0, 0.0})}));
+        world::MovingObstacles({movingDisc(1, {4.0, 8.0}, {0.0, -1.0}), movingDisc(2, later->position(), {0.0, 0.0})}));
     const auto status = solveFrom(*setup, *planner, d->position(), {0.0, 0.0}, d->time());
     EXPECT_NE(status, ob::PlannerStatus::ABORT);
     EXPECT_FALSE(planner->getLastWarmStarted());

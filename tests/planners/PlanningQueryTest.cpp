@@ -14,6 +14,7 @@
 
 using stplan::planners::PlanningQuery;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace ob = ompl::base;
 
 namespace
@@ -54,7 +55,7 @@ protected:
         reader_->setProblemDefinition(setup_->getProblemDefinition());
     }
 
-    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(ext::MovingObstacles());
+    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(world::MovingObstacles());
     std::shared_ptr<QueryReader> reader_ = std::make_shared<QueryReader>(setup_->getSpaceInformation());
 };
 }  // namespace
@@ -114,7 +115,7 @@ TEST_F(PlanningQueryTest, EachReadTakesTheNextStartUnlessItStartsFromTheFirst)
 
 TEST_F(PlanningQueryTest, AStartInCollisionIsAnInvalidStart)
 {
-    setup_->setObstacles(ext::MovingObstacles({stplan::test::movingDisc(1, {1.0, 5.0}, {0.0, 0.0}, 0.5)}));
+    setup_->setObstacles(world::MovingObstacles({stplan::test::movingDisc(1, {1.0, 5.0}, {0.0, 0.0}, 0.5)}));
     ErrorLog log;
     EXPECT_EQ(reader_->read({ob::PlannerStatus::ABORT, true}).status, ob::PlannerStatus::INVALID_START);
     EXPECT_EQ(log.errors, (std::vector<std::string>{"Reader: no valid start state"}));

@@ -14,11 +14,12 @@
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PolicyPlanner.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using stplan::planners::PolicyPlanner;
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace ob = ompl::base;
 
 namespace
@@ -75,7 +76,7 @@ protected:
         return *solution().getState(solution().getStateCount() - 1)->as<StateTimeSpace::StateType>();
     }
 
-    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(ext::MovingObstacles());
+    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(world::MovingObstacles());
 };
 }  // namespace
 
@@ -100,7 +101,7 @@ TEST_F(PolicyPlannerTest, APolicyAloneSolvesExactlyThroughTheBase)
 
 TEST_F(PolicyPlannerTest, IsApproximateWhenTheRollOutIsBlockedOrRunsOutOfTime)
 {
-    setup_->setObstacles(ext::MovingObstacles({stplan::test::movingDisc(1, {4.0, 5.0}, {0.0, 0.0}, 0.5)}));
+    setup_->setObstacles(world::MovingObstacles({stplan::test::movingDisc(1, {4.0, 5.0}, {0.0, 0.0}, 0.5)}));
     use(1.5);
     ASSERT_EQ(setup_->solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
     EXPECT_TRUE(setup_->getProblemDefinition()->hasApproximateSolution());
@@ -108,7 +109,7 @@ TEST_F(PolicyPlannerTest, IsApproximateWhenTheRollOutIsBlockedOrRunsOutOfTime)
     EXPECT_NEAR(setup_->getProblemDefinition()->getSolutionDifference(),
                 (lastState().position() - Eigen::Vector2d(6.0, 5.0)).norm(), 1e-12);
 
-    setup_->setObstacles(ext::MovingObstacles());
+    setup_->setObstacles(world::MovingObstacles());
     setup_->setQuery({1.0, 5.0}, {0.0, 0.0}, 2.0, {6.0, 5.0});
     use(0.5);  // 2.5 m in the 5 s window
     ASSERT_EQ(setup_->solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);
@@ -153,12 +154,12 @@ TEST_F(PolicyPlannerTest, DeclaresAndValidatesTheControlPeriod)
             planner->setControlPeriod(bad);
             ADD_FAILURE() << bad << " accepted";
         }
-        catch (const stplan::Exception &e)
+        catch (const stplan::world::Exception &e)
         {
             EXPECT_STREQ(e.what(), "GoalSeeking: control_period must be in (0, 1] s");
         }
     }
-    EXPECT_THROW(planner->params().setParam("control_period", "2"), stplan::Exception);
+    EXPECT_THROW(planner->params().setParam("control_period", "2"), stplan::world::Exception);
     EXPECT_DOUBLE_EQ(planner->getControlPeriod(), 0.25);  // a rejected value changes nothing
 
     ASSERT_EQ(setup_->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
@@ -177,7 +178,7 @@ TEST_F(PolicyPlannerTest, NeedsAStateTimeSpaceAndAStateTimeValidityChecker)
         GoalSeekingPlanner planner(std::make_shared<ob::SpaceInformation>(plane), 1.0);
         ADD_FAILURE() << "a plain plane was accepted";
     }
-    catch (const stplan::Exception &e)
+    catch (const stplan::world::Exception &e)
     {
         EXPECT_STREQ(e.what(), "GoalSeeking: the state space must be a stplan::spaces::StateTimeSpace");
     }

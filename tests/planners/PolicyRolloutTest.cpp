@@ -16,6 +16,7 @@
 using stplan::planners::detail::PolicyRollout;
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace ob = ompl::base;
 
 namespace
@@ -59,7 +60,7 @@ protected:
         return *result.path->getState(i)->as<StateTimeSpace::StateType>();
     }
 
-    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(ext::MovingObstacles());
+    std::shared_ptr<ext::StateTimeSetup> setup_ = stplan::test::makeSquareSetup(world::MovingObstacles());
     std::vector<PolicyCall> calls_;
 };
 }  // namespace
@@ -105,7 +106,7 @@ TEST_F(PolicyRolloutTest, TheLastSegmentIsCutAtTheEndTime)
 
 TEST_F(PolicyRolloutTest, StopsBeforeTheFirstSegmentTheMotionValidatorRejects)
 {
-    setup_->setObstacles(ext::MovingObstacles({stplan::test::movingDisc(1, {5.0, 5.0}, {0.0, 0.0}, 0.5)}));
+    setup_->setObstacles(world::MovingObstacles({stplan::test::movingDisc(1, {5.0, 5.0}, {0.0, 0.0}, 0.5)}));
     // A zig-zag straight at the obstacle, so that every segment's velocity differs from the one before.
     const auto zigzag = [](std::size_t k) { return Eigen::Vector2d(1.8, k % 2 == 0 ? 0.2 : -0.2); };
     const auto result = roll(recorded(zigzag), 0.1, 5.0);

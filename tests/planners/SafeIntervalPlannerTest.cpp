@@ -15,9 +15,10 @@
 #include "stplan/planners/StateTimeAStar.h"
 #include "stplan/planners/StraightLinePlanner.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::planners::SafeIntervalPlanner;
 using stplan::planners::safeIntervals;
@@ -219,11 +220,11 @@ TEST(SafeIntervalPlanner, ParametersAreSetByNameAndCheckedAndTheRegistryKnowsIt)
     EXPECT_DOUBLE_EQ(sipp->getResolution(), 0.05);
     EXPECT_TRUE(params.setParam("connectivity", "16"));
     EXPECT_EQ(sipp->getConnectivity(), 16);
-    EXPECT_THROW(params.setParam("connectivity", "6"), stplan::Exception);
-    EXPECT_THROW(params.setParam("resolution", "0"), stplan::Exception);
-    EXPECT_THROW(params.setParam("departure_step", "2"), stplan::Exception);
-    EXPECT_THROW(params.setParam("goal_reach", "near"), stplan::Exception);
-    EXPECT_THROW(params.setParam("heuristic_weight", "0.5"), stplan::Exception);
+    EXPECT_THROW(params.setParam("connectivity", "6"), stplan::world::Exception);
+    EXPECT_THROW(params.setParam("resolution", "0"), stplan::world::Exception);
+    EXPECT_THROW(params.setParam("departure_step", "2"), stplan::world::Exception);
+    EXPECT_THROW(params.setParam("goal_reach", "near"), stplan::world::Exception);
+    EXPECT_THROW(params.setParam("heuristic_weight", "0.5"), stplan::world::Exception);
     EXPECT_EQ(sipp->getConnectivity(), 16);
 
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();

@@ -12,9 +12,10 @@
 #include "stplan/planners/SafeIntervalPlanner.h"
 #include "stplan/planners/SpaceTimeRRTstar.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::planners::SafeIntervalPlanner;
 using stplan::planners::SpaceTimeRRTstar;
@@ -101,10 +102,10 @@ TEST(SpaceTimeRRTstar, ParametersAreSetByNameAndCheckedAndTheRegistryKnowsIt)
     EXPECT_DOUBLE_EQ(planner->getRange(), 1.5);
     EXPECT_TRUE(params.setParam("batch_size", "64"));
     EXPECT_EQ(planner->getBatchSize(), 64);
-    EXPECT_THROW(params.setParam("range", "0"), stplan::Exception);
-    EXPECT_THROW(params.setParam("time_bound_factor", "1"), stplan::Exception);
-    EXPECT_THROW(params.setParam("initial_time_bound_factor", "0.5"), stplan::Exception);
-    EXPECT_THROW(params.setParam("batch_size", "0"), stplan::Exception);
+    EXPECT_THROW(params.setParam("range", "0"), stplan::world::Exception);
+    EXPECT_THROW(params.setParam("time_bound_factor", "1"), stplan::world::Exception);
+    EXPECT_THROW(params.setParam("initial_time_bound_factor", "0.5"), stplan::world::Exception);
+    EXPECT_THROW(params.setParam("batch_size", "0"), stplan::world::Exception);
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
     EXPECT_EQ(registry.create("STRRTstar", setup->getSpaceInformation())->getName(), "STRRTstar");
     EXPECT_TRUE(registry.contains("STRRTstar+TESDF"));

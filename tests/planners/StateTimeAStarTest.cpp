@@ -13,16 +13,17 @@
 
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/StateTimeAStar.h"
 #include "stplan/planners/StraightLinePlanner.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::planners::StateTimeAStar;
 using stplan::scenarios::Scenario;
@@ -250,8 +251,8 @@ TEST(StateTimeAStar, ParametersPlannerDataAndClear)
     EXPECT_EQ(planner->as<StateTimeAStar>()->getCostModeValue(), StateTimeAStar::CostMode::TIME);
     EXPECT_TRUE(params.setParam("headings", "32"));
     EXPECT_EQ(planner->as<StateTimeAStar>()->getHeadings(), 32);
-    EXPECT_THROW(params.setParam("cost_mode", "fastest"), stplan::Exception);
-    EXPECT_THROW(params.setParam("headings", "2"), stplan::Exception);
+    EXPECT_THROW(params.setParam("cost_mode", "fastest"), stplan::world::Exception);
+    EXPECT_THROW(params.setParam("headings", "2"), stplan::world::Exception);
 
     setup->setObstacles(MovingObstacles({movingDisc(0, {5.0, 5.0}, {0.0, 0.0})}));
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
@@ -332,7 +333,7 @@ TEST(StateTimeAStar, ProgressPlacementLeavesTheStartEdgeTowardsTheGoal)
     const auto paper = solvedWith(obstacles, start, goal, {{"placement_score", "paper"}}, &status);
     ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_LT(firstSegmentProgress(paper->getSolutionPath(), goal), 0.8);  // the diagonal
-    EXPECT_THROW(progress->getPlanner()->as<StateTimeAStar>()->setPlacementScore("cosine"), stplan::Exception);
+    EXPECT_THROW(progress->getPlanner()->as<StateTimeAStar>()->setPlacementScore("cosine"), stplan::world::Exception);
 }
 
 // Issue 12: more than one speed per heading. With speeds = 2 the half-speed primitives are there and every segment
@@ -343,7 +344,7 @@ TEST(StateTimeAStar, SlowerSpeedsAreOfferedAndStayWithinTheLimit)
     auto *planner = setup->getPlanner()->as<StateTimeAStar>();
     planner->setSpeeds(2);
     EXPECT_EQ(planner->getSpeeds(), 2);
-    EXPECT_THROW(planner->setSpeeds(0), stplan::Exception);
+    EXPECT_THROW(planner->setSpeeds(0), stplan::world::Exception);
     setup->setQuery({1.0, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0});
     ASSERT_EQ(setup->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(everySegmentValid(*setup));
@@ -395,7 +396,7 @@ TEST(StateTimeAStar, TimeWeightKeepsTheSearchFromIdlingInFrontOfAParkedObstacle)
     const auto &path = weighted->getSolutionPath();
     // No longer than the straight line at full speed plus a second.
     EXPECT_LT(stateAt(path, path.getStateCount() - 1)->time(), 10.0 / 1.8 + 1.0);
-    EXPECT_THROW(weighted->getPlanner()->as<StateTimeAStar>()->setTimeWeight(-1.0), stplan::Exception);
+    EXPECT_THROW(weighted->getPlanner()->as<StateTimeAStar>()->setTimeWeight(-1.0), stplan::world::Exception);
 }
 
 namespace
@@ -493,8 +494,8 @@ TEST(StateTimeAStar, HeuristicWeightSearchesLessAndStaysValid)
     EXPECT_LT(nodes[1], nodes[0] * 8 / 10);
     EXPECT_GE(exact[1], exact[0] - 3);
     EXPECT_GT(exact[1], queries / 3);
-    EXPECT_THROW(astar->setHeuristicWeight(0.9), stplan::Exception);
-    EXPECT_THROW(astar->setHeuristicWeight(5.5), stplan::Exception);
+    EXPECT_THROW(astar->setHeuristicWeight(0.9), stplan::world::Exception);
+    EXPECT_THROW(astar->setHeuristicWeight(5.5), stplan::world::Exception);
     RecordProperty("nodes_a_star", static_cast<int>(nodes[0]));
     RecordProperty("nodes_weighted", static_cast<int>(nodes[1]));
 }

@@ -7,9 +7,10 @@
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/StraightLinePlanner.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::planners::StraightLinePlanner;
 using stplan::spaces::StateTimeSpace;
@@ -82,7 +83,8 @@ TEST(StraightLinePlanner, ParametersAreSetByName)
     auto planner = setup->getPlanner();
     EXPECT_TRUE(planner->params().setParam("speed_fraction", "0.5"));
     EXPECT_DOUBLE_EQ(planner->as<StraightLinePlanner>()->getSpeedFraction(), 0.5);
-    EXPECT_THROW(planner->params().setParam("speed_fraction", "1.5"), stplan::Exception);  // rejected, not clamped
+    EXPECT_THROW(planner->params().setParam("speed_fraction", "1.5"),
+                 stplan::world::Exception);                                  // rejected, not clamped
     EXPECT_ANY_THROW(planner->params().setParam("speed_fraction", "fast"));  // OMPL 1.5.2 throws on a bad cast
     EXPECT_DOUBLE_EQ(planner->as<StraightLinePlanner>()->getSpeedFraction(), 0.5);
     setup->setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {9.0, 5.0});
@@ -99,9 +101,9 @@ TEST(PlannerRegistry, CreatesByNameAndRejectsUnknownNames)
     try
     {
         registry.create("NoSuchPlanner", setup->getSpaceInformation());
-        FAIL() << "expected an UnknownNameError";
+        FAIL() << "expected an world::UnknownNameError";
     }
-    catch (const stplan::UnknownNameError &e)
+    catch (const stplan::world::UnknownNameError &e)
     {
         EXPECT_EQ(e.kind(), "planner");
         EXPECT_EQ(e.name(), "NoSuchPlanner");

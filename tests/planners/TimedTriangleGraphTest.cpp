@@ -16,7 +16,7 @@ using stplan::planners::detail::Kernel;
 using stplan::planners::detail::Point;
 using stplan::planners::detail::TimedTriangleGraph;
 using stplan::planners::detail::TriangleSlice;
-namespace ext = stplan::ext;
+namespace world = stplan::world;
 
 namespace
 {
@@ -68,7 +68,7 @@ double totalArea(const TriangleSlice &slice)
     return area;
 }
 
-ext::MovingObstacles crowd(unsigned seed, int count)
+world::MovingObstacles crowd(unsigned seed, int count)
 {
     std::mt19937_64 engine(seed);
     return stplan::test::randomObstacles(engine, count, 0.3);
@@ -77,9 +77,9 @@ ext::MovingObstacles crowd(unsigned seed, int count)
 
 TEST(TimedTriangleGraph, EveryAdmissiblePositionLiesInAFaceThatContainsIt)
 {
-    const ext::MovingObstacles obstacles = crowd(11, 25);
-    for (const ext::WorkspaceBoundary &boundary :
-         {ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), ext::WorkspaceBoundary::circle({5.0, 5.0}, 5.0)})
+    const world::MovingObstacles obstacles = crowd(11, 25);
+    for (const world::WorkspaceBoundary &boundary : {world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}),
+                                                     world::WorkspaceBoundary::circle({5.0, 5.0}, 5.0)})
     {
         TimedTriangleGraph graph(obstacles, boundary, 0.0, 0.5, 8);
         for (int k = 0; k < graph.sliceCount(); ++k)
@@ -102,8 +102,8 @@ TEST(TimedTriangleGraph, EveryAdmissiblePositionLiesInAFaceThatContainsIt)
 
 TEST(TimedTriangleGraph, FacesTileTheBoundaryPolygon)
 {
-    const ext::MovingObstacles obstacles = crowd(12, 30);
-    const auto rectangle = ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0});
+    const world::MovingObstacles obstacles = crowd(12, 30);
+    const auto rectangle = world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0});
     TimedTriangleGraph square(obstacles, rectangle, 0.0, 1.0, 4);
     ASSERT_EQ(square.boundaryVertices().size(), 4u);
     const Eigen::Vector2d extent = square.boundaryVertices()[2] - square.boundaryVertices()[0];
@@ -111,7 +111,7 @@ TEST(TimedTriangleGraph, FacesTileTheBoundaryPolygon)
     for (int k = 0; k < square.sliceCount(); ++k)
         EXPECT_NEAR(totalArea(square.slice(k)), extent.x() * extent.y(), 1e-9) << k;
 
-    TimedTriangleGraph disc(obstacles, ext::WorkspaceBoundary::circle({5.0, 5.0}, 5.0), 0.0, 1.0, 4);
+    TimedTriangleGraph disc(obstacles, world::WorkspaceBoundary::circle({5.0, 5.0}, 5.0), 0.0, 1.0, 4);
     const auto &vertices = disc.boundaryVertices();
     double polygonArea = 0.0;
     for (std::size_t i = 0; i < vertices.size(); ++i)
@@ -122,8 +122,8 @@ TEST(TimedTriangleGraph, FacesTileTheBoundaryPolygon)
 
 TEST(TimedTriangleGraph, LocatedFaceMatchesABruteForcePointInTriangleTest)
 {
-    const ext::MovingObstacles obstacles = crowd(13, 20);
-    TimedTriangleGraph graph(obstacles, ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 0.0, 0.5, 6);
+    const world::MovingObstacles obstacles = crowd(13, 20);
+    TimedTriangleGraph graph(obstacles, world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 0.0, 0.5, 6);
     std::mt19937_64 engine(14);
     std::uniform_real_distribution<double> coordinate(0.0, 10.0);
     int compared = 0;
@@ -148,8 +148,8 @@ TEST(TimedTriangleGraph, LocatedFaceMatchesABruteForcePointInTriangleTest)
 
 TEST(TimedTriangleGraph, FacesAcrossEdgesShareThoseEdgesAndPointBack)
 {
-    const ext::MovingObstacles obstacles = crowd(15, 20);
-    TimedTriangleGraph graph(obstacles, ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 0.0, 0.5, 3);
+    const world::MovingObstacles obstacles = crowd(15, 20);
+    TimedTriangleGraph graph(obstacles, world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 0.0, 0.5, 3);
     for (int k = 0; k < graph.sliceCount(); ++k)
     {
         const TriangleSlice &slice = graph.slice(k);
@@ -195,18 +195,18 @@ TEST(TimedTriangleGraph, FacesAcrossEdgesShareThoseEdgesAndPointBack)
 
 TEST(TimedTriangleGraph, SlicesAreBuiltOnFirstUseAtTheirOwnTimeAndCached)
 {
-    ext::MovingObstacles obstacles;
-    ext::ObstacleTrack walker(7, 0.3);
+    world::MovingObstacles obstacles;
+    world::ObstacleTrack walker(7, 0.3);
     walker.addSample(1.0, {2.0, 5.0});
     walker.setTailVelocity({1.0, 0.0});
     obstacles.add(walker);
-    ext::ObstacleTrack late(8, 0.3);  // appears at 2.5 s
+    world::ObstacleTrack late(8, 0.3);  // appears at 2.5 s
     late.addSample(2.5, {8.0, 8.0});
     late.setTailVelocity({0.0, 0.0});
     obstacles.add(late);
     obstacles.add(stplan::test::movingDisc(9, {20.0, 20.0}, {0.0, 0.0}));  // beyond the hull: never a vertex
 
-    TimedTriangleGraph graph(obstacles, ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 1.0, 0.5, 7);
+    TimedTriangleGraph graph(obstacles, world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 1.0, 0.5, 7);
     EXPECT_EQ(graph.sliceCount(), 7);
     EXPECT_DOUBLE_EQ(graph.sliceTime(4), 3.0);
     EXPECT_EQ(graph.sliceAt(1.0 + 1.26), 3);  // nearest slice
@@ -236,10 +236,10 @@ TEST(TimedTriangleGraph, SlicesAreBuiltOnFirstUseAtTheirOwnTimeAndCached)
 
 TEST(TimedTriangleGraph, ContainsAtMovesAFaceToAnotherSlice)
 {
-    ext::MovingObstacles obstacles;
+    world::MovingObstacles obstacles;
     for (int i = 0; i < 3; ++i)
         obstacles.add(stplan::test::movingDisc(i, Eigen::Vector2d(3.0 + 2.0 * i, i == 1 ? 7.0 : 3.0), {1.0, 0.0}));
-    TimedTriangleGraph graph(obstacles, ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 0.0, 0.5, 5);
+    TimedTriangleGraph graph(obstacles, world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), 0.0, 0.5, 5);
     const TriangleSlice &slice = graph.slice(0);
     // The face spanned by the three obstacles: (3, 3), (5, 7), (7, 3) at t = 0, shifted by 2 m at t = 2 s.
     const int face = slice.locate({5.0, 4.0});
@@ -317,9 +317,9 @@ TEST(TimedTriangleGraph, SlicesMovedFromTheirNeighboursEqualFreshTriangulations)
     for (unsigned seed = 21; seed < 27; ++seed)
         for (const double dt : {0.1, 0.5})
         {
-            const ext::MovingObstacles obstacles = crowd(seed, 40);
-            const auto boundary = seed % 2 == 0 ? ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0})
-                                                : ext::WorkspaceBoundary::circle({5.0, 5.0}, 5.0);
+            const world::MovingObstacles obstacles = crowd(seed, 40);
+            const auto boundary = seed % 2 == 0 ? world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0})
+                                                : world::WorkspaceBoundary::circle({5.0, 5.0}, 5.0);
             TimedTriangleGraph inOrder(obstacles, boundary, 0.0, dt, 12);
             std::set<FaceRecord> previous;
             for (int k = 0; k < inOrder.sliceCount(); ++k)
@@ -347,8 +347,8 @@ TEST(TimedTriangleGraph, SlicesMovedFromTheirNeighboursEqualFreshTriangulations)
 
 TEST(TimedTriangleGraph, WalkingLocateFindsTheFaceFromAnyHint)
 {
-    const ext::MovingObstacles obstacles = crowd(31, 60);
-    TimedTriangleGraph graph(obstacles, ext::WorkspaceBoundary::circle({5.0, 5.0}, 5.0), 0.0, 0.1, 20);
+    const world::MovingObstacles obstacles = crowd(31, 60);
+    TimedTriangleGraph graph(obstacles, world::WorkspaceBoundary::circle({5.0, 5.0}, 5.0), 0.0, 0.1, 20);
     std::mt19937_64 engine(32);
     std::uniform_real_distribution<double> coordinate(-1.0, 11.0);
     int located = 0;
@@ -383,11 +383,11 @@ TEST(TimedTriangleGraph, MovedSlicesOfCocircularVerticesAreDelaunayByTheExactPre
     // A lattice of obstacles that moves as one, so that every slice is full of four vertices on one circle (exactly
     // at t = 0, within rounding later): the repairs' in-circle test cannot decide these in floating point and must
     // leave them to the exact predicate. No vertex may lie strictly inside any face's circumcircle.
-    const auto boundary = ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0});
+    const auto boundary = world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0});
     const double pi = std::acos(-1.0);
     for (int scene = 0; scene < 4; ++scene)
     {
-        ext::MovingObstacles obstacles;
+        world::MovingObstacles obstacles;
         const Eigen::Vector2d velocity = scene % 2 == 0 ? Eigen::Vector2d(0.25, 0.125) : Eigen::Vector2d(-0.3, 0.7);
         int id = 0;
         if (scene < 2)

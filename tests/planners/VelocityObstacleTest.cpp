@@ -9,9 +9,10 @@
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/VelocityObstaclePlanner.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::planners::VelocityObstaclePlanner;
 using stplan::spaces::StateTimeSpace;
@@ -84,8 +85,8 @@ TEST(VelocityObstaclePlanner, ParametersAreSetByNameAndRejectedOutOfRange)
     EXPECT_TRUE(planner->params().setParam("control_period", "0.05"));
     EXPECT_DOUBLE_EQ(planner->as<VelocityObstaclePlanner>()->getTimeHorizon(), 3.5);
     EXPECT_DOUBLE_EQ(planner->as<VelocityObstaclePlanner>()->getSafetyMargin(), 0.1);
-    EXPECT_THROW(planner->params().setParam("time_horizon", "0"), stplan::Exception);
-    EXPECT_THROW(planner->params().setParam("safety_margin", "-0.1"), stplan::Exception);
+    EXPECT_THROW(planner->params().setParam("time_horizon", "0"), stplan::world::Exception);
+    EXPECT_THROW(planner->params().setParam("safety_margin", "-0.1"), stplan::world::Exception);
     EXPECT_DOUBLE_EQ(planner->as<VelocityObstaclePlanner>()->getSafetyMargin(), 0.1);
     EXPECT_TRUE(stplan::planners::PlannerRegistry::withDefaults().contains("VO"));
 }

@@ -11,16 +11,16 @@
 
 #include "VelocitySelection.h"
 #include "common/PlannerFixtures.h"
-#include "stplan/ompl_ext/DynamicEnvironment.h"
-#include "stplan/ompl_ext/RelativeMotion.h"
+#include "stplan/world/DynamicEnvironment.h"
+#include "stplan/world/RelativeMotion.h"
 
 using stplan::planners::detail::VelocityObstacle;
 using stplan::planners::detail::VelocitySelection;
-namespace ext = stplan::ext;
+namespace world = stplan::world;
 
 namespace
 {
-const ext::WorkspaceBoundary ROOM = ext::WorkspaceBoundary::rectangle({-20.0, -20.0}, {20.0, 20.0});
+const world::WorkspaceBoundary ROOM = world::WorkspaceBoundary::rectangle({-20.0, -20.0}, {20.0, 20.0});
 
 VelocityObstacle obstacleAt(const Eigen::Vector2d &relativePosition, const Eigen::Vector2d &velocity, double radius)
 {
@@ -46,8 +46,8 @@ bool clearlyFree(const std::vector<VelocityObstacle> &obstacles, const Eigen::Ve
 {
     return std::all_of(obstacles.begin(), obstacles.end(),
                        [&](const VelocityObstacle &o) {
-                           return ext::relative_motion::minimumDistance(-o.relativePosition, v - o.velocity, horizon) >
-                                  o.radius + 1e-6;
+                           return world::relative_motion::minimumDistance(-o.relativePosition, v - o.velocity,
+                                                                          horizon) > o.radius + 1e-6;
                        });
 }
 
@@ -61,8 +61,8 @@ double timeToCollision(const std::vector<VelocityObstacle> &obstacles, const Eig
 {
     double first = std::numeric_limits<double>::infinity();
     for (const auto &o : obstacles)
-        first = std::min(first,
-                         ext::relative_motion::firstTimeWithin(-o.relativePosition, v - o.velocity, horizon, o.radius));
+        first = std::min(
+            first, world::relative_motion::firstTimeWithin(-o.relativePosition, v - o.velocity, horizon, o.radius));
     return first;
 }
 
@@ -94,7 +94,7 @@ TEST(VelocitySelection, InsideMatchesTheDefinitionOfTheVelocityObstacle)
         const Eigen::Vector2d v(speed(engine), speed(engine));
         for (const auto &o : obstacles)
         {
-            const double closest = ext::relative_motion::minimumDistance(-o.relativePosition, v - o.velocity, 2.0);
+            const double closest = world::relative_motion::minimumDistance(-o.relativePosition, v - o.velocity, 2.0);
             if (std::abs(closest - o.radius) < 1e-3)
                 continue;  // grazing: the sampled definition cannot tell
             disagreements += VelocitySelection::inside(o, v, 2.0) != collides(o, v, 2.0);
@@ -112,7 +112,7 @@ TEST(VelocitySelection, KeepsThePreferredVelocityWhenItIsFree)
          {Eigen::Vector2d(1.8, 0.0), Eigen::Vector2d(0.3, -1.1), Eigen::Vector2d(0.0, 0.0)})
     {
         bool admissible = false;
-        const Eigen::Vector2d v = VelocitySelection::select(obstacles, preferred, ROOM, ext::StaticObstacles(),
+        const Eigen::Vector2d v = VelocitySelection::select(obstacles, preferred, ROOM, world::StaticObstacles(),
                                                             {0.0, 0.0}, options, &admissible);
         EXPECT_TRUE(admissible);
         EXPECT_EQ(v, preferred);
@@ -120,7 +120,7 @@ TEST(VelocitySelection, KeepsThePreferredVelocityWhenItIsFree)
     // A preferred velocity beyond the speed box is clamped to it.
     bool admissible = false;
     EXPECT_EQ(
-        VelocitySelection::select({}, {3.0, -0.5}, ROOM, ext::StaticObstacles(), {0.0, 0.0}, options, &admissible),
+        VelocitySelection::select({}, {3.0, -0.5}, ROOM, world::StaticObstacles(), {0.0, 0.0}, options, &admissible),
         Eigen::Vector2d(1.8, -0.5));
     EXPECT_TRUE(admissible);
 }
@@ -132,8 +132,8 @@ TEST(VelocitySelection, AvoidsAHeadOnObstacleAsCloseToThePreferenceAsAFineGrid)
     const Eigen::Vector2d preferred(1.8, 0.0);
     ASSERT_TRUE(collidesWithAny(obstacles, preferred, options.timeHorizon));
     bool admissible = false;
-    const Eigen::Vector2d v =
-        VelocitySelection::select(obstacles, preferred, ROOM, ext::StaticObstacles(), {0.0, 0.0}, options, &admissible);
+    const Eigen::Vector2d v = VelocitySelection::select(obstacles, preferred, ROOM, world::StaticObstacles(),
+                                                        {0.0, 0.0}, options, &admissible);
     ASSERT_TRUE(admissible);
     EXPECT_FALSE(collidesWithAny(obstacles, v, options.timeHorizon));
     EXPECT_LE(v.cwiseAbs().maxCoeff(), options.vMax);
@@ -155,7 +155,7 @@ TEST(VelocitySelection, SelectedVelocityIsAdmissibleAndOutsideEveryVelocityObsta
     std::uniform_real_distribution<double> speed(-1.8, 1.8);
     std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
     VelocitySelection::Options options;
-    const auto room = ext::WorkspaceBoundary::rectangle({-4.0, -4.0}, {4.0, 4.0});
+    const auto room = world::WorkspaceBoundary::rectangle({-4.0, -4.0}, {4.0, 4.0});
     int admissibleCount = 0;
     for (int query = 0; query < 60; ++query)
     {
@@ -164,7 +164,7 @@ TEST(VelocitySelection, SelectedVelocityIsAdmissibleAndOutsideEveryVelocityObsta
         const Eigen::Vector2d preferred(speed(engine), speed(engine));
         bool admissible = false;
         const Eigen::Vector2d v =
-            VelocitySelection::select(obstacles, preferred, room, ext::StaticObstacles(), p, options, &admissible);
+            VelocitySelection::select(obstacles, preferred, room, world::StaticObstacles(), p, options, &admissible);
         EXPECT_LE(v.cwiseAbs().maxCoeff(), options.vMax * (1.0 + 1e-12)) << query;
         EXPECT_TRUE(room.contains(p + v * options.stepDuration)) << query;  // the next control period stays inside
         if (!admissible)
@@ -184,8 +184,8 @@ TEST(VelocitySelection, SelectedVelocityIsAdmissibleAndOutsideEveryVelocityObsta
 TEST(VelocitySelection, StaticPolygonsAreVelocityObstaclesToo)
 {
     VelocitySelection::Options options;
-    ext::StaticObstacles walls;
-    walls.add(ext::StaticPolygon({{1.0, -1.0}, {1.5, -1.0}, {1.5, 1.0}, {1.0, 1.0}}));
+    world::StaticObstacles walls;
+    walls.add(world::StaticPolygon({{1.0, -1.0}, {1.5, -1.0}, {1.5, 1.0}, {1.0, 1.0}}));
     const Eigen::Vector2d preferred(1.0, 0.0);
     ASSERT_TRUE(std::isfinite(walls.firstContactFraction({0.0, 0.0}, preferred * options.timeHorizon)));
     bool admissible = false;
@@ -209,7 +209,7 @@ TEST(VelocitySelection, FallsBackToTheLeastPenalisedVelocityWhenNoneIsAdmissible
     const Eigen::Vector2d preferred(1.8, 0.0);
     bool admissible = true;
     const Eigen::Vector2d v =
-        VelocitySelection::select(ring, preferred, ROOM, ext::StaticObstacles(), {0.0, 0.0}, options, &admissible);
+        VelocitySelection::select(ring, preferred, ROOM, world::StaticObstacles(), {0.0, 0.0}, options, &admissible);
     EXPECT_FALSE(admissible);
     EXPECT_LE(v.cwiseAbs().maxCoeff(), options.vMax);
     // The penalty 1 / (time to collision) + |v - preferred| / vMax is no worse than staying or than the preference.
@@ -224,10 +224,10 @@ TEST(VelocitySelection, FallsBackToTheLeastPenalisedVelocityWhenNoneIsAdmissible
 
 TEST(VelocitySelection, CollectsNearbyObstaclesWithTheirVelocityAndMargin)
 {
-    ext::MovingObstacles obstacles;
+    world::MovingObstacles obstacles;
     obstacles.add(stplan::test::movingDisc(1, {2.0, 1.0}, {-0.5, 0.25}));
     obstacles.add(stplan::test::movingDisc(2, {30.0, 0.0}, {0.0, 0.0}));  // cannot be met within the horizon
-    ext::ObstacleTrack gone(3, 0.3);                                      // no longer present at t = 1 s
+    world::ObstacleTrack gone(3, 0.3);                                    // no longer present at t = 1 s
     gone.addSample(0.0, {1.0, 1.0});
     gone.addSample(0.5, {1.0, 1.5});
     obstacles.add(gone);
@@ -240,12 +240,12 @@ TEST(VelocitySelection, CollectsNearbyObstaclesWithTheirVelocityAndMargin)
     EXPECT_DOUBLE_EQ(collected[0].radius, 0.4);
 
     // selectAvoiding is collect, then select with the control period as the step.
-    const ext::DynamicEnvironment environment(ROOM, obstacles);
+    const world::DynamicEnvironment environment(ROOM, obstacles);
     const Eigen::Vector2d preferred(0.5, 1.2);
     VelocitySelection::Options step = options;
     step.stepDuration = 0.1;
     bool admissible = false;
     EXPECT_EQ(
         VelocitySelection::selectAvoiding(environment, preferred, {1.0, 0.0}, 1.0, 0.1, 0.1, options),
-        VelocitySelection::select(collected, preferred, ROOM, ext::StaticObstacles(), {1.0, 0.0}, step, &admissible));
+        VelocitySelection::select(collected, preferred, ROOM, world::StaticObstacles(), {1.0, 0.0}, step, &admissible));
 }

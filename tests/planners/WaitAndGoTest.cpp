@@ -8,9 +8,10 @@
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
 #include "stplan/planners/WaitAndGoPlanner.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using namespace stplan::test;
 using stplan::planners::WaitAndGoPlanner;
 using stplan::spaces::StateTimeSpace;
@@ -101,8 +102,8 @@ TEST(WaitAndGoPlanner, ParametersAreSetByNameAndRejectedOutOfRange)
     EXPECT_TRUE(planner->params().setParam("control_period", "0.2"));
     EXPECT_DOUBLE_EQ(planner->as<WaitAndGoPlanner>()->getLookahead(), 2.5);
     EXPECT_DOUBLE_EQ(planner->as<WaitAndGoPlanner>()->getControlPeriod(), 0.2);
-    EXPECT_THROW(planner->params().setParam("lookahead", "0"), stplan::Exception);
-    EXPECT_THROW(planner->params().setParam("control_period", "-1"), stplan::Exception);
+    EXPECT_THROW(planner->params().setParam("lookahead", "0"), stplan::world::Exception);
+    EXPECT_THROW(planner->params().setParam("control_period", "-1"), stplan::world::Exception);
     EXPECT_DOUBLE_EQ(planner->as<WaitAndGoPlanner>()->getLookahead(), 2.5);
     EXPECT_TRUE(stplan::planners::PlannerRegistry::withDefaults().contains("WG"));
 }

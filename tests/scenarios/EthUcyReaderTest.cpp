@@ -10,13 +10,13 @@
 #include "common/InputErrors.h"
 #include "stplan/scenarios/EthUcyReader.h"
 #include "stplan/scenarios/InputLimits.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
-using stplan::InputError;
-using stplan::ext::MovingObstacles;
-using stplan::ext::ObstacleTrack;
 using stplan::scenarios::EthUcyReader;
 using stplan::scenarios::InputLimits;
+using stplan::world::InputError;
+using stplan::world::MovingObstacles;
+using stplan::world::ObstacleTrack;
 
 namespace
 {
@@ -269,7 +269,7 @@ TEST(EthUcyReader, BadOptions)
     EXPECT_EQ(stplan::test::settingOf([&] { EthUcyReader{badRadius}; }), "safe_distance");
     EthUcyReader::Options badRate;
     badRate.sampleRate = std::nan("");
-    EXPECT_THROW(EthUcyReader{badRate}, stplan::Exception);
+    EXPECT_THROW(EthUcyReader{badRate}, stplan::world::Exception);
     EthUcyReader::Options tinyPeriod;
     tinyPeriod.period = 1e-300;
     EXPECT_EQ(stplan::test::settingOf([&] { EthUcyReader{tinyPeriod}; }), "period");
@@ -278,7 +278,7 @@ TEST(EthUcyReader, BadOptions)
     EXPECT_EQ(stplan::test::settingOf([&] { EthUcyReader{hugeRadius}; }), "safe_distance");
     EthUcyReader::Options hugeRate;
     hugeRate.sampleRate = 1e300;
-    EXPECT_THROW(EthUcyReader{hugeRate}, stplan::Exception);
+    EXPECT_THROW(EthUcyReader{hugeRate}, stplan::world::Exception);
     EXPECT_THROW(reader().resample({}), InputError);
 }
 

@@ -9,14 +9,14 @@
 
 #include "common/InputErrors.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
-using stplan::InputError;
-using stplan::ext::ObstacleTrack;
-using stplan::ext::WorkspaceBoundary;
 using stplan::scenarios::Scenario;
 using stplan::scenarios::ScenarioCatalog;
 using stplan::scenarios::ScenarioOptions;
+using stplan::world::InputError;
+using stplan::world::ObstacleTrack;
+using stplan::world::WorkspaceBoundary;
 
 namespace
 {
@@ -163,7 +163,7 @@ TEST(ScenarioCatalog, BadSettingsThrowSettingErrorsNamingTheSetting)
         ScenarioCatalog(DATA).load("sim", withOverrides({{"v_max", "0"}}));
         ADD_FAILURE() << "no error";
     }
-    catch (const stplan::SettingError &e)
+    catch (const stplan::world::SettingError &e)
     {
         EXPECT_EQ(e.setting(), "v_max");
         EXPECT_EQ(e.problem(), "must be a positive number (m/s), got 0");

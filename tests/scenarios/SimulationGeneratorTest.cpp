@@ -9,13 +9,13 @@
 
 #include "common/InputErrors.h"
 #include "stplan/scenarios/SimulationGenerator.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
-using stplan::InputError;
-using stplan::ext::ObstacleTrack;
-using stplan::ext::WorkspaceBoundary;
 using stplan::scenarios::Scenario;
 using stplan::scenarios::SimulationGenerator;
+using stplan::world::InputError;
+using stplan::world::ObstacleTrack;
+using stplan::world::WorkspaceBoundary;
 
 namespace
 {

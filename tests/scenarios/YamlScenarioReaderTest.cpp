@@ -8,17 +8,17 @@
 #include <vector>
 
 #include "common/InputErrors.h"
-#include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/scenarios/InputLimits.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
+#include "stplan/world/StaticObstacles.h"
 
-using stplan::ext::ObstacleTrack;
-using stplan::ext::StaticObstacles;
-using stplan::ext::WorkspaceBoundary;
 using stplan::scenarios::InputLimits;
 using stplan::scenarios::Scenario;
 using stplan::scenarios::YamlScenarioReader;
+using stplan::world::ObstacleTrack;
+using stplan::world::StaticObstacles;
+using stplan::world::WorkspaceBoundary;
 
 namespace
 {

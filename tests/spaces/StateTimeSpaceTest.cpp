@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "common/OffsetSpace.h"
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace ob = ompl::base;
 using stplan::spaces::StateTimeSpace;
@@ -163,14 +163,14 @@ TEST(StateTimeSpace, RejectsBadOptions)
 {
     StateTimeSpace::Options options;
     options.vMax = 0.0;
-    EXPECT_THROW(StateTimeSpace{options}, stplan::Exception);
+    EXPECT_THROW(StateTimeSpace{options}, stplan::world::Exception);
     options = StateTimeSpace::Options();
     options.positionMax = {0.0, 10.0};
-    EXPECT_THROW(StateTimeSpace{options}, stplan::Exception);
+    EXPECT_THROW(StateTimeSpace{options}, stplan::world::Exception);
     options = StateTimeSpace::Options();
     options.timeMax = options.timeMin;
-    EXPECT_THROW(StateTimeSpace{options}, stplan::Exception);
+    EXPECT_THROW(StateTimeSpace{options}, stplan::world::Exception);
     options = StateTimeSpace::Options();
     options.vMax = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_THROW(StateTimeSpace{options}, stplan::Exception);
+    EXPECT_THROW(StateTimeSpace{options}, stplan::world::Exception);
 }

@@ -5,17 +5,17 @@
 
 namespace stplan::optimization
 {
-ceres::CostFunction *BoundaryFactor::create(const ext::WorkspaceBoundary &boundary, double eps, double sigma)
+ceres::CostFunction *BoundaryFactor::create(const world::WorkspaceBoundary &boundary, double eps, double sigma)
 {
     return new BoundaryFactor(boundary, {eps, sigma}, {eps, sigma}, 1);
 }
 
-ceres::CostFunction *BoundaryFactor::create(const ext::WorkspaceBoundary &boundary, Hinge first, Hinge second)
+ceres::CostFunction *BoundaryFactor::create(const world::WorkspaceBoundary &boundary, Hinge first, Hinge second)
 {
     return new BoundaryFactor(boundary, first, second, 2);
 }
 
-BoundaryFactor::BoundaryFactor(const ext::WorkspaceBoundary &boundary, Hinge first, Hinge second, int hinges)
+BoundaryFactor::BoundaryFactor(const world::WorkspaceBoundary &boundary, Hinge first, Hinge second, int hinges)
     : boundary_(boundary), hinges_{first, second}
 {
     assert(first.sigma > 0.0 && second.sigma > 0.0);

@@ -2,7 +2,7 @@
 
 #include <ceres/cost_function.h>
 
-#include "stplan/ompl_ext/WorkspaceBoundary.h"
+#include "stplan/world/WorkspaceBoundary.h"
 
 namespace stplan::optimization
 {
@@ -25,16 +25,16 @@ public:
     };
 
     /** \brief The one hinge (eps, sigma). */
-    static ceres::CostFunction *create(const ext::WorkspaceBoundary &boundary, double eps, double sigma);
+    static ceres::CostFunction *create(const world::WorkspaceBoundary &boundary, double eps, double sigma);
     /** \brief Two hinges on the same distance, residuals in this order. */
-    static ceres::CostFunction *create(const ext::WorkspaceBoundary &boundary, Hinge first, Hinge second);
+    static ceres::CostFunction *create(const world::WorkspaceBoundary &boundary, Hinge first, Hinge second);
 
     bool Evaluate(double const *const *parameters, double *residuals, double **jacobians) const override;
 
 private:
-    BoundaryFactor(const ext::WorkspaceBoundary &boundary, Hinge first, Hinge second, int hinges);
+    BoundaryFactor(const world::WorkspaceBoundary &boundary, Hinge first, Hinge second, int hinges);
 
-    ext::WorkspaceBoundary boundary_;
+    world::WorkspaceBoundary boundary_;
     /** The hinges, in residual order; a one-hinge factor holds its hinge in both. */
     Hinge hinges_[2];
 };

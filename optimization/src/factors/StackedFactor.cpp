@@ -4,7 +4,7 @@
 #include <array>
 #include <string>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::optimization
 {
@@ -30,14 +30,14 @@ void StackedFactor::add(ceres::CostFunction *factor, const std::vector<Input> &i
     const auto &sizes = factor->parameter_block_sizes();
     const auto &blocks = parameter_block_sizes();
     if (inputs.size() != sizes.size() || sizes.size() > MAX_INPUTS)
-        throw Exception("StackedFactor: one input per parameter block of the factor, at most 4, is needed");
+        throw world::Exception("StackedFactor: one input per parameter block of the factor, at most 4, is needed");
     for (std::size_t j = 0; j < inputs.size(); ++j)
     {
         const Input &in = inputs[j];
         if (in.block < 0 || in.block >= static_cast<int>(blocks.size()) || in.offset < 0 ||
             in.offset + sizes[j] > blocks[in.block] ||
             static_cast<std::size_t>(factor->num_residuals() * sizes[j]) > MAX_JACOBIAN)
-            throw Exception("StackedFactor: input " + std::to_string(j) + " does not fit its parameter block");
+            throw world::Exception("StackedFactor: input " + std::to_string(j) + " does not fit its parameter block");
     }
     parts_.push_back({std::move(owned), inputs, num_residuals()});
     set_num_residuals(num_residuals() + factor->num_residuals());

@@ -36,7 +36,7 @@ public:
     ~StackedFactor() override;
 
     /** \brief Appends factor's residuals (the stacked factor owns it); inputs[j] places its j-th parameter block,
-        which must fit inside the named block. Throws stplan::Exception on a misplaced input. */
+        which must fit inside the named block. Throws stplan::world::Exception on a misplaced input. */
     void add(ceres::CostFunction *factor, const std::vector<Input> &inputs);
 
     /** \brief The number of factors stacked so far. */

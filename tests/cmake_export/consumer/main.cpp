@@ -1,6 +1,9 @@
 // A downstream user: plan one state-time query past a crossing obstacle with the installed stplan.
 #include <stplan/ompl_ext/StateTimeSetup.h>
 #include <stplan/planners/StraightLinePlanner.h>
+#include <stplan/world/MovingObstacles.h>
+#include <stplan/world/RobotLimits.h>
+#include <stplan/world/WorkspaceBoundary.h>
 
 #include <iostream>
 #include <memory>
@@ -8,11 +11,12 @@
 int main()
 {
     namespace ext = stplan::ext;
-    ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), ext::RobotLimits{1.8, 0.3});
-    ext::ObstacleTrack obstacle(1, 0.3);
+    namespace world = stplan::world;
+    ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0, 0}, {10, 10}), world::RobotLimits{1.8, 0.3});
+    world::ObstacleTrack obstacle(1, 0.3);
     obstacle.addSample(0.0, Eigen::Vector2d(5.0, 9.0));
     obstacle.setTailVelocity(Eigen::Vector2d(1.0, 0.0));
-    setup.setObstacles(ext::MovingObstacles({obstacle}));
+    setup.setObstacles(world::MovingObstacles({obstacle}));
     setup.setQuery({0.0, 5.0}, {0.0, 0.0}, 0.0, {10.0, 5.0});
     setup.setPlanner(std::make_shared<stplan::planners::StraightLinePlanner>(setup.getSpaceInformation()));
     const auto status = setup.solve(1.0);

@@ -27,14 +27,14 @@ namespace stplan::benchmarks
 class BatchFiles
 {
 public:
-    /** \brief Throws stplan::InputError naming --out if `directory` cannot become an output folder (it is a file,
-        its parent cannot be created, nothing can be written beside it): what write() needs, checked before a long
+    /** \brief Throws stplan::world::InputError naming --out if `directory` cannot become an output folder (it is a
+       file, its parent cannot be created, nothing can be written beside it): what write() needs, checked before a long
         run. Creates the parent folders. */
     static void checkOutput(const std::string &directory);
 
     /** \brief Writes all files for these results of these jobs; returns the summary rows. The files are written into
         a staging folder beside `directory` (DIR.partial-PID), each one checked, and moved into `directory` when all
-        are written: on a failure (InputError naming --out) nothing of this batch is left, neither in `directory`
+        are written: on a failure (world::InputError naming --out) nothing of this batch is left, neither in `directory`
         nor beside it. */
     static std::vector<SummaryRow> write(const std::string &directory, const std::string &parameter,
                                          const TrialBatch &batch, const std::vector<TrialJob> &jobs,
@@ -42,7 +42,7 @@ public:
 
     /** \brief Merges the folders written by the shards of one batch into `directory`: the files are exactly those
         the unsharded run writes (up to the wall-clock timing columns, which are measured). Returns the summary.
-        Throws stplan::InputError naming the file and line for a malformed row, a shard whose batch.info differs
+        Throws stplan::world::InputError naming the file and line for a malformed row, a shard whose batch.info differs
         from the first's (another seed, scenario, planner list or setting) and a trial that is not one of the
         batch's; written as write() writes, so that a failed merge leaves nothing. */
     static std::vector<SummaryRow> merge(const std::vector<std::string> &shards, const std::string &directory);

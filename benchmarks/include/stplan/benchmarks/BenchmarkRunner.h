@@ -86,14 +86,14 @@ public:
     /** \brief The latest snapshot time (`--at`), s. */
     static constexpr double MAX_SNAPSHOT_TIME = 1e6;
 
-    /** \brief Throws stplan::InputError for options out of range. */
+    /** \brief Throws stplan::world::InputError for options out of range. */
     BenchmarkRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
                     BenchmarkOptions options);
 
     /** \brief The snapshot times the runs cycle through, s. */
     const std::vector<double> &snapshotTimes() const { return snapshotTimes_; }
 
-    /** \brief Throws stplan::InputError for an unknown planner, a parameter none of them declares, or a value a
+    /** \brief Throws stplan::world::InputError for an unknown planner, a parameter none of them declares, or a value a
         planner rejects: the checks run() makes before any run, for a caller that wants them before opening files. */
     void check(const std::vector<std::string> &plannerNames) const;
 
@@ -102,7 +102,7 @@ public:
         planner crashes the process. */
     using Checkpoint = std::function<void(const std::string &logSoFar)>;
 
-    /** \brief Benchmarks the named planners and writes the log. Throws stplan::InputError for an unknown planner
+    /** \brief Benchmarks the named planners and writes the log. Throws stplan::world::InputError for an unknown planner
         or parameter (before any run). checkpoint, if given, receives the log after every planner but the last. */
     std::vector<BenchmarkSummaryRow> run(const std::vector<std::string> &plannerNames, std::ostream &log,
                                          const Checkpoint &checkpoint = Checkpoint()) const;

@@ -22,7 +22,7 @@ namespace stplan::benchmarks
 class ClosedLoopRunner
 {
 public:
-    /** \brief Throws stplan::InputError for options out of range. */
+    /** \brief Throws stplan::world::InputError for options out of range. */
     ClosedLoopRunner(const scenarios::Scenario &scenario, const planners::PlannerRegistry &registry,
                      EvalOptions options);
 
@@ -35,25 +35,25 @@ public:
 
     /** \brief The start time of a trial with this trial seed in `world`: uniform in the scenario's trial window,
         redrawn while an obstacle of `world` is within its safe distance of the start. */
-    double drawStartTime(std::uint64_t trialSeed, const ext::World &world) const;
+    double drawStartTime(std::uint64_t trialSeed, const world::World &world) const;
 
-    /** \brief Runs one trial of the named planner. Throws stplan::InputError for an unknown planner or parameter.
-        The result's `feasible` is left at -1: the ceiling belongs to the trial, not to the planner, and TrialBatch
-        computes it once per trial (isFeasible). */
+    /** \brief Runs one trial of the named planner. Throws stplan::world::InputError for an unknown planner or
+       parameter. The result's `feasible` is left at -1: the ceiling belongs to the trial, not to the planner, and
+       TrialBatch computes it once per trial (isFeasible). */
     TrialResult runTrial(const std::string &planner, int trial, std::uint64_t seed) const;
 
     /** \brief The ceiling (FeasibilityCeiling) of trial `trial` of a run seeded with `seed`: whether a path from its
         start to the goal against the ground truth was found, in the world and from the start time runTrial uses. */
     bool isFeasible(int trial, std::uint64_t seed) const;
 
-    /** \brief Creates the named planner with the parameters set, and throws stplan::InputError if that fails: a
+    /** \brief Creates the named planner with the parameters set, and throws stplan::world::InputError if that fails: a
         check to run before the first trial. */
     void checkPlanner(const std::string &planner) const;
 
 private:
     ompl::base::PlannerPtr makePlanner(const std::string &planner, const ompl::base::SpaceInformationPtr &si) const;
     /** The world of the trial with this seed: the scenario's shared world, or one drawn into *drawn. */
-    const ext::World &worldOf(std::uint64_t trialSeed, std::optional<ext::World> *drawn) const;
+    const world::World &worldOf(std::uint64_t trialSeed, std::optional<world::World> *drawn) const;
 
     const scenarios::Scenario &scenario_;
     const planners::PlannerRegistry &registry_;

@@ -63,12 +63,12 @@ public:
     static const std::vector<Row> &rows();
 
     /** \brief Sets `key` (a row's key or planner.NAME) to `value` in options and returns true; returns false for any
-        other key (a scenario's). Throws stplan::InputError naming `--set key` for a value that does not parse or is
-        outside the row's range. */
+        other key (a scenario's). Throws stplan::world::InputError naming `--set key` for a value that does not parse or
+       is outside the row's range. */
     static bool set(const std::string &key, const std::string &value, EvalOptions &options);
 
-    /** \brief Throws stplan::InputError ("--set key: must be a number in [0.001, 3600] s, got 0", ...) for the first
-        setting out of its range: the positive settings first, then the non-negative ones, each in the table's
+    /** \brief Throws stplan::world::InputError ("--set key: must be a number in [0.001, 3600] s, got 0", ...) for the
+       first setting out of its range: the positive settings first, then the non-negative ones, each in the table's
         order; then if max_time / control_period is more than MAX_CONTROL_PERIODS. */
     static void check(const EvalOptions &options);
 
@@ -76,7 +76,7 @@ public:
         to. */
     static constexpr double MAX_CONTROL_PERIODS = 1e6;
 
-    /** \brief Throws stplan::InputError as check() does if `value` is outside the range of the numeric setting
+    /** \brief Throws stplan::world::InputError as check() does if `value` is outside the range of the numeric setting
         `key` (for a runner whose options repeat an EvalOptions setting under another name). */
     static void checkRange(const std::string &key, double value);
 

@@ -61,7 +61,7 @@ public:
         the batch (setting and planner index). */
     static void writeRunsDetail(std::ostream &out, const std::vector<TrialResult> &trials,
                                 const std::vector<std::pair<std::size_t, std::size_t>> &positions);
-    /** \brief Reads runs_detail.csv; throws stplan::InputError naming the file and line on bad input. */
+    /** \brief Reads runs_detail.csv; throws stplan::world::InputError naming the file and line on bad input. */
     static std::vector<TrialResult> readRunsDetail(std::istream &in, const std::string &name,
                                                    std::vector<std::pair<std::size_t, std::size_t>> *positions);
     /** \brief The Wilson score interval (z = 1.96) of successes out of n. */

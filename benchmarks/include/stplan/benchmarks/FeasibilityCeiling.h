@@ -52,10 +52,10 @@ public:
     FeasibilityCeiling(const scenarios::Scenario &scenario, const EvalOptions &options, Settings settings);
 
     /** \brief The search for the trial that starts at startTime in world (the scenario's, or the trial's own). */
-    Witness search(const ext::World &world, double startTime) const;
+    Witness search(const world::World &world, double startTime) const;
 
 private:
-    Witness searchOnLattice(const ext::World &world, double startTime, double resolution) const;
+    Witness searchOnLattice(const world::World &world, double startTime, double resolution) const;
 
     const scenarios::Scenario &scenario_;
     EvalOptions options_;

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/scenarios/Scenario.h"
+#include "stplan/world/MovingObstacles.h"
 
 namespace stplan::benchmarks
 {
@@ -21,7 +21,7 @@ struct ScenarioSnapshot
     double time{0.0};
     Eigen::Vector2d start{0.0, 0.0};
     Eigen::Vector2d goal{0.0, 0.0};
-    ext::MovingObstacles obstacles;
+    world::MovingObstacles obstacles;
 };
 
 /** \brief count snapshots at the start times the closed-loop runner would draw for trials 0..count-1 of a run

@@ -47,7 +47,7 @@ public:
     /** \brief The most trials (settings x planners x trials) one batch may expand to. */
     static constexpr long long MAX_TRIALS = 1000000;
 
-    /** \brief Throws stplan::InputError if settings x planners x trials is more than MAX_TRIALS. */
+    /** \brief Throws stplan::world::InputError if settings x planners x trials is more than MAX_TRIALS. */
     TrialBatch(std::vector<EvalSetting> settings, std::vector<std::string> planners, int trials, std::uint64_t seed,
                const planners::PlannerRegistry &registry);
 
@@ -65,7 +65,7 @@ public:
     std::uint64_t seed() const { return seed_; }
 
     /** \brief Checks that every planner can be created with the settings' planner parameters (throws
-        stplan::InputError otherwise): call before a long run. */
+        stplan::world::InputError otherwise): call before a long run. */
     void check() const;
 
 private:

@@ -27,7 +27,7 @@ OMPL_CLASS_FORWARD(ArrivalTimeObjective);
 
     The default cost threshold is 0, which no path reaches: optimizing planners use their whole time budget.
 
-    Requires a stplan::spaces::StateTimeSpace (throws stplan::Exception otherwise).
+    Requires a stplan::spaces::StateTimeSpace (throws stplan::world::Exception otherwise).
 
     @par External documentation
     OMPL's optimal planning tutorial, https://ompl.kavrakilab.org/optimalPlanningTutorial.html, and

@@ -1,15 +1,9 @@
 #pragma once
 
-#include "stplan/ompl_ext/MovingObstacles.h"
-#include "stplan/ompl_ext/Observation.h"
+// Kept for one release: include "stplan/world/ConstantVelocityPredictor.h" and use stplan::world instead.
+#include "stplan/world/ConstantVelocityPredictor.h"
 
 namespace stplan::ext
 {
-/** \brief The paper's motion forecast: every observed obstacle keeps its estimated velocity forever from the time
-    of the observation. Each predicted track is one sample at the observation time plus a tail velocity. */
-class ConstantVelocityPredictor
-{
-public:
-    MovingObstacles predict(const Observation &observation) const;
-};
+using world::ConstantVelocityPredictor;
 }  // namespace stplan::ext

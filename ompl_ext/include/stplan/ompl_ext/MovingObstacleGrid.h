@@ -1,57 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
-#include <cstddef>
-#include <cstdint>
-#include <vector>
-
-#include "stplan/ompl_ext/MovingObstacles.h"
+// Kept for one release: include "stplan/world/MovingObstacleGrid.h" and use stplan::world instead.
+#include "stplan/world/MovingObstacleGrid.h"
 
 namespace stplan::ext
 {
-/** \brief A broad phase for motion checks against a set of moving discs: a space-time grid of the constant-velocity
-    tracks (one sample and a tail, the shape of every prediction).
-
-    From the earliest sample time on, time is cut into BUCKETS buckets of BUCKET_SECONDS; in each bucket the box each
-    disc sweeps, padded by its radius, is entered in the cells of a uniform grid that it meets. A straight robot
-    motion within those buckets needs the exact test only against the discs entered in the cells its own box meets,
-    and against the tracks of other shapes; every other disc is farther than its radius throughout. So
-    isMotionClear gives exactly MovingObstacles::isMotionClear's answer, from the same exact test of each disc, and
-    outside the buckets (or with non-finite input) it is that function. DynamicEnvironment builds one whenever its
-    obstacles change. */
-class MovingObstacleGrid
-{
-public:
-    static constexpr double BUCKET_SECONDS = 0.5;
-    static constexpr int BUCKETS = 12;
-
-    MovingObstacleGrid() = default;
-    explicit MovingObstacleGrid(const MovingObstacles &obstacles);
-
-    /** \brief obstacles.isMotionClear(p0, t0, p1, t1, hint) for the obstacles the grid was built from: the same
-        answer, and on a collision *hint names an obstacle the motion enters. */
-    bool isMotionClear(const MovingObstacles &obstacles, const Eigen::Vector2d &p0, double t0,
-                       const Eigen::Vector2d &p1, double t1, std::size_t *hint) const;
-
-    /** \brief Whether any track is in the grid (else every query is a plain scan). */
-    bool indexed() const { return !entries_.empty(); }
-
-private:
-    /** The cell range [first, last] of an interval along one axis, clamped to the grid. */
-    void cellRange(double lower, double upper, double origin, int count, int *first, int *last) const;
-
-    /** When bucket 0 begins, s. */
-    double origin_{0.0};
-    /** The grid: its lower corner, cell side (m) and size in cells. */
-    Eigen::Vector2d lower_{0.0, 0.0};
-    double cell_{1.0};
-    double inverseCell_{1.0};
-    int columns_{0};
-    int rows_{0};
-    /** Per (bucket, row, column), the range of entries_ holding the discs entered there (compressed rows). */
-    std::vector<std::uint32_t> cellBegin_;
-    std::vector<std::uint32_t> entries_;
-    /** The tracks that are not in the grid (not of constant velocity), always checked. */
-    std::vector<std::uint32_t> unindexed_;
-};
+using world::MovingObstacleGrid;
 }  // namespace stplan::ext

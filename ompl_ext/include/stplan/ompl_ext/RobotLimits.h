@@ -1,13 +1,9 @@
 #pragma once
 
+// Kept for one release: include "stplan/world/RobotLimits.h" and use stplan::world instead.
+#include "stplan/world/RobotLimits.h"
+
 namespace stplan::ext
 {
-/** \brief The robot's limits in a scenario. */
-struct RobotLimits
-{
-    /** Speed limit per axis, m/s: |vx| <= vMax and |vy| <= vMax. */
-    double vMax{1.8};
-    /** Centre-to-centre safe distance C_s to every obstacle, m. */
-    double safeDistance{0.3};
-};
+using world::RobotLimits;
 }  // namespace stplan::ext

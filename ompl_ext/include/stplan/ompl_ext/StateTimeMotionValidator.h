@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <utility>
 
-#include "stplan/ompl_ext/DynamicEnvironment.h"
+#include "stplan/world/DynamicEnvironment.h"
 
 namespace stplan::ext
 {
@@ -29,7 +29,7 @@ OMPL_CLASS_FORWARD(StateTimeMotionValidator);
 class StateTimeMotionValidator : public ompl::base::MotionValidator
 {
 public:
-    StateTimeMotionValidator(const ompl::base::SpaceInformationPtr &si, DynamicEnvironmentPtr environment);
+    StateTimeMotionValidator(const ompl::base::SpaceInformationPtr &si, world::DynamicEnvironmentPtr environment);
 
     bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
     bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
@@ -39,7 +39,7 @@ public:
         ignoring the time and speed rules; +inf when no obstacle is present. */
     double minimumClearance(const ompl::base::State *s1, const ompl::base::State *s2) const;
 
-    const DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
+    const world::DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
 
 private:
     /** Time and speed rules only. */
@@ -47,7 +47,7 @@ private:
     /** The moving discs' part of the check, with the blocker hint. */
     bool isMotionClear(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, double t1) const;
 
-    DynamicEnvironmentPtr environment_;
+    world::DynamicEnvironmentPtr environment_;
     /** The obstacle that blocked the last invalid motion, looked at first next time (MovingObstacles::isMotionClear
         with a hint): planners try many motions from one state, and one pedestrian tends to block most of them. A
         hint only, so relaxed atomic access suffices when one validator serves several threads. */

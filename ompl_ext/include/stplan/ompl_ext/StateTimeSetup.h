@@ -2,10 +2,10 @@
 
 #include <ompl/geometric/SimpleSetup.h>
 
-#include "stplan/ompl_ext/DynamicEnvironment.h"
-#include "stplan/ompl_ext/RobotLimits.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/DynamicEnvironment.h"
+#include "stplan/world/RobotLimits.h"
 
 namespace stplan::ext
 {
@@ -42,15 +42,15 @@ public:
         bool validatePlanners{true};
     };
 
-    StateTimeSetup(const WorkspaceBoundary &boundary, const RobotLimits &limits, const Options &options);
-    StateTimeSetup(const WorkspaceBoundary &boundary, const RobotLimits &limits)
+    StateTimeSetup(const world::WorkspaceBoundary &boundary, const world::RobotLimits &limits, const Options &options);
+    StateTimeSetup(const world::WorkspaceBoundary &boundary, const world::RobotLimits &limits)
         : StateTimeSetup(boundary, limits, Options())
     {
     }
 
     const spaces::StateTimeSpacePtr &getStateTimeSpace() const { return space_; }
-    const DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
-    const RobotLimits &getLimits() const { return limits_; }
+    const world::DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
+    const world::RobotLimits &getLimits() const { return limits_; }
     const Options &getOptions() const { return options_; }
 
     /** \brief SimpleSetup::setup(), after putting a planner that is not a SelfValidatingPlanner (also the one from
@@ -59,7 +59,7 @@ public:
     void setup() override;
 
     /** \brief Replaces the obstacles that validity is checked against. */
-    void setObstacles(MovingObstacles obstacles);
+    void setObstacles(world::MovingObstacles obstacles);
 
     /** \brief Starts a new query from (p, v, t) to the goal position: moves the time window to [t, t + horizon],
         sets the start state (its velocity clamped to +-vMax per axis) and a StateTimeGoalRegion, and clears
@@ -69,8 +69,8 @@ public:
 
 private:
     spaces::StateTimeSpacePtr space_;
-    DynamicEnvironmentPtr environment_;
-    RobotLimits limits_;
+    world::DynamicEnvironmentPtr environment_;
+    world::RobotLimits limits_;
     Options options_;
 };
 }  // namespace stplan::ext

@@ -2,7 +2,7 @@
 
 #include <ompl/base/StateValidityChecker.h>
 
-#include "stplan/ompl_ext/DynamicEnvironment.h"
+#include "stplan/world/DynamicEnvironment.h"
 
 namespace stplan::ext
 {
@@ -16,7 +16,7 @@ OMPL_CLASS_FORWARD(StateTimeValidityChecker);
 class StateTimeValidityChecker : public ompl::base::StateValidityChecker
 {
 public:
-    StateTimeValidityChecker(const ompl::base::SpaceInformationPtr &si, DynamicEnvironmentPtr environment);
+    StateTimeValidityChecker(const ompl::base::SpaceInformationPtr &si, world::DynamicEnvironmentPtr environment);
 
     bool isValid(const ompl::base::State *state) const override;
     bool isValid(const ompl::base::State *state, double &dist) const override;
@@ -27,9 +27,9 @@ public:
         exact segment test already covers. */
     bool isAdmissible(const ompl::base::State *state) const;
 
-    const DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
+    const world::DynamicEnvironmentPtr &getEnvironment() const { return environment_; }
 
 private:
-    DynamicEnvironmentPtr environment_;
+    world::DynamicEnvironmentPtr environment_;
 };
 }  // namespace stplan::ext

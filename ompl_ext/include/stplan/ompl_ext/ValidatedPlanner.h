@@ -46,7 +46,8 @@ OMPL_CLASS_FORWARD(ValidatedPlanner);
 class ValidatedPlanner : public ompl::base::Planner, public SelfValidatingPlanner
 {
 public:
-    /** \brief Wraps inner, which must share si; throws stplan::Exception otherwise. Takes the inner planner's name. */
+    /** \brief Wraps inner, which must share si; throws stplan::world::Exception otherwise. Takes the inner planner's
+     * name. */
     ValidatedPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner);
     /** \brief The same, under another name (OMPL's BIT* renames itself to kBITstar at setup, for one). */
     ValidatedPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner, const std::string &name);
@@ -64,8 +65,8 @@ public:
     /** \brief Stops forwarding the named progress properties of the inner planner (e.g.
         "current graph vertices INTEGER"). OMPL's Benchmark reads progress properties from a thread of its own while
         solve() runs; a property that walks a container the planner rebuilds at the same time (BIT*'s vertex and
-        sample counts while it prunes, in OMPL 1.5.2) races and can crash the process. Throws stplan::Exception for
-        a name the inner planner does not have. */
+        sample counts while it prunes, in OMPL 1.5.2) races and can crash the process. Throws stplan::world::Exception
+       for a name the inner planner does not have. */
     void hideProgressProperties(const std::vector<std::string> &names);
 
     /** \brief Segments rejected (and cut off) in the last solve(). */

@@ -5,10 +5,10 @@
 #include <utility>
 #include <vector>
 
-#include "stplan/ompl_ext/LinearMotion.h"
-#include "stplan/ompl_ext/MovingObstacles.h"
-#include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/optimization/TimedEsdf.h"
+#include "stplan/world/LinearMotion.h"
+#include "stplan/world/MovingObstacles.h"
+#include "stplan/world/StaticObstacles.h"
 
 namespace stplan::optimization
 {
@@ -50,8 +50,8 @@ public:
     };
 
     /** \brief A field over copies of the obstacles. */
-    AnalyticTimedEsdf(ext::MovingObstacles obstacles, ext::StaticObstacles staticObstacles, const Options &options);
-    AnalyticTimedEsdf(ext::MovingObstacles obstacles, ext::StaticObstacles staticObstacles)
+    AnalyticTimedEsdf(world::MovingObstacles obstacles, world::StaticObstacles staticObstacles, const Options &options);
+    AnalyticTimedEsdf(world::MovingObstacles obstacles, world::StaticObstacles staticObstacles)
         : AnalyticTimedEsdf(std::move(obstacles), std::move(staticObstacles), Options())
     {
     }
@@ -72,8 +72,8 @@ public:
                               double bound, Eigen::Vector2d *gradientPosition,
                               Eigen::Vector2d *gradientVelocity) const override;
 
-    const ext::MovingObstacles &obstacles() const { return obstacles_; }
-    const ext::StaticObstacles &staticObstacles() const { return staticObstacles_; }
+    const world::MovingObstacles &obstacles() const { return obstacles_; }
+    const world::StaticObstacles &staticObstacles() const { return staticObstacles_; }
     const Options &options() const { return options_; }
 
 private:
@@ -86,7 +86,7 @@ private:
     /** A piece of a disc's linear motion and its safe distance, with the segment its centre sweeps. */
     struct Piece
     {
-        Piece(const ext::LinearMotion &m, double r)
+        Piece(const world::LinearMotion &m, double r)
             : motion(m),
               radius(r),
               end(m.at(m.timeEnd)),
@@ -94,7 +94,7 @@ private:
               half(0.5 * (end - m.position).norm())
         {
         }
-        ext::LinearMotion motion;
+        world::LinearMotion motion;
         double radius;
         /** The centre at the piece's end, and the middle and half-length of the swept segment, m. */
         Eigen::Vector2d end;
@@ -146,8 +146,8 @@ private:
     double staticSwept(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double duration, double bound,
                        Eigen::Vector2d *gp, Eigen::Vector2d *gv) const;
 
-    ext::MovingObstacles obstacles_;
-    ext::StaticObstacles staticObstacles_;
+    world::MovingObstacles obstacles_;
+    world::StaticObstacles staticObstacles_;
     Options options_;
     std::vector<Slice> slices_;
 };

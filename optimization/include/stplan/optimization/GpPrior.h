@@ -27,7 +27,7 @@ public:
     using Vector4 = Eigen::Matrix<double, 4, 1>;
     using Matrix4 = Eigen::Matrix<double, 4, 4>;
 
-    /** \brief qc: the power-spectral density, symmetric positive definite (m^2/s^3). Throws stplan::Exception
+    /** \brief qc: the power-spectral density, symmetric positive definite (m^2/s^3). Throws stplan::world::Exception
         otherwise. */
     explicit GpPrior(const Eigen::Matrix2d &qc);
     /** \brief The isotropic prior Qc = qc I, qc > 0 (m^2/s^3). */

@@ -4,9 +4,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
-#include "stplan/ompl_ext/StaticObstacles.h"
 #include "stplan/optimization/TimedEsdf.h"
+#include "stplan/world/MovingObstacles.h"
+#include "stplan/world/StaticObstacles.h"
 
 namespace stplan::optimization
 {
@@ -42,9 +42,10 @@ public:
     };
 
     /** \brief Builds one slice per time in sliceTimes (s, increasing, at least one) over the rectangle [lower, upper]
-        (m, upper > lower). Throws stplan::Exception on bad input. */
-    GridTimedEsdf(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper, const ext::MovingObstacles &obstacles,
-                  const ext::StaticObstacles &staticObstacles, std::vector<double> sliceTimes, const Options &options);
+        (m, upper > lower). Throws stplan::world::Exception on bad input. */
+    GridTimedEsdf(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper, const world::MovingObstacles &obstacles,
+                  const world::StaticObstacles &staticObstacles, std::vector<double> sliceTimes,
+                  const Options &options);
 
     double distance(const Eigen::Vector2d &p, double t, Eigen::Vector2d *gradient) const override;
     double sweptDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double t, double duration,

@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <string>
 
-#include "stplan/ompl_ext/DynamicEnvironment.h"
 #include "stplan/optimization/TimedEsdf.h"
+#include "stplan/world/DynamicEnvironment.h"
 
 namespace stplan::optimization
 {
@@ -253,7 +253,7 @@ public:
         bool inputKnownValid{false};
     };
 
-    /** \brief Throws stplan::Exception if the options are not valid. */
+    /** \brief Throws stplan::world::Exception if the options are not valid. */
     explicit TrajectoryOptimizer(const Options &options);
     TrajectoryOptimizer();
 
@@ -263,12 +263,12 @@ public:
         options select. Writes the returned path (optimized, or the input after a fallback or a failure) to *output,
         which must not be null. The solve stops when ptc fires (the last iterate is then re-validated as usual).
         Never throws. */
-    Summary optimize(const Query &query, const ext::DynamicEnvironment &environment,
+    Summary optimize(const Query &query, const world::DynamicEnvironment &environment,
                      const ompl::base::PlannerTerminationCondition &ptc, ompl::geometric::PathGeometric *output) const;
 
     /** \brief As above with a field of the caller's (any TimedEsdf: e.g. a GridTimedEsdf of a scanned map) and the
         workspace boundary; the validation still uses the path's SpaceInformation. */
-    Summary optimize(const Query &query, const TimedEsdf &field, const ext::WorkspaceBoundary &boundary,
+    Summary optimize(const Query &query, const TimedEsdf &field, const world::WorkspaceBoundary &boundary,
                      const ompl::base::PlannerTerminationCondition &ptc, ompl::geometric::PathGeometric *output) const;
 
     /** \brief The extra time after path's end that optimize() gives a (cold) query on it from startVelocity, s

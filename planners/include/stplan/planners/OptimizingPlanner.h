@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
-#include "stplan/ompl_ext/DynamicEnvironment.h"
 #include "stplan/ompl_ext/SelfValidatingPlanner.h"
 #include "stplan/optimization/TrajectoryOptimizer.h"
+#include "stplan/world/DynamicEnvironment.h"
 
 namespace stplan::planners
 {
@@ -49,7 +49,7 @@ class OptimizingPlanner : public ompl::base::Planner, public ext::SelfValidating
 {
 public:
     /** \brief Wraps inner (which must use the same SpaceInformation); name is the registered name, e.g. "RRT+TESDF".
-        Throws stplan::Exception for a null inner planner or invalid options. */
+        Throws stplan::world::Exception for a null inner planner or invalid options. */
     OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner, const std::string &name,
                       const optimization::TrajectoryOptimizer::Options &options);
     OptimizingPlanner(const ompl::base::SpaceInformationPtr &si, ompl::base::PlannerPtr inner, const std::string &name);
@@ -65,7 +65,7 @@ public:
     /** \brief The wrapped planner. */
     const ompl::base::PlannerPtr &getInnerPlanner() const { return inner_; }
 
-    /** \brief All back-end settings at once; throws stplan::Exception if they are not valid. */
+    /** \brief All back-end settings at once; throws stplan::world::Exception if they are not valid. */
     void setOptimizerOptions(const optimization::TrajectoryOptimizer::Options &options);
     const optimization::TrajectoryOptimizer::Options &getOptimizerOptions() const { return optimizer_.options(); }
 
@@ -143,7 +143,7 @@ public:
 private:
     ompl::base::PlannerPtr inner_;
     optimization::TrajectoryOptimizer optimizer_;
-    ext::DynamicEnvironmentPtr environment_;
+    world::DynamicEnvironmentPtr environment_;
     double lastFrontEndMs_{0.0};
     double lastBackEndMs_{0.0};
     optimization::TrajectoryOptimizer::Summary lastSummary_;
@@ -157,7 +157,7 @@ private:
 
     using Options = optimization::TrajectoryOptimizer::Options;
 
-    /** Applies setter to a copy of the back end's options; throws stplan::Exception, changing nothing, if the
+    /** Applies setter to a copy of the back end's options; throws stplan::world::Exception, changing nothing, if the
         result is not valid. */
     template <class Setter>
     void updateOptions(Setter &&setter);

@@ -22,19 +22,19 @@ public:
     /** \brief A registry holding every planner built into stplan. */
     static PlannerRegistry withDefaults();
 
-    /** \brief Registers a planner; throws stplan::Exception if the name is taken or empty. */
+    /** \brief Registers a planner; throws stplan::world::Exception if the name is taken or empty. */
     void add(const std::string &name, Allocator allocator, const std::string &description);
 
     bool contains(const std::string &name) const;
 
-    /** \brief Allocates the named planner; throws stplan::UnknownNameError ("unknown planner 'NAME' (known: ...)",
-        kind "planner") for a name that is not registered. */
+    /** \brief Allocates the named planner; throws stplan::world::UnknownNameError ("unknown planner 'NAME' (known:
+       ...)", kind "planner") for a name that is not registered. */
     ompl::base::PlannerPtr create(const std::string &name, const ompl::base::SpaceInformationPtr &si) const;
 
     /** \brief All names, in registration order. */
     std::vector<std::string> names() const;
 
-    /** \brief The one-line description given to add(); throws stplan::UnknownNameError as create() does. */
+    /** \brief The one-line description given to add(); throws stplan::world::UnknownNameError as create() does. */
     const std::string &description(const std::string &name) const;
 
     /** \brief Registers `X+TESDF` (X, then the Timed-ESDF back end: OptimizingPlanner) for every planner X that has

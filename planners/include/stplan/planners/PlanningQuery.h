@@ -47,7 +47,7 @@ struct PlanningQuery
                               const Needs &needs);
 
     /** \brief planner's validity checker as a stplan::ext::StateTimeValidityChecker, for the setup() of a planner
-        that reads the predicted obstacles; throws stplan::Exception("<name>: the validity checker must be a
+        that reads the predicted obstacles; throws stplan::world::Exception("<name>: the validity checker must be a
         stplan::ext::StateTimeValidityChecker") when it is not one. */
     static const ext::StateTimeValidityChecker &requireChecker(const ompl::base::Planner &planner);
 };

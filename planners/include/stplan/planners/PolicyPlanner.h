@@ -58,8 +58,8 @@ public:
     const ompl::geometric::PathGeometric *getLastRollout() const { return lastPath_.get(); }
 
 protected:
-    /** \brief name is the registered name, the prefix of every message. Throws stplan::Exception unless si's space
-        is a stplan::spaces::StateTimeSpace. Declares `control_period` and the specs (approximate solutions,
+    /** \brief name is the registered name, the prefix of every message. Throws stplan::world::Exception unless si's
+       space is a stplan::spaces::StateTimeSpace. Declares `control_period` and the specs (approximate solutions,
         directed). */
     PolicyPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name);
 

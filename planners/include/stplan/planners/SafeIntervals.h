@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
+#include "stplan/world/MovingObstacles.h"
 
 namespace stplan::planners
 {
@@ -25,6 +25,6 @@ struct TimeInterval
     from its begin to timeEnd (what happens after timeEnd is not looked at); an interval that ends before timeEnd
     ends at the time an obstacle reaches p. Empty when p is covered all through [timeBegin, timeEnd]. Requires
     timeEnd >= timeBegin. */
-std::vector<TimeInterval> safeIntervals(const ext::MovingObstacles &obstacles, const Eigen::Vector2d &p,
+std::vector<TimeInterval> safeIntervals(const world::MovingObstacles &obstacles, const Eigen::Vector2d &p,
                                         double timeBegin, double timeEnd);
 }  // namespace stplan::planners

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
+#include "stplan/world/MovingObstacles.h"
 
 namespace stplan::scenarios
 {
@@ -16,13 +16,13 @@ namespace stplan::scenarios
     lines are skipped. A frame is an integer or a decimal (`780`, `10.0`); an id is a whole number, usually written
     as a decimal (`1.0`). Anything else (a wrong number of fields, a field that is not a finite number, an id that is
     not a whole number, a second line for the same pedestrian and frame, a value out of its range below) throws
-    stplan::InputError("FILE:LINE: reason"); a file that cannot be opened throws InputError("FILE: cannot open") and
-    a file without observations InputError("FILE: no observations").
+    stplan::world::InputError("FILE:LINE: reason"); a file that cannot be opened throws world::InputError("FILE: cannot
+   open") and a file without observations world::InputError("FILE: no observations").
 
     Ranges (InputLimits): |frame| <= 1e9; the id is an int; |x|, |y| <= 1e6 m; a line's time (below) <= 1e7 s; a
     pedestrian's speed between two of its lines <= 1e4 m/s. Expansion: at most 10,000 pedestrians, 1 million
-    resampled samples and 64 MiB per file (InputError("FILE: ...") naming the limit; the shipped files need at most
-    434, 86,422 and 0.9 MB).
+    resampled samples and 64 MiB per file (world::InputError("FILE: ...") naming the limit; the shipped files need at
+   most 434, 86,422 and 0.9 MB).
 
     Timing: the frame step is the most common positive difference between consecutive distinct frames (10 in every
     shipped file; larger steps are gaps), and a line's time is (frame - first frame) / frame step * period, in s.
@@ -58,8 +58,8 @@ public:
         std::size_t line{0};
     };
 
-    /** \brief Checks the options: throws stplan::SettingError naming the setting "period" for a bad period and
-        "safe_distance" for a bad radius, and stplan::Exception for a bad sample rate. */
+    /** \brief Checks the options: throws stplan::world::SettingError naming the setting "period" for a bad period and
+        "safe_distance" for a bad radius, and stplan::world::Exception for a bad sample rate. */
     explicit EthUcyReader(const Options &options);
     /** \brief A reader with the default options (0.4 s per annotation, 10 Hz, 0.4 m). */
     EthUcyReader() : EthUcyReader(Options()) {}
@@ -67,20 +67,20 @@ public:
     /** \brief The options this reader was built with. */
     const Options &options() const { return options_; }
 
-    /** \brief Parses and checks the lines of a file; the annotations come in file order. Throws stplan::InputError
-        as described above (repeated pedestrian-frame pairs are found by resample()). */
+    /** \brief Parses and checks the lines of a file; the annotations come in file order. Throws
+       stplan::world::InputError as described above (repeated pedestrian-frame pairs are found by resample()). */
     std::vector<Annotation> parse(const std::string &path) const;
 
     /** \brief Turns annotations (as from parse()) into resampled tracks, ordered by pedestrian id. source names
-        the file in error messages: InputError("SOURCE: no observations") for an empty list,
-        InputError("SOURCE:LINE: ...") for a second annotation of a pedestrian at the same frame, a time beyond 1e7 s
-        or a speed beyond 1e4 m/s, and InputError("SOURCE: ...") for more than 10,000 pedestrians or when the tracks
-        would need more than 1 million samples. */
-    ext::MovingObstacles resample(const std::vector<Annotation> &annotations,
-                                  const std::string &source = "input") const;
+        the file in error messages: world::InputError("SOURCE: no observations") for an empty list,
+        world::InputError("SOURCE:LINE: ...") for a second annotation of a pedestrian at the same frame, a time beyond
+       1e7 s or a speed beyond 1e4 m/s, and world::InputError("SOURCE: ...") for more than 10,000 pedestrians or when
+       the tracks would need more than 1 million samples. */
+    world::MovingObstacles resample(const std::vector<Annotation> &annotations,
+                                    const std::string &source = "input") const;
 
     /** \brief parse() followed by resample(). */
-    ext::MovingObstacles read(const std::string &path) const;
+    world::MovingObstacles read(const std::string &path) const;
 
     /** \brief The most common positive difference between consecutive distinct frames (frame numbers, not s), the
         smaller one on a tie; 1 when there is only one distinct frame. Differences equal to within 1e-9 relative

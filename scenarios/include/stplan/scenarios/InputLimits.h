@@ -7,8 +7,8 @@ namespace stplan::scenarios
 /** \brief The ranges every numeric value of a scenario file must lie in, and how much one input may expand to.
 
     The readers (EthUcyReader, YamlScenarioReader) check every value as they parse it and throw
-    stplan::InputError("FILE:LINE: ...") naming the value, the range and its unit; the scenario settings
-    (ScenarioCatalog, SimulationGenerator) throw stplan::SettingError naming the setting. The ranges keep every
+    stplan::world::InputError("FILE:LINE: ...") naming the value, the range and its unit; the scenario settings
+    (ScenarioCatalog, SimulationGenerator) throw stplan::world::SettingError naming the setting. The ranges keep every
     product the planners form (position + velocity x time, distance / speed) finite, far from overflow, and leave
     room of at least 10x around everything shipped: the seven ETH/UCY sequences have |x|, |y| <= 16 m, speeds <= 4
     m/s, at most 773 s, 434 pedestrians, 86,422 samples at 10 Hz and 0.9 MB; the simulation sweeps go to 60
@@ -41,7 +41,8 @@ struct InputLimits
     static constexpr std::size_t MAX_FILE_BYTES = std::size_t{64} << 20;
     /** Most tracks (pedestrians or obstacles) one input may hold. */
     static constexpr std::size_t MAX_TRACKS = 10000;
-    /** Most samples the resampled tracks of one ETH/UCY input may hold together (about 24 MB; 11x the 86,422 of students001 at 10 Hz). */
+    /** Most samples the resampled tracks of one ETH/UCY input may hold together (about 24 MB; 11x the 86,422 of
+     * students001 at 10 Hz). */
     static constexpr std::size_t MAX_SAMPLES = 1000000;
     /** Most vertices the static polygons of one YAML input may hold together. */
     static constexpr std::size_t MAX_POLYGON_VERTICES = 100000;

@@ -5,8 +5,8 @@
 #include <functional>
 #include <string>
 
-#include "stplan/ompl_ext/RobotLimits.h"
-#include "stplan/ompl_ext/World.h"
+#include "stplan/world/RobotLimits.h"
+#include "stplan/world/World.h"
 
 namespace stplan::scenarios
 {
@@ -16,10 +16,10 @@ struct Scenario
 {
     /** Short name: "sim", a sequence name, or the file's stem. */
     std::string name;
-    ext::World world;
+    world::World world;
     Eigen::Vector2d start{0.0, 0.0};
     Eigen::Vector2d goal{0.0, 0.0};
-    ext::RobotLimits limits;
+    world::RobotLimits limits;
     /** Earliest trial start time, s. */
     double trialTimeBegin{0.0};
     /** Latest trial start time, s (a trial may run on past the last sample: obstacles are then absent). */
@@ -29,9 +29,9 @@ struct Scenario
     /** When set, every trial plays in a world of its own, drawn from the trial's seed, so that trials are
         independent draws (the simulation's default); when empty, every trial shares `world` (a recorded sequence,
         or the simulation with the setting world_per_trial = 0). */
-    std::function<ext::World(std::uint64_t trialSeed)> trialWorld;
+    std::function<world::World(std::uint64_t trialSeed)> trialWorld;
 
     /** \brief The world of the trial with this seed: trialWorld(trialSeed) when set, `world` otherwise. */
-    ext::World worldForTrial(std::uint64_t trialSeed) const { return trialWorld ? trialWorld(trialSeed) : world; }
+    world::World worldForTrial(std::uint64_t trialSeed) const { return trialWorld ? trialWorld(trialSeed) : world; }
 };
 }  // namespace stplan::scenarios

@@ -12,7 +12,7 @@ namespace stplan::scenarios
 
     A name is `sim` (the paper's 10 m x 10 m simulation), one of the seven ETH/UCY sequence names (read from the
     data directory), or a path: a file ending in .yaml or .yml is a hand-written scenario, anything else is read
-    as an ETH/UCY-layout dataset. Bad input throws stplan::InputError with a one-line message naming the file and
+    as an ETH/UCY-layout dataset. Bad input throws stplan::world::InputError with a one-line message naming the file and
     line, or the option. */
 class ScenarioCatalog
 {

@@ -7,8 +7,8 @@
 namespace stplan::scenarios
 {
 /** \brief Options for building a scenario by name. Keys not set keep the scenario's own defaults (docs/DESIGN.md
-    Section 7). A key the scenario does not know, or a value it rejects, throws stplan::SettingError naming the key
-    (the command-line tool fills these from its settings). */
+    Section 7). A key the scenario does not know, or a value it rejects, throws stplan::world::SettingError naming the
+   key (the command-line tool fills these from its settings). */
 struct ScenarioOptions
 {
     /** Seed of the simulation's obstacle process. */

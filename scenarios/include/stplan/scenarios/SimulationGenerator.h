@@ -14,7 +14,7 @@ namespace stplan::scenarios
     Each obstacle starts at a uniformly random position in the square with a uniformly random heading and a speed
     drawn uniformly from [speedMin, speedMax], and moves in a straight line. When it leaves the square at a point q
     it re-enters at the antipodal point centre - (q - centre) with the same velocity; the exit time is solved
-    exactly and the re-entry is stored as two samples with the same time (a jump) in its ext::ObstacleTrack. Tracks
+    exactly and the re-entry is stored as two samples with the same time (a jump) in its world::ObstacleTrack. Tracks
     cover [0, duration]. The robot starts at (0, size/2) and its goal is (size, size/2); a trial may start anywhere
     in [0, duration - 40 s] (a trial lasts at most 30 s, plus a 5 s planning horizon and some slack).
 
@@ -30,7 +30,7 @@ class SimulationGenerator
 {
 public:
     /** \brief The parameters of the simulation. The defaults are the paper's. A field's setting name, the key of
-        ScenarioOptions::overrides and the name stplan::SettingError gives, is in brackets. */
+        ScenarioOptions::overrides and the name stplan::world::SettingError gives, is in brackets. */
     struct Options
     {
         /** Number of obstacles, at least 0 and at most 10000 (setting `obstacles`). */
@@ -58,8 +58,8 @@ public:
         bool worldPerTrial{true};
     };
 
-    /** \brief Checks the options; throws stplan::SettingError naming the offending setting, e.g. "obstacles: must be
-        a whole number >= 0 (and at most 10000), got -1". */
+    /** \brief Checks the options; throws stplan::world::SettingError naming the offending setting, e.g. "obstacles:
+       must be a whole number >= 0 (and at most 10000), got -1". */
     explicit SimulationGenerator(const Options &options);
 
     /** \brief The options this generator was built with. */
@@ -67,7 +67,7 @@ public:
 
     /** \brief Draws the scenario: `world` from `seed`, and with worldPerTrial a trialWorld that draws the same
         simulation from the trial's seed instead. The same options (seed included) always give the same scenario. Throws
-        stplan::SettingError naming speed_max when the tracks would need more than 20 million samples in all
+        stplan::world::SettingError naming speed_max when the tracks would need more than 20 million samples in all
         (very fast obstacles in a small square for a long time). */
     Scenario generate() const;
 

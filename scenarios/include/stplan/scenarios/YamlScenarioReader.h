@@ -31,14 +31,14 @@ namespace stplan::scenarios
     either orientation, no self-intersection, positive area) that the robot must keep `margin` (m, optional,
     default 0) away from; a start or goal closer than that is an error.
 
-    Every error throws stplan::InputError("FILE:LINE: reason") with a 1-based line: YAML syntax errors, a missing
+    Every error throws stplan::world::InputError("FILE:LINE: reason") with a 1-based line: YAML syntax errors, a missing
     required key (boundary, start, goal; shape and its keys in boundary; start and velocity in an obstacle), an
     unknown or repeated key, a value of the wrong type, a number that is not finite, a radius, duration or limit
     that is not positive, an empty rectangle, trial_time or an obstacle's life that ends before it begins, a start
     or goal outside the boundary, and a start or goal inside an obstacle at the first trial start time,
-    trial_time[0]. A file that cannot be read throws InputError("FILE: cannot open").
+    trial_time[0]. A file that cannot be read throws world::InputError("FILE: cannot open").
 
-    Ranges (InputLimits; a value outside throws InputError("FILE:LINE: WHAT must be at most/least ...")): every
+    Ranges (InputLimits; a value outside throws world::InputError("FILE:LINE: WHAT must be at most/least ...")): every
     coordinate (boundary lower, upper and center, start, goal, obstacle start, polygon vertices) within +-1e6 m; an
     obstacle's velocity within +-1e4 m/s per axis; appear, disappear and trial_time within +-1e7 s; duration in (0,
     1e7] s; limits.v_max in [1e-3, 1e4] m/s; limits.safe_distance, every radius and the boundary radius in [1e-6,
@@ -58,7 +58,7 @@ public:
 
     /** \brief A reader that takes every value from the file. */
     YamlScenarioReader() = default;
-    /** \brief A reader with overrides; throws stplan::SettingError naming safe_distance or v_max unless they are
+    /** \brief A reader with overrides; throws stplan::world::SettingError naming safe_distance or v_max unless they are
         in the ranges of limits.safe_distance ([1e-6, 1e6] m) and limits.v_max ([1e-3, 1e4] m/s). */
     explicit YamlScenarioReader(const Options &options);
 

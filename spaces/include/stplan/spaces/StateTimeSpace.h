@@ -83,7 +83,7 @@ public:
         double timeWeight{0.0};
     };
 
-    /** \brief Builds the space; throws stplan::Exception if the options are out of range. */
+    /** \brief Builds the space; throws stplan::world::Exception if the options are out of range. */
     explicit StateTimeSpace(const Options &options);
     /** \brief The paper's simulation: [0, 10]^2 m, vMax 1.8 m/s, time window [0, 5] s. */
     StateTimeSpace();

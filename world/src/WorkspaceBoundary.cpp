@@ -1,12 +1,12 @@
-#include "stplan/ompl_ext/WorkspaceBoundary.h"
+#include "stplan/world/WorkspaceBoundary.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
-namespace stplan::ext
+namespace stplan::world
 {
 namespace
 {
@@ -133,4 +133,4 @@ std::string WorkspaceBoundary::describe() const
                       upper_.x(), upper_.y());
     return buffer;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::world

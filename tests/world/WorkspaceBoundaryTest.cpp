@@ -2,10 +2,10 @@
 
 #include <random>
 
-#include "stplan/ompl_ext/WorkspaceBoundary.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
+#include "stplan/world/WorkspaceBoundary.h"
 
-using stplan::ext::WorkspaceBoundary;
+using stplan::world::WorkspaceBoundary;
 
 TEST(WorkspaceBoundary, RectangleContainsItsBorder)
 {
@@ -62,7 +62,7 @@ TEST(WorkspaceBoundary, InsideFractionFindsTheExit)
 
 TEST(WorkspaceBoundary, RejectsDegenerateShapes)
 {
-    EXPECT_THROW(WorkspaceBoundary::rectangle({0.0, 0.0}, {0.0, 1.0}), stplan::Exception);
-    EXPECT_THROW(WorkspaceBoundary::circle({0.0, 0.0}, 0.0), stplan::Exception);
-    EXPECT_THROW(WorkspaceBoundary::circle({NAN, 0.0}, 1.0), stplan::Exception);
+    EXPECT_THROW(WorkspaceBoundary::rectangle({0.0, 0.0}, {0.0, 1.0}), stplan::world::Exception);
+    EXPECT_THROW(WorkspaceBoundary::circle({0.0, 0.0}, 0.0), stplan::world::Exception);
+    EXPECT_THROW(WorkspaceBoundary::circle({NAN, 0.0}, 1.0), stplan::world::Exception);
 }

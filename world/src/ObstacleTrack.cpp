@@ -1,12 +1,12 @@
-#include "stplan/ompl_ext/ObstacleTrack.h"
+#include "stplan/world/ObstacleTrack.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
-namespace stplan::ext
+namespace stplan::world
 {
 ObstacleTrack::ObstacleTrack(int id, double radius) : id_(id), radius_(0.0)
 {
@@ -83,4 +83,4 @@ bool ObstacleTrack::jumpsWithin(double timeBegin, double timeEnd) const
             return true;
     return false;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::world

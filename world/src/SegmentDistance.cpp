@@ -1,9 +1,9 @@
-#include "stplan/ompl_ext/SegmentDistance.h"
+#include "stplan/world/SegmentDistance.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace stplan::ext::segment_distance
+namespace stplan::world::segment_distance
 {
 namespace
 {
@@ -115,4 +115,4 @@ ClosestPoints closestPoints(const Eigen::Vector2d &a0, const Eigen::Vector2d &a1
         result = {1.0, fromA1.s, fromA1.distance};
     return result;
 }
-}  // namespace stplan::ext::segment_distance
+}  // namespace stplan::world::segment_distance

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
-#include "stplan/ompl_ext/World.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
+#include "stplan/world/World.h"
 
-using namespace stplan::ext;
+using namespace stplan::world;
 
 namespace
 {

@@ -1,6 +1,6 @@
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
 
-namespace stplan::ext
+namespace stplan::world
 {
 MovingObstacles ConstantVelocityPredictor::predict(const Observation &observation) const
 {
@@ -15,4 +15,4 @@ MovingObstacles ConstantVelocityPredictor::predict(const Observation &observatio
     }
     return prediction;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::world

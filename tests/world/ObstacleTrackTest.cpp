@@ -3,11 +3,11 @@
 #include <cmath>
 #include <vector>
 
-#include "stplan/ompl_ext/ObstacleTrack.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
+#include "stplan/world/ObstacleTrack.h"
 
-using stplan::ext::LinearMotion;
-using stplan::ext::ObstacleTrack;
+using stplan::world::LinearMotion;
+using stplan::world::ObstacleTrack;
 
 TEST(ObstacleTrack, InterpolatesLinearlyBetweenSamples)
 {
@@ -103,11 +103,11 @@ TEST(ObstacleTrack, RejectsBadSamples)
 {
     ObstacleTrack track(1, 0.3);
     track.addSample(1.0, {0.0, 0.0});
-    EXPECT_THROW(track.addSample(0.5, {0.0, 0.0}), stplan::Exception);
-    EXPECT_THROW(track.addSample(2.0, {std::nan(""), 0.0}), stplan::Exception);
-    EXPECT_THROW(track.setTailVelocity({INFINITY, 0.0}), stplan::Exception);
-    EXPECT_THROW(ObstacleTrack(2, 0.0), stplan::Exception);
-    EXPECT_THROW(ObstacleTrack(2, -1.0), stplan::Exception);
+    EXPECT_THROW(track.addSample(0.5, {0.0, 0.0}), stplan::world::Exception);
+    EXPECT_THROW(track.addSample(2.0, {std::nan(""), 0.0}), stplan::world::Exception);
+    EXPECT_THROW(track.setTailVelocity({INFINITY, 0.0}), stplan::world::Exception);
+    EXPECT_THROW(ObstacleTrack(2, 0.0), stplan::world::Exception);
+    EXPECT_THROW(ObstacleTrack(2, -1.0), stplan::world::Exception);
 }
 
 /** Issue 11: a step whose difference of positions or velocity overflows made every later use of the track NaN. */
@@ -115,10 +115,10 @@ TEST(ObstacleTrack, RejectsStepsWhoseMotionOverflows)
 {
     ObstacleTrack wide(1, 0.3);
     wide.addSample(0.0, {0.0, 1e308});
-    EXPECT_THROW(wide.addSample(1.0, {0.0, -1e308}), stplan::Exception);
+    EXPECT_THROW(wide.addSample(1.0, {0.0, -1e308}), stplan::world::Exception);
     ObstacleTrack fast(2, 0.3);
     fast.addSample(0.0, {0.0, 0.0});
-    EXPECT_THROW(fast.addSample(1e-310, {1.0, 0.0}), stplan::Exception);
+    EXPECT_THROW(fast.addSample(1e-310, {1.0, 0.0}), stplan::world::Exception);
     fast.addSample(0.0, {1e300, 0.0});  // a jump has no velocity
     fast.addSample(1.0, {1e300, 1.0});
     EXPECT_EQ(fast.sampleCount(), 3u);

@@ -1,4 +1,4 @@
-// The motion checks' broad phase (ompl_ext/include/stplan/ompl_ext/MovingObstacleGrid.h): the same answers as the
+// The motion checks' broad phase (world/include/stplan/world/MovingObstacleGrid.h): the same answers as the
 // plain scan of MovingObstacles, whatever the obstacles, the motion and the hint.
 #include <gtest/gtest.h>
 
@@ -8,11 +8,11 @@
 
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
-#include "stplan/ompl_ext/MovingObstacleGrid.h"
+#include "stplan/world/MovingObstacleGrid.h"
 
-using stplan::ext::MovingObstacleGrid;
-using stplan::ext::MovingObstacles;
-using stplan::ext::ObstacleTrack;
+using stplan::world::MovingObstacleGrid;
+using stplan::world::MovingObstacles;
+using stplan::world::ObstacleTrack;
 
 namespace
 {

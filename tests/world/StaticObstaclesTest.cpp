@@ -7,10 +7,11 @@
 
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/ompl_ext/StaticObstacles.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
+#include "stplan/world/StaticObstacles.h"
 
 using namespace stplan::ext;
+using namespace stplan::world;
 using stplan::spaces::StateTimeSpace;
 
 namespace
@@ -33,12 +34,12 @@ double sampledMinimum(const StaticPolygon &polygon, const Eigen::Vector2d &p0, c
 
 TEST(StaticPolygon, RejectsBadPolygons)
 {
-    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 0}}), stplan::Exception);                  // too few vertices
-    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 0}, {2, 0}}), stplan::Exception);          // no area
-    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), stplan::Exception);  // a bow tie
-    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 0}, {1, 1}}, -0.1), stplan::Exception);    // negative margin
-    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 0}, {1, 0}, {1, 1}}), stplan::Exception);  // repeated vertex
-    EXPECT_NO_THROW(StaticPolygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));                  // clockwise is fine
+    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 0}}), stplan::world::Exception);                  // too few vertices
+    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 0}, {2, 0}}), stplan::world::Exception);          // no area
+    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), stplan::world::Exception);  // a bow tie
+    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 0}, {1, 1}}, -0.1), stplan::world::Exception);    // negative margin
+    EXPECT_THROW(StaticPolygon({{0, 0}, {1, 0}, {1, 0}, {1, 1}}), stplan::world::Exception);  // repeated vertex
+    EXPECT_NO_THROW(StaticPolygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));                         // clockwise is fine
 }
 
 TEST(StaticPolygon, SignedDistanceMatchesTheGeometry)

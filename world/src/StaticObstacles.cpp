@@ -1,9 +1,9 @@
-#include "stplan/ompl_ext/StaticObstacles.h"
+#include "stplan/world/StaticObstacles.h"
 
 #include <algorithm>
 #include <limits>
 
-namespace stplan::ext
+namespace stplan::world
 {
 double StaticObstacles::clearance(const Eigen::Vector2d &p, Eigen::Vector2d *gradient) const
 {
@@ -45,4 +45,4 @@ double StaticObstacles::firstContactFraction(const Eigen::Vector2d &p0, const Ei
         first = std::min(first, polygon.firstContactFraction(p0, p1));
     return first;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::world

@@ -4,9 +4,9 @@
 #include <limits>
 #include <random>
 
-#include "stplan/ompl_ext/RelativeMotion.h"
+#include "stplan/world/RelativeMotion.h"
 
-using namespace stplan::ext::relative_motion;
+using namespace stplan::world::relative_motion;
 
 TEST(RelativeMotion, MinimumDistanceOfHeadOnPassIsZero)
 {

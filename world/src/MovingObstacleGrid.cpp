@@ -1,11 +1,11 @@
-#include "stplan/ompl_ext/MovingObstacleGrid.h"
+#include "stplan/world/MovingObstacleGrid.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-namespace stplan::ext
+namespace stplan::world
 {
 namespace
 {
@@ -178,4 +178,4 @@ bool MovingObstacleGrid::isMotionClear(const MovingObstacles &obstacles, const E
             }
     return true;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::world

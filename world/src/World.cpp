@@ -1,9 +1,9 @@
-#include "stplan/ompl_ext/World.h"
+#include "stplan/world/World.h"
 
 #include <algorithm>
 #include <limits>
 
-namespace stplan::ext
+namespace stplan::world
 {
 World::World(WorkspaceBoundary boundary, MovingObstacles tracks)
     : boundary_(std::move(boundary)), tracks_(std::move(tracks))
@@ -73,4 +73,4 @@ MovingObstacles World::groundTruthWindow(double timeBegin, double timeEnd) const
     }
     return window;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::world

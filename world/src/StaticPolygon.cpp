@@ -1,14 +1,14 @@
-#include "stplan/ompl_ext/StaticPolygon.h"
+#include "stplan/world/StaticPolygon.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "stplan/ompl_ext/RelativeMotion.h"
-#include "stplan/ompl_ext/SegmentDistance.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
+#include "stplan/world/RelativeMotion.h"
+#include "stplan/world/SegmentDistance.h"
 
-namespace stplan::ext
+namespace stplan::world
 {
 namespace
 {
@@ -246,4 +246,4 @@ double StaticPolygon::firstContactFraction(const Eigen::Vector2d &p0, const Eige
     }
     return infinity;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::world

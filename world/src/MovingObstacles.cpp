@@ -1,11 +1,11 @@
-#include "stplan/ompl_ext/MovingObstacles.h"
+#include "stplan/world/MovingObstacles.h"
 
 #include <algorithm>
 #include <limits>
 
-#include "stplan/ompl_ext/RelativeMotion.h"
+#include "stplan/world/RelativeMotion.h"
 
-namespace stplan::ext
+namespace stplan::world
 {
 namespace
 {
@@ -176,4 +176,4 @@ double MovingObstacles::firstContactTime(const Eigen::Vector2d &p0, double t0, c
                    });
     return first;
 }
-}  // namespace stplan::ext
+}  // namespace stplan::world
