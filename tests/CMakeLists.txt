@@ -79,6 +79,25 @@ stplan_add_test(EvalOptionTableTest benchmarks/EvalOptionTableTest.cpp LIBS stpl
 stplan_add_test(IndependentSegmentCheckTest benchmarks/IndependentSegmentCheckTest.cpp LIBS stplan::ompl_ext)
 target_include_directories(IndependentSegmentCheckTest PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/src)
 
+# Every public header compiled on its own, the forwarding headers of the old paths too: one generated translation unit
+# per header, so that a header that does not include what it uses fails the build (and this test).
+set(STPLAN_HEADER_CHECK_DIR ${CMAKE_CURRENT_BINARY_DIR}/header_check)
+set(STPLAN_HEADER_CHECK_SOURCES)
+foreach(module world spaces ompl_ext optimization planners scenarios benchmarks)
+    file(GLOB_RECURSE module_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/${module}/include
+         ${PROJECT_SOURCE_DIR}/${module}/include/*.h)
+    foreach(header IN LISTS module_headers)
+        string(REGEX REPLACE "\\.h$" ".cpp" unit ${STPLAN_HEADER_CHECK_DIR}/${header})
+        file(CONFIGURE OUTPUT ${unit} CONTENT "#include \"${header}\"\n" @ONLY)
+        list(APPEND STPLAN_HEADER_CHECK_SOURCES ${unit})
+    endforeach()
+endforeach()
+add_library(stplan_header_check OBJECT ${STPLAN_HEADER_CHECK_SOURCES})
+target_link_libraries(stplan_header_check PRIVATE stplan::benchmarks stplan::planners stplan::scenarios stplan_warnings)
+add_test(NAME PublicHeadersSelfContained
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target stplan_header_check)
+set_tests_properties(PublicHeadersSelfContained PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
 # The fuzz harnesses' corpora, replayed through the harnesses with this build.
 add_subdirectory(fuzz)
 
