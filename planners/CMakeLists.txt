@@ -1,24 +1,40 @@
+# The planners, one folder per family (the same folders in include/stplan/planners/ and src/):
+#   frontend/   the paper's front end, ST-FE: A* over the timed triangle graph
+#   reactive/   the reactive policies rolled out over the horizon: WG, VO, DC and their base PolicyPlanner
+#   reference/  the reference planners: SIPP and its safe intervals, ST-RRT*, the straight line
+#   wrappers/   planners around another planner: OMPL's planners behind ValidatedPlanner, the optimizing decorator
+# and at the top the registry of names and the query every planner reads. CGAL stays in src/ (src/CgalTypes.h).
 add_library(stplan_planners
-    src/StraightLinePlanner.cpp
     src/PlannerRegistry.cpp
-    src/OptimizingPlanner.cpp
-    src/TimedTriangleGraph.cpp
-    src/StateTimeAStar.cpp
     src/PlanningQuery.cpp
-    src/PolicyPlanner.cpp
-    src/PolicyRollout.cpp
-    src/VelocitySelection.cpp
-    src/WaitAndGoPlanner.cpp
-    src/VelocityObstaclePlanner.cpp
-    src/DynamicChannelPlanner.cpp
-    src/OmplPlanners.cpp
-    src/SafeIntervals.cpp
-    src/SafeIntervalPlanner.cpp
-    src/SpaceTimeRRTstar.cpp
+    # frontend: ST-FE, its search and its timed triangle graph
+    src/frontend/StateTimeAStar.cpp
+    src/frontend/TimedGraphAStar.cpp
+    src/frontend/TimedTriangleGraph.cpp
+    src/frontend/TriangleSlice.cpp
+    src/frontend/TriangleSliceRepair.cpp
+    # reactive policies
+    src/reactive/PolicyPlanner.cpp
+    src/reactive/PolicyRollout.cpp
+    src/reactive/VelocitySelection.cpp
+    src/reactive/WaitAndGoPlanner.cpp
+    src/reactive/VelocityObstaclePlanner.cpp
+    src/reactive/DynamicChannelPlanner.cpp
+    # reference planners
+    src/reference/StraightLinePlanner.cpp
+    src/reference/SafeIntervals.cpp
+    src/reference/SafeIntervalPlanner.cpp
+    src/reference/SpaceTimeRRTstar.cpp
+    # wrappers
+    src/wrappers/OmplPlanners.cpp
+    src/wrappers/OptimizingPlanner.cpp
 )
 add_library(stplan::planners ALIAS stplan_planners)
 set_target_properties(stplan_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME stplan_planners)
-target_include_directories(stplan_planners PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(stplan_planners
+    PUBLIC
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE
+        ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stplan_planners PUBLIC stplan::ompl_ext stplan::optimization ompl::ompl PRIVATE CGAL::CGAL stplan_warnings)

@@ -18,7 +18,7 @@
 #include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/ompl_ext/StateTimeMotionValidator.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/planners/OptimizingPlanner.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/ConstantVelocityPredictor.h"
 #include "stplan/world/Exception.h"

@@ -16,7 +16,7 @@
 #include "stplan/benchmarks/FeasibilityCeiling.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/SupportTrajectory.h"
-#include "stplan/planners/OptimizingPlanner.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/ConstantVelocityPredictor.h"
 #include "stplan/world/Exception.h"

@@ -9,7 +9,7 @@
 
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/PathMetrics.h"
-#include "stplan/planners/SafeIntervalPlanner.h"
+#include "stplan/planners/reference/SafeIntervalPlanner.h"
 #include "stplan/spaces/StateTimeSpace.h"
 
 namespace stplan::benchmarks

@@ -2,15 +2,15 @@
 
 #include <memory>
 
-#include "stplan/planners/DynamicChannelPlanner.h"
-#include "stplan/planners/OmplPlanners.h"
-#include "stplan/planners/OptimizingPlanner.h"
-#include "stplan/planners/SafeIntervalPlanner.h"
-#include "stplan/planners/SpaceTimeRRTstar.h"
-#include "stplan/planners/StateTimeAStar.h"
-#include "stplan/planners/StraightLinePlanner.h"
-#include "stplan/planners/VelocityObstaclePlanner.h"
-#include "stplan/planners/WaitAndGoPlanner.h"
+#include "stplan/planners/frontend/StateTimeAStar.h"
+#include "stplan/planners/reactive/DynamicChannelPlanner.h"
+#include "stplan/planners/reactive/VelocityObstaclePlanner.h"
+#include "stplan/planners/reactive/WaitAndGoPlanner.h"
+#include "stplan/planners/reference/SafeIntervalPlanner.h"
+#include "stplan/planners/reference/SpaceTimeRRTstar.h"
+#include "stplan/planners/reference/StraightLinePlanner.h"
+#include "stplan/planners/wrappers/OmplPlanners.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
 #include "stplan/world/Exception.h"
 
 namespace stplan::planners

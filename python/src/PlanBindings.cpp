@@ -16,7 +16,7 @@
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/planners/OptimizingPlanner.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
 #include "stplan/scenarios/InputLimits.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/ConstantVelocityPredictor.h"

@@ -13,8 +13,8 @@
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/ompl_ext/ValidatedPlanner.h"
-#include "stplan/planners/OptimizingPlanner.h"
-#include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/planners/reference/StraightLinePlanner.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
 
 using namespace stplan::ext;
 using namespace stplan::world;

@@ -8,8 +8,8 @@
 
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/planners/DynamicChannelPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/planners/reactive/DynamicChannelPlanner.h"
 #include "stplan/world/Exception.h"
 
 using namespace stplan::ext;

@@ -13,8 +13,8 @@
 #include "stplan/ompl_ext/ArrivalTimeObjective.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/ompl_ext/ValidatedPlanner.h"
-#include "stplan/planners/OmplPlanners.h"
 #include "stplan/planners/PlannerRegistry.h"
+#include "stplan/planners/wrappers/OmplPlanners.h"
 #include "stplan/world/Exception.h"
 
 using namespace stplan::ext;

@@ -12,9 +12,9 @@
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/PathMetrics.h"
-#include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/planners/reference/StraightLinePlanner.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/Exception.h"
 

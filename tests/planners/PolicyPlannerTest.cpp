@@ -13,7 +13,7 @@
 
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
-#include "stplan/planners/PolicyPlanner.h"
+#include "stplan/planners/reactive/PolicyPlanner.h"
 #include "stplan/world/Exception.h"
 
 using stplan::planners::PolicyPlanner;

@@ -1,5 +1,5 @@
-// The roll-out of a velocity policy into a state-time path (planners/src/PolicyRollout.h, a private header): one
-// segment per control period, cut at the end time, stopped before the first segment the motion validator rejects,
+// The roll-out of a velocity policy into a state-time path (planners/src/reactive/PolicyRollout.h, a private header):
+// one segment per control period, cut at the end time, stopped before the first segment the motion validator rejects,
 // exact when the goal is reached.
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
@@ -9,8 +9,8 @@
 #include <limits>
 #include <vector>
 
-#include "PolicyRollout.h"
 #include "common/PlannerFixtures.h"
+#include "reactive/PolicyRollout.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 
 using stplan::planners::detail::PolicyRollout;

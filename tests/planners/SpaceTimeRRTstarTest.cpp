@@ -9,8 +9,8 @@
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/planners/SafeIntervalPlanner.h"
-#include "stplan/planners/SpaceTimeRRTstar.h"
+#include "stplan/planners/reference/SafeIntervalPlanner.h"
+#include "stplan/planners/reference/SpaceTimeRRTstar.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
 #include "stplan/world/Exception.h"
 

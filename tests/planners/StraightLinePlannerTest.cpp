@@ -6,7 +6,7 @@
 #include "common/RandomObstacles.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/planners/reference/StraightLinePlanner.h"
 #include "stplan/world/Exception.h"
 
 using namespace stplan::ext;

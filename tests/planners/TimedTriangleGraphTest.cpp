@@ -1,5 +1,5 @@
-// The timed triangle graph of the front end and of DC (planners/src/TimedTriangleGraph.h, a private header): its
-// slices cover the workspace, their faces know their neighbours, and slices are built on first use and cached.
+// The timed triangle graph of the front end and of DC (planners/src/frontend/TimedTriangleGraph.h, a private header):
+// its slices cover the workspace, their faces know their neighbours, and slices are built on first use and cached.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "CgalTypes.h"
-#include "TimedTriangleGraph.h"
 #include "common/PlannerFixtures.h"
 #include "common/RandomObstacles.h"
+#include "frontend/TimedTriangleGraph.h"
 
 using stplan::planners::detail::Kernel;
 using stplan::planners::detail::Point;

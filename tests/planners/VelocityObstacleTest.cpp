@@ -8,7 +8,7 @@
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/planners/VelocityObstaclePlanner.h"
+#include "stplan/planners/reactive/VelocityObstaclePlanner.h"
 #include "stplan/world/Exception.h"
 
 using namespace stplan::ext;

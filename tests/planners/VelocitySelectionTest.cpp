@@ -1,5 +1,5 @@
-// The velocity-obstacle selection of VO and of DC's channel follower (planners/src/VelocitySelection.h, a private
-// header): the chosen velocity is admissible, outside every velocity obstacle when one is free, the preferred
+// The velocity-obstacle selection of VO and of DC's channel follower (planners/src/reactive/VelocitySelection.h, a
+// private header): the chosen velocity is admissible, outside every velocity obstacle when one is free, the preferred
 // velocity when that is free, and the least penalised candidate when nothing is admissible.
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "VelocitySelection.h"
 #include "common/PlannerFixtures.h"
+#include "reactive/VelocitySelection.h"
 #include "stplan/world/DynamicEnvironment.h"
 #include "stplan/world/RelativeMotion.h"
 

@@ -7,7 +7,7 @@
 #include "common/PlannerFixtures.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/planners/WaitAndGoPlanner.h"
+#include "stplan/planners/reactive/WaitAndGoPlanner.h"
 #include "stplan/world/Exception.h"
 
 using namespace stplan::ext;

@@ -23,7 +23,7 @@ extern "C"
     //   only infinite-cost, backward-in-time edges join; ValidatedPlanner catches it as a failed query), the state
     //   leaks, 16 bytes and its components per throw (48 throws in AllPlannersTest's LazyPRM case). The roadmap's
     //   own states, which its defaulted destructor also leaked, are freed by stplan's RoadmapFreeingLazyPRM
-    //   (planners/src/OmplPlanners.cpp), so they are not suppressed.
+    //   (planners/src/wrappers/OmplPlanners.cpp), so they are not suppressed.
     // - OMPL 1.5.2's FMT::solve(), with extended FMT* (its default), allocates a motion before the loop that samples
     //   and connects new states while the open set is empty, `while (!ptc && Open_.empty())`, and adds it to the
     //   tree only when a connection succeeds: when the termination condition fires first, the motion and its state

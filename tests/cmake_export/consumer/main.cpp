@@ -1,6 +1,6 @@
 // A downstream user: plan one state-time query past a crossing obstacle with the installed stplan.
 #include <stplan/ompl_ext/StateTimeSetup.h>
-#include <stplan/planners/StraightLinePlanner.h>
+#include <stplan/planners/reference/StraightLinePlanner.h>
 #include <stplan/world/MovingObstacles.h>
 #include <stplan/world/RobotLimits.h>
 #include <stplan/world/WorkspaceBoundary.h>

@@ -1,4 +1,4 @@
-#include "stplan/planners/SpaceTimeRRTstar.h"
+#include "stplan/planners/reference/SpaceTimeRRTstar.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "SearchTreeData.h"
-#include "StraightMotionCheck.h"
+#include "reference/StraightMotionCheck.h"
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/planners/PlanningQuery.h"

@@ -1,4 +1,4 @@
-#include "stplan/planners/SafeIntervals.h"
+#include "stplan/planners/reference/SafeIntervals.h"
 
 #include <algorithm>
 #include <cmath>

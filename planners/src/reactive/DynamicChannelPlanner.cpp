@@ -1,4 +1,4 @@
-#include "stplan/planners/DynamicChannelPlanner.h"
+#include "stplan/planners/reactive/DynamicChannelPlanner.h"
 
 #include <ompl/base/PlannerData.h>
 
@@ -7,9 +7,9 @@
 #include <limits>
 #include <queue>
 
-#include "PolicyRollout.h"
-#include "TimedTriangleGraph.h"
-#include "VelocitySelection.h"
+#include "frontend/TimedTriangleGraph.h"
+#include "reactive/PolicyRollout.h"
+#include "reactive/VelocitySelection.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/Exception.h"
 

@@ -1,4 +1,4 @@
-#include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/planners/reference/StraightLinePlanner.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>

@@ -1,4 +1,4 @@
-#include "stplan/planners/SafeIntervalPlanner.h"
+#include "stplan/planners/reference/SafeIntervalPlanner.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "SearchTreeData.h"
-#include "StraightMotionCheck.h"
+#include "reference/StraightMotionCheck.h"
 #include "stplan/planners/PlanningQuery.h"
-#include "stplan/planners/SafeIntervals.h"
+#include "stplan/planners/reference/SafeIntervals.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/DynamicEnvironment.h"
 #include "stplan/world/Exception.h"

@@ -1,7 +1,7 @@
-#include "stplan/planners/VelocityObstaclePlanner.h"
+#include "stplan/planners/reactive/VelocityObstaclePlanner.h"
 
-#include "PolicyRollout.h"
-#include "VelocitySelection.h"
+#include "reactive/PolicyRollout.h"
+#include "reactive/VelocitySelection.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/Exception.h"
 

@@ -1,4 +1,4 @@
-#include "VelocitySelection.h"
+#include "reactive/VelocitySelection.h"
 
 #include <algorithm>
 #include <cmath>

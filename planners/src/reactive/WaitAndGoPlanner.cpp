@@ -1,9 +1,9 @@
-#include "stplan/planners/WaitAndGoPlanner.h"
+#include "stplan/planners/reactive/WaitAndGoPlanner.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "PolicyRollout.h"
+#include "reactive/PolicyRollout.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/Exception.h"
 

@@ -1,4 +1,4 @@
-#include "stplan/planners/OmplPlanners.h"
+#include "stplan/planners/wrappers/OmplPlanners.h"
 
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>

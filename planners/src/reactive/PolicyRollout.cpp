@@ -1,4 +1,4 @@
-#include "PolicyRollout.h"
+#include "reactive/PolicyRollout.h"
 
 #include <algorithm>
 #include <cmath>

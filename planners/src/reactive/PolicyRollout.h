@@ -11,7 +11,7 @@
 #include <string>
 
 #include "stplan/ompl_ext/StateTimeGoalRegion.h"
-#include "stplan/planners/PolicyPlanner.h"
+#include "stplan/planners/reactive/PolicyPlanner.h"
 
 namespace stplan::planners::detail
 {

@@ -1,8 +1,8 @@
-#include "stplan/planners/PolicyPlanner.h"
+#include "stplan/planners/reactive/PolicyPlanner.h"
 
 #include <ompl/base/PlannerData.h>
 
-#include "PolicyRollout.h"
+#include "reactive/PolicyRollout.h"
 #include "stplan/spaces/StateTimeSpace.h"
 #include "stplan/world/Exception.h"
 

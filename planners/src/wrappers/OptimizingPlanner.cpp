@@ -1,4 +1,4 @@
-#include "stplan/planners/OptimizingPlanner.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
