@@ -26,6 +26,7 @@ add_feature_info(benchmarks STPLAN_BUILD_BENCHMARKS "stplan command-line tool an
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(StplanDependencies)
 include(StplanSanitizers)
+include(StplanLibrary)
 
 # Warnings for our own targets only.
 add_library(stplan_warnings INTERFACE)

@@ -1,4 +1,4 @@
-add_library(stplan_optimization
+stplan_add_library(optimization
     # Timed-ESDF: the analytic field over discs and polygons, and the grid-backed one
     src/AnalyticTimedEsdf.cpp
     src/GridTimedEsdf.cpp
@@ -21,14 +21,7 @@ add_library(stplan_optimization
     # the MAP problem
     src/TrajectoryOptimizer.cpp
 )
-add_library(stplan::optimization ALIAS stplan_optimization)
-set_target_properties(stplan_optimization PROPERTIES EXPORT_NAME optimization OUTPUT_NAME stplan_optimization)
-target_include_directories(stplan_optimization
-    PUBLIC
-        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE
-        ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(stplan_optimization PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Ceres stays private: no public header includes it (the residuals live in src/factors/).
 target_link_libraries(stplan_optimization
     PUBLIC stplan::ompl_ext stplan::spaces ompl::ompl Eigen3::Eigen

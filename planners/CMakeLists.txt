@@ -4,7 +4,7 @@
 #   reference/  the reference planners: SIPP and its safe intervals, ST-RRT*, the straight line
 #   wrappers/   planners around another planner: OMPL's planners behind ValidatedPlanner, the optimizing decorator
 # and at the top the registry of names and the query every planner reads. CGAL stays in src/ (src/CgalTypes.h).
-add_library(stplan_planners
+stplan_add_library(planners
     src/PlannerRegistry.cpp
     src/PlanningQuery.cpp
     # frontend: ST-FE, its search and its timed triangle graph
@@ -29,12 +29,5 @@ add_library(stplan_planners
     src/wrappers/OmplPlanners.cpp
     src/wrappers/OptimizingPlanner.cpp
 )
-add_library(stplan::planners ALIAS stplan_planners)
-set_target_properties(stplan_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME stplan_planners)
-target_include_directories(stplan_planners
-    PUBLIC
-        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE
-        ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(stplan_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stplan_planners PUBLIC stplan::ompl_ext stplan::optimization ompl::ompl PRIVATE CGAL::CGAL stplan_warnings)

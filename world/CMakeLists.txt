@@ -1,7 +1,7 @@
 # The world model: moving obstacles and their tracks, static polygons, the workspace boundary, observations and the
 # constant-velocity prediction, and the project's error types. Nothing of OMPL: the scenario sources build on this
 # alone, and spaces/ and ompl_ext/ build on it.
-add_library(stplan_world
+stplan_add_library(world
     # moving obstacles
     src/ObstacleTrack.cpp
     src/MovingObstacles.cpp
@@ -15,9 +15,4 @@ add_library(stplan_world
     src/World.cpp
     src/ConstantVelocityPredictor.cpp
 )
-add_library(stplan::world ALIAS stplan_world)
-set_target_properties(stplan_world PROPERTIES EXPORT_NAME world OUTPUT_NAME stplan_world)
-target_include_directories(stplan_world PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stplan_world PUBLIC Eigen3::Eigen PRIVATE stplan_warnings)
