@@ -8,7 +8,7 @@
 
 #include "TextValues.h"
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks::detail
 {
@@ -21,7 +21,7 @@ std::optional<double> finiteNumber(const std::string &text)
     {
         return parseNumber(text, "");
     }
-    catch (const InputError &)
+    catch (const world::InputError &)
     {
         return std::nullopt;
     }
@@ -41,14 +41,14 @@ std::optional<std::pair<double, double>> numericRange(const std::string &suggest
     return std::make_pair(*first, *last);
 }
 
-/** Throws stplan::InputError naming the option when value is a number outside the range the parameter declares
+/** Throws stplan::world::InputError naming the option when value is a number outside the range the parameter declares
     (OMPL's setters do not check their declared ranges: RRT*'s range accepted -1). */
 void requireInDeclaredRange(const ompl::base::GenericParam &param, const std::string &value, const std::string &option)
 {
     const auto range = numericRange(param.getRangeSuggestion());
     const std::optional<double> number = finiteNumber(value);
     if (range && number && (*number < range->first || *number > range->second))
-        throw InputError(option + ": must be in [" + numberText(range->first) + ", " + numberText(range->second) +
+        throw world::InputError(option + ": must be in [" + numberText(range->first) + ", " + numberText(range->second) +
                          "], the range the planner declares");
 }
 }  // namespace
@@ -66,22 +66,22 @@ ompl::base::PlannerPtr createConfiguredPlanner(const planners::PlannerRegistry &
         if (!planner->params().hasParam(name))
         {
             if (undeclared == UndeclaredParameter::REJECT)
-                throw InputError(option + ": " + plannerName + " has no such parameter");
+                throw world::InputError(option + ": " + plannerName + " has no such parameter");
             continue;
         }
         requireInDeclaredRange(*planner->params().getParam(name), value, option);
         try
         {
             if (!planner->params().setParam(name, value))
-                throw InputError(option + ": not a valid value");
+                throw world::InputError(option + ": not a valid value");
         }
-        catch (const InputError &)
+        catch (const world::InputError &)
         {
             throw;
         }
         catch (const std::exception &e)
         {
-            throw InputError(option + ": " + e.what());
+            throw world::InputError(option + ": " + e.what());
         }
     }
     return planner;

@@ -12,7 +12,7 @@
 #include "ProgressLine.h"
 #include "stplan/benchmarks/ClosedLoopRunner.h"
 #include "stplan/benchmarks/EvalOptionTable.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::benchmarks
 {
@@ -48,7 +48,7 @@ double recordedTrials(const EvalSetting &setting, int trials)
     return std::min(setting.options.recordedTrials, static_cast<double>(trials));
 }
 
-/** Throws stplan::InputError when the batch would expand beyond what its files and memory may hold: control periods
+/** Throws stplan::world::InputError when the batch would expand beyond what its files and memory may hold: control periods
     in all (each keeps an executed state and a planning time), plans.csv's recorded planning calls and scenes.csv's
     rows (every track of a recorded trial every 0.2 s). */
 void checkExpansion(const std::vector<EvalSetting> &settings, std::size_t planners, int trials)
@@ -66,18 +66,18 @@ void checkExpansion(const std::vector<EvalSetting> &settings, std::size_t planne
     }
     const auto count = [](double value) { return std::to_string(static_cast<long long>(value)); };
     if (periods > TrialBatch::MAX_CONTROL_PERIODS)
-        throw InputError("--trials " + std::to_string(trials) + ": the batch's trials may run " + count(periods) +
+        throw world::InputError("--trials " + std::to_string(trials) + ": the batch's trials may run " + count(periods) +
                          " control periods (trials x max_time / control_period), more than " +
                          count(TrialBatch::MAX_CONTROL_PERIODS));
     if (recordedCalls > TrialBatch::MAX_RECORDED_CALLS)
-        throw InputError("--set recorded_trials: the recorded trials may make " + count(recordedCalls) +
+        throw world::InputError("--set recorded_trials: the recorded trials may make " + count(recordedCalls) +
                          " planning calls for plans.csv, more than " + count(TrialBatch::MAX_RECORDED_CALLS));
     if (sceneRows > TrialBatch::MAX_SCENE_ROWS)
-        throw InputError("--set recorded_trials: the recorded trials' obstacles would be " + count(sceneRows) +
+        throw world::InputError("--set recorded_trials: the recorded trials' obstacles would be " + count(sceneRows) +
                          " rows of scenes.csv, more than " + count(TrialBatch::MAX_SCENE_ROWS));
 }
 
-/** Throws stplan::InputError when the settings' worlds and one world per thread would hold more than
+/** Throws stplan::world::InputError when the settings' worlds and one world per thread would hold more than
     TrialBatch::MAX_WORLD_SAMPLES track samples at once. */
 void checkWorldMemory(const std::vector<EvalSetting> &settings, int threads)
 {
@@ -93,7 +93,7 @@ void checkWorldMemory(const std::vector<EvalSetting> &settings, int threads)
     }
     held += static_cast<double>(threads) * static_cast<double>(largest);
     if (held > TrialBatch::MAX_WORLD_SAMPLES)
-        throw InputError("--jobs " + std::to_string(threads) + ": the settings' worlds and one per thread would hold " +
+        throw world::InputError("--jobs " + std::to_string(threads) + ": the settings' worlds and one per thread would hold " +
                          std::to_string(static_cast<long long>(held)) + " track samples at once, more than " +
                          std::to_string(static_cast<long long>(TrialBatch::MAX_WORLD_SAMPLES)));
 }
@@ -104,10 +104,10 @@ TrialBatch::TrialBatch(std::vector<EvalSetting> settings, std::vector<std::strin
     : settings_(std::move(settings)), planners_(std::move(planners)), trials_(trials), seed_(seed), registry_(registry)
 {
     if (settings_.empty() || planners_.empty() || trials_ < 1)
-        throw Exception("TrialBatch: needs at least one setting, one planner and one trial");
+        throw world::Exception("TrialBatch: needs at least one setting, one planner and one trial");
     const double trialCount = static_cast<double>(settings_.size()) * static_cast<double>(planners_.size()) * trials_;
     if (trialCount > MAX_TRIALS)
-        throw InputError("--trials " + std::to_string(trials_) + ": " + std::to_string(settings_.size()) +
+        throw world::InputError("--trials " + std::to_string(trials_) + ": " + std::to_string(settings_.size()) +
                          " settings x " + std::to_string(planners_.size()) + " planners x " + std::to_string(trials_) +
                          " trials is more than " + std::to_string(MAX_TRIALS) + " trials in one batch");
     checkExpansion(settings_, planners_.size(), trials_);
@@ -116,7 +116,7 @@ TrialBatch::TrialBatch(std::vector<EvalSetting> settings, std::vector<std::strin
 std::vector<TrialJob> TrialBatch::jobs(const Shard &shard) const
 {
     if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
-        throw InputError("--shard: the index must be in [0, count)");
+        throw world::InputError("--shard: the index must be in [0, count)");
     std::vector<TrialJob> jobs;
     std::size_t k = 0;
     for (std::size_t s = 0; s < settings_.size(); ++s)

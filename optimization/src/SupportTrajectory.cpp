@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "stplan/spaces/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::optimization
 {
@@ -49,7 +49,7 @@ SupportTrajectory SupportTrajectory::fromPath(const ompl::geometric::PathGeometr
                                               int slackSteps)
 {
     if (!(timeStep > 0.0) || slackSteps < 0)
-        throw Exception("SupportTrajectory: the time step must be positive and the slack steps >= 0");
+        throw world::Exception("SupportTrajectory: the time step must be positive and the slack steps >= 0");
     SupportTrajectory support;
     const std::size_t n = path.getStateCount();
     if (n == 0)
@@ -58,7 +58,7 @@ SupportTrajectory SupportTrajectory::fromPath(const ompl::geometric::PathGeometr
     const double t1 = path.getState(n - 1)->as<StateTimeSpace::StateType>()->time();
     const double duration = t1 - t0;
     if (duration > 0.0 && !(duration / timeStep + slackSteps + 2.0 <= static_cast<double>(MAX_STATES)))
-        throw Exception("SupportTrajectory: the path's duration over the time step, plus the slack, is more than "
+        throw world::Exception("SupportTrajectory: the path's duration over the time step, plus the slack, is more than "
                         "100000 support states");
     support.times_.push_back(t0);
     if (duration > 0.0)

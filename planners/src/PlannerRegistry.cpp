@@ -2,16 +2,16 @@
 
 #include <memory>
 
-#include "stplan/planners/DynamicChannelPlanner.h"
-#include "stplan/planners/OmplPlanners.h"
-#include "stplan/planners/OptimizingPlanner.h"
-#include "stplan/planners/SafeIntervalPlanner.h"
-#include "stplan/planners/SpaceTimeRRTstar.h"
-#include "stplan/planners/StateTimeAStar.h"
-#include "stplan/planners/StraightLinePlanner.h"
-#include "stplan/planners/VelocityObstaclePlanner.h"
-#include "stplan/planners/WaitAndGoPlanner.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/planners/frontend/StateTimeAStar.h"
+#include "stplan/planners/reactive/DynamicChannelPlanner.h"
+#include "stplan/planners/reactive/VelocityObstaclePlanner.h"
+#include "stplan/planners/reactive/WaitAndGoPlanner.h"
+#include "stplan/planners/reference/SafeIntervalPlanner.h"
+#include "stplan/planners/reference/SpaceTimeRRTstar.h"
+#include "stplan/planners/reference/StraightLinePlanner.h"
+#include "stplan/planners/wrappers/OmplPlanners.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::planners
 {
@@ -81,9 +81,9 @@ void PlannerRegistry::addOptimizedVariants()
 void PlannerRegistry::add(const std::string &name, Allocator allocator, const std::string &description)
 {
     if (name.empty() || !allocator)
-        throw Exception("PlannerRegistry: a planner needs a name and an allocator");
+        throw world::Exception("PlannerRegistry: a planner needs a name and an allocator");
     if (contains(name))
-        throw Exception("PlannerRegistry: the name " + name + " is already registered");
+        throw world::Exception("PlannerRegistry: the name " + name + " is already registered");
     order_.push_back(name);
     entries_.emplace(name, Entry{std::move(allocator), description});
 }
@@ -97,7 +97,7 @@ ompl::base::PlannerPtr PlannerRegistry::create(const std::string &name, const om
 {
     const auto it = entries_.find(name);
     if (it == entries_.end())
-        throw UnknownNameError("planner", name, order_);
+        throw world::UnknownNameError("planner", name, order_);
     return it->second.allocator(si);
 }
 
@@ -110,7 +110,7 @@ const std::string &PlannerRegistry::description(const std::string &name) const
 {
     const auto it = entries_.find(name);
     if (it == entries_.end())
-        throw UnknownNameError("planner", name, order_);
+        throw world::UnknownNameError("planner", name, order_);
     return it->second.description;
 }
 }  // namespace stplan::planners

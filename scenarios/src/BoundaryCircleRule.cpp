@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "Text.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::scenarios::detail
 {
@@ -308,13 +308,13 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> percentileBox(const std::vector<EthU
 
 /** The samples of the tracks closer than `reach` to the centre's horizontal line (no other covers a start or goal),
     with their frames (time x rate, rounded); *frames gets how many frames all samples span. */
-std::vector<Sample> samplesNear(const ext::MovingObstacles &tracks, double centerY, double reach, double rate,
+std::vector<Sample> samplesNear(const world::MovingObstacles &tracks, double centerY, double reach, double rate,
                                 double *frames)
 {
     std::vector<Sample> samples;
     long long first = std::numeric_limits<long long>::max();
     long long last = std::numeric_limits<long long>::min();
-    for (const ext::ObstacleTrack &track : tracks.tracks())
+    for (const world::ObstacleTrack &track : tracks.tracks())
         for (std::size_t i = 0; i < track.times().size(); ++i)
         {
             const long long frame = std::llround(track.times()[i] * rate);
@@ -357,7 +357,7 @@ BoundaryCircleRule::BoundaryCircleRule(double safeDistance, double sampleRate)
 }
 
 Circle BoundaryCircleRule::choose(const std::vector<EthUcyReader::Annotation> &annotations,
-                                  const ext::MovingObstacles &tracks, const std::string &path, std::string *why) const
+                                  const world::MovingObstacles &tracks, const std::string &path, std::string *why) const
 {
     const auto [lower, upper] = percentileBox(annotations);
     const Eigen::Vector2d center = (0.5 * (lower + upper) * 100.0).array().round() / 100.0;
@@ -381,7 +381,7 @@ Circle BoundaryCircleRule::choose(const std::vector<EthUcyReader::Annotation> &a
             return Circle{center, static_cast<double>(*k) * RADIUS_STEP};
         }
     }
-    throw InputError(path +
+    throw world::InputError(path +
                      ": no boundary circle by the sequences' rule: no radius up to half the width of the "
                      "2nd-98th percentile box " +
                      box + " has a start and a goal that at least " + std::to_string(WALKED_BY) +

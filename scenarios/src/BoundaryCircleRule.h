@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "stplan/ompl_ext/MovingObstacles.h"
+#include "stplan/world/MovingObstacles.h"
 #include "stplan/scenarios/EthUcyReader.h"
 
 namespace stplan::scenarios::detail
@@ -35,9 +35,9 @@ public:
     BoundaryCircleRule(double safeDistance, double sampleRate);
 
     /** \brief The circle for a dataset read from path (annotations as parsed, tracks as resampled from them); *why
-        gets the figures behind the choice. Throws stplan::InputError("PATH: no boundary circle by the sequences'
+        gets the figures behind the choice. Throws stplan::world::InputError("PATH: no boundary circle by the sequences'
         rule: ...") when no radius passes. */
-    Circle choose(const std::vector<EthUcyReader::Annotation> &annotations, const ext::MovingObstacles &tracks,
+    Circle choose(const std::vector<EthUcyReader::Annotation> &annotations, const world::MovingObstacles &tracks,
                   const std::string &path, std::string *why) const;
 
 private:

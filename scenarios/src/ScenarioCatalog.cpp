@@ -19,7 +19,7 @@
 #include "stplan/scenarios/InputLimits.h"
 #include "stplan/scenarios/SimulationGenerator.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::scenarios
 {
@@ -105,14 +105,14 @@ std::map<std::string, double> parseOverrides(const ScenarioOptions &options, con
     {
         if (std::find_if(std::begin(known), std::end(known), [&](const char *k) { return entry.first == k; }) ==
             std::end(known))
-            throw SettingError(entry.first, "not an option of scenario " + scenario + " (known: " + list + ")");
+            throw world::SettingError(entry.first, "not an option of scenario " + scenario + " (known: " + list + ")");
     }
     std::map<std::string, double> values;
     for (const auto &[key, raw] : options.overrides)
     {
         const std::optional<double> value = finiteNumber(raw);
         if (!value)
-            throw SettingError(key, "'" + raw + "' is not a finite number");
+            throw world::SettingError(key, "'" + raw + "' is not a finite number");
         values[key] = *value;
     }
     return values;
@@ -132,17 +132,17 @@ bool endsWithYaml(const std::string &path)
 }
 
 /** A pedestrian scenario: tracks, a boundary circle and start and goal on its horizontal diameter. */
-Scenario datasetScenario(std::string name, const EthUcyReader &reader, ext::MovingObstacles tracks,
+Scenario datasetScenario(std::string name, const EthUcyReader &reader, world::MovingObstacles tracks,
                          const Eigen::Vector2d &center, double radius, double vMax, std::string description)
 {
-    ext::World world(ext::WorkspaceBoundary::circle(center, radius), std::move(tracks));
+    world::World world(world::WorkspaceBoundary::circle(center, radius), std::move(tracks));
     const double begin = world.timeBegin();
     const double end = std::max(begin, world.timeEnd() - DATASET_TRIAL_MARGIN);
     return Scenario{std::move(name),
                     std::move(world),
                     center - Eigen::Vector2d(radius, 0.0),
                     center + Eigen::Vector2d(radius, 0.0),
-                    ext::RobotLimits{vMax, reader.options().radius},
+                    world::RobotLimits{vMax, reader.options().radius},
                     begin,
                     end,
                     std::move(description),
@@ -153,10 +153,11 @@ double checkedVMax(const std::map<std::string, double> &values, double fallback)
 {
     const double vMax = valueOr(values, "v_max", fallback);
     if (vMax <= 0.0)
-        throw SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(vMax));
+        throw world::SettingError("v_max", "must be a positive number (m/s), got " + formatNumber(vMax));
     if (vMax < InputLimits::MIN_V_MAX || vMax > InputLimits::MAX_SPEED)
-        throw SettingError("v_max", "must be between " + formatNumber(InputLimits::MIN_V_MAX) + " and " +
-                                        formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " + formatNumber(vMax));
+        throw world::SettingError("v_max", "must be between " + formatNumber(InputLimits::MIN_V_MAX) + " and " +
+                                               formatNumber(InputLimits::MAX_SPEED) + " (m/s), got " +
+                                               formatNumber(vMax));
     return vMax;
 }
 
@@ -168,8 +169,8 @@ Scenario loadSimulation(const ScenarioOptions &options)
     if (const auto it = values.find("obstacles"); it != values.end())
     {
         if (it->second != std::floor(it->second) || it->second < 0.0 || it->second > 1e9)
-            throw SettingError("obstacles",
-                               "must be a whole number >= 0, got '" + options.overrides.at("obstacles") + "'");
+            throw world::SettingError("obstacles",
+                                      "must be a whole number >= 0, got '" + options.overrides.at("obstacles") + "'");
         o.obstacles = static_cast<int>(it->second);
     }
     o.speedMin = valueOr(values, "speed_min", o.speedMin);
@@ -181,9 +182,9 @@ Scenario loadSimulation(const ScenarioOptions &options)
     if (const auto it = values.find("world_per_trial"); it != values.end())
     {
         if (it->second != 0.0 && it->second != 1.0)
-            throw SettingError("world_per_trial",
-                               "must be 1 (an obstacle process per trial) or 0 (one for all trials), got '" +
-                                   options.overrides.at("world_per_trial") + "'");
+            throw world::SettingError("world_per_trial",
+                                      "must be 1 (an obstacle process per trial) or 0 (one for all trials), got '" +
+                                          options.overrides.at("world_per_trial") + "'");
         o.worldPerTrial = it->second == 1.0;
     }
     o.seed = options.seed;
@@ -232,20 +233,21 @@ std::optional<Circle> circleOverride(std::map<std::string, std::string> *overrid
         const std::optional<double> value =
             finiteNumber(std::string_view(raw.data() + from, (comma == std::string::npos ? raw.size() : comma) - from));
         if (!value)
-            throw SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
+            throw world::SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
         values.push_back(*value);
         if (comma == std::string::npos)
             break;
         from = comma + 1;
     }
     if (values.size() != 3)
-        throw SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
+        throw world::SettingError("circle", "'" + raw + "' is not cx,cy,r (three finite numbers, m)");
     if (std::abs(values[0]) > InputLimits::MAX_COORDINATE || std::abs(values[1]) > InputLimits::MAX_COORDINATE)
-        throw SettingError("circle", "the centre's coordinates must be within +-" +
-                                         formatNumber(InputLimits::MAX_COORDINATE) + " m, got '" + raw + "'");
+        throw world::SettingError("circle", "the centre's coordinates must be within +-" +
+                                                formatNumber(InputLimits::MAX_COORDINATE) + " m, got '" + raw + "'");
     if (!(values[2] > 0.0) || values[2] > InputLimits::MAX_LENGTH)
-        throw SettingError("circle", "the radius must be positive and at most " +
-                                         formatNumber(InputLimits::MAX_LENGTH) + " m, got " + formatNumber(values[2]));
+        throw world::SettingError("circle", "the radius must be positive and at most " +
+                                                formatNumber(InputLimits::MAX_LENGTH) + " m, got " +
+                                                formatNumber(values[2]));
     return Circle{Eigen::Vector2d(values[0], values[1]), values[2]};
 }
 
@@ -289,7 +291,7 @@ Scenario loadDatasetFile(const std::string &path, const ScenarioOptions &options
     const EthUcyReader reader = datasetReader(values, DEFAULT_PERIOD);
     const double vMax = checkedVMax(values, DATASET_V_MAX);
     const std::vector<EthUcyReader::Annotation> annotations = reader.parse(path);
-    ext::MovingObstacles tracks = reader.resample(annotations, path);
+    world::MovingObstacles tracks = reader.resample(annotations, path);
     std::string why = "given by --set circle";
     const Circle circle = given ? *given
                                 : detail::BoundaryCircleRule(DATASET_SAFE_DISTANCE, DATASET_SAMPLE_RATE)
@@ -326,7 +328,8 @@ Scenario ScenarioCatalog::load(const std::string &nameOrPath, const ScenarioOpti
         std::string known;
         for (const std::string &n : names())
             known += (known.empty() ? "" : ", ") + n;
-        throw InputError("--scenario " + nameOrPath + ": unknown scenario (known: " + known + ") and no such file");
+        throw world::InputError("--scenario " + nameOrPath + ": unknown scenario (known: " + known +
+                                ") and no such file");
     }
     if (endsWithYaml(nameOrPath))
         return loadYamlFile(nameOrPath, options);

@@ -5,7 +5,7 @@
 
 #include <sstream>
 
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 namespace stplan::scenarios::detail
 {
@@ -38,7 +38,7 @@ private:
     void open(const YAML::Mark &mark)
     {
         if (++depth_ > MAX_YAML_NESTING)
-            throw InputError(path_ + ":" + std::to_string(mark.line + 1) + ": nested deeper than " +
+            throw world::InputError(path_ + ":" + std::to_string(mark.line + 1) + ": nested deeper than " +
                              std::to_string(MAX_YAML_NESTING) + " levels");
     }
 

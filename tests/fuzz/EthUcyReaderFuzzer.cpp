@@ -1,6 +1,6 @@
 // libFuzzer harness for a dataset file in the ETH/UCY layout, read the way `stplan eval --scenario FILE` reads it
 // (ScenarioCatalog: the reader, the resampling and the boundary circle by the sequences' rule): any bytes either
-// become a scenario or raise stplan::InputError. Anything else (another exception, a crash, a sanitizer report, a
+// become a scenario or raise stplan::world::InputError. Anything else (another exception, a crash, a sanitizer report, a
 // hang or a slow input, an allocation beyond the fuzzer's limit, a track whose motion is not finite) is a defect.
 #include <cstddef>
 #include <cstdint>
@@ -8,7 +8,7 @@
 #include "CheckTracks.h"
 #include "FuzzInput.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         const auto scenario = stplan::scenarios::ScenarioCatalog("/nonexistent").load(input.write(data, size));
         stplan::fuzz::checkTracks(scenario.world.groundTruth());
     }
-    catch (const stplan::InputError &)
+    catch (const stplan::world::InputError &)
     {
     }
     return 0;

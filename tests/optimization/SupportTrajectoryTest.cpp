@@ -7,11 +7,12 @@
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
 using stplan::optimization::SupportTrajectory;
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace og = ompl::geometric;
 
 namespace
@@ -33,7 +34,7 @@ og::PathGeometric cornerPath(const ext::StateTimeSetup &setup)
 
 TEST(SupportTrajectory, ResamplesAtTheTimeStepAndEndsWhereTheInputEnds)
 {
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     const og::PathGeometric path = cornerPath(setup);
     const SupportTrajectory support = SupportTrajectory::fromPath(path, 0.1, 3);
     // 2.53 s: 24 intervals of 0.1 s and a last one of 0.13 s, then three slack states.
@@ -51,7 +52,7 @@ TEST(SupportTrajectory, ResamplesAtTheTimeStepAndEndsWhereTheInputEnds)
 
 TEST(SupportTrajectory, AtMostItsCapOfStatesAreResampled)
 {
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     og::PathGeometric path(setup.getSpaceInformation());
     ompl::base::ScopedState<StateTimeSpace> s(setup.getStateTimeSpace());
     s->set({0.0, 5.0}, {0.0, 0.0}, 0.0);
@@ -60,18 +61,18 @@ TEST(SupportTrajectory, AtMostItsCapOfStatesAreResampled)
     path.append(s.get());
     // 9999 s at 0.1 s: 99991 states, within the cap.
     EXPECT_EQ(SupportTrajectory::fromPath(path, 0.1, 0).size(), 99991u);
-    EXPECT_THROW(SupportTrajectory::fromPath(path, 0.1, 100), stplan::Exception);
-    EXPECT_THROW(SupportTrajectory::fromPath(path, 0.01, 0), stplan::Exception);
+    EXPECT_THROW(SupportTrajectory::fromPath(path, 0.1, 100), stplan::world::Exception);
+    EXPECT_THROW(SupportTrajectory::fromPath(path, 0.01, 0), stplan::world::Exception);
     s->set({10.0, 5.0}, {0.0, 0.0}, std::numeric_limits<double>::infinity());
     og::PathGeometric endless(setup.getSpaceInformation());
     endless.append(path.getState(0));
     endless.append(s.get());
-    EXPECT_THROW(SupportTrajectory::fromPath(endless, 0.1, 0), stplan::Exception);
+    EXPECT_THROW(SupportTrajectory::fromPath(endless, 0.1, 0), stplan::world::Exception);
 }
 
 TEST(SupportTrajectory, ItsPathIsTheInputMotionWhenTheCornersLieOnTheGrid)
 {
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     const og::PathGeometric path = cornerPath(setup);
     const og::PathGeometric resampled = SupportTrajectory::fromPath(path, 0.1, 0).toPath(setup.getSpaceInformation());
     for (double t = 1.0; t <= 3.53; t += 0.01)
@@ -86,7 +87,7 @@ TEST(SupportTrajectory, ItsPathIsTheInputMotionWhenTheCornersLieOnTheGrid)
 TEST(SupportTrajectory, ItsPathCarriesTheSupportVelocitiesWithinTheBounds)
 {
     // What the back end optimized, not the chords: the closed loop's planned_velocity hand-off reads it.
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     SupportTrajectory support = SupportTrajectory::fromPath(cornerPath(setup), 0.1, 0);
     support.velocities()[7] = Eigen::Vector2d(0.8, 0.3);
     support.velocities()[8] = Eigen::Vector2d(2.5, -2.0);
@@ -100,7 +101,7 @@ TEST(SupportTrajectory, ItsPathCarriesTheSupportVelocitiesWithinTheBounds)
 TEST(SupportTrajectory, AnnotatedVelocityInterpolatesTheStatesVelocitiesAndHoldsThemBeyondTheEnds)
 {
     // What a warm start begins from: the velocities the path's states carry, not its chords'.
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     const og::PathGeometric path = cornerPath(setup);  // annotated (1, 0), (0, 1), (0, 1)
     EXPECT_TRUE(SupportTrajectory::annotatedVelocityAt(path, 0.5).isApprox(Eigen::Vector2d(1.0, 0.0)));
     EXPECT_TRUE(SupportTrajectory::annotatedVelocityAt(path, 1.75).isApprox(Eigen::Vector2d(0.5, 0.5)));
@@ -112,7 +113,7 @@ TEST(SupportTrajectory, AnnotatedVelocityInterpolatesTheStatesVelocitiesAndHolds
 
 TEST(PathMetrics, MeanSquaredAccelerationCountsTheCornerAndTheStart)
 {
-    const ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
+    const ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.8, 0.3});
     const og::PathGeometric path = cornerPath(setup);
     // Starting at the path's own velocity: one corner, |(0, 1) - (1, 0)|^2 / 0.1^2 = 200, over 26 steps.
     EXPECT_NEAR(stplan::optimization::meanSquaredAcceleration(path, {1.0, 0.0}, 0.1), 200.0 / 26.0, 1e-9);

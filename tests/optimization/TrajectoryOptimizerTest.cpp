@@ -17,22 +17,23 @@
 #include <vector>
 
 #include "common/SanitizerScale.h"
-#include "stplan/ompl_ext/ConstantVelocityPredictor.h"
 #include "stplan/ompl_ext/StateTimeSetup.h"
 #include "stplan/optimization/PathMetrics.h"
 #include "stplan/optimization/SupportTrajectory.h"
 #include "stplan/optimization/TrajectoryOptimizer.h"
-#include "stplan/planners/OptimizingPlanner.h"
 #include "stplan/planners/PlannerRegistry.h"
-#include "stplan/planners/StraightLinePlanner.h"
+#include "stplan/planners/reference/StraightLinePlanner.h"
+#include "stplan/planners/wrappers/OptimizingPlanner.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
 #include "stplan/scenarios/YamlScenarioReader.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 #include "stplan/spaces/StateTimeSpace.h"
+#include "stplan/world/ConstantVelocityPredictor.h"
 
 using stplan::optimization::TrajectoryOptimizer;
 using stplan::spaces::StateTimeSpace;
 namespace ext = stplan::ext;
+namespace world = stplan::world;
 namespace scenarios = stplan::scenarios;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -101,7 +102,7 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
     const std::string plannerName = inputPlanner(registry);
     const scenarios::ScenarioCatalog catalog(STPLAN_DATA_DIR);
     const TrajectoryOptimizer optimizer;
-    const ext::ConstantVelocityPredictor predictor;
+    const world::ConstantVelocityPredictor predictor;
     const std::vector<std::pair<std::string, int>> scenarios = {{"sim", stplan::test::repetitions(300)},
                                                                 {"students001", stplan::test::repetitions(250)},
                                                                 {"students003", stplan::test::repetitions(250)},
@@ -240,7 +241,7 @@ TEST(TrajectoryOptimizer, TheChainSolverReachesCeressOptimaOnSnapshots)
     const TrajectoryOptimizer chain;
     const TrajectoryOptimizer ceres(ceresOptions);
     ASSERT_EQ(chain.options().solver, TrajectoryOptimizer::Solver::CHAIN);
-    const ext::ConstantVelocityPredictor predictor;
+    const world::ConstantVelocityPredictor predictor;
     std::mt19937_64 engine(99);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int queries = 0;
@@ -346,10 +347,10 @@ TEST(TrajectoryOptimizer, EpsilonIsAtMostTenMetres)
     options.epsilon = std::numeric_limits<double>::infinity();
     EXPECT_FALSE(options.isValid(&error));
     // The planner's setter throws the same message, naming the option.
-    ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.0, 0.3});
+    ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {10.0, 10.0}), {1.0, 0.3});
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
     const ob::PlannerPtr planner = registry.create("Straight+TESDF", setup.getSpaceInformation());
-    EXPECT_THROW(planner->params().setParam("tesdf_epsilon", "11"), stplan::Exception);
+    EXPECT_THROW(planner->params().setParam("tesdf_epsilon", "11"), stplan::world::Exception);
     EXPECT_TRUE(planner->params().setParam("tesdf_epsilon", "10"));
 }
 
@@ -360,7 +361,7 @@ namespace
 void expectTheInputBackOnAStraightPath(const TrajectoryOptimizer::Options &options, double duration,
                                        const std::string &what)
 {
-    ext::StateTimeSetup setup(ext::WorkspaceBoundary::rectangle({0.0, 0.0}, {200.0, 200.0}), {1.0, 0.3});
+    ext::StateTimeSetup setup(world::WorkspaceBoundary::rectangle({0.0, 0.0}, {200.0, 200.0}), {1.0, 0.3});
     setup.setQuery({10.0, 100.0}, {0.0, 0.0}, 0.0, {190.0, 100.0});
     og::PathGeometric input(setup.getSpaceInformation());
     ob::ScopedState<StateTimeSpace> s(setup.getStateTimeSpace());
@@ -408,7 +409,7 @@ TEST(TrajectoryOptimizer, KeepsItsSafetyMarginFromAStaticPolygon)
     setup.getEnvironment()->setStaticObstacles(scenario.world.staticObstacles());
     const auto &si = setup.getSpaceInformation();
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
-    const ext::StaticObstacles &walls = scenario.world.staticObstacles();
+    const world::StaticObstacles &walls = scenario.world.staticObstacles();
     const double eps = TrajectoryOptimizer::Options().epsilon;
     for (const double speed : {0.0, 1.0})
     {
@@ -446,7 +447,7 @@ TEST(TrajectoryOptimizer, BoundaryClearanceLeavesTheBorderAndComesBackOnlyAtTheG
     const scenarios::Scenario scenario =
         scenarios::YamlScenarioReader().read(STPLAN_TEST_RESOURCES_DIR "/along_the_border.yaml");
     ext::StateTimeSetup setup(scenario.world.boundary(), scenario.limits);
-    setup.setObstacles(ext::ConstantVelocityPredictor().predict(scenario.world.observe(0.0)));
+    setup.setObstacles(world::ConstantVelocityPredictor().predict(scenario.world.observe(0.0)));
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
     const double clearance = TrajectoryOptimizer::Options().boundaryClearance;
     ASSERT_GT(clearance, 0.1);

@@ -19,9 +19,9 @@
 #include "common/InputErrors.h"
 #include "stplan/scenarios/EthUcyReader.h"
 #include "stplan/scenarios/ScenarioCatalog.h"
-#include "stplan/spaces/Exception.h"
+#include "stplan/world/Exception.h"
 
-using stplan::ext::MovingObstacles;
+using stplan::world::MovingObstacles;
 using stplan::scenarios::EthUcyReader;
 using stplan::scenarios::ScenarioCatalog;
 
@@ -109,7 +109,7 @@ std::optional<double> chosenRadius(const std::string &path)
     {
         return ScenarioCatalog("/nonexistent").load(path).world.boundary().radius();
     }
-    catch (const stplan::InputError &e)
+    catch (const stplan::world::InputError &e)
     {
         EXPECT_NE(std::string(e.what()).find("no boundary circle by the sequences' rule"), std::string::npos)
             << e.what();

@@ -58,7 +58,7 @@ public:
     /** \brief The most track samples the settings' worlds and one world per thread may hold at once (about 2.4 GB). */
     static constexpr double MAX_WORLD_SAMPLES = 1e8;
 
-    /** \brief Throws stplan::InputError if settings x planners x trials is more than MAX_TRIALS, if the trials may
+    /** \brief Throws stplan::world::InputError if settings x planners x trials is more than MAX_TRIALS, if the trials may
         run more than MAX_CONTROL_PERIODS control periods in all ("--trials N: ..."), or if the recorded trials may
         make more than MAX_RECORDED_CALLS planning calls or MAX_SCENE_ROWS rows of scenes.csv
         ("--set recorded_trials: ..."). */
@@ -70,7 +70,7 @@ public:
 
     /** \brief Runs the jobs on `threads` threads; results come back in the jobs' order, each tagged with its
         setting's value. A progress line is written to progress (if not null) as trials finish. Throws the first
-        error a trial threw, and stplan::InputError ("--jobs N: ...") before any trial when the settings' worlds and
+        error a trial threw, and stplan::world::InputError ("--jobs N: ...") before any trial when the settings' worlds and
         one per thread would hold more than MAX_WORLD_SAMPLES track samples. */
     std::vector<TrialResult> run(const std::vector<TrialJob> &jobs, int threads, std::ostream *progress) const;
 
@@ -81,7 +81,7 @@ public:
 
     /** \brief Checks that every planner can be created with the settings' planner parameters and that the settings'
         worlds and one per thread (of `threads`, at most one per trial) hold at most MAX_WORLD_SAMPLES track samples
-        (throws stplan::InputError otherwise, "--jobs N: ..." for the latter): call before a long run. */
+        (throws stplan::world::InputError otherwise, "--jobs N: ..." for the latter): call before a long run. */
     void check(int threads = 1) const;
 
 private:

@@ -31,7 +31,7 @@ public:
 
     /** \brief Resamples a state-time path (stplan::spaces::StateTimeSpace states, times increasing) at the nominal
         spacing timeStep (s, positive), plus slackSteps >= 0 held states. A path of one state gives one state.
-        Throws stplan::Exception, before resampling, when that would be more than MAX_STATES states (a path over
+        Throws stplan::world::Exception, before resampling, when that would be more than MAX_STATES states (a path over
         10000 s at 0.1 s, or with a non-finite duration); the optimizer then returns its input. */
     static SupportTrajectory fromPath(const ompl::geometric::PathGeometric &path, double timeStep, int slackSteps);
 
