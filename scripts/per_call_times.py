@@ -6,8 +6,8 @@
 For each planner and scenario in each RUN_DIR's runs_detail.csv, prints the number of planning calls over all
 trials and the mean, median, 99th percentile and maximum of the whole call, of its front end and of its back end
 (ms; the back end is 0 for planners without one), and the trials that reached the goal. runs.csv only keeps each
-trial's mean and 95th percentile; this pools every call of every trial, which is what issue 13's targets (mean and
-p99 per call) are stated in. Compare two binaries in one session, one after the other, on an otherwise idle
+trial's mean and 95th percentile; this pools every call of every trial, which is how the planning-time targets (mean and
+p99 per call) are stated. Compare two binaries in one session, one after the other, on an otherwise idle
 machine: the host's speed can change within minutes.
 """
 import csv

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""ST against the best of VO, DC and ST-FE at every point of a reproduction (issue 12's criteria).
+"""ST against the best of VO, DC and ST-FE at every point of a reproduction (docs/RESULTS.md's criterion).
 
 For each simulation sweep and the sequences of a `scripts/reproduce.sh` output folder: the successes of ST, ST-FE,
 VO, DC and ST-oracle at every point, whether ST is at least the best of VO, DC and ST-FE minus one trial, and ST

@@ -247,7 +247,7 @@ BatchInformation readInformation(const std::string &shard)
     if (information.trials < 1 || information.planners.empty() || information.values.empty())
         throw InputError(name +
                          ": does not say which batch it is (batch.trials, batch.planners, "
-                         "batch.setting.N lines; written by a stplan before issue 11?)");
+                         "batch.setting.N lines; written by an older stplan?)");
     return information;
 }
 

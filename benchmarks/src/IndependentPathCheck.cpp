@@ -1,4 +1,4 @@
-// stplan_path_check: an independent check of every registered planner's output (issue 11).
+// stplan_path_check: an independent check of every registered planner's output.
 //
 // For N random queries on a scenario (a snapshot at a random time, the obstacles observed then and predicted at
 // constant velocity, a random start clear of them, at rest or moving, and a random goal, as the closed loop and

@@ -245,8 +245,8 @@ std::size_t stagingFoldersBeside(const std::filesystem::path &path)
 }
 }  // namespace
 
-// Issue 11, finding 5: runs.csv linked to /dev/full exited 0 with an empty runs.csv and printed "wrote". The files
-// are now written beside the folder and moved in, so the link is replaced by the whole file.
+// The files are written beside the folder and moved in, so an output that is a link (here runs.csv to /dev/full) is
+// replaced by the whole file, never left empty behind a "wrote" and exit 0.
 TEST(BatchFiles, OutputReplacesWhatIsThereWithWholeFiles)
 {
     const auto directory = scratch("devfull");
@@ -262,7 +262,7 @@ TEST(BatchFiles, OutputReplacesWhatIsThereWithWholeFiles)
     EXPECT_EQ(stagingFoldersBeside(directory), 0u);
 }
 
-// Issue 11, finding 5: a blocked summary.csv (a folder of that name) exited 2 but left runs.csv behind.
+// A blocked summary.csv (a folder of that name) is exit 2 and leaves no runs.csv behind either.
 TEST(BatchFiles, BlockedOutputLeavesNothingHalf)
 {
     const auto directory = scratch("blocked");
@@ -275,7 +275,7 @@ TEST(BatchFiles, BlockedOutputLeavesNothingHalf)
     EXPECT_EQ(stagingFoldersBeside(directory), 0u);
 }
 
-// Issue 11, finding 5: an --out that cannot be written was found only after the whole batch had run.
+// An --out that cannot be written is found before the first trial runs, not after the whole batch.
 TEST(BatchFiles, UnwritableOutIsFoundBeforeTheFirstTrial)
 {
     const auto file = scratch("plain_file");
@@ -289,8 +289,8 @@ TEST(BatchFiles, UnwritableOutIsFoundBeforeTheFirstTrial)
     }
 }
 
-// Issue 11, findings 5 and 7: merge named no line of a malformed file and left 5 files; it merged shards of
-// different batches (another seed, another scenario) and exited 0.
+// merge names the file and line of a malformed shard and leaves no partial output; it refuses shards of different
+// batches (another seed, another scenario) instead of merging them with exit 0.
 TEST(BatchFiles, MergeNamesTheLineAndRejectsShardsOfAnotherBatch)
 {
     const auto shard0 = scratch("m_shard0");

@@ -82,7 +82,8 @@ TEST(BenchmarkRunner, DrawsTheSnapshotsOfTheEvalTrials)
     EXPECT_THROW(BenchmarkRunner(sim(), registry, options), stplan::InputError);
 }
 
-// Issue 11, finding 4: a snapshot time of 1e300 was an internal error (exit 1) in the clearance check.
+// A snapshot time outside its range (1e300, a negative one, beyond MAX_SNAPSHOT_TIME) is an input error when the
+// runner is made, not an internal error (exit 1) in the clearance check later.
 TEST(BenchmarkRunner, RejectsSnapshotTimesOutsideTheirRange)
 {
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();
@@ -167,9 +168,10 @@ TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerAren
               "5\n");
 }
 
-// Regression (issue 11): BIT* crashed OMPL's Benchmark (SIGSEGV in 4 of 4 one-second runs on sim) when its progress
-// thread read BIT*'s graph while BIT* pruned it; a finished planner's runs are checkpointed before the next starts.
-TEST(BenchmarkRunner, Issue11FiveOneSecondBITstarRunsCompleteAndFinishedPlannersAreCheckpointed)
+// OMPL's Benchmark reads progress properties from a thread of its own; BIT*'s walk its graph while BIT* prunes it,
+// which crashes a one-second run on sim (SIGSEGV), so they are hidden and five runs complete. A finished planner's
+// runs are checkpointed before the next planner starts.
+TEST(BenchmarkRunner, FiveOneSecondBITstarRunsCompleteAndFinishedPlannersAreCheckpointed)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto registry = stplan::planners::PlannerRegistry::withDefaults();

@@ -235,7 +235,7 @@ TEST(ClosedLoopRunner, PlannedVelocityHandsOffThePlansVelocityAtTheEndOfThePerio
     }
 }
 
-// Issue 12, item 7: crowds_zara02's pocket (tests/resources/zara02_pocket.yaml). Four pedestrians stand round the
+// crowds_zara02's pocket (tests/resources/zara02_pocket.yaml). Four pedestrians stand round the
 // robot, open only away from the goal. To a search under which waiting is free, waiting in place is always as cheap
 // as anything at the horizon, so it waits until the trial times out; a cost per second (time_weight) prices the
 // wait, and backing out and going round becomes the cheaper way.

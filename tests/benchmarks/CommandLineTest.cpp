@@ -114,10 +114,10 @@ TEST(CommandLine, BadInputExitsWithCodeTwoAndOneLine)
     }
 }
 
-// Issue 11, findings 3, 4, 6 and 8: a number out of its documented range is exit 2 and one line naming the option,
-// found before any trial runs; nothing is cut to fit (4294967297 trials were 1 trial, 2147483648 an internal
-// error), and nothing overflows later (max_time 5e8 hung in scenes.csv, time_limit 9e9 stopped every planning call
-// at once, control_period 1e-300 and bench --at 1e300 were internal errors).
+// A number out of its documented range is exit 2 and one line naming the option, found before any trial runs.
+// Nothing is cut to fit (4294967297 trials would wrap to 1 trial, and 2147483648 to an internal error), and nothing that
+// is accepted overflows later (max_time 5e8 would hang in scenes.csv, time_limit 9e9 would stop every planning call
+// at once, control_period 1e-300 and bench --at 1e300 would be internal errors).
 TEST(CommandLine, NumbersOutsideTheirRangeExitTwoNamingTheOption)
 {
     const std::string out = scratch("range").string();
@@ -189,8 +189,8 @@ TEST(CommandLine, NumbersOutsideTheirRangeExitTwoNamingTheOption)
     EXPECT_EQ(edge.code, 0) << edge.errors;
 }
 
-// Issue 11, finding 4: a failed bench leaves no log (a 0-byte one was left), and a log that cannot be written (here
-// FILE.log.tmp is /dev/full) is exit 2, not "wrote".
+// A failed bench leaves no log (not even a 0-byte one), and a log that cannot be written (here FILE.log.tmp is
+// /dev/full) is exit 2, not "wrote".
 TEST(CommandLine, BenchLogIsWrittenWholeOrNotAtAll)
 {
     const auto log = scratch("full.log");

@@ -245,7 +245,7 @@ TEST(EvalOptionTable, BatchInfoRecordsEverySettingAndMergeKeepsIt)
               "oracle=true\nrealtime=false\nsafety_margin=0\nplanned_velocity=false\nrecorded_trials=3\nceiling="
               "false\nplanner.time_"
               "horizon=3\n"
-              // The batch's identity, which merge compares across shards (issue 11).
+              // The batch's identity, which merge compares across shards.
               "batch.seed=5\nbatch.trials=2\nbatch.planners=VO\nbatch.setting.0.value=\n"
               "batch.setting.0.scenario=students003\nbatch.setting.0.description=students003, 0.4 s per annotation, "
               "boundary circle centre (7.73, 7.05) radius 7.1 m\n");

@@ -110,7 +110,8 @@ TEST(ObstacleTrack, RejectsBadSamples)
     EXPECT_THROW(ObstacleTrack(2, -1.0), stplan::Exception);
 }
 
-/** Issue 11: a step whose difference of positions or velocity overflows made every later use of the track NaN. */
+/** A step whose difference of positions or velocity overflows is refused: kept, it would make every later use of
+    the track NaN. */
 TEST(ObstacleTrack, RejectsStepsWhoseMotionOverflows)
 {
     ObstacleTrack wide(1, 0.3);

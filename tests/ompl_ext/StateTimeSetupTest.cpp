@@ -100,10 +100,10 @@ TEST(StateTimeSetup, LeavesPlannersThatCheckTheirOwnPathsAndTheOptOutAlone)
     EXPECT_EQ(unguarded->getPlanner(), rrt);
 }
 
-// Regression (issue 11, finding 11): BKPIECE1 and BiEST in a plain StateTimeSetup reported solutions that run back
-// in time (they check their goal trees away from the goal, the opposite of the path's direction). The same queries
-// without the guard show that OMPL's planners still do.
-TEST(StateTimeSetup, Issue11OmplPlannersReturnNoPathBackInTime)
+// BKPIECE1 and BiEST check their goal trees away from the goal, the opposite of the path's direction, so without a
+// guard they report solutions that run back in time; StateTimeSetup's guard returns none. The same queries without
+// the guard show that OMPL's planners still produce them.
+TEST(StateTimeSetup, OmplPlannersReturnNoPathBackInTime)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     const auto planners = {"BKPIECE1", "BiEST"};

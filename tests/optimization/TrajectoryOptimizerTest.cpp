@@ -202,8 +202,8 @@ TEST(TrajectoryOptimizer, OptimizedPathsAreValidAsOftenAndSmootherOnThousandSnap
     const double medianReduction = median(total.reductions);
     const double fallbackFraction = static_cast<double>(total.fallbacks) / total.inputs;
     EXPECT_GT(medianReduction, 0.0);
-    // The optimizer's own result, before the fallback to the input (issue 12): measured 985 of 1000 valid and 15
-    // fallbacks (1.5 %) at the defaults; the bounds leave room for a tenth of the queries under the sanitizers.
+    // The optimizer's own result, before the fallback to the input: at least 95 % valid and at most 5 % fallbacks
+    // (docs/RESULTS.md has the measured rate), which leaves room for a tenth of the queries under the sanitizers.
     EXPECT_GE(total.optimizedValid, 0.95 * total.inputs);
     EXPECT_LE(fallbackFraction, 0.05);
     RecordProperty("input_planner", plannerName);

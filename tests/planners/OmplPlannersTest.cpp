@@ -216,9 +216,10 @@ TEST(ValidatedPlanner, FallsBackToTheBestValidBranchOfTheExploration)
     EXPECT_TRUE(si->checkMotion(path->getState(0), path->getState(1)));
 }
 
-// Regression (issue 5): with the goal region's unbounded sample count BIT* never left its setup, and with an exact
-// heuristic it pruned its own solution and crashed, then never returned from its informed sampler.
-TEST(OmplPlanners, Issue5BITstarReturnsAfterFindingTheDirectPath)
+// BIT* as registered finds the direct path and returns within its time limit: with the goal region's unbounded
+// sample count it would never leave its setup, and with an exact heuristic it would prune its own solution and then
+// never return from its informed sampler.
+TEST(OmplPlanners, BITstarReturnsAfterFindingTheDirectPath)
 {
     auto setup = makeSetup();
     const auto planner = PlannerRegistry::withDefaults().create("BITstar", setup->getSpaceInformation());
@@ -229,9 +230,9 @@ TEST(OmplPlanners, Issue5BITstarReturnsAfterFindingTheDirectPath)
     EXPECT_TRUE(everySegmentValid(*setup, *path));
 }
 
-// Regression (issue 11): OMPL's Benchmark reads progress properties from a thread of its own; BIT*'s vertex and
-// sample counts walk containers that BIT* rebuilds while it prunes, and `stplan bench` crashed on them.
-TEST(OmplPlanners, Issue11BITstarHidesTheProgressPropertiesThatRaceWithPruning)
+// OMPL's Benchmark reads progress properties from a thread of its own; BIT*'s vertex and sample counts walk
+// containers that BIT* rebuilds while it prunes, so `stplan bench` would crash on them: they are hidden.
+TEST(OmplPlanners, BITstarHidesTheProgressPropertiesThatRaceWithPruning)
 {
     auto setup = makeSetup();
     const auto planner = PlannerRegistry::withDefaults().create("BITstar", setup->getSpaceInformation());
@@ -245,9 +246,9 @@ TEST(OmplPlanners, Issue11BITstarHidesTheProgressPropertiesThatRaceWithPruning)
     EXPECT_THROW(rrt.hideProgressProperties({"no such property INTEGER"}), stplan::Exception);
 }
 
-// Regression (issue 5): OMPL 1.5.2's FMT dereferenced a missing (or stale, after clear()) goal state when no valid
-// goal state could be sampled.
-TEST(OmplPlanners, Issue5FMTSurvivesAGoalItCannotSample)
+// OMPL 1.5.2's FMT dereferences a missing (or stale, after clear()) goal state when no valid goal state can be
+// sampled; the registered FMT returns without an exact solution instead, after a clear() as in the closed loop.
+TEST(OmplPlanners, FMTSurvivesAGoalItCannotSample)
 {
     const ObstacleTrack parked = movingDisc(1, {4.0, 5.0}, {0.0, 0.0});
     auto setup = makeSetup();

@@ -314,7 +314,7 @@ double firstSegmentProgress(const og::PathGeometric &path, const Eigen::Vector2d
 }
 }  // namespace
 
-// Issue 12: the paper's placement score adds a unitless cosine to the metres moved in any direction, so from the
+// The paper's placement score adds a unitless cosine to the metres moved in any direction, so from the
 // start the diagonal (sqrt(2) vMax) beats the straight motion towards the goal; the progress score ranks motions by
 // the distance to the goal they gain.
 TEST(StateTimeAStar, ProgressPlacementLeavesTheStartEdgeTowardsTheGoal)
@@ -335,7 +335,7 @@ TEST(StateTimeAStar, ProgressPlacementLeavesTheStartEdgeTowardsTheGoal)
     EXPECT_THROW(progress->getPlanner()->as<StateTimeAStar>()->setPlacementScore("cosine"), stplan::Exception);
 }
 
-// Issue 12: more than one speed per heading. With speeds = 2 the half-speed primitives are there and every segment
+// More than one speed per heading. With speeds = 2 the half-speed primitives are there and every segment
 // stays within the per-axis limit.
 TEST(StateTimeAStar, SlowerSpeedsAreOfferedAndStayWithinTheLimit)
 {
@@ -356,8 +356,9 @@ TEST(StateTimeAStar, SlowerSpeedsAreOfferedAndStayWithinTheLimit)
     }
 }
 
-// Issue 12: GoalReached needed a clear straight motion to the goal point itself; with goal_reach = disc, a point of
-// the disc of half the tolerance around it is enough, so a goal point a parked obstacle grazes is still reached.
+// With goal_reach = point, GoalReached needs a clear straight motion to the goal point itself; with goal_reach =
+// disc, a point of the disc of half the tolerance around it is enough, so a goal point a parked obstacle grazes is
+// still reached.
 TEST(StateTimeAStar, GoalDiscIsReachedWhereTheGoalPointIsBlocked)
 {
     const MovingObstacles obstacles({movingDisc(1, {9.2, 5.0}, {0.0, 0.0})});  // 0.2 m from the goal: inside it
@@ -374,7 +375,7 @@ TEST(StateTimeAStar, GoalDiscIsReachedWhereTheGoalPointIsBlocked)
     EXPECT_TRUE(disc->getProblemDefinition()->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
 }
 
-// Issue 12: under NaviCost a wait costs nothing, so with the progress score a search whose way a parked obstacle
+// Under NaviCost a wait costs nothing, so with the progress score a search whose way a parked obstacle
 // blocks drives up to it and fills the slices with free waits there until the horizon ends it with a partial path.
 // A cost per second (time_weight) makes idling cost what it costs the robot, and the detour is found (under A*,
 // heuristic_weight 1: a weighted search may leave the pocket greedily even without it).
@@ -408,9 +409,9 @@ double yAtX(const og::PathGeometric &path, double x)
 }
 }  // namespace
 
-// Issue 12: navi_gate compares a gate's centre-to-centre width with d0 = 2 C_s, which every passable gate exceeds,
-// and the search ends at the first node with a clear line to the goal, whose last motion pays no gate at all: the
-// front end had no preference for clearance. navi_clearance charges every motion, the last one included, by its
+// navi_gate compares a gate's centre-to-centre width with d0 = 2 C_s, which every passable gate exceeds, and the
+// search ends at the first node with a clear line to the goal, whose last motion pays no gate at all: under it the
+// front end has no preference for clearance. navi_clearance charges every motion, the last one included, by its
 // exact least clearance, and ends when a complete path is the cheapest entry in OPEN.
 TEST(StateTimeAStar, ClearanceCostPrefersTheWiderOfTwoPassableGates)
 {
@@ -455,7 +456,7 @@ TEST(StateTimeAStar, ClearanceCostPrefersTheWiderOfTwoPassableGates)
     }
 }
 
-// Issue 13: a weighted heuristic (f = g + w h) makes the search greedier: on students003 snapshots the searches
+// A weighted heuristic (f = g + w h) makes the search greedier: on students003 snapshots the searches
 // with w = 2 create fewer nodes than A*'s, every path they return is valid, and they still reach the goal.
 TEST(StateTimeAStar, HeuristicWeightSearchesLessAndStaysValid)
 {

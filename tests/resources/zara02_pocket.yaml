@@ -1,4 +1,4 @@
-# The pocket of crowds_zara02 at 322 s (issue 12, item 7): four pedestrians stand still around the robot, open
+# The pocket of crowds_zara02 at 322 s: four pedestrians stand still around the robot, open
 # only on the side away from the goal, which lies beyond them. A search to which waiting is free waits here until the
 # trial times out (crowds_zara02, seed 2, trial 11 crept 24 s at (6.12, 4.75)); the way out is to back out and go
 # round. Used by tests/benchmarks/ClosedLoopRunnerTest.cpp.

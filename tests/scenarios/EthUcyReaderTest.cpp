@@ -282,8 +282,8 @@ TEST(EthUcyReader, BadOptions)
     EXPECT_THROW(reader().resample({}), InputError);
 }
 
-/** Issue 11: values that hung the resampling (a frame of 3e18 overflowed the cast of ceil(t0 * rate)) or overflowed
-    the interpolation are out of range, with their file and line. */
+/** Values that would hang the resampling (a frame of 3e18 overflows the cast of ceil(t0 * rate)) or overflow the
+    interpolation are out of range, with their file and line. */
 TEST(EthUcyReader, ValuesOutOfRangeNameFileAndLine)
 {
     const std::vector<std::pair<std::string, std::string>> cases = {
@@ -303,7 +303,7 @@ TEST(EthUcyReader, ValuesOutOfRangeNameFileAndLine)
     }
 }
 
-/** Issue 11: a line's time is limited too, not only its frame (a tiny frame step stretches the times). */
+/** A line's time is limited too, not only its frame (a tiny frame step stretches the times). */
 TEST(EthUcyReader, TimesBeyondTheLimitNameTheLine)
 {
     std::vector<EthUcyReader::Annotation> annotations(3);
@@ -317,8 +317,8 @@ TEST(EthUcyReader, TimesBeyondTheLimitNameTheLine)
         << message;
 }
 
-/** Issue 11: a 30-byte file needed 16 million samples (0.93 GB); one input now expands to at most 1 million
-    samples, 10,000 tracks and 64 MiB, and /dev/zero ends. */
+/** One input expands to at most 1 million samples, 10,000 tracks and 64 MiB (unbounded, a 30-byte file would need
+    16 million samples, 0.93 GB), and reading /dev/zero ends. */
 TEST(EthUcyReader, ExpansionIsLimited)
 {
     EXPECT_EQ(errorOf(RESOURCES + "/crash-11-sample-expansion.txt"),
@@ -341,7 +341,7 @@ TEST(EthUcyReader, ExpansionIsLimited)
     std::remove(path.c_str());
 }
 
-/** Issue 11: the limits leave room of at least 10x around every shipped sequence. */
+/** The limits leave room of at least 10x around every shipped sequence. */
 TEST(EthUcyReader, ShippedSequencesAreFarInsideTheLimits)
 {
     for (const char *name :

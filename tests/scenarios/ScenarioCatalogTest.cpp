@@ -137,7 +137,7 @@ TEST(ScenarioCatalog, BadSettingsThrowSettingErrorsNamingTheSetting)
         {sequenceFile, "v_max", "0", "v_max"},
         {yamlFile, "safe_distance", "0", "safe_distance"},
         {yamlFile, "period", "1", "period"},
-        // Issue 11: the ranges of InputLimits.
+        // The ranges of InputLimits.
         {"sim", "v_max", "1e-300", "v_max"},
         {"sim", "speed_max", "1e300", "speed_max"},
         {"students003", "period", "1e-300", "period"},
@@ -373,7 +373,7 @@ TEST(ScenarioCatalog, YamlPathWithOverrides)
     EXPECT_TRUE(startsWith(message, RESOURCES + "/bad_unknown_key.yaml:8: ")) << message;
 }
 
-/** Issue 11: `--scenario /dev/zero` read without end; reading stops at the limit of an input file. */
+/** Reading stops at the limit of an input file, so `--scenario /dev/zero` ends. */
 TEST(ScenarioCatalog, ReadingStopsAtTheFileSizeLimit)
 {
     EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: larger than the limit of 64 MiB for an input file");

@@ -304,7 +304,7 @@ TEST(SimulationGenerator, RejectsBadOptionsNamingTheKey)
         {"duration:", [](SimulationGenerator::Options &o) { o.duration = 1e9; }},
         {"safe_distance:", [](SimulationGenerator::Options &o) { o.safeDistance = 0.0; }},
         {"v_max:", [](SimulationGenerator::Options &o) { o.vMax = -1.8; }},
-        // Issue 11: the ranges of InputLimits.
+        // The ranges of InputLimits.
         {"speed_max: must be at most 10000", [](SimulationGenerator::Options &o) { o.speedMax = 1e5; }},
         {"size: must be at most 1e+06", [](SimulationGenerator::Options &o) { o.size = 1e7; }},
         {"safe_distance: must be between", [](SimulationGenerator::Options &o) { o.safeDistance = 1e-300; }},

@@ -197,7 +197,7 @@ TEST(YamlScenarioReader, RefusesDeepNestingWithItsOwnMessage)
     EXPECT_NE(atLimit.find("bad_nesting_at_limit.yaml:2: boundary"), std::string::npos) << atLimit;
 }
 
-/** Issue 11: values whose products overflowed later ("internal error") are out of range, with their line. */
+/** Values whose products would overflow later ("internal error") are out of range, with their line. */
 TEST(YamlScenarioReader, ValuesOutOfRangeNameFileAndLine)
 {
     const std::vector<std::tuple<std::string, int, std::string>> cases = {
@@ -215,7 +215,7 @@ TEST(YamlScenarioReader, ValuesOutOfRangeNameFileAndLine)
     EXPECT_EQ(stplan::test::settingOf([&] { YamlScenarioReader{huge}; }), "safe_distance");
 }
 
-/** Issue 11: the values at the ends of every range are accepted. */
+/** The values at the ends of every range are accepted. */
 TEST(YamlScenarioReader, ValuesAtTheEndsOfTheirRangesAreAccepted)
 {
     const std::string path = ::testing::TempDir() + "yaml_range_ends.yaml";
@@ -233,7 +233,7 @@ TEST(YamlScenarioReader, ValuesAtTheEndsOfTheirRangesAreAccepted)
     std::remove(path.c_str());
 }
 
-/** Issue 11: one input may not expand without bound: obstacles and polygon vertices are counted. */
+/** One input may not expand without bound: obstacles and polygon vertices are counted. */
 TEST(YamlScenarioReader, CountsAreLimited)
 {
     const std::string path = ::testing::TempDir() + "yaml_counts.yaml";
