@@ -113,3 +113,6 @@ set_tests_properties(SweepParallel PROPERTIES TIMEOUT 300)
 # reproduction's scripts).
 add_test(NAME FailureTaxonomy COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/failure_taxonomy_test.py)
 set_tests_properties(FailureTaxonomy PROPERTIES TIMEOUT 120)
+
+# docs/EXTENDING.md's C++ sketches, extracted from the guide and compiled against the real headers and libraries.
+add_subdirectory(docs)
