@@ -29,10 +29,9 @@ public:
         std::vector<double> resolutions{0.05, 0.025};
         /** Spacing of the departure times tried after a blocked one, s. */
         double departureStep{0.05};
-        /** Wall-clock budget of each lattice's search, s; a search cut short finds nothing. Far more than the searches
-            measured in a Release build take (students003's seed-1 trials 20 and 22: 1.8 and 3.5 s, on a busy
-            machine; all 100 of its trials with the Straight planner's closed loop: 28 s on two threads), so that
-            the answer does not depend on the machine's speed. */
+        /** Wall-clock budget of each lattice's search, s; a search cut short finds nothing. Chosen far above what
+            the searches take (docs/RESULTS.md, "How long a ceiling search takes"), so that the answer does not
+            depend on the machine's speed. */
         double timeLimit{120.0};
     };
 

@@ -60,7 +60,9 @@ public:
         /** AnalyticTimedEsdf: exact, per disc and polygon (the default). */
         ANALYTIC,
         /** GridTimedEsdf: per-slice distance transforms, for arbitrary maps, over the initial guess's bounding box
-            padded by 2 m plus eps (within the workspace's box). About 6 times slower than ANALYTIC on students003. */
+            padded by 2 m plus eps (within the workspace's box), rebuilt for every solve; its cost grows with that box's
+            area, ANALYTIC's with the number of obstacles (measured times: docs/RESULTS.md, "The back end in
+            numbers"). */
         GRID
     };
 
@@ -69,7 +71,7 @@ public:
     {
         /** stplan's minimizer for the chain of support states: Ceres's trust-region steps, bounds, line search and
             tolerances, on the block-tridiagonal normal equations solved by a block Cholesky factorisation in O(n)
-            (the default: about half of a back-end call was Ceres's generic sparse bookkeeping). */
+            (the default: it does without Ceres's generic sparse bookkeeping, which a chain does not need). */
         CHAIN,
         /** ceres::Solve with SPARSE_NORMAL_CHOLESKY on the linearSolver library: the reference. */
         CERES
@@ -88,7 +90,7 @@ public:
     };
 
     /** \brief Settings; checked by isValid(). The defaults are tuned on the simulation and the ETH/UCY sequences
-        (see the README's back-end section for the measurements behind them). */
+        (docs/RESULTS.md, "The back end in numbers", has the measurements behind them). */
     struct Options
     {
         /** Nominal spacing of the support states, s, in [0.01, 1]. Finer spacing follows the obstacles more closely,
@@ -96,9 +98,8 @@ public:
         double timeStep{0.1};
         /** Power-spectral density of the GP prior, Qc = qc I, m^2/s^3, positive. Smaller values make
             acceleration dearer: smoother paths that yield less to the obstacle terms, but also a robot that turns
-            away from a surprise more slowly (xi_0 carries its current velocity). In the closed loop (300 trials of
-            sim, 100 of students003) qc = 1 gave the smoothest motion and qc = 3 the best success at the same time
-            cost as ST-FE alone; see the README's back-end section. */
+            away from a surprise more slowly (xi_0 carries its current velocity). The default, 3, was chosen for
+            success in the closed loop and 1 for smoothness (docs/RESULTS.md, "The back end in numbers"). */
         double qc{3.0};
         /** Safety margin eps beyond each obstacle's safe distance, m, >= 0. Larger margins keep more clearance
             but can push the path off a narrow gap that the front end found. */
@@ -140,8 +141,9 @@ public:
         double sigmaVelocity{0.003};
         /** Whether the per-axis limit on each v_i is a hard box bound (Ceres parameter bounds; the limit the paper
             states is exactly a box) instead of a VelocityLimitFactor hinge. The motion between states keeps its
-            SegmentSpeedFactor hinge either way. On 1000 ST-FE paths bounds cut the fallbacks from about 6 % to
-            about 1.3 % and double the smoothing, at about 1.5 times the time per iteration. */
+            SegmentSpeedFactor hinge either way. With bounds every iterate is within the limit, which a hinge only
+            approaches, at the cost of a projected line search in each iteration (measured: docs/RESULTS.md, "The
+            back end in numbers"). */
         bool boundVelocities{true};
         /** Standard deviation of the soft end hold for partial solutions, m, positive. Larger values let the end
             drift further from the front end's end point. */

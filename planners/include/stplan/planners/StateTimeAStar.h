@@ -121,8 +121,8 @@ public:
     std::string getGoalReach() const;
 
     /** \brief w in f = g + w h, in [1, 5] (heuristic_weight): 1 is A*; above 1 the search is weighted A*,
-        greedier towards the goal, and its path costs at most w times the cheapest. The default, 1.5, expands about
-        a third as many nodes where the goal is blocked, at the same success (docs/DESIGN.md 4.5). */
+        greedier towards the goal, and its path costs at most w times the cheapest. The default is 1.5 (why:
+        docs/DESIGN.md 4.5). */
     void setHeuristicWeight(double weight);
     double getHeuristicWeight() const { return heuristicWeight_; }
 
