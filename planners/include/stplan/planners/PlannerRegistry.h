@@ -13,7 +13,7 @@ namespace stplan::planners
 /** \brief The one place where planner names map to allocators. Every planner stplan can run, its own and OMPL's,
     is created here by name, so the command-line tool, the closed-loop runner and the OMPL benchmark runner all
     accept the same names. A registry is a value, not a global: build it with withDefaults() and add your own
-    planner with add() (see the README, "Adding a planner"). */
+    planner with add() (see the README, "Extending stplan", and docs/EXTENDING.md). */
 class PlannerRegistry
 {
 public:
