@@ -37,16 +37,7 @@ set(STPLAN_SKETCH_EXPECTED ${STPLAN_SKETCH_SOURCES} ${STPLAN_SKETCH_FRAGMENTS} $
 
 stplan_extract_sketches(${STPLAN_EXTENDING_DOC} ${STPLAN_SKETCH_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/preludes
                         stplan_sketch_names)
-foreach(name IN LISTS STPLAN_SKETCH_EXPECTED)
-    if(NOT name IN_LIST stplan_sketch_names)
-        message(FATAL_ERROR "docs/EXTENDING.md: the sketch ${name} is missing (its <!-- compiled: ${name} --> block)")
-    endif()
-endforeach()
-foreach(name IN LISTS stplan_sketch_names)
-    if(NOT name IN_LIST STPLAN_SKETCH_EXPECTED)
-        message(FATAL_ERROR "docs/EXTENDING.md: ${name} is marked but not built: add it to ${CMAKE_CURRENT_LIST_FILE}")
-    endif()
-endforeach()
+stplan_check_sketches(${STPLAN_EXTENDING_DOC} "${stplan_sketch_names}" "${STPLAN_SKETCH_EXPECTED}")
 
 list(TRANSFORM STPLAN_SKETCH_SOURCES PREPEND ${STPLAN_SKETCH_DIR}/)
 list(TRANSFORM STPLAN_SKETCH_FRAGMENTS PREPEND ${STPLAN_SKETCH_DIR}/)
