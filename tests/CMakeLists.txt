@@ -139,3 +139,6 @@ set_tests_properties(FailureTaxonomy PROPERTIES TIMEOUT 120)
 # GIF options.
 add_test(NAME ScriptBounds COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/script_bounds_test.py)
 set_tests_properties(ScriptBounds PROPERTIES TIMEOUT 120)
+
+# docs/EXTENDING.md's C++ sketches, extracted from the guide and compiled against the real headers and libraries.
+add_subdirectory(docs)
