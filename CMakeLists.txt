@@ -80,6 +80,8 @@ option(STPLAN_BUILD_PYTHON "Build the Python module stplan (python/, pybind11)" 
 add_feature_info(python STPLAN_BUILD_PYTHON "Python module stplan (pybind11)")
 if(STPLAN_BUILD_PYTHON)
     add_subdirectory(python)
+    message(STATUS "stplan: the Python module is built for ${Python3_EXECUTABLE}: run it and scripts/ with that "
+                   "interpreter")
 endif()
 
 # ---- install and export ----

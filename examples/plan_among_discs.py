@@ -1,6 +1,6 @@
 """Plans with ST among a few moving discs built from numpy arrays and draws it: the discs' safe-distance circles
 and the robot at five times (coloured by time, as the path), start and goal. Writes plan_among_discs.png (or the
-path given). Run with the module on the path: PYTHONPATH=build/python python3 examples/plan_among_discs.py"""
+path given). Run with the module on the path: PYTHONPATH=build/python /usr/bin/python3 examples/plan_among_discs.py"""
 import sys
 
 import matplotlib

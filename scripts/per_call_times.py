@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Per-call planning times of `stplan eval` / `stplan sweep` runs.
 
-    python3 scripts/per_call_times.py RUN_DIR [RUN_DIR ...]
+    /usr/bin/python3 scripts/per_call_times.py RUN_DIR [RUN_DIR ...]
 
 For each planner and scenario in each RUN_DIR's runs_detail.csv, prints the number of planning calls over all
 trials and the mean, median, 99th percentile and maximum of the whole call, of its front end and of its back end
