@@ -41,7 +41,7 @@ HARNESSES=(EthUcyReader:eth_ucy YamlScenarioReader:yaml Merge:merge)
 targets=()
 for h in "${HARNESSES[@]}"; do
     name=${h%%:*}
-    [ -z "$ONLY" ] || [[ ",$ONLY," == *",$name,"* ]] && targets+=("${name}Fuzzer")
+    if [ -z "$ONLY" ] || [[ ",$ONLY," == *",$name,"* ]]; then targets+=("${name}Fuzzer"); fi
 done
 for name in ${ONLY//,/ }; do
     case "$name" in EthUcyReader|YamlScenarioReader|Merge) ;; *) targets=() ;; esac
@@ -69,7 +69,7 @@ export -f run_one
 export BUILD_DIR MINUTES TIMEOUT
 for h in "${HARNESSES[@]}"; do
     name=${h%%:*}
-    [ -z "$ONLY" ] || [[ ",$ONLY," == *",$name,"* ]] && echo "$name ${h##*:}"
+    if [ -z "$ONLY" ] || [[ ",$ONLY," == *",$name,"* ]]; then echo "$name ${h##*:}"; fi
 done | xargs -P "$JOBS" -L 1 bash -c 'run_one "$0" "$1"'
 
 if [ -n "$(find "$BUILD_DIR/artifacts" -type f 2>/dev/null)" ]; then
