@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "SearchTreeData.h"
@@ -57,12 +58,10 @@ bool reachable(const Eigen::Vector2d &p0, double t0, const Eigen::Vector2d &p1, 
     // on a motion at full speed can still reach that motion's end.
     return t1 > t0 && chebyshev(p0, p1) <= vMax * (t1 - t0) * (1.0 + 1e-10);
 }
-}  // namespace
 
-/** One solve's trees and best solution, kept for getPlannerData. */
-struct SpaceTimeRRTstar::Search
+/** One solve's trees and best solution. */
+struct SearchTrees
 {
-    ompl::base::SpaceInformationPtr si;
     /** trees[0] grows forward from the start, trees[1] backward from the goal states. */
     std::vector<Vertex> trees[2];
     /** The best solution's (position, time) sequence, start first, and its arrival time (+inf without one). */
@@ -74,6 +73,13 @@ struct SpaceTimeRRTstar::Search
     double firstSolutionSeconds{INF};
     /** The first solution's arrival time, s after the start (+inf without one). */
     double firstArrival{INF};
+};
+}  // namespace
+
+/** One solve's trees and best solution, kept for getPlannerData, with the states getPlannerData shows them in. */
+struct SpaceTimeRRTstar::Search : SearchTrees
+{
+    ompl::base::SpaceInformationPtr si;
     mutable std::vector<ompl::base::State *> states;
 
     ~Search()
@@ -166,45 +172,77 @@ void SpaceTimeRRTstar::clear()
     search_.reset();
 }
 
-ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
+namespace
 {
-    const PlanningQuery query =
-        PlanningQuery::read(*this, pis_, {ompl::base::PlannerStatus::UNKNOWN, /*fromFirstStart=*/true});
-    if (query.status != ompl::base::PlannerStatus::UNKNOWN)
-        return query.status;
-    const auto *start = query.start->as<StateTimeSpace::StateType>();
-    const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
-    const Eigen::Vector2d goal = query.goal->getGoalPosition();
-    const Eigen::Vector2d origin = start->position();
-    const double t0 = start->time();
-    const double shortest = chebyshev(origin, goal) / vMax;
+/** One solve's search, step by step: the query's geometry, the sampling bounds, and the loop's counters, over the
+    Search's trees. The steps keep the original order of random draws and validity checks. */
+struct RrtSolve
+{
+    ompl::RNG &rng;
+    SearchTrees &search;
+    const std::string &name;
+    const double range;
+    const long batchSize;
+    const double timeBoundFactor;
+    const double vMax;
+    const Eigen::Vector2d goal;
+    const Eigen::Vector2d origin;
+    const double t0;
+    const double shortest;
+    const std::chrono::steady_clock::time_point began;
+    std::vector<Vertex> &forward;
+    std::vector<Vertex> &backward;
+    Eigen::Vector2d lower;
+    Eigen::Vector2d upper;
+    detail::StraightMotionCheck check;
+    /** The time bound, and whether the goal tree has a live vertex (set when a goal state is added, recounted after
+        pruning). */
+    double bound{0.0};
+    bool goalTreeLive{false};
+    long samples{0};
+    long batchEnd{0};
+    int grow{0};  // the tree that grows towards the sample: alternates
 
-    const auto began = std::chrono::steady_clock::now();
-    search_ = std::make_unique<Search>();
-    Search &search = *search_;
-    search.si = si_;
-    search.startTime = t0;
-    auto &forward = search.trees[0];
-    auto &backward = search.trees[1];
-    forward.push_back({origin, t0, -1, INF, true});
+    RrtSolve(const ompl::base::SpaceInformationPtr &si_, ompl::RNG &rng_, SearchTrees &search_,
+             const std::string &name_, double range_, long batchSize_, double timeBoundFactor_, double vMax_,
+             const Eigen::Vector2d &goal_, const Eigen::Vector2d &origin_, double t0_, double shortest_,
+             std::chrono::steady_clock::time_point began_)
+        : rng(rng_),
+          search(search_),
+          name(name_),
+          range(range_),
+          batchSize(batchSize_),
+          timeBoundFactor(timeBoundFactor_),
+          vMax(vMax_),
+          goal(goal_),
+          origin(origin_),
+          t0(t0_),
+          shortest(shortest_),
+          began(began_),
+          forward(search_.trees[0]),
+          backward(search_.trees[1]),
+          check(si_)
+    {
+    }
 
-    // Bounds of the position samples: the workspace's box (the validity checker rejects what lies outside).
-    const auto *space = si_->getStateSpace()->as<StateTimeSpace>();
-    const auto &positionBounds = space->getPositionSpace()->getBounds();
-    const Eigen::Vector2d lower(positionBounds.low[0], positionBounds.low[1]);
-    const Eigen::Vector2d upper(positionBounds.high[0], positionBounds.high[1]);
+    bool stateValid(const Eigen::Vector2d &p, double t) { return check.state(p, t); }
+    /** The motion in time order, whichever tree it is added to. */
+    bool motionValid(const Eigen::Vector2d &p0, double ta, const Eigen::Vector2d &p1, double tb)
+    {
+        return check.motion(p0, ta, p1, tb);
+    }
+    double distance(const Vertex &v, const Eigen::Vector2d &p, double t) const
+    {
+        return (v.position - p).norm() + vMax * std::abs(v.time - t);
+    }
+    /** Whether vertex v of tree k can be joined to (p, t) in that tree's direction of time. */
+    bool joinable(int k, const Vertex &v, const Eigen::Vector2d &p, double t) const
+    {
+        return k == 0 ? reachable(v.position, v.time, p, t, vMax) : reachable(p, t, v.position, v.time, vMax);
+    }
 
-    detail::StraightMotionCheck check(si_);
-    const auto stateValid = [&](const Eigen::Vector2d &p, double t) { return check.state(p, t); };
-    // The motion in time order, whichever tree it is added to.
-    const auto motionValid = [&](const Eigen::Vector2d &p0, double ta, const Eigen::Vector2d &p1, double tb)
-    { return check.motion(p0, ta, p1, tb); };
-    const auto distance = [&](const Vertex &v, const Eigen::Vector2d &p, double t)
-    { return (v.position - p).norm() + vMax * std::abs(v.time - t); };
-    // Whether vertex v of tree k can be joined to (p, t) in that tree's direction of time.
-    const auto joinable = [&](int k, const Vertex &v, const Eigen::Vector2d &p, double t)
-    { return k == 0 ? reachable(v.position, v.time, p, t, vMax) : reachable(p, t, v.position, v.time, vMax); };
-    const auto nearest = [&](int k, const Eigen::Vector2d &p, double t)
+    /** The live vertex of tree k nearest (p, t) that can be joined to it, or -1. */
+    int nearest(int k, const Eigen::Vector2d &p, double t) const
     {
         int best = -1;
         double bestDistance = INF;
@@ -220,10 +258,11 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
                 }
             }
         return best;
-    };
-    // Extends tree k from its nearest joinable vertex towards (p, t) by at most range_; returns the new vertex or
-    // -1. `reached` says whether the new vertex is (p, t) itself.
-    const auto extend = [&](int k, const Eigen::Vector2d &p, double t, bool *reached)
+    }
+
+    /** Extends tree k from its nearest joinable vertex towards (p, t) by at most range; returns the new vertex or
+        -1. `reached` says whether the new vertex is (p, t) itself. */
+    int extend(int k, const Eigen::Vector2d &p, double t, bool *reached)
     {
         *reached = false;
         const int n = nearest(k, p, t);
@@ -233,9 +272,9 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
         const double d = distance(near, p, t);
         Eigen::Vector2d q = p;
         double tq = t;
-        if (d > range_)
+        if (d > range)
         {
-            const double f = range_ / d;
+            const double f = range / d;
             q = near.position + f * (p - near.position);
             tq = near.time + f * (t - near.time);
         }
@@ -250,17 +289,15 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
         }
         search.trees[k].push_back({q, tq, n, near.arrival, true});
         return static_cast<int>(search.trees[k].size()) - 1;
-    };
+    }
 
-    // The time bound, and the goal states that start the goal tree.
-    double bound = t0 + std::max(initialTimeBoundFactor_ * shortest, 1e-3);
-    // Whether the goal tree has a live vertex (set when a goal state is added, recounted after pruning).
-    bool goalTreeLive = false;
-    const auto addGoalStates = [&](double low, double high)
+    /** Up to four draws of a goal time in [low, high); the first valid one before the best arrival starts a goal
+        state in the goal tree. */
+    void addGoalStates(double low, double high)
     {
         for (int attempt = 0; attempt < 4; ++attempt)
         {
-            const double t = rng_.uniformReal(low, high);
+            const double t = rng.uniformReal(low, high);
             if (t > t0 + shortest && stateValid(goal, t) && t < search.bestArrival)
             {
                 backward.push_back({goal, t, -1, t, true});
@@ -268,11 +305,11 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
                 return;
             }
         }
-    };
-    addGoalStates(t0 + shortest, bound);
+    }
 
-    // A new solution through vertex a of the start tree and vertex b of the goal tree at the same state.
-    const auto recordSolution = [&](int a, int b)
+    /** A new solution through vertex a of the start tree and vertex b of the goal tree at the same state: kept if
+        it arrives earlier than the best, then the bound drops to it and both trees are pruned. */
+    void recordSolution(int a, int b)
     {
         const double arrival = backward[static_cast<std::size_t>(b)].arrival;
         if (!(arrival < search.bestArrival))
@@ -304,23 +341,21 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
             if (v.arrival >= arrival)
                 v.alive = false;
         goalTreeLive = std::any_of(backward.begin(), backward.end(), [](const Vertex &v) { return v.alive; });
-        OMPL_DEBUG("%s: solution %d arrives %.3f s after the start", getName().c_str(), search.solutions, arrival - t0);
-    };
+        OMPL_DEBUG("%s: solution %d arrives %.3f s after the start", name.c_str(), search.solutions, arrival - t0);
+    }
 
-    long samples = 0;
-    long batchEnd = batchSize_;
-    int grow = 0;  // the tree that grows towards the sample: alternates
-    while (!ptc())
+    /** At a batch's end, and whenever the goal tree has no live vertex, more goal states. */
+    void refreshGoalStates()
     {
         if (samples >= batchEnd)
         {
             // After a batch without a solution: a later bound, and goal states in the new stretch of time. After a
             // solution, the bound is the best arrival, and each batch brings a goal state before it.
-            batchEnd += batchSize_;
+            batchEnd += batchSize;
             if (search.solutions == 0)
             {
                 const double previous = bound;
-                bound = std::min(t0 + (bound - t0) * timeBoundFactor_, std::max(previous, t0 + MAX_TIME_BOUND));
+                bound = std::min(t0 + (bound - t0) * timeBoundFactor, std::max(previous, t0 + MAX_TIME_BOUND));
                 addGoalStates(previous, bound);
             }
             else
@@ -328,27 +363,16 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
         }
         if (!goalTreeLive)
             addGoalStates(t0 + shortest, bound);
-        ++samples;
-        // A sample that can be reached from the start and can reach the goal within the bound.
-        const Eigen::Vector2d p(rng_.uniformReal(lower.x(), upper.x()), rng_.uniformReal(lower.y(), upper.y()));
-        const double earliest = t0 + chebyshev(origin, p) / vMax;
-        const double latest = bound - chebyshev(p, goal) / vMax;
-        if (!(latest > earliest))
-            continue;
-        const double t = rng_.uniformReal(earliest, latest);
-        if (!stateValid(p, t))
-            continue;
+    }
 
-        const int k = grow;
-        grow = 1 - grow;
-        bool reached = false;
-        const int added = extend(k, p, t, &reached);
-        if (added < 0)
-            continue;
+    /** Connects the other tree than k to tree k's new vertex `added`, greedily, for as long as each step gets closer
+        (a small range over a long way takes many steps: they are capped, and the termination condition is looked
+        at meanwhile); a connection is recorded as a solution. */
+    void connect(int k, int added, const ompl::base::PlannerTerminationCondition &ptc)
+    {
         const Vertex target = search.trees[k][static_cast<std::size_t>(added)];
-        // Connect the other tree to the new vertex, greedily, for as long as each step gets closer (a small range
-        // over a long way takes many steps: they are capped, and the termination condition is looked at meanwhile).
         const int other = 1 - k;
+        bool reached = false;
         int steps = 0;
         for (double left = INF;;)
         {
@@ -373,12 +397,37 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
         }
     }
 
-    // The result: the best solution, or the path to the start-tree vertex nearest the goal.
-    std::vector<std::pair<Eigen::Vector2d, double>> chain = search.best;
-    const bool exact = !chain.empty();
-    double difference = 0.0;
-    if (!exact)
+    /** One iteration: goal states as needed, a sample reachable from the start that can reach the goal within the
+        bound, the alternating tree grown towards it, and the other tree connected to the new vertex. */
+    void iterate(const ompl::base::PlannerTerminationCondition &ptc)
     {
+        refreshGoalStates();
+        ++samples;
+        const Eigen::Vector2d p(rng.uniformReal(lower.x(), upper.x()), rng.uniformReal(lower.y(), upper.y()));
+        const double earliest = t0 + chebyshev(origin, p) / vMax;
+        const double latest = bound - chebyshev(p, goal) / vMax;
+        if (!(latest > earliest))
+            return;
+        const double t = rng.uniformReal(earliest, latest);
+        if (!stateValid(p, t))
+            return;
+
+        const int k = grow;
+        grow = 1 - grow;
+        bool reached = false;
+        const int added = extend(k, p, t, &reached);
+        if (added < 0)
+            return;
+        connect(k, added, ptc);
+    }
+
+    /** The result's (position, time) sequence: the best solution, or the path to the start-tree vertex nearest the
+        goal (its distance to the goal in `difference`). */
+    std::vector<std::pair<Eigen::Vector2d, double>> resultChain(double *difference) const
+    {
+        std::vector<std::pair<Eigen::Vector2d, double>> chain = search.best;
+        if (!chain.empty())
+            return chain;
         int closest = 0;
         double closestDistance = (origin - goal).norm();
         for (std::size_t i = 1; i < forward.size(); ++i)
@@ -394,10 +443,17 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
             chain.emplace_back(forward[static_cast<std::size_t>(i)].position,
                                forward[static_cast<std::size_t>(i)].time);
         std::reverse(chain.begin(), chain.end());
-        difference = closestDistance;
+        *difference = closestDistance;
+        return chain;
     }
-    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_, query.start);
-    ompl::base::State *state = si_->allocState();
+};
+
+/** The path through a (position, time) sequence after the start, each state with its segment's chord velocity. */
+ompl::geometric::PathGeometricPtr chainPath(const ompl::base::SpaceInformationPtr &si, const ompl::base::State *start,
+                                            const std::vector<std::pair<Eigen::Vector2d, double>> &chain)
+{
+    auto path = std::make_shared<ompl::geometric::PathGeometric>(si, start);
+    ompl::base::State *state = si->allocState();
     for (std::size_t i = 1; i < chain.size(); ++i)
     {
         const auto &[p0, ta] = chain[i - 1];
@@ -405,7 +461,50 @@ ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTermi
         state->as<StateTimeSpace::StateType>()->set(p1, (p1 - p0) / (tb - ta), tb);
         path->append(state);
     }
-    si_->freeState(state);
+    si->freeState(state);
+    return path;
+}
+}  // namespace
+
+ompl::base::PlannerStatus SpaceTimeRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    const PlanningQuery query =
+        PlanningQuery::read(*this, pis_, {ompl::base::PlannerStatus::UNKNOWN, /*fromFirstStart=*/true});
+    if (query.status != ompl::base::PlannerStatus::UNKNOWN)
+        return query.status;
+    const auto *start = query.start->as<StateTimeSpace::StateType>();
+    const double vMax = si_->getStateSpace()->as<StateTimeSpace>()->getVMax();
+    const Eigen::Vector2d goal = query.goal->getGoalPosition();
+    const Eigen::Vector2d origin = start->position();
+    const double t0 = start->time();
+    const double shortest = chebyshev(origin, goal) / vMax;
+
+    const auto began = std::chrono::steady_clock::now();
+    search_ = std::make_unique<Search>();
+    Search &search = *search_;
+    search.si = si_;
+    search.startTime = t0;
+    search.trees[0].push_back({origin, t0, -1, INF, true});
+
+    RrtSolve run(si_, rng_, search, getName(), range_, batchSize_, timeBoundFactor_, vMax, goal, origin, t0, shortest,
+                 began);
+    // Bounds of the position samples: the workspace's box (the validity checker rejects what lies outside).
+    const auto *space = si_->getStateSpace()->as<StateTimeSpace>();
+    const auto &positionBounds = space->getPositionSpace()->getBounds();
+    run.lower = Eigen::Vector2d(positionBounds.low[0], positionBounds.low[1]);
+    run.upper = Eigen::Vector2d(positionBounds.high[0], positionBounds.high[1]);
+
+    // The time bound, and the goal states that start the goal tree.
+    run.bound = t0 + std::max(initialTimeBoundFactor_ * shortest, 1e-3);
+    run.addGoalStates(t0 + shortest, run.bound);
+    run.batchEnd = batchSize_;
+    while (!ptc())
+        run.iterate(ptc);
+
+    double difference = 0.0;
+    const std::vector<std::pair<Eigen::Vector2d, double>> chain = run.resultChain(&difference);
+    const bool exact = !search.best.empty();
+    auto path = chainPath(si_, query.start, chain);
     // Checked again as a whole path: the first segment leaves from the robot's own state.
     if (std::isfinite(optimization::firstInvalidTime(*path)))
     {
