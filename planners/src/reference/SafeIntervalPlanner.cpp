@@ -97,12 +97,10 @@ std::uint64_t latticeKey(const Eigen::Vector2i &index)
 }
 
 const std::vector<std::string> GOAL_REACHES{"point", "disc"};
-}  // namespace
 
-/** The state of one planning call, kept for getPlannerData. */
-struct SafeIntervalPlanner::Search
+/** The points and nodes of one planning call. */
+struct SearchGraph
 {
-    ompl::base::SpaceInformationPtr si;
     std::vector<Point> points;
     std::unordered_map<std::uint64_t, int> pointOfKey;
     std::vector<Node> nodes;
@@ -118,6 +116,13 @@ struct SafeIntervalPlanner::Search
         const Node &parent = nodes[static_cast<std::size_t>(node.parent)];
         return (pointOf(node).position - pointOf(parent).position) / (node.arrival - node.departure);
     }
+};
+}  // namespace
+
+/** The state of one planning call, kept for getPlannerData, with the states getPlannerData shows it in. */
+struct SafeIntervalPlanner::Search : SearchGraph
+{
+    ompl::base::SpaceInformationPtr si;
     mutable std::vector<ompl::base::State *> states;
 
     ~Search()
@@ -224,6 +229,304 @@ void SafeIntervalPlanner::setup()
     PlanningQuery::requireChecker(*this);
 }
 
+namespace
+{
+/** One planning call's search over the search graph: the query, the open list, and what the search has found so
+    far. The steps keep the original order of validity checks and of nodes created. */
+struct SippSolve
+{
+    const world::DynamicEnvironment &environment;
+    SearchGraph &search;
+    const ompl::base::PlannerTerminationCondition &ptc;
+    const double resolution;
+    const double departureStep;
+    const double heuristicWeight;
+    const bool goalReachDisc;
+    const double vMax;
+    const Eigen::Vector2d origin;
+    const double t0;
+    const Eigen::Vector2d goal;
+    const double threshold;
+    const double horizonEnd;
+    const double intervalEnd;
+    detail::StraightMotionCheck check;
+    std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
+    int nearest{0};
+    double nearestDistance{0.0};
+    int horizonNode{-1};
+    bool timedOut{false};
+    std::size_t departuresTried{0};
+
+    SippSolve(const world::DynamicEnvironment &environment_, SearchGraph &search_,
+              const ompl::base::PlannerTerminationCondition &ptc_, double resolution_, double departureStep_,
+              double heuristicWeight_, bool goalReachDisc_, double vMax_, const Eigen::Vector2d &origin_, double t0_,
+              const Eigen::Vector2d &goal_, double threshold_, double horizonEnd_, double intervalEnd_,
+              const ompl::base::SpaceInformationPtr &si)
+        : environment(environment_),
+          search(search_),
+          ptc(ptc_),
+          resolution(resolution_),
+          departureStep(departureStep_),
+          heuristicWeight(heuristicWeight_),
+          goalReachDisc(goalReachDisc_),
+          vMax(vMax_),
+          origin(origin_),
+          t0(t0_),
+          goal(goal_),
+          threshold(threshold_),
+          horizonEnd(horizonEnd_),
+          intervalEnd(intervalEnd_),
+          check(si)
+    {
+    }
+
+    bool motionValid(const Eigen::Vector2d &p0, double ta, const Eigen::Vector2d &p1, double tb)
+    {
+        return check.motion(p0, ta, p1, tb);
+    }
+
+    /** Adds the point p with lattice index `index`, with its safe intervals if it lies clear inside the boundary;
+        returns its point index. */
+    int addPoint(const Eigen::Vector2d &p, const Eigen::Vector2i &index)
+    {
+        Point point{p, index, {}, {}};
+        if (environment.boundary().contains(p) && environment.staticObstacles().isClear(p))
+            point.intervals = safeIntervals(environment.obstacles(), p, t0, intervalEnd);
+        point.bestNode.assign(point.intervals.size(), -1);
+        search.points.push_back(std::move(point));
+        return static_cast<int>(search.points.size()) - 1;
+    }
+
+    bool isGoal(int point) const
+    {
+        return point == GOAL_POINT ||
+               (goalReachDisc && (search.points[static_cast<std::size_t>(point)].position - goal).norm() <= threshold);
+    }
+
+    double heuristic(const Eigen::Vector2d &p) const
+    {
+        const double distance = chebyshev(p, goal) - (goalReachDisc ? threshold : 0.0);
+        return heuristicWeight * std::max(distance, 0.0) / vMax;
+    }
+
+    /** The start node, in the start's own interval: the one holding t0 (the start is valid, so one does, up to
+        rounding at its ends; otherwise an interval [t0, t0] is made for it). */
+    void addStartNode()
+    {
+        Point &startPoint = search.points[START_POINT];
+        int startInterval = -1;
+        for (std::size_t k = 0; k < startPoint.intervals.size(); ++k)
+            if (startPoint.intervals[k].begin <= t0 + 1e-9 && startPoint.intervals[k].end >= t0)
+                startInterval = static_cast<int>(k);
+        if (startInterval < 0)
+        {
+            startPoint.intervals.insert(startPoint.intervals.begin(), TimeInterval{t0, t0});
+            startPoint.bestNode.insert(startPoint.bestNode.begin(), -1);
+            startInterval = 0;
+        }
+        startPoint.bestNode[static_cast<std::size_t>(startInterval)] = 0;
+        search.nodes.push_back(Node{START_POINT, startInterval, t0, t0, -1, 0.0});
+    }
+
+    /** The start and goal points, the start node, open; the start is the nearest node to the goal so far. */
+    void addStartAndGoal()
+    {
+        addPoint(origin, {0, 0});
+        search.pointOfKey.emplace(latticeKey({0, 0}), START_POINT);
+        addPoint(goal, {0, 0});
+        addStartNode();
+        open.push({t0 + heuristic(origin), t0, 0});
+        nearestDistance = (origin - goal).norm();
+    }
+
+    /** The point of a lattice index, added on first use. */
+    int pointAt(const Eigen::Vector2i &index)
+    {
+        const auto found = search.pointOfKey.find(latticeKey(index));
+        if (found != search.pointOfKey.end())
+            return found->second;
+        const int point = addPoint(origin + resolution * index.cast<double>(), index);
+        search.pointOfKey.emplace(latticeKey(index), point);
+        return point;
+    }
+
+    /** The node arriving at point v in its interval k from node n, made the interval's best and opened; the
+        nearest node to the goal is updated. */
+    void addNode(int n, int v, std::size_t k, double arrival, double departure, double length)
+    {
+        const Eigen::Vector2d pv = search.points[static_cast<std::size_t>(v)].position;
+        search.nodes.push_back(Node{v, static_cast<int>(k), arrival, departure, n, length});
+        const int created = static_cast<int>(search.nodes.size()) - 1;
+        search.points[static_cast<std::size_t>(v)].bestNode[k] = created;
+        open.push({arrival + heuristic(pv), arrival, created});
+        const double distance = (pv - goal).norm();
+        if (distance < nearestDistance)
+        {
+            nearestDistance = distance;
+            nearest = created;
+        }
+    }
+
+    /** The earliest clear departure between a blocked one `blocked` and a clear one `departure`, bisected for to
+        DEPARTURE_TOLERANCE, each candidate checked exactly (none when `blocked` is -inf). */
+    double earliestClearDeparture(const Eigen::Vector2d &pu, const Eigen::Vector2d &pv, double duration, double blocked,
+                                  double departure)
+    {
+        for (double lo = blocked; std::isfinite(lo) && departure - lo > DEPARTURE_TOLERANCE;)
+        {
+            const double mid = 0.5 * (lo + departure);
+            if (motionValid(pu, mid, pv, mid + duration))
+                departure = mid;
+            else
+                lo = mid;
+        }
+        return departure;
+    }
+
+    /** The move from node n (at pu, leaving by departureEnd) to point v's safe interval k: departures are tried
+        from the earliest, spaced out, and the first clear one (bisected back towards the last blocked one) makes a
+        node if it arrives earlier, or as early by a shorter path, than the interval's best. Sets timedOut when the
+        termination condition says so. */
+    void departInto(int n, const Node &node, const Eigen::Vector2d &pu, double departureEnd, int v, std::size_t k,
+                    double duration)
+    {
+        const Eigen::Vector2d pv = search.points[static_cast<std::size_t>(v)].position;
+        const TimeInterval interval = search.points[static_cast<std::size_t>(v)].intervals[k];
+        // Departures later than this arrive too late for the interval, or no earlier than a node found before.
+        const int best = search.points[static_cast<std::size_t>(v)].bestNode[k];
+        const double bestArrival = best < 0 ? INF : search.nodes[static_cast<std::size_t>(best)].arrival;
+        const double bestLength = best < 0 ? INF : search.nodes[static_cast<std::size_t>(best)].length;
+        const double length = node.length + (pv - pu).norm();
+        const double latestDeparture =
+            std::min({departureEnd, interval.end - duration, bestArrival - duration + ARRIVAL_TIE});
+        const double first = std::max(node.arrival, interval.begin - duration);
+        if (first > latestDeparture)
+            return;
+        double blocked = -INF;  // the latest departure found blocked
+        const double departureSpacing = std::max(departureStep, (latestDeparture - first) / MAX_DEPARTURES);
+        for (int step = 0;; ++step)
+        {
+            if ((++departuresTried & (DEPARTURES_PER_CHECK - 1)) == 0 && ptc())
+            {
+                timedOut = true;
+                return;
+            }
+            double departure = std::min(first + step * departureSpacing, latestDeparture);
+            if (motionValid(pu, departure, pv, departure + duration))
+            {
+                departure = earliestClearDeparture(pu, pv, duration, blocked, departure);
+                const double arrival = departure + duration;
+                if (!(arrival < bestArrival - ARRIVAL_TIE || length < bestLength - ARRIVAL_TIE))
+                    return;
+                // The wait before it lies in n's safe interval; it is checked all the same, as everything
+                // reported is.
+                if (departure > node.arrival && !motionValid(pu, node.arrival, pu, departure))
+                    return;
+                addNode(n, v, k, arrival, departure, length);
+                return;
+            }
+            if (departure >= latestDeparture)
+                return;
+            blocked = departure;
+        }
+    }
+
+    /** Moves from node n's point to point v, leaving within n's interval: one new node per safe interval of v that
+        a move reaches earlier than any found before. */
+    void expandTo(int n, int v)
+    {
+        if (timedOut)
+            return;
+        const Node node = search.nodes[static_cast<std::size_t>(n)];
+        const Eigen::Vector2d pu = search.points[static_cast<std::size_t>(node.point)].position;
+        const double departureEnd = std::min(
+            search.points[static_cast<std::size_t>(node.point)].intervals[static_cast<std::size_t>(node.interval)].end,
+            horizonEnd);
+        const Eigen::Vector2d pv = search.points[static_cast<std::size_t>(v)].position;
+        const double duration = chebyshev(pu, pv) / vMax;
+        if (!(duration > 0.0))
+            return;
+        const std::size_t intervalCount = search.points[static_cast<std::size_t>(v)].intervals.size();
+        for (std::size_t k = 0; k < intervalCount; ++k)
+        {
+            const TimeInterval interval = search.points[static_cast<std::size_t>(v)].intervals[k];
+            const double earliest = std::max(node.arrival + duration, interval.begin);
+            if (earliest - duration > departureEnd)
+                break;  // later intervals begin later still
+            if (earliest > interval.end)
+                continue;
+            departInto(n, node, pu, departureEnd, v, k, duration);
+            if (timedOut)
+                return;
+        }
+    }
+
+    /** The A* loop over the open list; returns the goal node reached, or -1 (then horizonNode, timedOut or an empty
+        open list say why). */
+    int explore(const std::vector<Eigen::Vector2i> &offsets)
+    {
+        std::size_t pops = 0;
+        while (!open.empty())
+        {
+            if (timedOut || ((++pops & 15u) == 0 && ptc()))
+            {
+                timedOut = true;
+                break;
+            }
+            const OpenEntry entry = open.top();
+            open.pop();
+            const Node node = search.nodes[static_cast<std::size_t>(entry.node)];
+            if (entry.node !=
+                search.points[static_cast<std::size_t>(node.point)].bestNode[static_cast<std::size_t>(node.interval)])
+                continue;  // its interval has been reached earlier (or as early by a shorter path) since
+            if (isGoal(node.point))
+                return entry.node;
+            if (node.arrival > horizonEnd)
+            {
+                horizonNode = entry.node;
+                break;
+            }
+            if (node.point == GOAL_POINT)
+                continue;
+            const Eigen::Vector2i index = search.pointOf(node).index;
+            for (const Eigen::Vector2i &offset : offsets)
+                expandTo(entry.node, pointAt(index + offset));
+            if (chebyshev(search.points[static_cast<std::size_t>(node.point)].position, goal) <= resolution + 1e-9)
+                expandTo(entry.node, GOAL_POINT);
+        }
+        return -1;
+    }
+};
+
+/** The path from the start to node `last`: for each node, the wait at its parent's point (if any) and the move. */
+ompl::geometric::PathGeometricPtr nodePath(const ompl::base::SpaceInformationPtr &si, const ompl::base::State *start,
+                                           const SearchGraph &search, int last)
+{
+    std::vector<int> chain;
+    for (int n = last; n >= 0; n = search.nodes[static_cast<std::size_t>(n)].parent)
+        chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    auto path = std::make_shared<ompl::geometric::PathGeometric>(si, start);
+    ompl::base::State *state = si->allocState();
+    for (std::size_t c = 1; c < chain.size(); ++c)
+    {
+        const Node &node = search.nodes[static_cast<std::size_t>(chain[c])];
+        const Node &parent = search.nodes[static_cast<std::size_t>(node.parent)];
+        if (node.departure > parent.arrival)
+        {
+            state->as<StateTimeSpace::StateType>()->set(search.pointOf(parent).position, Eigen::Vector2d::Zero(),
+                                                        node.departure);
+            path->append(state);
+        }
+        state->as<StateTimeSpace::StateType>()->set(search.pointOf(node).position, search.arrivalVelocity(node),
+                                                    node.arrival);
+        path->append(state);
+    }
+    si->freeState(state);
+    return path;
+}
+}  // namespace
+
 ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     const PlanningQuery query =
@@ -257,207 +560,16 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
         return ompl::base::PlannerStatus::EXACT_SOLUTION;
     }
 
-    const auto addPoint = [&](const Eigen::Vector2d &p, const Eigen::Vector2i &index)
-    {
-        Point point{p, index, {}, {}};
-        if (environment.boundary().contains(p) && environment.staticObstacles().isClear(p))
-            point.intervals = safeIntervals(environment.obstacles(), p, t0, intervalEnd);
-        point.bestNode.assign(point.intervals.size(), -1);
-        search.points.push_back(std::move(point));
-        return static_cast<int>(search.points.size()) - 1;
-    };
-    addPoint(origin, {0, 0});
-    search.pointOfKey.emplace(latticeKey({0, 0}), START_POINT);
-    addPoint(goal, {0, 0});
+    SippSolve run(environment, search, ptc, resolution_, departureStep_, heuristicWeight_, goalReachDisc_, vMax, origin,
+                  t0, goal, threshold, horizonEnd, intervalEnd, si_);
+    run.addStartAndGoal();
 
-    const auto isGoal = [&](int point)
-    {
-        return point == GOAL_POINT ||
-               (goalReachDisc_ && (search.points[static_cast<std::size_t>(point)].position - goal).norm() <= threshold);
-    };
-    const auto heuristic = [&](const Eigen::Vector2d &p)
-    {
-        const double distance = chebyshev(p, goal) - (goalReachDisc_ ? threshold : 0.0);
-        return heuristicWeight_ * std::max(distance, 0.0) / vMax;
-    };
-
-    // The start's own interval: the one holding t0 (the start is valid, so one does, up to rounding at its ends).
-    Point &startPoint = search.points[START_POINT];
-    int startInterval = -1;
-    for (std::size_t k = 0; k < startPoint.intervals.size(); ++k)
-        if (startPoint.intervals[k].begin <= t0 + 1e-9 && startPoint.intervals[k].end >= t0)
-            startInterval = static_cast<int>(k);
-    if (startInterval < 0)
-    {
-        startPoint.intervals.insert(startPoint.intervals.begin(), TimeInterval{t0, t0});
-        startPoint.bestNode.insert(startPoint.bestNode.begin(), -1);
-        startInterval = 0;
-    }
-    startPoint.bestNode[static_cast<std::size_t>(startInterval)] = 0;
-    search.nodes.push_back(Node{START_POINT, startInterval, t0, t0, -1, 0.0});
-
-    detail::StraightMotionCheck check(si_);
-    const auto motionValid = [&](const Eigen::Vector2d &p0, double ta, const Eigen::Vector2d &p1, double tb)
-    { return check.motion(p0, ta, p1, tb); };
-
-    std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
-    open.push({t0 + heuristic(origin), t0, 0});
-    int nearest = 0;
-    double nearestDistance = (origin - goal).norm();
-    int horizonNode = -1;
-    bool timedOut = false;
-
-    const auto pointAt = [&](const Eigen::Vector2i &index)
-    {
-        const auto found = search.pointOfKey.find(latticeKey(index));
-        if (found != search.pointOfKey.end())
-            return found->second;
-        const int point = addPoint(origin + resolution_ * index.cast<double>(), index);
-        search.pointOfKey.emplace(latticeKey(index), point);
-        return point;
-    };
-
-    // Moves from node n's point to point v, leaving within n's interval: one new node per safe interval of v that
-    // a move reaches earlier than any found before.
-    std::size_t departuresTried = 0;
-    const auto expandTo = [&](int n, int v)
-    {
-        if (timedOut)
-            return;
-        const Node node = search.nodes[static_cast<std::size_t>(n)];
-        const Eigen::Vector2d pu = search.points[static_cast<std::size_t>(node.point)].position;
-        const double departureEnd = std::min(
-            search.points[static_cast<std::size_t>(node.point)].intervals[static_cast<std::size_t>(node.interval)].end,
-            horizonEnd);
-        const Eigen::Vector2d pv = search.points[static_cast<std::size_t>(v)].position;
-        const double duration = chebyshev(pu, pv) / vMax;
-        if (!(duration > 0.0))
-            return;
-        const std::size_t intervalCount = search.points[static_cast<std::size_t>(v)].intervals.size();
-        for (std::size_t k = 0; k < intervalCount; ++k)
-        {
-            const TimeInterval interval = search.points[static_cast<std::size_t>(v)].intervals[k];
-            const double earliest = std::max(node.arrival + duration, interval.begin);
-            if (earliest - duration > departureEnd)
-                break;  // later intervals begin later still
-            if (earliest > interval.end)
-                continue;
-            // Departures later than this arrive too late for the interval, or no earlier than a node found before.
-            const int best = search.points[static_cast<std::size_t>(v)].bestNode[k];
-            const double bestArrival = best < 0 ? INF : search.nodes[static_cast<std::size_t>(best)].arrival;
-            const double bestLength = best < 0 ? INF : search.nodes[static_cast<std::size_t>(best)].length;
-            const double length = node.length + (pv - pu).norm();
-            const double latestDeparture =
-                std::min({departureEnd, interval.end - duration, bestArrival - duration + ARRIVAL_TIE});
-            const double first = std::max(node.arrival, interval.begin - duration);
-            if (first > latestDeparture)
-                continue;
-            double blocked = -INF;  // the latest departure found blocked
-            const double departureSpacing = std::max(departureStep_, (latestDeparture - first) / MAX_DEPARTURES);
-            for (int step = 0;; ++step)
-            {
-                if ((++departuresTried & (DEPARTURES_PER_CHECK - 1)) == 0 && ptc())
-                {
-                    timedOut = true;
-                    return;
-                }
-                double departure = std::min(first + step * departureSpacing, latestDeparture);
-                if (motionValid(pu, departure, pv, departure + duration))
-                {
-                    // Between a blocked and a clear departure, bisect for the earliest clear one (to
-                    // DEPARTURE_TOLERANCE), each candidate checked exactly.
-                    for (double lo = blocked; std::isfinite(lo) && departure - lo > DEPARTURE_TOLERANCE;)
-                    {
-                        const double mid = 0.5 * (lo + departure);
-                        if (motionValid(pu, mid, pv, mid + duration))
-                            departure = mid;
-                        else
-                            lo = mid;
-                    }
-                    const double arrival = departure + duration;
-                    if (!(arrival < bestArrival - ARRIVAL_TIE || length < bestLength - ARRIVAL_TIE))
-                        break;
-                    // The wait before it lies in n's safe interval; it is checked all the same, as everything
-                    // reported is.
-                    if (departure > node.arrival && !motionValid(pu, node.arrival, pu, departure))
-                        break;
-                    search.nodes.push_back(Node{v, static_cast<int>(k), arrival, departure, n, length});
-                    const int created = static_cast<int>(search.nodes.size()) - 1;
-                    search.points[static_cast<std::size_t>(v)].bestNode[k] = created;
-                    open.push({arrival + heuristic(pv), arrival, created});
-                    const double distance = (pv - goal).norm();
-                    if (distance < nearestDistance)
-                    {
-                        nearestDistance = distance;
-                        nearest = created;
-                    }
-                    break;
-                }
-                if (departure >= latestDeparture)
-                    break;
-                blocked = departure;
-            }
-        }
-    };
-
-    int reached = -1;
-    std::size_t pops = 0;
-    while (!open.empty())
-    {
-        if (timedOut || ((++pops & 15u) == 0 && ptc()))
-        {
-            timedOut = true;
-            break;
-        }
-        const OpenEntry entry = open.top();
-        open.pop();
-        const Node node = search.nodes[static_cast<std::size_t>(entry.node)];
-        if (entry.node !=
-            search.points[static_cast<std::size_t>(node.point)].bestNode[static_cast<std::size_t>(node.interval)])
-            continue;  // its interval has been reached earlier (or as early by a shorter path) since
-        if (isGoal(node.point))
-        {
-            reached = entry.node;
-            break;
-        }
-        if (node.arrival > horizonEnd)
-        {
-            horizonNode = entry.node;
-            break;
-        }
-        if (node.point == GOAL_POINT)
-            continue;
-        const Eigen::Vector2i index = search.pointOf(node).index;
-        for (const Eigen::Vector2i &offset : offsets)
-            expandTo(entry.node, pointAt(index + offset));
-        if (chebyshev(search.points[static_cast<std::size_t>(node.point)].position, goal) <= resolution_ + 1e-9)
-            expandTo(entry.node, GOAL_POINT);
-    }
-    search.checkedMotions = check.motionCount();
+    const int reached = run.explore(offsets);
+    search.checkedMotions = run.check.motionCount();
     search.goalNode = reached;
 
-    const int last = reached >= 0 ? reached : (horizonNode >= 0 ? horizonNode : nearest);
-    std::vector<int> chain;
-    for (int n = last; n >= 0; n = search.nodes[static_cast<std::size_t>(n)].parent)
-        chain.push_back(n);
-    std::reverse(chain.begin(), chain.end());
-    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_, query.start);
-    ompl::base::State *state = si_->allocState();
-    for (std::size_t c = 1; c < chain.size(); ++c)
-    {
-        const Node &node = search.nodes[static_cast<std::size_t>(chain[c])];
-        const Node &parent = search.nodes[static_cast<std::size_t>(node.parent)];
-        if (node.departure > parent.arrival)
-        {
-            state->as<StateTimeSpace::StateType>()->set(search.pointOf(parent).position, Eigen::Vector2d::Zero(),
-                                                        node.departure);
-            path->append(state);
-        }
-        state->as<StateTimeSpace::StateType>()->set(search.pointOf(node).position, search.arrivalVelocity(node),
-                                                    node.arrival);
-        path->append(state);
-    }
-    si_->freeState(state);
+    const int last = reached >= 0 ? reached : (run.horizonNode >= 0 ? run.horizonNode : run.nearest);
+    auto path = nodePath(si_, query.start, search, last);
 
     const Node &end = search.nodes[static_cast<std::size_t>(last)];
     const double difference = (search.points[static_cast<std::size_t>(end.point)].position - goal).norm();
@@ -468,7 +580,7 @@ ompl::base::PlannerStatus SafeIntervalPlanner::solve(const ompl::base::PlannerTe
     }
     pdef_->addSolutionPath(path, true, difference, getName());
     OMPL_DEBUG("%s: partial solution (%s) %.3f m from the goal, %zu nodes", getName().c_str(),
-               timedOut ? "time out" : (horizonNode >= 0 ? "horizon" : "no nodes left"), difference,
+               run.timedOut ? "time out" : (run.horizonNode >= 0 ? "horizon" : "no nodes left"), difference,
                search.nodes.size());
     return ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
 }
