@@ -283,6 +283,303 @@ double msSince(std::chrono::steady_clock::time_point begin)
 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
 }
+
+/** The trust-region loop of one minimize call, in Ceres's steps: check whether to go on, compute the
+    Levenberg-Marquardt step, evaluate the candidate (with the projected line search under bounds), test the
+    tolerances, and accept or reject the step (updating the radius, i.e. the damping). */
+class TrustRegionLoop
+{
+public:
+    TrustRegionLoop(const ChainLevenbergMarquardt::Options &options, Chain &chain, Result &result)
+        : options_(options),
+          chain_(chain),
+          result_(result),
+          n_(chain.size()),
+          scaledDiagonal_(n_, Mat4::Identity()),
+          scaledNext_(n_, Mat4::Zero()),
+          rhs_(n_, Vec4::Zero()),
+          diagonal_(n_, Vec4::Ones()),
+          delta_(n_, Vec4::Zero())
+    {
+    }
+
+    /** Iteration zero: projects `start` onto the box, evaluates it and fixes the Jacobi scaling; false (with the
+        result's message) if the evaluation fails. */
+    bool initialize(const std::vector<Vec4> &start)
+    {
+        current_.x = start;
+        chain_.project(&current_.x);
+        chain_.evaluate(&current_);
+        if (!current_.valid)
+        {
+            result_.message = "Residual and Jacobian evaluation failed.";
+            return false;
+        }
+        result_.initialCost = current_.cost;
+        scale_.assign(n_, Vec4::Ones());
+        for (std::size_t i = 1; i < n_; ++i)
+            for (int c = 0; c < 4; ++c)
+                scale_[i][c] = chain_.freeMask(i)[c] / (1.0 + std::sqrt(current_.hDiagonal[i](c, c)));
+        xNorm_ = chain_.constrained() ? chain_.norm(current_.x) : -1.0;  // as Ceres: unset until a projection or step
+        gradientMaxNorm_ = chain_.projectedGradientMaxNorm(current_);
+        best_ = current_.x;
+        minimumCost_ = current_.cost;
+        radius_ = options_.initialRadius;
+        return true;
+    }
+
+    /** Runs iterations until a termination, which the result records. */
+    void run(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        while (true)
+        {
+            if (finalizeAndStop(ptc))
+                break;
+            double modelCostChange = 0.0;
+            if (!computeStep(&modelCostChange))
+            {
+                if (++consecutiveInvalid_ >= MAX_CONSECUTIVE_INVALID_STEPS)
+                {
+                    finish(Result::Termination::FAILURE,
+                           "Number of consecutive invalid steps more than max_num_consecutive_invalid_steps.");
+                    break;
+                }
+                shrink();
+                continue;
+            }
+            consecutiveInvalid_ = 0;
+            evaluateCandidate();
+            const double candidateCost = trial_.valid ? trial_.cost : std::numeric_limits<double>::max();
+            if (toleranceReached(candidateCost))
+                break;
+            acceptOrReject(candidateCost, modelCostChange);
+        }
+    }
+
+    /** The best iterate and its cost. */
+    const std::vector<Vec4> &best() const { return best_; }
+    double minimumCost() const { return minimumCost_; }
+
+private:
+    void finish(Result::Termination termination, const char *message)
+    {
+        result_.termination = termination;
+        result_.message = message;
+    }
+
+    /** A rejected or invalid step: a smaller trust region, shrinking faster each time in a row (Ceres's
+        StepRejected). */
+    void shrink()
+    {
+        radius_ /= decreaseFactor_;
+        decreaseFactor_ *= 2.0;
+    }
+
+    /** Finalizes the last iteration and checks whether to go on (Ceres's order: callbacks, iterations, gradient
+        tolerance, trust-region radius); true (with the termination recorded) to stop, else starts an iteration. */
+    bool finalizeAndStop(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        if (successful_)
+        {
+            if (current_.cost < minimumCost_ || iteration_ == 0)
+            {
+                minimumCost_ = current_.cost;
+                best_ = current_.x;
+            }
+        }
+        ++result_.iterations;
+        if (ptc())
+        {
+            finish(Result::Termination::STOPPED, "User callback returned SOLVER_TERMINATE_SUCCESSFULLY.");
+            return true;
+        }
+        if (iteration_ >= options_.maxIterations)
+        {
+            finish(Result::Termination::NO_CONVERGENCE, "Maximum number of iterations reached.");
+            return true;
+        }
+        if (successful_ && gradientMaxNorm_ <= options_.gradientTolerance)
+        {
+            finish(Result::Termination::CONVERGED, "Gradient tolerance reached.");
+            return true;
+        }
+        if (radius_ <= MIN_RADIUS)
+        {
+            finish(Result::Termination::CONVERGED, "Minimum trust region radius reached.");
+            return true;
+        }
+        ++iteration_;
+        successful_ = false;
+        return false;
+    }
+
+    /** The Levenberg-Marquardt step on the scaled Jacobian J S: (S J^T J S + diag(clamped diag(S J^T J S)) /
+        radius) y = S J^T f, delta = -S y; true if the linear solve succeeds and the model predicts a decrease
+        (then in `modelCostChange`). */
+    bool computeStep(double *modelCostChange)
+    {
+        for (std::size_t i = 1; i < n_; ++i)
+        {
+            scaledDiagonal_[i] = scale_[i].asDiagonal() * current_.hDiagonal[i] * scale_[i].asDiagonal();
+            if (i + 1 < n_)
+                scaledNext_[i] = scale_[i].asDiagonal() * current_.hNext[i] * scale_[i + 1].asDiagonal();
+            rhs_[i] = scale_[i].cwiseProduct(current_.gradient[i]);
+            if (!reuseDiagonal_)
+                for (int c = 0; c < 4; ++c)
+                    diagonal_[i][c] = std::clamp(scaledDiagonal_[i](c, c), MIN_DIAGONAL, MAX_DIAGONAL);
+            for (int c = 0; c < 4; ++c)
+            {
+                if (chain_.freeMask(i)[c] == 0.0)
+                    scaledDiagonal_[i](c, c) = 1.0;  // a held coordinate: an empty column, no step
+                else
+                    scaledDiagonal_[i](c, c) += diagonal_[i][c] / radius_;
+            }
+        }
+        const auto solveBegin = std::chrono::steady_clock::now();
+        const bool solved = linearSolver_.solve(scaledDiagonal_, scaledNext_, rhs_, &y_);
+        result_.linearSolveMs += msSince(solveBegin);
+        reuseDiagonal_ = true;
+        *modelCostChange = 0.0;
+        if (solved)
+        {
+            for (std::size_t i = 1; i < n_; ++i)
+                delta_[i] = -scale_[i].cwiseProduct(y_[i]);
+            // -(J delta)'(f + J delta / 2) = -g'delta - delta' J'J delta / 2
+            double quadratic = 0.0;
+            for (std::size_t i = 1; i < n_; ++i)
+            {
+                quadratic += delta_[i].dot(current_.hDiagonal[i] * delta_[i]);
+                if (i + 1 < n_)
+                    quadratic += 2.0 * delta_[i].dot(current_.hNext[i] * delta_[i + 1]);
+            }
+            *modelCostChange = -chain_.dot(current_.gradient, delta_) - 0.5 * quadratic;
+        }
+        return solved && *modelCostChange > 0.0;
+    }
+
+    /** The candidate P(x + alpha delta) in trial_: alpha from the projected Armijo line search when there are
+        bounds, and P(x + delta) when there are none or the search fails. */
+    void evaluateCandidate()
+    {
+        chain_.plus(current_.x, 1.0, delta_, &trial_.x);
+        chain_.evaluate(&trial_);
+        if (chain_.constrained())
+            lineSearch();
+    }
+
+    /** The projected Armijo line search from the evaluated full step in trial_; on failure trial_ is the full step
+        again. */
+    void lineSearch()
+    {
+        double maxDelta = 0.0;
+        for (std::size_t i = 1; i < n_; ++i)
+            maxDelta = std::max(maxDelta, delta_[i].lpNorm<Eigen::Infinity>());
+        const double initialSlope = chain_.dot(current_.gradient, delta_);
+        bool lineSearchSucceeded = true;
+        bool firstKept = false;
+        int lineSearchIterations = 0;
+        double x = 1.0;
+        while (!trial_.valid || trial_.cost > current_.cost + SUFFICIENT_DECREASE * initialSlope * x)
+        {
+            if (++lineSearchIterations >= MAX_LINE_SEARCH_ITERATIONS)
+            {
+                lineSearchSucceeded = false;
+                break;
+            }
+            const double lower = MAX_STEP_CONTRACTION * x;
+            const double upper = MIN_STEP_CONTRACTION * x;
+            double next = std::clamp(x * 0.5, lower, upper);
+            if (trial_.valid)
+            {
+                const double slope = chain_.dot(trial_.gradient, delta_);
+                next = interpolatedStep(current_.cost, initialSlope, x, trial_.cost, slope, std::isfinite(slope), lower,
+                                        upper);
+            }
+            if (next * maxDelta < MIN_LINE_SEARCH_STEP)
+            {
+                lineSearchSucceeded = false;
+                break;
+            }
+            if (!firstKept)
+            {
+                std::swap(firstTrial_, trial_);  // the candidate if the search fails
+                firstKept = true;
+            }
+            x = next;
+            chain_.plus(current_.x, x, delta_, &trial_.x);
+            chain_.evaluate(&trial_);
+        }
+        if (!lineSearchSucceeded && firstKept)
+            std::swap(firstTrial_, trial_);
+    }
+
+    /** Ceres's parameter and function tolerances, which end the solve at the best iterate so far; true (with the
+        termination recorded) if one is reached. */
+    bool toleranceReached(double candidateCost)
+    {
+        double stepNorm = 0.0;
+        for (std::size_t i = 1; i < n_; ++i)
+            stepNorm += (current_.x[i] - trial_.x[i]).squaredNorm();
+        stepNorm = std::sqrt(stepNorm);
+        if (stepNorm <= options_.parameterTolerance * (xNorm_ + options_.parameterTolerance))
+        {
+            finish(Result::Termination::CONVERGED, "Parameter tolerance reached.");
+            return true;
+        }
+        if (std::fabs(current_.cost - candidateCost) <= options_.functionTolerance * current_.cost)
+        {
+            finish(Result::Termination::CONVERGED, "Function tolerance reached.");
+            return true;
+        }
+        return false;
+    }
+
+    /** Accepts the candidate if its actual decrease is a large enough part of the model's (then the radius grows
+        with the step's quality and the diagonal is recomputed), else shrinks the radius. */
+    void acceptOrReject(double candidateCost, double modelCostChange)
+    {
+        const double quality =
+            trial_.valid ? (current_.cost - candidateCost) / modelCostChange : std::numeric_limits<double>::lowest();
+        if (quality > MIN_RELATIVE_DECREASE)
+        {
+            std::swap(current_, trial_);
+            xNorm_ = chain_.norm(current_.x);
+            gradientMaxNorm_ = chain_.projectedGradientMaxNorm(current_);
+            successful_ = true;
+            radius_ = std::min(MAX_RADIUS, radius_ / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * quality - 1.0, 3)));
+            decreaseFactor_ = 2.0;
+            reuseDiagonal_ = false;
+        }
+        else
+            shrink();
+    }
+
+    const ChainLevenbergMarquardt::Options &options_;
+    Chain &chain_;
+    Result &result_;
+    const std::size_t n_;
+    Evaluation current_;
+    std::vector<Vec4> scale_;
+    double xNorm_{-1.0};
+    double gradientMaxNorm_{0.0};
+    std::vector<Vec4> best_;
+    double minimumCost_{0.0};
+    double radius_{0.0};
+    double decreaseFactor_{2.0};
+    bool reuseDiagonal_{false};
+    int consecutiveInvalid_{0};
+    int iteration_{0};
+    bool successful_{true};
+    std::vector<Mat4> scaledDiagonal_;
+    std::vector<Mat4> scaledNext_;
+    std::vector<Vec4> rhs_;
+    std::vector<Vec4> diagonal_;
+    std::vector<Vec4> y_;
+    std::vector<Vec4> delta_;
+    BlockTridiagonalCholesky linearSolver_;
+    Evaluation trial_;
+    Evaluation firstTrial_;
+};
 }  // namespace
 
 Result ChainLevenbergMarquardt::minimize(const Problem &problem,
@@ -297,226 +594,14 @@ Result ChainLevenbergMarquardt::minimize(const Problem &problem,
     }
     Chain chain(problem, &result);
     const std::size_t n = chain.size();
-
-    // Iteration zero: project the start onto the box, evaluate, fix the Jacobi scaling.
-    Evaluation current;
-    current.x = states;
-    chain.project(&current.x);
-    chain.evaluate(&current);
-    if (!current.valid)
-    {
-        result.message = "Residual and Jacobian evaluation failed.";
+    TrustRegionLoop loop(options_, chain, result);
+    if (!loop.initialize(states))
         return result;
-    }
-    result.initialCost = current.cost;
-    std::vector<Vec4> scale(n, Vec4::Ones());
-    for (std::size_t i = 1; i < n; ++i)
-        for (int c = 0; c < 4; ++c)
-            scale[i][c] = chain.freeMask(i)[c] / (1.0 + std::sqrt(current.hDiagonal[i](c, c)));
-    double xNorm = chain.constrained() ? chain.norm(current.x) : -1.0;  // as Ceres: unset until a projection or step
-    double gradientMaxNorm = chain.projectedGradientMaxNorm(current);
-
-    std::vector<Vec4> best = current.x;
-    double minimumCost = current.cost;
-    double radius = options_.initialRadius;
-    double decreaseFactor = 2.0;
-    bool reuseDiagonal = false;
-    int consecutiveInvalid = 0;
-    int iteration = 0;
-    bool successful = true;
-
-    std::vector<Mat4> scaledDiagonal(n, Mat4::Identity());
-    std::vector<Mat4> scaledNext(n, Mat4::Zero());
-    std::vector<Vec4> rhs(n, Vec4::Zero());
-    std::vector<Vec4> diagonal(n, Vec4::Ones());
-    std::vector<Vec4> y;
-    std::vector<Vec4> delta(n, Vec4::Zero());
-    BlockTridiagonalCholesky linearSolver;
-    Evaluation trial;
-    Evaluation firstTrial;
-
-    const auto finish = [&](Result::Termination termination, const char *message)
-    {
-        result.termination = termination;
-        result.message = message;
-    };
-    // A rejected or invalid step: a smaller trust region, shrinking faster each time in a row (Ceres's StepRejected).
-    const auto shrink = [&]
-    {
-        radius /= decreaseFactor;
-        decreaseFactor *= 2.0;
-    };
-
-    while (true)
-    {
-        // Finalize the last iteration and check whether to go on (Ceres's order: callbacks, iterations, gradient
-        // tolerance, trust-region radius).
-        if (successful)
-        {
-            if (current.cost < minimumCost || iteration == 0)
-            {
-                minimumCost = current.cost;
-                best = current.x;
-            }
-        }
-        ++result.iterations;
-        if (ptc())
-        {
-            finish(Result::Termination::STOPPED, "User callback returned SOLVER_TERMINATE_SUCCESSFULLY.");
-            break;
-        }
-        if (iteration >= options_.maxIterations)
-        {
-            finish(Result::Termination::NO_CONVERGENCE, "Maximum number of iterations reached.");
-            break;
-        }
-        if (successful && gradientMaxNorm <= options_.gradientTolerance)
-        {
-            finish(Result::Termination::CONVERGED, "Gradient tolerance reached.");
-            break;
-        }
-        if (radius <= MIN_RADIUS)
-        {
-            finish(Result::Termination::CONVERGED, "Minimum trust region radius reached.");
-            break;
-        }
-        ++iteration;
-        successful = false;
-
-        // The Levenberg-Marquardt step on the scaled Jacobian J S: (S J^T J S + diag(clamped diag(S J^T J S)) /
-        // radius) y = S J^T f, delta = -S y.
-        for (std::size_t i = 1; i < n; ++i)
-        {
-            scaledDiagonal[i] = scale[i].asDiagonal() * current.hDiagonal[i] * scale[i].asDiagonal();
-            if (i + 1 < n)
-                scaledNext[i] = scale[i].asDiagonal() * current.hNext[i] * scale[i + 1].asDiagonal();
-            rhs[i] = scale[i].cwiseProduct(current.gradient[i]);
-            if (!reuseDiagonal)
-                for (int c = 0; c < 4; ++c)
-                    diagonal[i][c] = std::clamp(scaledDiagonal[i](c, c), MIN_DIAGONAL, MAX_DIAGONAL);
-            for (int c = 0; c < 4; ++c)
-            {
-                if (chain.freeMask(i)[c] == 0.0)
-                    scaledDiagonal[i](c, c) = 1.0;  // a held coordinate: an empty column, no step
-                else
-                    scaledDiagonal[i](c, c) += diagonal[i][c] / radius;
-            }
-        }
-        const auto solveBegin = std::chrono::steady_clock::now();
-        const bool solved = linearSolver.solve(scaledDiagonal, scaledNext, rhs, &y);
-        result.linearSolveMs += msSince(solveBegin);
-        reuseDiagonal = true;
-        double modelCostChange = 0.0;
-        if (solved)
-        {
-            for (std::size_t i = 1; i < n; ++i)
-                delta[i] = -scale[i].cwiseProduct(y[i]);
-            // -(J delta)'(f + J delta / 2) = -g'delta - delta' J'J delta / 2
-            double quadratic = 0.0;
-            for (std::size_t i = 1; i < n; ++i)
-            {
-                quadratic += delta[i].dot(current.hDiagonal[i] * delta[i]);
-                if (i + 1 < n)
-                    quadratic += 2.0 * delta[i].dot(current.hNext[i] * delta[i + 1]);
-            }
-            modelCostChange = -chain.dot(current.gradient, delta) - 0.5 * quadratic;
-        }
-        if (!solved || !(modelCostChange > 0.0))
-        {
-            if (++consecutiveInvalid >= MAX_CONSECUTIVE_INVALID_STEPS)
-            {
-                finish(Result::Termination::FAILURE,
-                       "Number of consecutive invalid steps more than max_num_consecutive_invalid_steps.");
-                break;
-            }
-            shrink();
-            continue;
-        }
-        consecutiveInvalid = 0;
-
-        // The candidate P(x + alpha delta): alpha from the projected Armijo line search when there are bounds, and
-        // P(x + delta) when there are none or the search fails.
-        chain.plus(current.x, 1.0, delta, &trial.x);
-        chain.evaluate(&trial);
-        if (chain.constrained())
-        {
-            double maxDelta = 0.0;
-            for (std::size_t i = 1; i < n; ++i)
-                maxDelta = std::max(maxDelta, delta[i].lpNorm<Eigen::Infinity>());
-            const double initialSlope = chain.dot(current.gradient, delta);
-            bool lineSearchSucceeded = true;
-            bool firstKept = false;
-            int lineSearchIterations = 0;
-            double x = 1.0;
-            while (!trial.valid || trial.cost > current.cost + SUFFICIENT_DECREASE * initialSlope * x)
-            {
-                if (++lineSearchIterations >= MAX_LINE_SEARCH_ITERATIONS)
-                {
-                    lineSearchSucceeded = false;
-                    break;
-                }
-                const double lower = MAX_STEP_CONTRACTION * x;
-                const double upper = MIN_STEP_CONTRACTION * x;
-                double next = std::clamp(x * 0.5, lower, upper);
-                if (trial.valid)
-                {
-                    const double slope = chain.dot(trial.gradient, delta);
-                    next = interpolatedStep(current.cost, initialSlope, x, trial.cost, slope, std::isfinite(slope),
-                                            lower, upper);
-                }
-                if (next * maxDelta < MIN_LINE_SEARCH_STEP)
-                {
-                    lineSearchSucceeded = false;
-                    break;
-                }
-                if (!firstKept)
-                {
-                    std::swap(firstTrial, trial);  // the candidate if the search fails
-                    firstKept = true;
-                }
-                x = next;
-                chain.plus(current.x, x, delta, &trial.x);
-                chain.evaluate(&trial);
-            }
-            if (!lineSearchSucceeded && firstKept)
-                std::swap(firstTrial, trial);
-        }
-        const double candidateCost = trial.valid ? trial.cost : std::numeric_limits<double>::max();
-
-        // Ceres's parameter and function tolerances end the solve at the best iterate so far.
-        double stepNorm = 0.0;
-        for (std::size_t i = 1; i < n; ++i)
-            stepNorm += (current.x[i] - trial.x[i]).squaredNorm();
-        stepNorm = std::sqrt(stepNorm);
-        if (stepNorm <= options_.parameterTolerance * (xNorm + options_.parameterTolerance))
-        {
-            finish(Result::Termination::CONVERGED, "Parameter tolerance reached.");
-            break;
-        }
-        if (std::fabs(current.cost - candidateCost) <= options_.functionTolerance * current.cost)
-        {
-            finish(Result::Termination::CONVERGED, "Function tolerance reached.");
-            break;
-        }
-
-        const double quality =
-            trial.valid ? (current.cost - candidateCost) / modelCostChange : std::numeric_limits<double>::lowest();
-        if (quality > MIN_RELATIVE_DECREASE)
-        {
-            std::swap(current, trial);
-            xNorm = chain.norm(current.x);
-            gradientMaxNorm = chain.projectedGradientMaxNorm(current);
-            successful = true;
-            radius = std::min(MAX_RADIUS, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * quality - 1.0, 3)));
-            decreaseFactor = 2.0;
-            reuseDiagonal = false;
-        }
-        else
-            shrink();
-    }
+    loop.run(ptc);
+    const std::vector<Vec4> &best = loop.best();
     for (std::size_t i = 1; i < n; ++i)
         states[i] = best[i];
-    result.finalCost = minimumCost;
+    result.finalCost = loop.minimumCost();
     return result;
 }
 }  // namespace stplan::optimization
