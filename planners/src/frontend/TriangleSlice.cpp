@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "CgalTypes.h"
 
@@ -13,6 +15,54 @@ namespace
 Point toPoint(const Eigen::Vector2d &p)
 {
     return Point(p.x(), p.y());
+}
+
+/** How a base slice's obstacles match the new ones: kept, (vertex, place in the new obstacleIndices) of the
+    obstacles in both; gone, base's vertices that are not among the new obstacles; added, places of new ones,
+    increasing. */
+struct ObstacleMatch
+{
+    std::vector<std::pair<std::size_t, std::size_t>> kept;
+    std::vector<int> gone;
+    std::vector<std::size_t> added;
+};
+
+/** The match of base's obstacles (labels baseObstacleIndices, vertices from boundaryCount on) to the new ones:
+    base label l is new label baseToNew[l] (l itself without a table); of base obstacles that map to the same new
+    one, the first is kept. */
+ObstacleMatch matchObstacles(const std::vector<int> &baseObstacleIndices, std::size_t boundaryCount,
+                             const std::vector<int> &obstacleIndices, const std::vector<int> *baseToNew)
+{
+    ObstacleMatch match;
+    // The place of each new label, then each base obstacle's.
+    const int largest =
+        obstacleIndices.empty() ? -1 : *std::max_element(obstacleIndices.begin(), obstacleIndices.end());
+    std::vector<int> placeOf(static_cast<std::size_t>(largest + 1), -1);
+    for (std::size_t j = 0; j < obstacleIndices.size(); ++j)
+        if (obstacleIndices[j] >= 0)
+            placeOf[static_cast<std::size_t>(obstacleIndices[j])] = static_cast<int>(j);
+    std::vector<char> hit(obstacleIndices.size(), 0);
+    for (std::size_t i = 0; i < baseObstacleIndices.size(); ++i)
+    {
+        const int label = baseObstacleIndices[i];
+        const int now = baseToNew == nullptr ? label
+                                             : (static_cast<std::size_t>(label) < baseToNew->size()
+                                                    ? (*baseToNew)[static_cast<std::size_t>(label)]
+                                                    : -1);
+        const int j =
+            now >= 0 && static_cast<std::size_t>(now) < placeOf.size() ? placeOf[static_cast<std::size_t>(now)] : -1;
+        if (j < 0 || hit[static_cast<std::size_t>(j)] != 0)
+        {
+            match.gone.push_back(static_cast<int>(boundaryCount + i));
+            continue;
+        }
+        hit[static_cast<std::size_t>(j)] = 1;
+        match.kept.emplace_back(boundaryCount + i, static_cast<std::size_t>(j));
+    }
+    for (std::size_t j = 0; j < obstacleIndices.size(); ++j)
+        if (hit[j] == 0)
+            match.added.push_back(j);
+    return match;
 }
 }  // namespace
 
@@ -87,50 +137,32 @@ std::unique_ptr<TriangleSlice> TriangleSlice::movedFrom(const TriangleSlice &bas
     if (!base.everyObstacleIsAVertex_ || obstaclePositions.size() != obstacleIndices.size())
         return nullptr;
     const std::size_t boundaryCount = base.points_.size() - base.obstacleIndices_.size();
-    // kept: (vertex, place in obstacleIndices) of the obstacles in both; gone: base's vertices that are not among
-    // the new obstacles; added: places of new ones, increasing.
-    std::vector<std::pair<std::size_t, std::size_t>> kept;
-    std::vector<int> gone;
-    std::vector<std::size_t> added;
-    {
-        // Base label l is new label baseToNew[l] (l itself without a table); the place of each new label, then
-        // each base obstacle's.
-        const int largest =
-            obstacleIndices.empty() ? -1 : *std::max_element(obstacleIndices.begin(), obstacleIndices.end());
-        std::vector<int> placeOf(static_cast<std::size_t>(largest + 1), -1);
-        for (std::size_t j = 0; j < obstacleIndices.size(); ++j)
-            if (obstacleIndices[j] >= 0)
-                placeOf[static_cast<std::size_t>(obstacleIndices[j])] = static_cast<int>(j);
-        std::vector<char> hit(obstacleIndices.size(), 0);
-        for (std::size_t i = 0; i < base.obstacleIndices_.size(); ++i)
-        {
-            const int label = base.obstacleIndices_[i];
-            const int now = baseToNew == nullptr ? label
-                                                 : (static_cast<std::size_t>(label) < baseToNew->size()
-                                                        ? (*baseToNew)[static_cast<std::size_t>(label)]
-                                                        : -1);
-            const int j = now >= 0 && static_cast<std::size_t>(now) < placeOf.size()
-                              ? placeOf[static_cast<std::size_t>(now)]
-                              : -1;
-            if (j < 0 || hit[static_cast<std::size_t>(j)] != 0)
-            {
-                gone.push_back(static_cast<int>(boundaryCount + i));
-                continue;
-            }
-            hit[static_cast<std::size_t>(j)] = 1;
-            kept.emplace_back(boundaryCount + i, static_cast<std::size_t>(j));
-        }
-        for (std::size_t j = 0; j < obstacleIndices.size(); ++j)
-            if (hit[j] == 0)
-                added.push_back(j);
-    }
+    ObstacleMatch match = matchObstacles(base.obstacleIndices_, boundaryCount, obstacleIndices, baseToNew);
 
     // Obstacles that are gone are removed at base's positions, where the triangulation is valid; the others move.
-    // A face that would be inverted or flat at the new positions cannot be repaired by flips: its obstacles are
-    // removed too (at base's positions) and inserted again at their new ones, and the move is tried again.
     std::vector<char> reinserted(base.points_.size(), 0);
     // Where each re-inserted vertex was removed (the face its three last faces merged into): near its new place.
     std::vector<int> removedAt(base.points_.size(), -1);
+    std::unique_ptr<TriangleSlice> slice =
+        movedVertices(base, obstaclePositions, obstacleIndices, match.gone, match.kept, &reinserted, &removedAt);
+    if (!slice)
+        return nullptr;
+    if (!slice->insertMoved(obstaclePositions, obstacleIndices, match.kept, reinserted, removedAt, &match.added))
+        return nullptr;
+    slice->renumberMoved(base.points_.size(), boundaryCount, !match.gone.empty(), match.kept, reinserted, match.added);
+    slice->finish();
+    return slice;
+}
+
+std::unique_ptr<TriangleSlice> TriangleSlice::movedVertices(
+    const TriangleSlice &base, const std::vector<Eigen::Vector2d> &obstaclePositions,
+    const std::vector<int> &obstacleIndices, const std::vector<int> &gone,
+    const std::vector<std::pair<std::size_t, std::size_t>> &kept, std::vector<char> *reinserted,
+    std::vector<int> *removedAt)
+{
+    const std::size_t boundaryCount = base.points_.size() - base.obstacleIndices_.size();
+    // A face that would be inverted or flat at the new positions cannot be repaired by flips: its obstacles are
+    // removed too (at base's positions) and inserted again at their new ones, and the move is tried again.
     std::unique_ptr<TriangleSlice> slice;
     constexpr int ATTEMPTS = 4;
     for (int attempt = 0;; ++attempt)
@@ -143,7 +175,7 @@ std::unique_ptr<TriangleSlice> TriangleSlice::movedFrom(const TriangleSlice &bas
         slice->points_ = base.points_;
         slice->corners_ = base.corners_;
         slice->neighbors_ = base.neighbors_;
-        if (!gone.empty() || std::any_of(reinserted.begin(), reinserted.end(), [](char r) { return r != 0; }))
+        if (!gone.empty() || std::any_of(reinserted->begin(), reinserted->end(), [](char r) { return r != 0; }))
         {
             // A face of every vertex, kept up to date by the flips and merges of removeVertex.
             slice->vertexFace_.assign(slice->points_.size(), -1);
@@ -155,58 +187,73 @@ std::unique_ptr<TriangleSlice> TriangleSlice::movedFrom(const TriangleSlice &bas
             if (slice->removeVertex(v) < 0)
                 return nullptr;
         for (const auto &[v, j] : kept)
-            if (reinserted[v] != 0 && (removedAt[v] = slice->removeVertex(static_cast<int>(v))) < 0)
+            if ((*reinserted)[v] != 0 && ((*removedAt)[v] = slice->removeVertex(static_cast<int>(v))) < 0)
                 return nullptr;
         for (const auto &[v, j] : kept)
-            if (reinserted[v] == 0)
+            if ((*reinserted)[v] == 0)
             {
                 slice->points_[v] = obstaclePositions[j];
                 slice->labels_[v] = obstacleIndices[j];
             }
-        bool inverted = false;
-        for (const auto &c : slice->corners_)
-            if (c[0] >= 0 && !slice->leftTurn(c[0], c[1], c[2]))
-            {
-                inverted = true;
-                for (const int v : c)
-                    if (static_cast<std::size_t>(v) >= boundaryCount)
-                        reinserted[static_cast<std::size_t>(v)] = 1;
-            }
-        if (!inverted)
-            break;
+        if (!slice->markInvertedFaces(boundaryCount, reinserted))
+            return slice;
     }
-    slice->vertexFace_.clear();  // only removals need it
-    std::vector<int> hints(added.size(), -1);
+}
+
+bool TriangleSlice::markInvertedFaces(std::size_t boundaryCount, std::vector<char> *reinserted) const
+{
+    bool inverted = false;
+    for (const auto &c : corners_)
+        if (c[0] >= 0 && !leftTurn(c[0], c[1], c[2]))
+        {
+            inverted = true;
+            for (const int v : c)
+                if (static_cast<std::size_t>(v) >= boundaryCount)
+                    (*reinserted)[static_cast<std::size_t>(v)] = 1;
+        }
+    return inverted;
+}
+
+bool TriangleSlice::insertMoved(const std::vector<Eigen::Vector2d> &obstaclePositions,
+                                const std::vector<int> &obstacleIndices,
+                                const std::vector<std::pair<std::size_t, std::size_t>> &kept,
+                                const std::vector<char> &reinserted, const std::vector<int> &removedAt,
+                                std::vector<std::size_t> *added)
+{
+    vertexFace_.clear();  // only removals need it
+    std::vector<int> hints(added->size(), -1);
     for (const auto &[v, j] : kept)
         if (reinserted[v] != 0)
         {
-            added.push_back(j);
+            added->push_back(j);
             hints.push_back(removedAt[v]);
         }
-    for (std::size_t m = 0; m < added.size(); ++m)
-        if (!slice->insertVertex(obstacleIndices[added[m]], obstaclePositions[added[m]], hints[m]))
-            return nullptr;
-    if (!slice->restoreDelaunay())
-        return nullptr;
+    for (std::size_t m = 0; m < added->size(); ++m)
+        if (!insertVertex(obstacleIndices[(*added)[m]], obstaclePositions[(*added)[m]], hints[m]))
+            return false;
+    return restoreDelaunay();
+}
+
+void TriangleSlice::renumberMoved(std::size_t basePointCount, std::size_t boundaryCount, bool anyGone,
+                                  const std::vector<std::pair<std::size_t, std::size_t>> &kept,
+                                  const std::vector<char> &reinserted, const std::vector<std::size_t> &added)
+{
     const bool inPlace =
         std::all_of(kept.begin(), kept.end(),
                     [&](const std::pair<std::size_t, std::size_t> &k) { return k.first == boundaryCount + k.second; });
-    if (!gone.empty() || !added.empty() || !inPlace)
-    {
-        // Number the vertices boundary first, then by their place among the new obstacles; inserted vertices
-        // were appended in the order of added.
-        std::vector<int> vertexId(slice->points_.size(), -1);
-        for (std::size_t v = 0; v < boundaryCount; ++v)
-            vertexId[v] = static_cast<int>(v);
-        for (const auto &[v, j] : kept)
-            if (reinserted[v] == 0)
-                vertexId[v] = static_cast<int>(boundaryCount + j);
-        for (std::size_t m = 0; m < added.size(); ++m)
-            vertexId[base.points_.size() + m] = static_cast<int>(boundaryCount + added[m]);
-        slice->compact(vertexId);
-    }
-    slice->finish();
-    return slice;
+    if (!anyGone && added.empty() && inPlace)
+        return;
+    // Number the vertices boundary first, then by their place among the new obstacles; inserted vertices were
+    // appended in the order of added.
+    std::vector<int> vertexId(points_.size(), -1);
+    for (std::size_t v = 0; v < boundaryCount; ++v)
+        vertexId[v] = static_cast<int>(v);
+    for (const auto &[v, j] : kept)
+        if (reinserted[v] == 0)
+            vertexId[v] = static_cast<int>(boundaryCount + j);
+    for (std::size_t m = 0; m < added.size(); ++m)
+        vertexId[basePointCount + m] = static_cast<int>(boundaryCount + added[m]);
+    compact(vertexId);
 }
 
 bool TriangleSlice::inCircle(int a, int b, int c, int d) const

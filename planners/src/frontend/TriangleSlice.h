@@ -2,7 +2,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace stplan::planners::detail
@@ -72,6 +74,32 @@ private:
                                                     const std::vector<Eigen::Vector2d> &obstaclePositions,
                                                     const std::vector<int> &obstacleIndices,
                                                     const std::vector<int> *baseToNew);
+    /** movedFrom's triangulation step: a copy of base with the `gone` vertices removed and the `kept` ones
+        (vertex, place among the new obstacles) moved to their new positions; a kept vertex on a face the move
+        would invert or flatten is marked in `reinserted` and removed instead (at base's position, where its last
+        faces merged recorded in `removedAt`), and the move tried again. Null if a removal fails or it takes more
+        than a few attempts. */
+    static std::unique_ptr<TriangleSlice> movedVertices(const TriangleSlice &base,
+                                                        const std::vector<Eigen::Vector2d> &obstaclePositions,
+                                                        const std::vector<int> &obstacleIndices,
+                                                        const std::vector<int> &gone,
+                                                        const std::vector<std::pair<std::size_t, std::size_t>> &kept,
+                                                        std::vector<char> *reinserted, std::vector<int> *removedAt);
+    /** Marks in `reinserted` the obstacle vertices (those from boundaryCount on) of the faces that are not
+        counterclockwise; whether there are any. */
+    bool markInvertedFaces(std::size_t boundaryCount, std::vector<char> *reinserted) const;
+    /** movedFrom's insertion step: the new obstacles at the places `added` (with no hint), then the re-inserted
+        kept vertices (appended to `added`, each near where it was removed), and Lawson's flips; false if an
+        insertion or the flips fail. */
+    bool insertMoved(const std::vector<Eigen::Vector2d> &obstaclePositions, const std::vector<int> &obstacleIndices,
+                     const std::vector<std::pair<std::size_t, std::size_t>> &kept, const std::vector<char> &reinserted,
+                     const std::vector<int> &removedAt, std::vector<std::size_t> *added);
+    /** movedFrom's numbering step: unless nothing was removed or inserted and every kept vertex is in its place,
+        the vertices numbered boundary first, then by their place among the new obstacles (the base's first
+        basePointCount vertices, then the inserted ones in the order of `added`). */
+    void renumberMoved(std::size_t basePointCount, std::size_t boundaryCount, bool anyGone,
+                       const std::vector<std::pair<std::size_t, std::size_t>> &kept,
+                       const std::vector<char> &reinserted, const std::vector<std::size_t> &added);
     /** Lawson's flips until every edge is locally Delaunay; false if that takes implausibly many flips. */
     bool restoreDelaunay();
     /** Whether vertex d lies strictly inside the circle through the counterclockwise vertices a, b, c, exactly. */
