@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace stplan::world
 {
@@ -41,6 +42,74 @@ bool isConstantVelocity(const ObstacleTrack &track)
     return track.sampleCount() == 1 && track.hasTail() && std::isfinite(track.times()[0]) &&
            track.positions()[0].allFinite() && track.tailVelocity().allFinite();
 }
+
+/** Every indexed disc's box in every bucket it is present in (the bucket's part after its sample time), bucket
+    by bucket, and the corners of the box around them all (infinite if there is none or it is beyond doubles). */
+std::vector<SweptBox> bucketBoxes(const std::vector<ObstacleTrack> &tracks, const std::vector<std::uint32_t> &indexed,
+                                  double origin, Eigen::Vector2d *lowerCorner, Eigen::Vector2d *upperCorner)
+{
+    constexpr int BUCKETS = MovingObstacleGrid::BUCKETS;
+    constexpr double BUCKET_SECONDS = MovingObstacleGrid::BUCKET_SECONDS;
+    std::vector<SweptBox> boxes(indexed.size() * BUCKETS);
+    Eigen::Vector2d lower = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d upper = -lower;
+    for (int b = 0; b < BUCKETS; ++b)
+        for (std::size_t k = 0; k < indexed.size(); ++k)
+        {
+            const ObstacleTrack &track = tracks[indexed[k]];
+            const double sampleTime = track.times()[0];
+            const double bucketEnd = origin + (b + 1) * BUCKET_SECONDS;
+            if (bucketEnd < sampleTime)
+                continue;
+            const double bucketBegin = std::max(origin + b * BUCKET_SECONDS, sampleTime);
+            const std::size_t slot = static_cast<std::size_t>(b) * indexed.size() + k;
+            boxes[slot] = sweptBox(track, bucketBegin - sampleTime, bucketEnd - sampleTime);
+            lower = lower.cwiseMin(boxes[slot].lower);
+            upper = upper.cwiseMax(boxes[slot].upper);
+        }
+    *lowerCorner = lower;
+    *upperCorner = upper;
+    return boxes;
+}
+
+/** How many (cell, box) entries the non-empty boxes make; boxCells(box, &c0, &c1, &r0, &r1) gives a box's cells. */
+template <class BoxCells>
+std::size_t countEntries(const std::vector<SweptBox> &boxes, const BoxCells &boxCells)
+{
+    std::size_t entryCount = 0;
+    for (const SweptBox &box : boxes)
+    {
+        if (box.empty())
+            continue;
+        int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+        boxCells(box, &c0, &c1, &r0, &r1);
+        entryCount += static_cast<std::size_t>(c1 - c0 + 1) * static_cast<std::size_t>(r1 - r0 + 1);
+    }
+    return entryCount;
+}
+
+/** visit(cell, track) for each cell of each non-empty box (bucket by bucket, as bucketBoxes made them), cells
+    numbered bucket, row, column. */
+template <class BoxCells, class Visit>
+void forEachEntry(const std::vector<SweptBox> &boxes, const std::vector<std::uint32_t> &indexed, int columns,
+                  std::size_t cellsPerBucket, const BoxCells &boxCells, Visit &&visit)
+{
+    for (int b = 0; b < MovingObstacleGrid::BUCKETS; ++b)
+        for (std::size_t k = 0; k < indexed.size(); ++k)
+        {
+            const SweptBox &box = boxes[static_cast<std::size_t>(b) * indexed.size() + k];
+            if (box.empty())
+                continue;
+            int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+            boxCells(box, &c0, &c1, &r0, &r1);
+            for (int r = r0; r <= r1; ++r)
+                for (int c = c0; c <= c1; ++c)
+                    visit(static_cast<std::size_t>(b) * cellsPerBucket +
+                              static_cast<std::size_t>(r) * static_cast<std::size_t>(columns) +
+                              static_cast<std::size_t>(c),
+                          indexed[k]);
+        }
+}
 }  // namespace
 
 MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles, std::size_t maxEntries)
@@ -55,24 +124,9 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles, std::si
     for (const std::uint32_t i : indexed)
         origin_ = std::min(origin_, tracks[i].times()[0]);
 
-    // Every disc's box in every bucket it is present in (the bucket's part after its sample time).
-    std::vector<SweptBox> boxes(indexed.size() * BUCKETS);
-    Eigen::Vector2d lower = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector2d upper = -lower;
-    for (int b = 0; b < BUCKETS; ++b)
-        for (std::size_t k = 0; k < indexed.size(); ++k)
-        {
-            const ObstacleTrack &track = tracks[indexed[k]];
-            const double sampleTime = track.times()[0];
-            const double bucketEnd = origin_ + (b + 1) * BUCKET_SECONDS;
-            if (bucketEnd < sampleTime)
-                continue;
-            const double bucketBegin = std::max(origin_ + b * BUCKET_SECONDS, sampleTime);
-            const std::size_t slot = static_cast<std::size_t>(b) * indexed.size() + k;
-            boxes[slot] = sweptBox(track, bucketBegin - sampleTime, bucketEnd - sampleTime);
-            lower = lower.cwiseMin(boxes[slot].lower);
-            upper = upper.cwiseMax(boxes[slot].upper);
-        }
+    Eigen::Vector2d lower;
+    Eigen::Vector2d upper;
+    const std::vector<SweptBox> boxes = bucketBoxes(tracks, indexed, origin_, &lower, &upper);
     const auto leaveEveryTrackToThePlainScan = [&]
     {
         unindexed_.insert(unindexed_.end(), indexed.begin(), indexed.end());
@@ -93,49 +147,27 @@ MovingObstacleGrid::MovingObstacleGrid(const MovingObstacles &obstacles, std::si
 
     // Compressed rows: count the entries of each cell, then fill them in.
     const std::size_t cellsPerBucket = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
-    const auto forEachEntry = [&](auto &&visit)
+    const auto boxCells = [this](const SweptBox &box, int *c0, int *c1, int *r0, int *r1)
     {
-        for (int b = 0; b < BUCKETS; ++b)
-            for (std::size_t k = 0; k < indexed.size(); ++k)
-            {
-                const SweptBox &box = boxes[static_cast<std::size_t>(b) * indexed.size() + k];
-                if (box.empty())
-                    continue;
-                int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
-                cellRange(box.lower.x(), box.upper.x(), lower_.x(), columns_, &c0, &c1);
-                cellRange(box.lower.y(), box.upper.y(), lower_.y(), rows_, &r0, &r1);
-                for (int r = r0; r <= r1; ++r)
-                    for (int c = c0; c <= c1; ++c)
-                        visit(static_cast<std::size_t>(b) * cellsPerBucket +
-                                  static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) +
-                                  static_cast<std::size_t>(c),
-                              indexed[k]);
-            }
+        cellRange(box.lower.x(), box.upper.x(), lower_.x(), columns_, c0, c1);
+        cellRange(box.lower.y(), box.upper.y(), lower_.y(), rows_, r0, r1);
     };
     // Count the entries from each box's cell ranges before allocating any: many large discs close together enter
     // nearly every cell of every bucket, and beyond maxEntries the plain scan is the cheaper answer.
-    std::size_t entryCount = 0;
-    for (const SweptBox &box : boxes)
-    {
-        if (box.empty())
-            continue;
-        int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
-        cellRange(box.lower.x(), box.upper.x(), lower_.x(), columns_, &c0, &c1);
-        cellRange(box.lower.y(), box.upper.y(), lower_.y(), rows_, &r0, &r1);
-        entryCount += static_cast<std::size_t>(c1 - c0 + 1) * static_cast<std::size_t>(r1 - r0 + 1);
-    }
-    if (entryCount > maxEntries)
+    if (countEntries(boxes, boxCells) > maxEntries)
     {
         leaveEveryTrackToThePlainScan();
         return;
     }
     cellBegin_.assign(cellsPerBucket * BUCKETS + 1, 0);
-    forEachEntry([&](std::size_t cell, std::uint32_t) { ++cellBegin_[cell + 1]; });
+    forEachEntry(boxes, indexed, columns_, cellsPerBucket, boxCells,
+                 [&](std::size_t cell, std::uint32_t) { ++cellBegin_[cell + 1]; });
     for (std::size_t c = 1; c < cellBegin_.size(); ++c)
         cellBegin_[c] += cellBegin_[c - 1];
     entries_.resize(cellBegin_.back());
     std::vector<std::uint32_t> fill(cellBegin_.begin(), cellBegin_.end() - 1);
-    forEachEntry([&](std::size_t cell, std::uint32_t track) { entries_[fill[cell]++] = track; });
+    forEachEntry(boxes, indexed, columns_, cellsPerBucket, boxCells,
+                 [&](std::size_t cell, std::uint32_t track) { entries_[fill[cell]++] = track; });
 }
 
 void MovingObstacleGrid::cellRange(double lower, double upper, double origin, int count, int *first, int *last) const
