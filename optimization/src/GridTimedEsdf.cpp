@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "stplan/world/Exception.h"
 
@@ -69,6 +70,83 @@ std::vector<double> squaredDistanceTo(const std::vector<char> &site, bool siteVa
     }
     return grid;
 }
+
+/** The cells of the grid: centres and the cell ranges that boxes cover. */
+struct CellGrid
+{
+    Eigen::Vector2d lower;
+    double resolution;
+    int columns;
+    int rows;
+
+    Eigen::Vector2d centre(int c, int r) const
+    {
+        return Eigen::Vector2d(lower.x() + (c + 0.5) * resolution, lower.y() + (r + 0.5) * resolution);
+    }
+    /** The cells [first, last] along `axis` (count of them) whose centres may lie in [low, high]. */
+    void cellRange(double low, double high, int count, int axis, int *first, int *last) const
+    {
+        *first = std::max(0, static_cast<int>(std::floor((low - lower[axis]) / resolution - 0.5)));
+        *last = std::min(count - 1, static_cast<int>(std::ceil((high - lower[axis]) / resolution - 0.5)));
+    }
+};
+
+/** The static layer: cells closer than its margin to some polygon. */
+std::vector<char> staticOccupancy(const CellGrid &grid, const world::StaticObstacles &staticObstacles)
+{
+    const std::size_t cells = static_cast<std::size_t>(grid.columns) * static_cast<std::size_t>(grid.rows);
+    std::vector<char> staticLayer(cells, 0);
+    for (const auto &polygon : staticObstacles.polygons())
+    {
+        const Eigen::Vector2d low = polygon.lowerCorner() - Eigen::Vector2d::Constant(polygon.margin());
+        const Eigen::Vector2d high = polygon.upperCorner() + Eigen::Vector2d::Constant(polygon.margin());
+        int c0, c1, r0, r1;
+        grid.cellRange(low.x(), high.x(), grid.columns, 0, &c0, &c1);
+        grid.cellRange(low.y(), high.y(), grid.rows, 1, &r0, &r1);
+        for (int r = r0; r <= r1; ++r)
+            for (int c = c0; c <= c1; ++c)
+                if (polygon.clearance(grid.centre(c, r)) < 0.0)
+                    staticLayer[static_cast<std::size_t>(r) * grid.columns + c] = 1;
+    }
+    return staticLayer;
+}
+
+/** The occupied cells at time t: the static layer and the cells whose centres lie inside a disc there. */
+std::vector<char> occupancyAt(const CellGrid &grid, const std::vector<char> &staticLayer,
+                              const world::MovingObstacles &obstacles, double t)
+{
+    std::vector<char> occupied = staticLayer;
+    Eigen::Vector2d o;
+    for (const auto &track : obstacles.tracks())
+    {
+        if (!track.positionAt(t, &o))
+            continue;
+        const double radius = track.radius();
+        int c0, c1, r0, r1;
+        grid.cellRange(o.x() - radius, o.x() + radius, grid.columns, 0, &c0, &c1);
+        grid.cellRange(o.y() - radius, o.y() + radius, grid.rows, 1, &r0, &r1);
+        for (int r = r0; r <= r1; ++r)
+            for (int c = c0; c <= c1; ++c)
+                if ((grid.centre(c, r) - o).squaredNorm() < radius * radius)
+                    occupied[static_cast<std::size_t>(r) * grid.columns + c] = 1;
+    }
+    return occupied;
+}
+
+/** The signed distance of each cell centre to the occupied cells' boundary, m (negative inside), into `value`
+    (one per cell); at least one cell is occupied. */
+void signedDistances(const CellGrid &grid, const std::vector<char> &occupied, std::vector<double> *value)
+{
+    const std::vector<double> outside = squaredDistanceTo(occupied, true, grid.columns, grid.rows);
+    const std::vector<double> inside = squaredDistanceTo(occupied, false, grid.columns, grid.rows);
+    for (std::size_t i = 0; i < value->size(); ++i)
+    {
+        if (occupied[i] != 0)
+            (*value)[i] = inside[i] >= NO_SITE ? -FAR : -(std::sqrt(inside[i]) - 0.5) * grid.resolution;
+        else
+            (*value)[i] = (std::sqrt(outside[i]) - 0.5) * grid.resolution;
+    }
+}
 }  // namespace
 
 GridTimedEsdf::GridTimedEsdf(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper,
@@ -104,61 +182,18 @@ GridTimedEsdf::GridTimedEsdf(const Eigen::Vector2d &lower, const Eigen::Vector2d
                         std::to_string(sliceTimes_.size()) +
                         " slices, more than 2e8; use a coarser resolution, a smaller rectangle or fewer slices");
 
-    auto centre = [&](int c, int r)
-    { return Eigen::Vector2d(lower_.x() + (c + 0.5) * resolution_, lower_.y() + (r + 0.5) * resolution_); };
-    auto cellRange = [&](double low, double high, int count, int axis, int *first, int *last)
-    {
-        *first = std::max(0, static_cast<int>(std::floor((low - lower_[axis]) / resolution_ - 0.5)));
-        *last = std::min(count - 1, static_cast<int>(std::ceil((high - lower_[axis]) / resolution_ - 0.5)));
-    };
-
-    // The static layer, once: cells closer than its margin to some polygon.
-    std::vector<char> staticLayer(cells, 0);
-    for (const auto &polygon : staticObstacles.polygons())
-    {
-        const Eigen::Vector2d low = polygon.lowerCorner() - Eigen::Vector2d::Constant(polygon.margin());
-        const Eigen::Vector2d high = polygon.upperCorner() + Eigen::Vector2d::Constant(polygon.margin());
-        int c0, c1, r0, r1;
-        cellRange(low.x(), high.x(), columns_, 0, &c0, &c1);
-        cellRange(low.y(), high.y(), rows_, 1, &r0, &r1);
-        for (int r = r0; r <= r1; ++r)
-            for (int c = c0; c <= c1; ++c)
-                if (polygon.clearance(centre(c, r)) < 0.0)
-                    staticLayer[static_cast<std::size_t>(r) * columns_ + c] = 1;
-    }
-
+    const CellGrid grid{lower_, resolution_, columns_, rows_};
+    const std::vector<char> staticLayer = staticOccupancy(grid, staticObstacles);
     values_.resize(sliceTimes_.size());
-    Eigen::Vector2d o;
     for (std::size_t k = 0; k < sliceTimes_.size(); ++k)
     {
-        std::vector<char> occupied = staticLayer;
-        for (const auto &track : obstacles.tracks())
-        {
-            if (!track.positionAt(sliceTimes_[k], &o))
-                continue;
-            const double radius = track.radius();
-            int c0, c1, r0, r1;
-            cellRange(o.x() - radius, o.x() + radius, columns_, 0, &c0, &c1);
-            cellRange(o.y() - radius, o.y() + radius, rows_, 1, &r0, &r1);
-            for (int r = r0; r <= r1; ++r)
-                for (int c = c0; c <= c1; ++c)
-                    if ((centre(c, r) - o).squaredNorm() < radius * radius)
-                        occupied[static_cast<std::size_t>(r) * columns_ + c] = 1;
-        }
+        const std::vector<char> occupied = occupancyAt(grid, staticLayer, obstacles, sliceTimes_[k]);
         std::vector<double> &value = values_[k];
         value.assign(cells, FAR);
         if (std::none_of(occupied.begin(), occupied.end(), [](char x) { return x != 0; }))
             continue;
         empty_ = false;
-        const std::vector<double> outside = squaredDistanceTo(occupied, true, columns_, rows_);
-        const std::vector<double> inside = squaredDistanceTo(occupied, false, columns_, rows_);
-        for (std::size_t i = 0; i < cells; ++i)
-        {
-            if (occupied[i] != 0)
-                value[i] = inside[i] >= NO_SITE ? -FAR : -(std::sqrt(inside[i]) - 0.5) * resolution_;
-            else
-                value[i] = (std::sqrt(outside[i]) - 0.5) * resolution_;
-        }
+        signedDistances(grid, occupied, &value);
     }
 }
 
