@@ -13,6 +13,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Shared libraries keep CGAL and yaml-cpp private: a consumer links stplan::stplan and needs neither.
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# Installed binaries also find the libraries they link outside the system folders (an OMPL given by
+# -DCMAKE_PREFIX_PATH, say) where they were at build time.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
