@@ -1,5 +1,6 @@
 #include "stplan/planners/wrappers/OmplPlanners.h"
 
+#include <ompl/config.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
@@ -88,9 +89,12 @@ std::vector<OmplPlanners::Entry> OmplPlanners::entries()
              // OMPL's default BIT* is the k-nearest one, which renames itself (with a warning) unless so named.
              auto planner = std::make_shared<ext::ValidatedPlanner>(
                  si, std::make_shared<ompl::geometric::BITstar>(si, "kBITstar"), "BITstar");
+#if OMPL_VERSION_VALUE < 1006000
              // These two count BIT*'s vertex and sample containers, which it rebuilds while it prunes: read from
              // OMPL Benchmark's progress thread they crashed `stplan bench` (SIGSEGV in 4 of 4 one-second runs).
+             // OMPL 1.6 dropped them from BIT*'s progress properties.
              planner->hideProgressProperties({"current free states INTEGER", "current graph vertices INTEGER"});
+#endif
              return planner;
          },
          "OMPL BIT* (k-nearest, its default), arrival-time objective", ""},
