@@ -75,6 +75,7 @@ stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benc
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(FeasibilityCeilingTest benchmarks/FeasibilityCeilingTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
+target_compile_definitions(BenchmarkRunnerTest PRIVATE STPLAN_CONFIGURED_OMPL_VERSION="${ompl_VERSION}")
 stplan_add_test(EvalOptionTableTest benchmarks/EvalOptionTableTest.cpp LIBS stplan::benchmarks)
 # stplan_path_check's segment check (a header beside the tool)
 stplan_add_test(IndependentSegmentCheckTest benchmarks/IndependentSegmentCheckTest.cpp LIBS stplan::ompl_ext)

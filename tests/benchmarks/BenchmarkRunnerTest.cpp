@@ -24,6 +24,8 @@ using stplan::benchmarks::test::runTool;
 namespace
 {
 const char *STATISTICS = "/usr/bin/ompl_benchmark_statistics";
+// The version of the OMPL this build was configured against (CMake's ompl_VERSION), not the headers' macros.
+const std::string OMPL_LINE = "OMPL version " STPLAN_CONFIGURED_OMPL_VERSION "\n";
 
 std::filesystem::path scratch(const std::string &name)
 {
@@ -129,7 +131,7 @@ TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerAren
     EXPECT_EQ(rows[1].planner, "geometric_RRTConnect");
 
     const std::string text = readFile(log);
-    EXPECT_EQ(text.rfind("OMPL version 1.5.2\n", 0), 0u) << text.substr(0, 40);
+    EXPECT_EQ(text.rfind(OMPL_LINE, 0), 0u) << text.substr(0, 40);
     for (const char *property :
          {"front_end_time_s REAL", "back_end_time_s REAL", "path_length_m REAL", "min_clearance_m REAL",
           "true_min_clearance_m REAL", "true_min_clearance_all_m REAL", "true_min_clearance_1s_m REAL",
@@ -145,7 +147,7 @@ TEST(BenchmarkRunner, WritesALogThatOmplBenchmarkStatisticsTurnsIntoAPlannerAren
     const auto db = dir / "sim.db";
     const std::string output = shell(std::string(STATISTICS) + " '" + log.string() + "' -d '" + db.string() + "' 2>&1");
     ASSERT_TRUE(std::filesystem::exists(db)) << output;
-    EXPECT_EQ(query(db, "SELECT version, runcount FROM experiments"), "OMPL 1.5.2|3\n");
+    EXPECT_EQ(query(db, "SELECT version, runcount FROM experiments"), "OMPL " STPLAN_CONFIGURED_OMPL_VERSION "|3\n");
     EXPECT_EQ(query(db, "SELECT name FROM plannerConfigs ORDER BY id"), "geometric_WG\ngeometric_RRTConnect\n");
     EXPECT_NE(query(db, "SELECT settings FROM plannerConfigs WHERE name = 'geometric_RRTConnect'").find("range"),
               std::string::npos);
@@ -188,7 +190,7 @@ TEST(BenchmarkRunner, FiveOneSecondBITstarRunsCompleteAndFinishedPlannersAreChec
     EXPECT_EQ(rows[1].planner, "geometric_BITstar");
     EXPECT_EQ(rows[1].runs, 5);
     ASSERT_EQ(checkpoints.size(), 1u);  // after WG, before BIT* started
-    EXPECT_EQ(checkpoints[0].rfind("OMPL version 1.5.2\n", 0), 0u);
+    EXPECT_EQ(checkpoints[0].rfind(OMPL_LINE, 0), 0u);
     EXPECT_NE(checkpoints[0].find("geometric_WG"), std::string::npos);
     EXPECT_EQ(checkpoints[0].find("geometric_BITstar"), std::string::npos);
     EXPECT_NE(log.str().find("geometric_BITstar"), std::string::npos);
@@ -222,6 +224,6 @@ TEST(BenchmarkRunner, CommandLineWritesTheLog)
     ASSERT_EQ(code, 0) << errors;
     EXPECT_NE(table.find("geometric_VO"), std::string::npos) << table;
     const std::string text = readFile(log);
-    EXPECT_EQ(text.rfind("OMPL version 1.5.2\nExperiment students003\n", 0), 0u) << text.substr(0, 60);
+    EXPECT_EQ(text.rfind(OMPL_LINE + "Experiment students003\n", 0), 0u) << text.substr(0, 60);
     EXPECT_NE(text.find("2 runs per planner"), std::string::npos);
 }
