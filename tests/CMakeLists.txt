@@ -109,6 +109,7 @@ add_test(NAME CmakeExport
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+                 -DOMPL_DIR=${ompl_DIR}
                  "-DCONSUMER_FLAGS=$<$<BOOL:${STPLAN_SANITIZE}>:-fsanitize=address,undefined,float-cast-overflow>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
 set_tests_properties(CmakeExport PROPERTIES TIMEOUT 900)

@@ -23,6 +23,10 @@ with open("/proc/self/maps") as maps:
 assert libraries, "no stplan library loaded"
 outside = [path for path in libraries if not os.path.realpath(path).startswith(prefix + os.sep)]
 assert not outside, "libraries from outside the prefix: " + ", ".join(sorted(outside))
+# One OMPL, the one the module was built against: a second one would be a consumer mixing two.
+with open("/proc/self/maps") as maps:
+    ompl = {os.path.realpath(line.split()[-1]) for line in maps if "/libompl.so" in line}
+assert len(ompl) == 1, "OMPL libraries loaded: " + ", ".join(sorted(ompl))
 data = os.path.realpath(stplan.data_directory())
 assert data.startswith(prefix + os.sep), "sequences read from " + data + ", not from the prefix"
 assert stplan.load_scenario("students003").tracks.shape[0] > 0

@@ -1,5 +1,6 @@
 # Installs the build tree into a scratch prefix, then configures, builds and runs a tiny downstream project that
-# uses find_package(stplan) and links stplan::stplan, and runs the installed stplan tool.
+# uses find_package(stplan) and links stplan::stplan, and runs the installed stplan tool. OMPL_DIR: the OMPL config
+# folder of the build, which the consumer must find too.
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BINARY_DIR}" --prefix "${WORK_DIR}/prefix"
                 RESULT_VARIABLE result OUTPUT_QUIET)
@@ -12,6 +13,11 @@ execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/cmake_export/co
                 RESULT_VARIABLE result)
 if(NOT result EQUAL 0)
     message(FATAL_ERROR "configuring the consumer failed: ${result}")
+endif()
+# The consumer found the OMPL stplan was built against (OMPL_DIR), not another one on its search path.
+load_cache("${WORK_DIR}/build" READ_WITH_PREFIX consumer_ ompl_DIR)
+if(NOT consumer_ompl_DIR STREQUAL OMPL_DIR)
+    message(FATAL_ERROR "the consumer found OMPL in ${consumer_ompl_DIR}, stplan was built against ${OMPL_DIR}")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j2 RESULT_VARIABLE result)
 if(NOT result EQUAL 0)
