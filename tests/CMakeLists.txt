@@ -75,6 +75,7 @@ stplan_add_test(CommandLineTest benchmarks/CommandLineTest.cpp LIBS stplan::benc
 stplan_add_test(BatchFilesTest benchmarks/BatchFilesTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(FeasibilityCeilingTest benchmarks/FeasibilityCeilingTest.cpp LIBS stplan::benchmarks)
 stplan_add_test(BenchmarkRunnerTest benchmarks/BenchmarkRunnerTest.cpp LIBS stplan::benchmarks)
+target_compile_definitions(BenchmarkRunnerTest PRIVATE STPLAN_CONFIGURED_OMPL_VERSION="${ompl_VERSION}")
 stplan_add_test(EvalOptionTableTest benchmarks/EvalOptionTableTest.cpp LIBS stplan::benchmarks)
 # stplan_path_check's segment check (a header beside the tool)
 stplan_add_test(IndependentSegmentCheckTest benchmarks/IndependentSegmentCheckTest.cpp LIBS stplan::ompl_ext)
@@ -108,6 +109,7 @@ add_test(NAME CmakeExport
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+                 -DOMPL_DIR=${ompl_DIR}
                  "-DCONSUMER_FLAGS=$<$<BOOL:${STPLAN_SANITIZE}>:-fsanitize=address,undefined,float-cast-overflow>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
 set_tests_properties(CmakeExport PROPERTIES TIMEOUT 900)
