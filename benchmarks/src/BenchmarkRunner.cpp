@@ -264,6 +264,21 @@ void BenchmarkRunner::check(const std::vector<std::string> &plannerNames) const
                                         detail::UndeclaredParameter::SKIP);
 }
 
+namespace
+{
+/** OMPL's request for the options' runs: their time and memory limits, no progress display of OMPL's own (stplan
+    writes its own line), no console capture and no simplification (the planners' paths as they return them). */
+ompl::tools::Benchmark::Request benchmarkRequest(const BenchmarkOptions &options)
+{
+    ompl::tools::Benchmark::Request request(options.timeLimit, options.memoryLimit,
+                                            static_cast<unsigned int>(options.runs));
+    request.displayProgress = false;
+    request.saveConsoleOutput = false;
+    request.simplify = false;
+    return request;
+}
+}  // namespace
+
 std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::string> &plannerNames, std::ostream &log,
                                                       const Checkpoint &checkpoint) const
 {
@@ -331,12 +346,7 @@ std::vector<BenchmarkSummaryRow> BenchmarkRunner::run(const std::vector<std::str
             ++runIndex;
         });
 
-    ompl::tools::Benchmark::Request request(options_.timeLimit, options_.memoryLimit,
-                                            static_cast<unsigned int>(options_.runs));
-    request.displayProgress = false;
-    request.saveConsoleOutput = false;
-    request.simplify = false;
-    benchmark.benchmark(request);
+    benchmark.benchmark(benchmarkRequest(options_));
     progress.finish();
 
     log << ExperimentLog(setup, benchmark.getRecordedExperimentData()).text();

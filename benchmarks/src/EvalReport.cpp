@@ -315,6 +315,29 @@ void EvalReport::writeRunsDetail(std::ostream &out, const std::vector<TrialResul
     }
 }
 
+namespace
+{
+/** The outcome outcomeName() writes as name; throws stplan::world::InputError at `where` for any other. */
+Outcome outcomeFromName(const std::string &name, const std::string &where)
+{
+    for (const Outcome outcome : {Outcome::GOAL, Outcome::COLLISION, Outcome::TIMEOUT, Outcome::PLANNER_FAILURE})
+        if (name == outcomeName(outcome))
+            return outcome;
+    throw world::InputError(where + "unknown outcome " + name);
+}
+
+/** The numbers of a space-separated list (joinNumbers' format); std::stod throws for a bad one. */
+std::vector<double> numberList(const std::string &text)
+{
+    std::vector<double> values;
+    std::stringstream stream(text);
+    std::string item;
+    while (stream >> item)
+        values.push_back(std::stod(item));
+    return values;
+}
+}  // namespace
+
 std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std::string &name,
                                                     std::vector<std::pair<std::size_t, std::size_t>> *positions)
 {
@@ -351,35 +374,16 @@ std::vector<TrialResult> EvalReport::readRunsDetail(std::istream &in, const std:
             r.seed = std::stoull(fields[6]);
             r.startTime = std::stod(fields[7]);
             r.success = fields[8] == "1";
-            const std::string outcome = fields[9];
-            if (outcome == "goal")
-                r.outcome = Outcome::GOAL;
-            else if (outcome == "collision")
-                r.outcome = Outcome::COLLISION;
-            else if (outcome == "timeout")
-                r.outcome = Outcome::TIMEOUT;
-            else if (outcome == "planner_failure")
-                r.outcome = Outcome::PLANNER_FAILURE;
-            else
-                throw world::InputError(where + "unknown outcome " + outcome);
+            r.outcome = outcomeFromName(fields[9], where);
             r.timeCost = std::stod(fields[10]);
             r.pathLength = std::stod(fields[11]);
             r.minClearance = std::stod(fields[12]);
             r.meanSquaredAcceleration = std::stod(fields[13]);
             r.deadlineMisses =
                 static_cast<int>(detail::parseInteger(fields[14], where + "deadline_misses", 0, MAX_INDEX));
-            const auto readList = [](const std::string &text)
-            {
-                std::vector<double> values;
-                std::stringstream stream(text);
-                std::string item;
-                while (stream >> item)
-                    values.push_back(std::stod(item));
-                return values;
-            };
-            r.planMs = readList(fields[15]);
-            r.frontMs = readList(fields[16]);
-            r.backMs = readList(fields[17]);
+            r.planMs = numberList(fields[15]);
+            r.frontMs = numberList(fields[16]);
+            r.backMs = numberList(fields[17]);
             if (ceiling && !fields[18].empty())
                 r.feasible = static_cast<int>(detail::parseInteger(fields[18], where + "feasible", 0, 1));
             if (positions)
